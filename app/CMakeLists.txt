@@ -1,0 +1,2 @@
+add_subdirectory(rrr)
+add_subdirectory(studio)

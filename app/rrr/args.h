@@ -1,0 +1,52 @@
+#pragma once
+//! Command-line parsing shared by the `rrr` subcommands. Every error names the argument.
+
+#include <array>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rrr::cli {
+
+//! Bad command-line input: exit status 2, message on stderr.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+//! Exit statuses of `rrr`.
+enum Exit : int { kOk = 0, kInternal = 1, kBadInput = 2, kNoSolution = 3, kMachineLost = 4 };
+
+//! `--key value` options and `--flag` switches after the subcommand.
+class Args {
+public:
+    //! `flags` are the switches that take no value; every other `--key` takes one.
+    //! Throws UsageError for unknown options (not in `known`), missing values, repeats.
+    Args(const std::vector<std::string>& argv, const std::vector<std::string>& known,
+         const std::vector<std::string>& flags);
+
+    bool has(const std::string& key) const;
+    //! Value of a required option; throws UsageError naming it when absent.
+    const std::string& required(const std::string& key) const;
+    std::optional<std::string> optional(const std::string& key) const;
+
+    //! A comma list of exactly `n` finite numbers, e.g. "0,1000,150".
+    std::vector<double> numbers(const std::string& key, std::size_t n) const;
+    //! One finite number.
+    double number(const std::string& key) const;
+    //! A positive integer.
+    long integer(const std::string& key) const;
+
+private:
+    std::map<std::string, std::string> m_values;
+    std::vector<std::string> m_flags;
+};
+
+//! Parses a finite double; throws UsageError naming `what`.
+double parseNumber(const std::string& text, const std::string& what);
+//! Parses a comma list of `n` finite doubles; throws UsageError naming `what`.
+std::vector<double> parseNumbers(const std::string& text, std::size_t n, const std::string& what);
+
+}  // namespace rrr::cli

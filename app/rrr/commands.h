@@ -1,0 +1,22 @@
+#pragma once
+//! The `rrr` subcommands. Each takes the arguments after its name and returns the exit
+//! status (see cli::Exit); bad input is thrown as cli::UsageError.
+
+#include <string>
+#include <vector>
+
+namespace rrr::cli {
+
+using ArgList = std::vector<std::string>;
+
+int runIk(const ArgList& args);
+int runFk(const ArgList& args);
+int runVel(const ArgList& args);
+int runAcc(const ArgList& args);
+int runWorkspace(const ArgList& args);
+
+//! `rrr machine` and `rrr jog` (core/drive); they run their own Qt event loop.
+int runMachine(const ArgList& args);
+int runJog(const ArgList& args);
+
+}  // namespace rrr::cli

@@ -1,0 +1,18 @@
+# Robot files (JSON) and the presets from resources/robots, compiled in so that every
+# program finds them without an install step.
+set(RRR_PRESET_DIR ${PROJECT_SOURCE_DIR}/resources/robots)
+set(RRR_PRESETS thesis prototype)
+set(_preset_entries "")
+foreach(preset IN LISTS RRR_PRESETS)
+  file(READ ${RRR_PRESET_DIR}/${preset}.json _json)
+  string(APPEND _preset_entries "    {\"${preset}\", R\"rrrjson(${_json})rrrjson\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RRR_PRESET_DIR}/${preset}.json)
+endforeach()
+configure_file(presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp @ONLY)
+
+add_library(rrr_io STATIC robot_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
+add_library(rrr::io ALIAS rrr_io)
+target_include_directories(rrr_io PUBLIC ${PROJECT_SOURCE_DIR}/core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rrr_io PUBLIC rrr::kinematics PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(rrr_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+rrr_target_warnings(rrr_io)

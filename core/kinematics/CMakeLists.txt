@@ -1,0 +1,20 @@
+# Pure C++ + Eigen: no Qt, no I/O.
+add_library(rrr_kinematics STATIC
+  types.cpp
+  robot.cpp
+  geometry.cpp
+  jacobian.cpp
+  inverse.cpp
+  forward.cpp
+  tracking.cpp
+  velocity.cpp
+  thesis_velocity.cpp
+  thesis_acceleration.cpp
+  workspace.cpp
+)
+add_library(rrr::kinematics ALIAS rrr_kinematics)
+target_include_directories(rrr_kinematics PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(rrr_kinematics PUBLIC Eigen3::Eigen)
+target_compile_features(rrr_kinematics PUBLIC cxx_std_20)
+set_target_properties(rrr_kinematics PROPERTIES POSITION_INDEPENDENT_CODE ON)
+rrr_target_warnings(rrr_kinematics)

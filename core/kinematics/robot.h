@@ -1,0 +1,64 @@
+#pragma once
+//! Constant description of a planar 3-RRR robot (geometry only, no state).
+
+#include "types.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace rrr {
+
+//! Thrown when a robot description is invalid; `field()` names the offending field.
+class RobotError : public std::invalid_argument {
+public:
+    RobotError(std::string field, const std::string& message)
+        : std::invalid_argument(field + ": " + message), m_field(std::move(field)) {}
+    const std::string& field() const { return m_field; }
+
+private:
+    std::string m_field;
+};
+
+//! Geometry of a 3-RRR robot.
+//!
+//! Chain i: ground joint A_i (`base[i]`, world frame) with a crank of length `crank[i]`,
+//! a passive link of length `link[i]`, ending at platform joint B_i. `platform[i]` is b_i,
+//! the position of B_i in the platform frame relative to P at φ = 0, so that
+//! B_i = P + R(φ)·b_i.
+class Robot {
+public:
+    //! Validates and builds a robot; throws RobotError naming the field that is wrong.
+    Robot(std::string name, std::string units, std::array<Vec2, 3> base,
+          std::array<double, 3> crank, std::array<double, 3> link,
+          std::array<Vec2, 3> platform);
+
+    //! The thesis's VB6 geometry (program units), the `thesis` preset.
+    static Robot thesis();
+
+    const std::string& name() const { return m_name; }
+    const std::string& units() const { return m_units; }
+    const Vec2& base(int i) const { return m_base[i]; }
+    double crank(int i) const { return m_crank[i]; }
+    double link(int i) const { return m_link[i]; }
+    const Vec2& platform(int i) const { return m_platform[i]; }
+
+    //! Characteristic length: the largest of base radius, platform radius and chain reach.
+    //! Used to make tolerances and singularity measures unit-free.
+    double size() const { return m_size; }
+
+    //! World position of platform joint B_i for a pose.
+    Vec2 platformJoint(const Pose& pose, int i) const;
+    //! World position of the crank tip (elbow) of chain i for a crank angle [rad].
+    Vec2 crankTip(int i, double theta) const;
+
+private:
+    std::string m_name;
+    std::string m_units;
+    std::array<Vec2, 3> m_base;
+    std::array<double, 3> m_crank;
+    std::array<double, 3> m_link;
+    std::array<Vec2, 3> m_platform;
+    double m_size = 1.0;
+};
+
+}  // namespace rrr

@@ -1,0 +1,4 @@
+include(GoogleTest)
+add_subdirectory(kinematics)
+add_subdirectory(drive)
+add_subdirectory(widgets)
