@@ -26,6 +26,8 @@ add_subdirectory(core/io)
 add_subdirectory(core/drive)
 add_subdirectory(widgets)
 add_subdirectory(app)
+# The legacy VB6 search: baseline of the benchmarks, and tested like the rest.
+add_subdirectory(bench/legacy)
 
 if(RRR_BUILD_TESTS)
   enable_testing()
