@@ -5,6 +5,8 @@ add_library(rrr_kinematics STATIC
   geometry.cpp
   jacobian.cpp
   inverse.cpp
+  polynomial.cpp
+  newton.cpp
   forward.cpp
   tracking.cpp
   velocity.cpp

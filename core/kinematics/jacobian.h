@@ -27,6 +27,10 @@ struct Jacobians {
 //! configuration that closes (from either position solver).
 Jacobians jacobians(const Robot& robot, const Configuration& config);
 
+//! A and B from the crank vectors c_i, link vectors L_i and platform arms e_i = R(φ)·b_i.
+Jacobians jacobians(const std::array<Vec2, 3>& crankVecs, const std::array<Vec2, 3>& linkVecs,
+                    const std::array<Vec2, 3>& arms);
+
 //! Unit-free closeness to the two singularity types, each in [0, 1]; 0 is singular.
 struct SingularityMeasure {
     //! Type I (det B → 0): min over chains of |sin| of the crank–link angle.

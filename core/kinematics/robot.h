@@ -48,6 +48,20 @@ public:
 
     //! World position of platform joint B_i for a pose.
     Vec2 platformJoint(const Pose& pose, int i) const;
+    //! How far a world point is from the annulus chain i can reach: 0 when reachable
+    //! (limits included, with a rounding slack of 1e-12·size), > 0 beyond crank + link,
+    //! < 0 inside |crank − link|. In robot units.
+    double reachExcess(int i, const Vec2& joint) const { return reachExcess(i, (joint - m_base[i]).norm()); }
+    //! The same for a distance |B_i − A_i|.
+    double reachExcess(int i, double distance) const {
+        const double outer = m_crank[i] + m_link[i], inner = std::abs(m_crank[i] - m_link[i]);
+        // Rounding can put a point that is exactly on a limit a few ulps outside it; such
+        // points count as on the limit (a stretched or folded chain), nothing further does.
+        const double slack = 1e-12 * m_size;
+        if (distance > outer + slack) return distance - outer;
+        if (distance < inner - slack) return distance - inner;
+        return 0.0;
+    }
     //! World position of the crank tip (elbow) of chain i for a crank angle [rad].
     Vec2 crankTip(int i, double theta) const;
 

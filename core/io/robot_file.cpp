@@ -1,0 +1,124 @@
+#include "robot_file.h"
+
+#include "presets_data.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace rrr {
+
+namespace {
+
+using nlohmann::json;
+
+const json& member(const json& doc, const char* key) {
+    if (!doc.contains(key)) throw RobotError(key, "missing");
+    return doc.at(key);
+}
+
+double number(const json& v, const std::string& field) {
+    if (!v.is_number()) throw RobotError(field, "must be a number, got " + std::string(v.type_name()));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) throw RobotError(field, "must be finite");
+    return d;
+}
+
+const json& array(const json& v, const std::string& field, std::size_t n) {
+    if (!v.is_array()) throw RobotError(field, "must be an array of " + std::to_string(n));
+    if (v.size() != n)
+        throw RobotError(field, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
+    return v;
+}
+
+std::array<double, 3> lengths(const json& doc, const char* key) {
+    const json& a = array(member(doc, key), key, 3);
+    std::array<double, 3> out{};
+    for (int i = 0; i < 3; ++i) out[i] = number(a[i], std::string(key) + "[" + std::to_string(i) + "]");
+    return out;
+}
+
+std::array<Vec2, 3> points(const json& doc, const char* key) {
+    const json& a = array(member(doc, key), key, 3);
+    std::array<Vec2, 3> out;
+    for (int i = 0; i < 3; ++i) {
+        const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
+        const json& p = array(a[i], field, 2);
+        out[i] = Vec2(number(p[0], field + "[0]"), number(p[1], field + "[1]"));
+    }
+    return out;
+}
+
+std::string text(const json& doc, const char* key, const std::string& fallback) {
+    if (!doc.contains(key)) return fallback;
+    if (!doc.at(key).is_string()) throw RobotError(key, "must be a string");
+    return doc.at(key).get<std::string>();
+}
+
+}  // namespace
+
+Robot parseRobot(const std::string& jsonText) {
+    json doc;
+    try {
+        doc = json::parse(jsonText);
+    } catch (const json::parse_error& e) {
+        throw RobotError("file", std::string("not valid JSON (") + e.what() + ")");
+    }
+    if (!doc.is_object()) throw RobotError("file", "must hold a JSON object");
+    static const std::set<std::string> known = {"name", "units", "base", "crank", "link", "platform"};
+    for (auto it = doc.begin(); it != doc.end(); ++it)
+        if (!known.count(it.key())) throw RobotError(it.key(), "unknown key");
+    return Robot(text(doc, "name", "unnamed"), text(doc, "units", "units"), points(doc, "base"),
+                 lengths(doc, "crank"), lengths(doc, "link"), points(doc, "platform"));
+}
+
+std::string robotToJson(const Robot& robot) {
+    json doc;
+    doc["name"] = robot.name();
+    doc["units"] = robot.units();
+    for (int i = 0; i < 3; ++i) {
+        doc["base"].push_back({robot.base(i).x(), robot.base(i).y()});
+        doc["crank"].push_back(robot.crank(i));
+        doc["link"].push_back(robot.link(i));
+        doc["platform"].push_back({robot.platform(i).x(), robot.platform(i).y()});
+    }
+    return doc.dump(2) + "\n";
+}
+
+Robot loadRobotFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw RobotError("file", "cannot open '" + path + "'");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw RobotError("file", "cannot read '" + path + "'");
+    try {
+        return parseRobot(ss.str());
+    } catch (const RobotError& e) {
+        throw RobotError(e.field(), std::string(e.what()).substr(e.field().size() + 2) + " (in " + path + ")");
+    }
+}
+
+std::vector<std::string> presetNames() {
+    std::vector<std::string> names;
+    for (const auto& [name, text] : detail::presetTexts()) names.push_back(name);
+    return names;
+}
+
+Robot presetRobot(const std::string& name) {
+    for (const auto& [preset, text] : detail::presetTexts())
+        if (preset == name) return parseRobot(text);
+    std::string list;
+    for (const auto& n : presetNames()) list += (list.empty() ? "" : ", ") + n;
+    throw RobotError("robot", "unknown preset '" + name + "' (presets: " + list + "; or give a .json file path)");
+}
+
+Robot resolveRobot(const std::string& nameOrPath) {
+    const bool isPath = nameOrPath.find('/') != std::string::npos ||
+                        (nameOrPath.size() > 5 && nameOrPath.ends_with(".json"));
+    return isPath ? loadRobotFile(nameOrPath) : presetRobot(nameOrPath);
+}
+
+}  // namespace rrr

@@ -1,0 +1,222 @@
+#include "forward.h"
+
+#include "geometry.h"
+#include "inverse.h"
+#include "polynomial.h"
+#include "newton.h"
+
+#include <algorithm>
+#include <complex>
+
+namespace rrr {
+
+namespace {
+
+constexpr int kSamples = 8;
+
+// cos and sin of 2πm/8.
+constexpr double kC8[kSamples] = {1, std::numbers::sqrt2 / 2, 0, -std::numbers::sqrt2 / 2,
+                                  -1, -std::numbers::sqrt2 / 2, 0, std::numbers::sqrt2 / 2};
+constexpr double kS8[kSamples] = {0, std::numbers::sqrt2 / 2, 1, std::numbers::sqrt2 / 2,
+                                  0, -std::numbers::sqrt2 / 2, -1, -std::numbers::sqrt2 / 2};
+
+// With t = tan(ψ/2): (1+t²)³·cos kψ and (1+t²)³·sin kψ as polynomials in t, k = 0..3,
+// from e^{ikψ}(1+t²)³ = (1+it)^{3+k} (1−it)^{3−k}.
+struct HalfAngleBasis {
+    double cosPoly[4][7];
+    double sinPoly[4][7];
+    HalfAngleBasis() {
+        using C = std::complex<double>;
+        for (int k = 0; k <= 3; ++k) {
+            C poly[7] = {C(1, 0)};
+            int deg = 0;
+            auto mul = [&](C root) {  // poly *= (1 + root·t)
+                for (int i = deg + 1; i >= 1; --i) poly[i] = poly[i] + root * poly[i - 1];
+                ++deg;
+            };
+            for (int m = 0; m < 3 + k; ++m) mul(C(0, 1));
+            for (int m = 0; m < 3 - k; ++m) mul(C(0, -1));
+            for (int i = 0; i < 7; ++i) {
+                cosPoly[k][i] = poly[i].real();
+                sinPoly[k][i] = poly[i].imag();
+            }
+        }
+    }
+};
+const HalfAngleBasis kBasis;
+
+// The eliminated system in units where the robot size is 1. With w = B_0 − C_0 (|w| = l_0)
+// and, for j = 1, 2, g_j = C_0 − C_j, d_j = b_j − b_0, the loop equations
+// |w + g_j + R(φ)d_j|² = l_j² are linear in w: m_j·w = k_j.
+struct Eliminated {
+    Vec2 g[3], d[3];
+    double l0sq, lsq[3];
+
+    struct Linear {
+        Vec2 m1, m2;
+        double k1, k2, det;
+    };
+    Linear linear(double c, double s) const {
+        Linear L;
+        const Vec2 e1 = g[1] + rotate(d[1], c, s), e2 = g[2] + rotate(d[2], c, s);
+        L.m1 = 2.0 * e1;
+        L.m2 = 2.0 * e2;
+        L.k1 = lsq[1] - l0sq - e1.squaredNorm();
+        L.k2 = lsq[2] - l0sq - e2.squaredNorm();
+        L.det = cross(L.m1, L.m2);
+        return L;
+    }
+    // f = |N|² − l0²·det², N = adj(M)·k; zero exactly where an assembly exists. `scale`
+    // gets the size of the terms, to judge the magnitude of f.
+    double f(double c, double s, double* scale) const {
+        const Linear L = linear(c, s);
+        const double nx = L.k1 * L.m2.y() - L.k2 * L.m1.y();
+        const double ny = L.m1.x() * L.k2 - L.m2.x() * L.k1;
+        const double a = nx * nx + ny * ny, b = l0sq * L.det * L.det;
+        if (scale) *scale = a + b;
+        return a - b;
+    }
+};
+
+bool finite(const Cranks& c) {
+    return std::isfinite(c.theta[0]) && std::isfinite(c.theta[1]) && std::isfinite(c.theta[2]);
+}
+
+// Candidate w (scaled) for a root φ; two candidates when the linear system is degenerate.
+int candidatesW(const Eliminated& el, double c, double s, Vec2 out[2]) {
+    const Eliminated::Linear L = el.linear(c, s);
+    const double scale = L.m1.norm() * L.m2.norm();
+    if (std::abs(L.det) > 1e-9 * scale) {
+        out[0] = Vec2(L.k1 * L.m2.y() - L.k2 * L.m1.y(), L.m1.x() * L.k2 - L.m2.x() * L.k1) / L.det;
+        return 1;
+    }
+    // Both loop equations say (nearly) the same: intersect one line with the circle |w| = l0.
+    const bool first = L.m1.squaredNorm() >= L.m2.squaredNorm();
+    const Vec2 m = first ? L.m1 : L.m2;
+    const double k = first ? L.k1 : L.k2;
+    const double mn = m.norm();
+    if (mn == 0.0) return 0;
+    const Vec2 u = m / mn, n(-u.y(), u.x());
+    const double along = k / mn;
+    const double h = std::sqrt(std::max(0.0, el.l0sq - along * along));
+    out[0] = along * u + h * n;
+    out[1] = along * u - h * n;
+    return 2;
+}
+
+}  // namespace
+
+FkSolution completeForward(const Robot& robot, const Pose& pose, const Cranks& cranks) {
+    FkSolution sol;
+    sol.pose = pose;
+    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    std::array<Vec2, 3> crankVecs, linkVecs, arms;
+    for (int i = 0; i < 3; ++i) {
+        crankVecs[i] = robot.crank(i) * unit(cranks.theta[i]);
+        arms[i] = rotate(robot.platform(i), c, s);
+        linkVecs[i] = Vec2(pose.x, pose.y) + arms[i] - robot.base(i) - crankVecs[i];
+        sol.angles.crank[i] = cranks.theta[i];
+        sol.angles.link[i] = std::atan2(linkVecs[i].y(), linkVecs[i].x());
+        sol.mode.sign[i] = cross(crankVecs[i], linkVecs[i]) > 0 ? 1 : -1;
+        sol.residual = std::max(sol.residual, std::abs(linkVecs[i].norm() - robot.link(i)));
+    }
+    sol.measure = singularityMeasure(robot, jacobians(crankVecs, linkVecs, arms));
+    sol.singular = classify(sol.measure);
+    return sol;
+}
+
+FkResult solveForward(const Robot& robot, const Cranks& cranks) {
+    FkResult result;
+    if (!finite(cranks)) return result;  // InvalidInput
+
+    const double L = robot.size(), invL = 1.0 / L;
+    Vec2 tips[3];
+    for (int i = 0; i < 3; ++i) tips[i] = robot.crankTip(i, cranks.theta[i]) * invL;
+    Eliminated el;
+    el.l0sq = std::pow(robot.link(0) * invL, 2);
+    for (int j = 1; j < 3; ++j) {
+        el.g[j] = tips[0] - tips[j];
+        el.d[j] = (robot.platform(j) - robot.platform(0)) * invL;
+        el.lsq[j] = std::pow(robot.link(j) * invL, 2);
+    }
+
+    // f(φ) is a trigonometric polynomial of degree 3 (N is a combination of e^{2iφ}, e^{iφ},
+    // 1, e^{-iφ}; det of e^{±iφ}, 1), so 8 samples determine it exactly.
+    double samples[kSamples], scale = 0.0;
+    int jMax = 0;
+    for (int j = 0; j < kSamples; ++j) {
+        double sc;
+        samples[j] = el.f(kC8[j], kS8[j], &sc);
+        scale = std::max(scale, sc);
+        if (std::abs(samples[j]) > std::abs(samples[jMax])) jMax = j;
+    }
+    if (!(std::abs(samples[jMax]) > 1e-13 * scale)) {
+        // f vanishes identically: a continuum of assemblies (or a degenerate geometry).
+        return result;  // InvalidInput
+    }
+    // Half-angle variable about φ0 = φ_jMax + π, so that t = ∞ is the sample where |f| is
+    // largest: no root lies at infinity and φ = 180° is an ordinary value.
+    const int j0 = (jMax + kSamples / 2) % kSamples;
+    const double phi0 = 2.0 * kPi * j0 / kSamples;
+    double a[4] = {}, b[4] = {};
+    for (int m = 0; m < kSamples; ++m) {
+        const double g = samples[(j0 + m) % kSamples];
+        a[0] += g;
+        for (int k = 1; k <= 3; ++k) {
+            const int idx = (k * m) % kSamples;
+            a[k] += g * kC8[idx];
+            b[k] += g * kS8[idx];
+        }
+    }
+    a[0] /= kSamples;
+    for (int k = 1; k <= 3; ++k) {
+        a[k] *= 2.0 / kSamples;
+        b[k] *= 2.0 / kSamples;
+    }
+    double poly[7];
+    for (int i = 0; i < 7; ++i) {
+        poly[i] = a[0] * kBasis.cosPoly[0][i];
+        for (int k = 1; k <= 3; ++k) poly[i] += a[k] * kBasis.cosPoly[k][i] + b[k] * kBasis.sinPoly[k][i];
+    }
+    int degree = 6;
+    // The t⁶ coefficient is f(φ_jMax) ≠ 0; guard anyway against lower-degree rounding.
+    while (degree > 0 && std::abs(poly[degree]) <= 1e-15 * std::abs(samples[jMax])) --degree;
+    double roots[6];
+    const int nRoots = degree > 0 ? realPolynomialRoots(poly, degree, roots) : 0;
+
+    const double tol = 1e-9 * L;
+    bool degraded = false;
+    for (int r = 0; r < nRoots; ++r) {
+        const double phi = phi0 + 2.0 * std::atan(roots[r]);
+        Vec2 ws[2];
+        const int nw = candidatesW(el, std::cos(phi), std::sin(phi), ws);
+        for (int q = 0; q < nw; ++q) {
+            const Vec2 b0 = (tips[0] + ws[q]) * L;
+            const double c = std::cos(phi), s = std::sin(phi);
+            const Vec2 P = b0 - rotate(robot.platform(0), c, s);
+            Pose pose{P.x(), P.y(), phi};
+            detail::newtonPolish(robot, cranks, pose, 50);
+            FkSolution sol = completeForward(robot, pose, cranks);
+            if (!(sol.residual <= tol)) continue;  // not an assembly: a spurious root
+            sol.pose.phi = wrapTwoPi(sol.pose.phi);
+            bool duplicate = false;
+            for (const FkSolution& o : result.solutions) {
+                const double dp = std::hypot(o.pose.x - sol.pose.x, o.pose.y - sol.pose.y);
+                if (dp <= 1e-7 * L && std::abs(wrapPi(o.pose.phi - sol.pose.phi)) <= 1e-7) duplicate = true;
+            }
+            if (duplicate || result.solutions.size() == 6) continue;
+            degraded |= sol.singular != SingularityKind::None;
+            result.solutions.push_back(sol);
+        }
+    }
+    // Insertion sort by φ (at most six entries).
+    for (int i = 1; i < result.solutions.size(); ++i)
+        for (int k = i; k > 0 && result.solutions[k].pose.phi < result.solutions[k - 1].pose.phi; --k)
+            std::swap(result.solutions[k], result.solutions[k - 1]);
+    result.status = result.solutions.empty() ? Status::Unreachable
+                    : degraded               ? Status::Degraded
+                                             : Status::Ok;
+    return result;
+}
+
+}  // namespace rrr

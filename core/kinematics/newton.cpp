@@ -1,0 +1,61 @@
+#include "newton.h"
+
+#include "geometry.h"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+
+namespace rrr::detail {
+
+NewtonOutcome newtonPolish(const Robot& robot, const Cranks& cranks, Pose& pose, int maxIterations,
+                           double maxStep) {
+    NewtonOutcome out;
+    Vec2 tips[3];
+    for (int i = 0; i < 3; ++i) tips[i] = robot.crankTip(i, cranks.theta[i]);
+    const double L = robot.size();
+    // About ten rounding units of the robot size: as close as doubles get.
+    const double tol = 2e-15 * L;
+    for (int it = 0; it <= maxIterations; ++it) {
+        const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+        Eigen::Matrix3d J;
+        Eigen::Vector3d F;
+        double res = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            const Vec2 arm = rotate(robot.platform(i), c, s);
+            const Vec2 link = Vec2(pose.x, pose.y) + arm - tips[i];
+            // Halved and divided by the link length so F is a length error.
+            const double inv = 1.0 / robot.link(i);
+            F[i] = 0.5 * (link.squaredNorm() - robot.link(i) * robot.link(i)) * inv;
+            J(i, 0) = link.x() * inv;
+            J(i, 1) = link.y() * inv;
+            J(i, 2) = cross(arm, link) * inv;
+            res = std::max(res, std::abs(F[i]));
+        }
+        out.residual = res;
+        out.iterations = it;
+        const double det = J.determinant();
+        out.jacobianDet = det;
+        if (res <= tol) {
+            out.converged = true;
+            return out;
+        }
+        if (it == maxIterations) break;
+        if (!std::isfinite(det) || det == 0.0) break;
+        Eigen::Vector3d step = J.inverse() * F;
+        const double size = std::max(std::hypot(step[0], step[1]) / L, std::abs(step[2]));
+        if (size > maxStep) step *= maxStep / size;
+        pose.x -= step[0];
+        pose.y -= step[1];
+        pose.phi -= step[2];
+        // Converged to rounding: further steps cannot improve the residual.
+        if (size <= 1e-15) {
+            out.converged = res <= 1e-11 * L;
+            return out;
+        }
+    }
+    out.converged = false;
+    return out;
+}
+
+}  // namespace rrr::detail

@@ -1,0 +1,68 @@
+#include "robot.h"
+
+#include "geometry.h"
+
+#include <algorithm>
+
+namespace rrr {
+
+namespace {
+
+void requireFinite(const Vec2& v, const std::string& field) {
+    if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
+        throw RobotError(field, "must be finite numbers");
+}
+
+void requireLength(double v, const std::string& field) {
+    if (!std::isfinite(v)) throw RobotError(field, "must be a finite number");
+    if (!(v > 0.0)) throw RobotError(field, "must be positive");
+}
+
+}  // namespace
+
+Robot::Robot(std::string name, std::string units, std::array<Vec2, 3> base,
+             std::array<double, 3> crank, std::array<double, 3> link,
+             std::array<Vec2, 3> platform)
+    : m_name(std::move(name)), m_units(std::move(units)), m_base(base), m_crank(crank),
+      m_link(link), m_platform(platform) {
+    for (int i = 0; i < 3; ++i) {
+        const std::string idx = "[" + std::to_string(i) + "]";
+        requireFinite(m_base[i], "base" + idx);
+        requireLength(m_crank[i], "crank" + idx);
+        requireLength(m_link[i], "link" + idx);
+        requireFinite(m_platform[i], "platform" + idx);
+    }
+    double reach = 0.0, baseRadius = 0.0, platformRadius = 0.0;
+    const Vec2 baseCentre = (m_base[0] + m_base[1] + m_base[2]) / 3.0;
+    const Vec2 platCentre = (m_platform[0] + m_platform[1] + m_platform[2]) / 3.0;
+    for (int i = 0; i < 3; ++i) {
+        reach = std::max(reach, m_crank[i] + m_link[i]);
+        baseRadius = std::max(baseRadius, (m_base[i] - baseCentre).norm());
+        platformRadius = std::max(platformRadius, (m_platform[i] - platCentre).norm());
+    }
+    m_size = std::max({reach, baseRadius, platformRadius});
+
+    // A platform whose joints are collinear (or coincide) has no orientation stiffness: the
+    // model and every solver assume a true triangle.
+    const double area2 = cross(m_platform[1] - m_platform[0], m_platform[2] - m_platform[0]);
+    if (!(std::abs(area2) > 1e-9 * platformRadius * platformRadius) || platformRadius == 0.0)
+        throw RobotError("platform", "joints are collinear or coincide (degenerate platform)");
+}
+
+Robot Robot::thesis() {
+    // The VB6 program: ground joints at (0,0) and 1600·(±cos 60°, sin 60°); platform point 3
+    // at 400 behind P, edges of 800 at ±30° (so P is not the centroid); all links 800.
+    const double s3 = std::sqrt(3.0);
+    return Robot("thesis", "program units",
+                 {Vec2(0, 0), Vec2(800, 800 * s3), Vec2(-800, 800 * s3)}, {800, 800, 800},
+                 {800, 800, 800},
+                 {Vec2(-400, 0), Vec2(400 * s3 - 400, -400), Vec2(400 * s3 - 400, 400)});
+}
+
+Vec2 Robot::platformJoint(const Pose& pose, int i) const {
+    return Vec2(pose.x, pose.y) + rotate(m_platform[i], std::cos(pose.phi), std::sin(pose.phi));
+}
+
+Vec2 Robot::crankTip(int i, double theta) const { return m_base[i] + m_crank[i] * unit(theta); }
+
+}  // namespace rrr

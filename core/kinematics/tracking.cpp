@@ -1,0 +1,71 @@
+#include "tracking.h"
+
+#include "newton.h"
+
+#include <Eigen/LU>
+
+namespace rrr {
+
+namespace {
+
+// One continuation step: Newton from `pose` to the assembly for `cranks`, refused when the
+// result is on the other side of a type-II singularity (det A changed sign).
+bool step(const Robot& robot, double detSign, const Cranks& cranks, Pose& pose, int& iterations) {
+    Pose trial = pose;
+    // A step limit of 0.1 (robot sizes / radians) keeps Newton inside the basin of the
+    // branch it starts on; a small crank step never needs more.
+    const detail::NewtonOutcome o = detail::newtonPolish(robot, cranks, trial, 12, 0.1);
+    iterations += o.iterations;
+    if (!o.converged || o.jacobianDet * detSign <= 0.0) return false;
+    pose = trial;
+    return true;
+}
+
+bool finite(const Cranks& c) {
+    return std::isfinite(c.theta[0]) && std::isfinite(c.theta[1]) && std::isfinite(c.theta[2]);
+}
+
+}  // namespace
+
+TrackResult trackForward(const Robot& robot, const Configuration& previous, const Cranks& cranks) {
+    TrackResult result;
+    const Pose& p = previous.pose;
+    if (!finite(cranks) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.phi)) {
+        result.reason = TrackResult::Reason::InvalidInput;
+        return result;
+    }
+    const double detSign = jacobians(robot, previous).A.determinant() >= 0.0 ? 1.0 : -1.0;
+    const Cranks from{previous.angles.crank};
+
+    Pose pose = p;
+    bool ok = step(robot, detSign, cranks, pose, result.iterations);
+    if (!ok) {
+        // A large crank change: follow the straight path in crank space in smaller pieces,
+        // so the branch is tracked continuously rather than guessed.
+        constexpr int kPieces = 16;
+        pose = p;
+        ok = true;
+        for (int k = 1; k <= kPieces && ok; ++k) {
+            Cranks mid;
+            const double t = double(k) / kPieces;
+            for (int i = 0; i < 3; ++i)
+                mid.theta[i] = from.theta[i] + t * wrapPi(cranks.theta[i] - from.theta[i]);
+            ok = step(robot, detSign, mid, pose, result.iterations);
+        }
+        if (ok) ok = step(robot, detSign, cranks, pose, result.iterations);
+    }
+    if (!ok) {
+        // Tell apart "no assembly near here" from "the branch ends in a type-II singularity".
+        Pose free = p;
+        const detail::NewtonOutcome o = detail::newtonPolish(robot, cranks, free, 20, 0.1);
+        result.status = Status::Unreachable;
+        result.reason = o.converged ? TrackResult::Reason::BranchChange : TrackResult::Reason::NoConvergence;
+        return result;
+    }
+    result.solution = completeForward(robot, pose, cranks);
+    result.solution.pose.phi = wrapTwoPi(result.solution.pose.phi);
+    result.status = result.solution.singular == SingularityKind::None ? Status::Ok : Status::Degraded;
+    return result;
+}
+
+}  // namespace rrr

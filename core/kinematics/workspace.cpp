@@ -1,0 +1,103 @@
+#include "workspace.h"
+
+#include "geometry.h"
+
+#include <algorithm>
+
+namespace rrr {
+
+namespace {
+
+struct Circle {
+    Vec2 center;
+    double radius;
+    int chain;
+    bool outer;
+};
+
+// Signed area contribution ½∮(x dy − y dx) of an arc.
+double arcArea(const Arc& a) {
+    const double e = a.start + a.sweep;
+    return 0.5 * (a.radius * a.radius * a.sweep +
+                  a.radius * (a.center.x() * (std::sin(e) - std::sin(a.start)) -
+                              a.center.y() * (std::cos(e) - std::cos(a.start))));
+}
+
+}  // namespace
+
+bool inWorkspace(const Robot& robot, const Pose& pose) {
+    for (int i = 0; i < 3; ++i)
+        if (robot.reachExcess(i, robot.platformJoint(pose, i)) != 0.0) return false;
+    return true;
+}
+
+Workspace constantOrientationWorkspace(const Robot& robot, double phi) {
+    Workspace ws;
+    ws.phi = phi;
+    if (!std::isfinite(phi)) return ws;
+    const double c = std::cos(phi), s = std::sin(phi);
+    const double eps = 1e-12 * robot.size();
+
+    // P is reachable by chain i iff it lies in the annulus around A_i − R(φ)·b_i.
+    std::vector<Circle> circles;
+    for (int i = 0; i < 3; ++i) {
+        const Vec2 centre = robot.base(i) - rotate(robot.platform(i), c, s);
+        circles.push_back({centre, robot.crank(i) + robot.link(i), i, true});
+        const double inner = std::abs(robot.crank(i) - robot.link(i));
+        if (inner > eps) circles.push_back({centre, inner, i, false});
+    }
+    auto insideAll = [&](const Vec2& p, int ownChain) {
+        for (int i = 0; i < 3; ++i) {
+            if (i == ownChain) continue;
+            if (robot.reachExcess(i, p + rotate(robot.platform(i), c, s)) != 0.0) return false;
+        }
+        return true;
+    };
+
+    const int n = int(circles.size());
+    for (int k = 0; k < n; ++k) {
+        const Circle& ck = circles[k];
+        // Coincident boundaries of two chains: keep the first one only.
+        bool duplicate = false;
+        std::vector<double> angles;
+        for (int m = 0; m < n; ++m) {
+            if (m == k) continue;
+            const CircleIntersection x = intersectCircles(ck.center, ck.radius, circles[m].center, circles[m].radius);
+            if (x.count < 0) {
+                if (m < k) duplicate = true;
+                continue;
+            }
+            for (int q = 0; q < x.count; ++q) {
+                const Vec2 d = x.points[q] - ck.center;
+                angles.push_back(wrapTwoPi(std::atan2(d.y(), d.x())));
+            }
+        }
+        if (duplicate) continue;
+        std::sort(angles.begin(), angles.end());
+        angles.erase(std::unique(angles.begin(), angles.end(),
+                                 [](double a, double b) { return std::abs(a - b) < 1e-13; }),
+                     angles.end());
+        if (angles.empty()) angles.push_back(0.0);
+        const int na = int(angles.size());
+        for (int q = 0; q < na; ++q) {
+            const double a0 = angles[q];
+            const double a1 = q + 1 < na ? angles[q + 1] : angles[0] + 2.0 * kPi;
+            const double mid = 0.5 * (a0 + a1);
+            if (!insideAll(ck.center + ck.radius * unit(mid), ck.chain)) continue;
+            Arc arc;
+            arc.center = ck.center;
+            arc.radius = ck.radius;
+            arc.chain = ck.chain;
+            arc.outer = ck.outer;
+            // Interior on the left: counter-clockwise on an outer circle, clockwise on an inner.
+            arc.start = ck.outer ? a0 : a1;
+            arc.sweep = ck.outer ? a1 - a0 : a0 - a1;
+            ws.boundary.push_back(arc);
+        }
+    }
+    for (const Arc& a : ws.boundary) ws.area += arcArea(a);
+    ws.area = std::max(0.0, ws.area);
+    return ws;
+}
+
+}  // namespace rrr
