@@ -1,1 +1,21 @@
-# (filled by its module)
+# Motor drives: GRBL over serial, PC parallel port (Linux ppdev), simulation.
+# The only place under core/ where Qt is allowed (QtCore + QtSerialPort, no widgets).
+find_package(Threads REQUIRED)
+add_library(rrr_drive STATIC
+  motor_settings.cpp
+  profile.cpp
+  machine.cpp
+  simulated_machine.cpp
+  grbl_protocol.cpp
+  grbl_machine.cpp
+  parport.cpp
+  step_generator.cpp
+  parport_machine.cpp
+  machine_session.cpp
+)
+add_library(rrr::drive ALIAS rrr_drive)
+target_include_directories(rrr_drive PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(rrr_drive PUBLIC Qt6::Core Qt6::SerialPort rrr::kinematics PRIVATE Threads::Threads)
+target_compile_features(rrr_drive PUBLIC cxx_std_20)
+set_target_properties(rrr_drive PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+rrr_target_warnings(rrr_drive)

@@ -1,0 +1,48 @@
+#pragma once
+//! GRBL 1.1 protocol pieces without I/O: status reports, alarm/error meanings, settings.
+
+#include "drive/machine.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <array>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace rrr::drive::grbl {
+
+//! GRBL's serial receive buffer [bytes]; character counting keeps below it.
+constexpr int kRxBufferSize = 128;
+
+//! Real-time command bytes: written raw, never through a text encoding.
+constexpr char kStatusQuery = '?';
+constexpr char kFeedHold = '!';
+constexpr char kCycleStart = '~';
+constexpr char kSoftReset = 0x18;
+constexpr char kJogCancel = static_cast<char>(0x85);
+
+//! A parsed `<State|MPos:…|…>` report.
+struct StatusReport {
+    MachineState state = MachineState::Idle;
+    int subState = -1;  //!< the n of Hold:n / Door:n, -1 when absent
+    std::optional<std::array<double, 3>> mpos;
+    std::optional<std::array<double, 3>> wpos;
+    std::optional<std::array<double, 3>> wco;
+};
+
+//! Parses a status report line; nullopt when it is not one or is malformed.
+std::optional<StatusReport> parseStatus(std::string_view line);
+
+//! Meaning of `ALARM:n` / `error:n` (GRBL 1.1 codes).
+QString alarmText(int code);
+QString errorText(int code);
+
+//! A number as GRBL reads it: fixed point, no exponent, trailing zeros trimmed.
+QByteArray number(double value, int decimals = 4);
+
+//! The "Configure controller" lines $100..$102, $110..$112, $120..$122, $130..$132.
+std::vector<QByteArray> settingsLines(const MotorSet& motors);
+
+}  // namespace rrr::drive::grbl

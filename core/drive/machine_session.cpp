@@ -1,0 +1,109 @@
+#include "drive/machine_session.h"
+
+#include "drive/parport_machine.h"
+#include "drive/simulated_machine.h"
+
+#include <QSettings>
+
+#include <cmath>
+#include <numbers>
+
+namespace rrr::drive {
+
+MachineSession::MachineSession(QObject* parent, bool persist) : QObject(parent), m_persist(persist) {
+    if (m_persist) {
+        QSettings settings;
+        m_motors = loadMotorSettings(settings);
+    }
+    useSimulated();
+}
+
+MachineSession::~MachineSession() {
+    if (m_machine) {
+        m_machine->disconnect(this);
+        m_machine->disconnectMachine();
+    }
+}
+
+void MachineSession::install(std::unique_ptr<Machine> machine, Backend backend) {
+    if (m_machine) {
+        m_machine->disconnect(this);
+        m_machine->disconnectMachine();
+    }
+    m_machine = std::move(machine);
+    m_backend = backend;
+    Machine* m = m_machine.get();
+    m->setMotors(m_motors);
+    connect(m, &Machine::stateChanged, this, &MachineSession::stateChanged);
+    connect(m, &Machine::positionChanged, this, [this] { emit positionChanged(); });
+    connect(m, &Machine::error, this, &MachineSession::error);
+    connect(m, &Machine::message, this, &MachineSession::message);
+    connect(m, &Machine::motionFinished, this, &MachineSession::motionFinished);
+    emit machineChanged();
+    emit stateChanged(m->state());
+    emit positionChanged();
+}
+
+void MachineSession::useSimulated() { install(std::make_unique<SimulatedMachine>(m_motors), Backend::Simulated); }
+
+void MachineSession::useGrbl(const QString& port, const GrblOptions& options) {
+    install(std::make_unique<GrblMachine>(port, options, m_motors), Backend::Grbl);
+}
+
+void MachineSession::useParport(const ParportConfig& config) {
+    install(std::make_unique<ParportMachine>(config, m_motors), Backend::Parport);
+}
+
+void MachineSession::useMachine(std::unique_ptr<Machine> machine, Backend backend) {
+    if (machine) install(std::move(machine), backend);
+}
+
+std::optional<QString> MachineSession::setMotors(const MotorSet& motors) {
+    for (int i = 0; i < 3; ++i)
+        if (auto why = motors[i].validate()) return tr("M%1: %2").arg(i + 1).arg(*why);
+    m_motors = motors;
+    if (m_persist) {
+        QSettings settings;
+        saveMotorSettings(settings, m_motors);
+    }
+    m_machine->setMotors(m_motors);
+    emit motorsChanged();
+    emit positionChanged();
+    return std::nullopt;
+}
+
+std::optional<Cranks> MachineSession::reportedCranks() const {
+    if (!m_machine->isConnected()) return std::nullopt;
+    return cranksFor(m_machine->position());
+}
+
+Cranks MachineSession::cranksFor(const Steps& steps) const {
+    Cranks c;
+    for (int i = 0; i < 3; ++i) c.theta[i] = m_motors[i].toRadians(steps[i]);
+    return c;
+}
+
+Steps MachineSession::stepsFor(const Cranks& cranks) const {
+    const Steps now = m_machine->position();
+    Steps target{};
+    for (int i = 0; i < 3; ++i) {
+        const MotorSettings& m = m_motors[i];
+        const double current = m.toRadians(now[i]);
+        // The model gives angles modulo a turn; the machine counts turns.
+        const double turns = std::round((current - cranks.theta[i]) / (2.0 * std::numbers::pi));
+        std::int64_t best = m.toSteps(cranks.theta[i] + turns * 2.0 * std::numbers::pi);
+        if (m.softLimits && (best < m.minSteps() || best > m.maxSteps())) {
+            for (int k : {-1, 1, -2, 2}) {
+                const std::int64_t alt = m.toSteps(cranks.theta[i] + (turns + k) * 2.0 * std::numbers::pi);
+                if (alt >= m.minSteps() && alt <= m.maxSteps()) {
+                    best = alt;
+                    break;
+                }
+            }
+        }
+        target[i] = best;
+    }
+    return target;
+}
+
+}  // namespace rrr::drive

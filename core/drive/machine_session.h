@@ -1,0 +1,71 @@
+#pragma once
+//! The machine the studio talks to: owns the current backend (simulated by default) and
+//! the motor settings (persisted with QSettings), and gives positions as crank angles.
+
+#include "drive/grbl_machine.h"
+#include "drive/machine.h"
+#include "drive/step_generator.h"
+
+#include "kinematics/types.h"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+namespace rrr::drive {
+
+enum class Backend { Simulated, Grbl, Parport };
+
+class MachineSession : public QObject {
+    Q_OBJECT
+public:
+    //! Loads the motor settings from QSettings (`persist` false: defaults, nothing saved).
+    explicit MachineSession(QObject* parent = nullptr, bool persist = true);
+    ~MachineSession() override;
+
+    //! The current backend; never null.
+    Machine* machine() const { return m_machine.get(); }
+    Backend backend() const { return m_backend; }
+
+    //! Replace the backend (the old one is disconnected first). Not connected yet.
+    void useSimulated();
+    void useGrbl(const QString& port, const GrblOptions& options = {});
+    void useParport(const ParportConfig& config);
+    //! For tests and tools: any machine built on this session's motor settings.
+    void useMachine(std::unique_ptr<Machine> machine, Backend backend);
+
+    const MotorSet& motors() const { return m_motors; }
+    //! Validates, stores (QSettings) and hands the settings to the backend.
+    std::optional<QString> setMotors(const MotorSet& motors);
+
+    //! Reported crank angles [rad] while connected.
+    std::optional<Cranks> reportedCranks() const;
+    //! Absolute motor steps for crank angles, choosing for each motor the turn (±360°)
+    //! nearest to where it is now, inside its soft limits when possible.
+    Steps stepsFor(const Cranks& cranks) const;
+    //! Crank angles [rad] of motor positions.
+    Cranks cranksFor(const Steps& steps) const;
+
+signals:
+    //! The backend object was replaced (reconnect signal handlers to machine()).
+    void machineChanged();
+    void stateChanged(rrr::drive::MachineState state);
+    //! The reported crank angles changed.
+    void positionChanged();
+    void error(const QString& text);
+    void message(const QString& text);
+    void motionFinished(bool ok, const QString& reason);
+    void motorsChanged();
+
+private:
+    void install(std::unique_ptr<Machine> machine, Backend backend);
+
+    std::unique_ptr<Machine> m_machine;
+    Backend m_backend = Backend::Simulated;
+    MotorSet m_motors;
+    bool m_persist = true;
+};
+
+}  // namespace rrr::drive

@@ -1,0 +1,55 @@
+#pragma once
+//! Three steppers on the PC parallel port, pulsed by a StepGenerator thread.
+
+#include "drive/machine.h"
+#include "drive/step_generator.h"
+
+#include <QTimer>
+
+#include <memory>
+
+namespace rrr::drive {
+
+class ParportMachine : public Machine {
+    Q_OBJECT
+public:
+    //! `output` null means the real port (ppdev); tests pass a recording one.
+    ParportMachine(const ParportConfig& config, const MotorSet& motors,
+                   std::unique_ptr<ParportOutput> output = nullptr, QObject* parent = nullptr);
+    ~ParportMachine() override;
+
+    QString description() const override;
+    void connectMachine() override;
+    void disconnectMachine() override;
+    void cancelJog() override;
+    void emergencyStop() override;
+    void hold() override;
+    void resume() override;
+    void reset() override;
+    void home() override;
+    void unlock() override;
+    void setZero(const Steps& position) override;
+
+    //! Timing of the step edges so far.
+    JitterStats jitter() const { return m_generator.jitter(); }
+    const ParportConfig& config() const { return m_config; }
+
+protected:
+    void startMove(const Steps& target, double speed_deg_s) override;
+    void startJog(const Steps& target, double speed_deg_s, bool continuous) override;
+
+private:
+    void poll();
+    void begin(const Steps& target, double speed_deg_s, MachineState running);
+
+    ParportConfig m_config;
+    StepGenerator m_generator;
+    QTimer m_poll;
+    std::uint64_t m_finishedSeen = 0;
+    bool m_stopRequested = false;
+    bool m_holding = false;
+    Steps m_heldTarget{};
+    double m_heldSpeed = 0.0;
+};
+
+}  // namespace rrr::drive

@@ -1,0 +1,50 @@
+#pragma once
+//! A machine without hardware: motors move on the same trapezoidal profiles as the step
+//! generator, in real time, driven by a timer on the owner's thread.
+
+#include "drive/machine.h"
+#include "drive/profile.h"
+
+#include <QElapsedTimer>
+#include <QTimer>
+
+#include <optional>
+
+namespace rrr::drive {
+
+class SimulatedMachine : public Machine {
+    Q_OBJECT
+public:
+    explicit SimulatedMachine(const MotorSet& motors, QObject* parent = nullptr);
+
+    QString description() const override;
+    void connectMachine() override;
+    void disconnectMachine() override;
+    void cancelJog() override;
+    void emergencyStop() override;
+    void hold() override;
+    void resume() override;
+    void reset() override;
+    void home() override;
+    void unlock() override;
+    void setZero(const Steps& position) override;
+
+protected:
+    void startMove(const Steps& target, double speed_deg_s) override;
+    void startJog(const Steps& target, double speed_deg_s, bool continuous) override;
+
+private:
+    void start(const Steps& target, double speed_deg_s, MachineState running);
+    void tick();
+    double elapsed() const;
+
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    std::optional<CoordinatedMove> m_move;
+    Steps m_heldTarget{};
+    double m_heldSpeed = 0.0;
+    bool m_stopping = false;
+    bool m_holding = false;
+};
+
+}  // namespace rrr::drive

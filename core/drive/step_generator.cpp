@@ -1,0 +1,365 @@
+#include "drive/step_generator.h"
+
+#include "drive/profile.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <pthread.h>
+#include <sched.h>
+#include <set>
+#include <sys/prctl.h>
+
+namespace rrr::drive {
+
+namespace {
+// Waits shorter than this are spun: the scheduler cannot wake a thread that precisely.
+constexpr std::int64_t kSpin_ns = 60000;
+// Longest single sleep, so that cancel and halt are seen quickly.
+constexpr std::int64_t kMaxSleep_ns = 1000000;
+// Steps due within this window are pulsed together in one register write.
+constexpr std::int64_t kCoincide_ns = 2000;
+}  // namespace
+
+std::int64_t monotonicNs() {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+const std::array<std::uint8_t, 4>& fullStepSequence() {
+    // Bits: A1 = 1, A2 = 2, B1 = 4, B2 = 8. Two coils on: A+B+, A−B+, A−B−, A+B−.
+    static const std::array<std::uint8_t, 4> seq{0b0101, 0b0110, 0b1010, 0b1001};
+    return seq;
+}
+
+const std::array<std::uint8_t, 8>& halfStepSequence() {
+    // A+, A+B+, B+, A−B+, A−, A−B−, B−, A+B−: the full-step states with one-coil states between.
+    static const std::array<std::uint8_t, 8> seq{0b0001, 0b0101, 0b0100, 0b0110, 0b0010, 0b1010, 0b1000, 0b1001};
+    return seq;
+}
+
+std::optional<std::string> ParportConfig::validate() const {
+    if (stepLength_ns < 0 || stepSpace_ns < 0 || dirSetup_ns < 0 || dirHold_ns < 0)
+        return "step timings must not be negative";
+    if (stepLength_ns > 10000000 || stepSpace_ns > 10000000 || dirSetup_ns > 10000000 || dirHold_ns > 10000000)
+        return "step timings must be at most 10 ms";
+    std::set<std::pair<int, int>> used;
+    auto take = [&](const Pin& p, const std::string& what) -> std::optional<std::string> {
+        if (p.bit < 0 || p.bit > (p.port == Pin::Port::Data ? 7 : 3)) return what + ": no such pin";
+        if (!used.insert({static_cast<int>(p.port), p.bit}).second)
+            return what + ": pin " + pinName(Pin{p.port, p.bit, false}) + " is used twice";
+        return std::nullopt;
+    };
+    for (int i = 0; i < 3; ++i) {
+        // Built with append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+        std::string m("M");
+        m.append(std::to_string(i + 1));
+        if (mode == DriveMode::StepDir) {
+            if (auto e = take(step[i], m + " step")) return e;
+            if (auto e = take(dir[i], m + " direction")) return e;
+        } else {
+            for (int k = 0; k < 4; ++k)
+                if (auto e = take(phase[i][k], m + " phase " + std::to_string(k + 1))) return e;
+        }
+    }
+    return std::nullopt;
+}
+
+StepGenerator::StepGenerator(std::unique_ptr<ParportOutput> output, const ParportConfig& config)
+    : m_out(std::move(output)), m_config(config) {
+    for (auto& p : m_pos) p.store(0);
+    m_samples.reserve(1 << 20);
+}
+
+StepGenerator::~StepGenerator() { stop(); }
+
+std::optional<std::string> StepGenerator::start() {
+    if (isRunning()) return std::nullopt;
+    if (auto e = m_config.validate()) return *e;
+    if (!m_out) return std::string("no output port");
+    if (auto e = m_out->open(m_config.device)) return e;
+    m_quit = false;
+    m_halt = false;
+    m_cancel = false;
+    m_writtenData = m_writtenControl = 0xFF;
+    m_data = m_control = 0;
+    m_dirLevel = {-1, -1, -1};
+    m_phaseIndex = {0, 0, 0};
+    idleOutputs();
+    if (m_config.mode != DriveMode::StepDir)
+        for (int i = 0; i < 3; ++i) writePhase(i);
+    flush();
+    m_thread = std::thread([this] { run(); });
+    return std::nullopt;
+}
+
+void StepGenerator::stop() {
+    if (!m_thread.joinable()) return;
+    {
+        std::lock_guard lock(m_mutex);
+        m_quit = true;
+        m_halt = true;
+    }
+    m_wake.notify_all();
+    m_thread.join();
+    idleOutputs();
+    flush();
+    m_out->close();
+}
+
+std::string StepGenerator::realtimeNote() const {
+    std::lock_guard lock(m_mutex);
+    return m_realtimeNote;
+}
+
+bool StepGenerator::move(const Steps& target, double leadSpeed_steps_s, const MotorSet& motors) {
+    std::lock_guard lock(m_mutex);
+    if (!isRunning() || m_busy.load() || m_request) return false;
+    m_cancel = false;
+    m_halt = false;
+    m_busy = true;
+    m_request = Request{target, leadSpeed_steps_s, motors};
+    m_wake.notify_all();
+    return true;
+}
+
+void StepGenerator::cancel() { m_cancel = true; }
+
+void StepGenerator::halt() { m_halt = true; }
+
+bool StepGenerator::setPosition(const Steps& steps) {
+    std::lock_guard lock(m_mutex);
+    if (m_busy.load() || m_request) return false;
+    for (int i = 0; i < 3; ++i) m_pos[i].store(steps[i]);
+    return true;
+}
+
+Steps StepGenerator::position() const {
+    return {m_pos[0].load(), m_pos[1].load(), m_pos[2].load()};
+}
+
+JitterStats StepGenerator::jitter() const {
+    std::vector<std::int32_t> s;
+    {
+        std::lock_guard lock(m_mutex);
+        s = m_published;
+    }
+    JitterStats j;
+    j.count = s.size();
+    if (s.empty()) return j;
+    std::sort(s.begin(), s.end());
+    auto at = [&](double q) { return s[std::min(s.size() - 1, static_cast<std::size_t>(q * static_cast<double>(s.size())))] * 1e-3; };
+    j.median_us = at(0.5);
+    j.p99_us = at(0.99);
+    j.max_us = s.back() * 1e-3;
+    return j;
+}
+
+void StepGenerator::resetJitter() {
+    std::lock_guard lock(m_mutex);
+    m_published.clear();
+}
+
+void StepGenerator::run() {
+    std::string note;
+    // Timer slack (50 µs by default) would add straight to the jitter.
+    prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+    if (m_config.realtime) {
+        sched_param sp{};
+        sp.sched_priority = std::min(80, sched_get_priority_max(SCHED_FIFO));
+        const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+        if (err == 0) {
+            m_realtime = true;
+            note = "SCHED_FIFO priority " + std::to_string(sp.sched_priority);
+        } else {
+            note = std::string("normal priority (SCHED_FIFO refused: ") + std::strerror(err) +
+                   "; allow it with a 'rtprio' limit in /etc/security/limits.conf)";
+        }
+    } else {
+        note = "normal priority (real-time not requested)";
+    }
+    {
+        std::lock_guard lock(m_mutex);
+        m_realtimeNote = note;
+    }
+    for (;;) {
+        Request req;
+        {
+            std::unique_lock lock(m_mutex);
+            m_wake.wait(lock, [this] { return m_quit || m_request.has_value(); });
+            if (m_quit) break;
+            req = *m_request;
+            m_request.reset();
+        }
+        m_samples.clear();
+        execute(req);
+        {
+            std::lock_guard lock(m_mutex);
+            m_published.insert(m_published.end(), m_samples.begin(), m_samples.end());
+        }
+        m_busy = false;
+        ++m_finished;
+    }
+    idleOutputs();
+    flush();
+}
+
+void StepGenerator::sleepUntil(std::int64_t t_ns) {
+    for (;;) {
+        const std::int64_t now = monotonicNs();
+        const std::int64_t left = t_ns - now;
+        if (left <= 0) return;
+        if (left < kSpin_ns) continue;
+        const std::int64_t wake = t_ns - kSpin_ns / 2;
+        timespec ts{static_cast<time_t>(wake / 1000000000LL), static_cast<long>(wake % 1000000000LL)};
+        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+        }
+    }
+}
+
+bool StepGenerator::waitUntil(std::int64_t t_ns, bool watchCancel) {
+    // Sleeps in slices so that a halt or cancel request is seen within ~1 ms.
+    for (;;) {
+        if (m_halt.load() || (watchCancel && m_cancel.load())) return false;
+        const std::int64_t now = monotonicNs();
+        if (t_ns - now <= kMaxSleep_ns) {
+            sleepUntil(t_ns);
+            return true;
+        }
+        sleepUntil(now + kMaxSleep_ns);
+    }
+}
+
+void StepGenerator::setPin(const Pin& pin, bool level) {
+    const bool out = level != pin.invert;
+    std::uint8_t& reg = pin.port == Pin::Port::Data ? m_data : m_control;
+    const auto mask = static_cast<std::uint8_t>(1u << pin.bit);
+    reg = out ? static_cast<std::uint8_t>(reg | mask) : static_cast<std::uint8_t>(reg & ~mask);
+}
+
+void StepGenerator::flush() {
+    if (m_data != m_writtenData) {
+        m_out->writeData(m_data);
+        m_writtenData = m_data;
+    }
+    if (m_control != m_writtenControl) {
+        m_out->writeControl(m_control);
+        m_writtenControl = m_control;
+    }
+}
+
+void StepGenerator::idleOutputs() {
+    if (m_config.mode == DriveMode::StepDir)
+        for (const Pin& p : m_config.step) setPin(p, false);
+    // Phase outputs keep their coil pattern: the energised coils hold the crank in place.
+}
+
+void StepGenerator::writePhase(int motor) {
+    std::uint8_t pattern;
+    if (m_config.mode == DriveMode::FullStep)
+        pattern = fullStepSequence()[static_cast<std::size_t>(m_phaseIndex[motor] & 3)];
+    else
+        pattern = halfStepSequence()[static_cast<std::size_t>(m_phaseIndex[motor] & 7)];
+    for (int k = 0; k < 4; ++k) setPin(m_config.phase[motor][k], (pattern >> k) & 1);
+}
+
+void StepGenerator::execute(const Request& req) {
+    const Steps start = position();
+    CoordinatedMove mv(start, req.target, req.speed, req.motors);
+    const bool stepDir = m_config.mode == DriveMode::StepDir;
+    std::array<int, 3> sign{};
+    std::array<std::int64_t, 3> total{};
+    for (int i = 0; i < 3; ++i) {
+        const std::int64_t d = req.target[i] - start[i];
+        sign[i] = d >= 0 ? 1 : -1;
+        total[i] = mv.stepsDoneAt(i, mv.leadDistance());
+    }
+    std::int64_t now = monotonicNs();
+    std::int64_t t0 = now;
+    if (stepDir) {
+        bool changed = false;
+        for (int i = 0; i < 3; ++i) {
+            if (total[i] == 0) continue;
+            const int level = sign[i] > 0 ? 1 : 0;
+            if (level != m_dirLevel[i]) changed = true;
+        }
+        if (changed) {
+            // Direction hold after the last pulse, then setup before the first one.
+            sleepUntil(m_lastStepFall + m_config.dirHold_ns);
+            for (int i = 0; i < 3; ++i) {
+                if (total[i] == 0) continue;
+                m_dirLevel[i] = sign[i] > 0 ? 1 : 0;
+                setPin(m_config.dir[i], m_dirLevel[i] == 1);
+            }
+            flush();
+            now = monotonicNs();
+            t0 = now + m_config.dirSetup_ns;
+        }
+    }
+    std::array<std::int64_t, 3> k{1, 1, 1};
+    std::array<std::int64_t, 3> due{};
+    auto schedule = [&](int i) {
+        if (k[i] > total[i]) {
+            due[i] = INT64_MAX;
+            return;
+        }
+        const auto t = mv.profile().timeAt(mv.pathOfStep(i, k[i]));
+        due[i] = t ? t0 + static_cast<std::int64_t>(std::llround(*t * 1e9)) : INT64_MAX;
+    };
+    for (int i = 0; i < 3; ++i) schedule(i);
+    bool cancelled = false;
+    m_lastHalted = false;
+    for (;;) {
+        if (m_halt.load()) {
+            idleOutputs();
+            flush();
+            m_lastHalted = true;
+            return;
+        }
+        if (m_cancel.load() && !cancelled) {
+            cancelled = true;
+            mv.stopAt(static_cast<double>(monotonicNs() - t0) * 1e-9);
+            for (int i = 0; i < 3; ++i) {
+                total[i] = mv.stepsDoneAt(i, mv.profile().distance());
+                schedule(i);
+            }
+        }
+        const std::int64_t next = *std::min_element(due.begin(), due.end());
+        if (next == INT64_MAX) break;
+        std::int64_t when = next;
+        if (stepDir) when = std::max(when, m_lastStepFall + m_config.stepSpace_ns);
+        if (!waitUntil(when, !cancelled)) continue;
+        const std::int64_t rise = monotonicNs();
+        std::array<bool, 3> fire{};
+        for (int i = 0; i < 3; ++i) fire[i] = due[i] <= rise + kCoincide_ns;
+        for (int i = 0; i < 3; ++i) {
+            if (!fire[i]) continue;
+            if (stepDir) {
+                setPin(m_config.step[i], true);
+            } else {
+                m_phaseIndex[i] += sign[i];
+                writePhase(i);
+            }
+        }
+        flush();
+        m_samples.push_back(static_cast<std::int32_t>(std::min<std::int64_t>(rise - next, INT32_MAX)));
+        if (stepDir) {
+            sleepUntil(rise + m_config.stepLength_ns);
+            for (int i = 0; i < 3; ++i)
+                if (fire[i]) setPin(m_config.step[i], false);
+            flush();
+            m_lastStepFall = monotonicNs();
+        }
+        for (int i = 0; i < 3; ++i) {
+            if (!fire[i]) continue;
+            m_pos[i].fetch_add(sign[i]);
+            ++k[i];
+            schedule(i);
+        }
+    }
+}
+
+}  // namespace rrr::drive

@@ -1,0 +1,141 @@
+#pragma once
+//! Step generator thread for the parallel port: coordinated three-motor moves on a
+//! trapezoidal profile, timed with clock_nanosleep(TIMER_ABSTIME), real-time priority when
+//! the system permits, with the measured timing jitter. No Qt.
+
+#include "drive/motor_settings.h"
+#include "drive/parport.h"
+
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace rrr::drive {
+
+//! How the port drives the motors.
+enum class DriveMode {
+    StepDir,   //!< a step and a direction pin per motor (L297-style controllers)
+    FullStep,  //!< four phase pins per motor, two coils on (bipolar H-bridges)
+    HalfStep,  //!< four phase pins per motor, one and two coils alternately
+};
+
+//! Pin assignment and timing, like LinuxCNC's StepConf.
+struct ParportConfig {
+    std::string device = "/dev/parport0";
+    DriveMode mode = DriveMode::StepDir;
+    std::array<Pin, 3> step{Pin{Pin::Port::Data, 0}, Pin{Pin::Port::Data, 2}, Pin{Pin::Port::Data, 4}};
+    std::array<Pin, 3> dir{Pin{Pin::Port::Data, 1}, Pin{Pin::Port::Data, 3}, Pin{Pin::Port::Data, 5}};
+    //! Phase pins A1, A2, B1, B2 per motor (coil A ends, coil B ends).
+    std::array<std::array<Pin, 4>, 3> phase{{
+        {Pin{Pin::Port::Data, 0}, Pin{Pin::Port::Data, 1}, Pin{Pin::Port::Data, 2}, Pin{Pin::Port::Data, 3}},
+        {Pin{Pin::Port::Data, 4}, Pin{Pin::Port::Data, 5}, Pin{Pin::Port::Data, 6}, Pin{Pin::Port::Data, 7}},
+        {Pin{Pin::Port::Control, 0}, Pin{Pin::Port::Control, 1}, Pin{Pin::Port::Control, 2}, Pin{Pin::Port::Control, 3}},
+    }};
+    std::int64_t stepLength_ns = 20000;  //!< step pin high time
+    std::int64_t stepSpace_ns = 20000;   //!< step pin low time between pulses
+    std::int64_t dirSetup_ns = 20000;    //!< direction stable before a step edge
+    std::int64_t dirHold_ns = 20000;     //!< direction stable after a step pulse
+    bool realtime = true;                //!< ask for SCHED_FIFO
+
+    //! The first problem (pin used twice, negative time), or nullopt.
+    std::optional<std::string> validate() const;
+};
+
+//! Coil patterns (bits A1, A2, B1, B2) of the bipolar sequences, forward order.
+const std::array<std::uint8_t, 4>& fullStepSequence();
+const std::array<std::uint8_t, 8>& halfStepSequence();
+
+//! Lateness of step edges against their schedule [µs].
+struct JitterStats {
+    std::size_t count = 0;
+    double median_us = 0.0;
+    double p99_us = 0.0;
+    double max_us = 0.0;
+};
+
+class StepGenerator {
+public:
+    StepGenerator(std::unique_ptr<ParportOutput> output, const ParportConfig& config);
+    ~StepGenerator();
+    StepGenerator(const StepGenerator&) = delete;
+    StepGenerator& operator=(const StepGenerator&) = delete;
+
+    //! Opens the port and starts the thread; an explanation on failure.
+    std::optional<std::string> start();
+    //! Ends the thread (step outputs cleared) and releases the port.
+    void stop();
+    bool isRunning() const { return m_thread.joinable(); }
+    //! Whether the thread got SCHED_FIFO, and why not.
+    bool realtime() const { return m_realtime.load(); }
+    std::string realtimeNote() const;
+
+    //! Starts a move to absolute `target`; false when still busy with the last one.
+    bool move(const Steps& target, double leadSpeed_steps_s, const MotorSet& motors);
+    //! Decelerating stop of the current move.
+    void cancel();
+    //! Stop now: the step outputs are cleared at once, the move dropped.
+    void halt();
+    //! Declares the current position (only when idle).
+    bool setPosition(const Steps& steps);
+
+    Steps position() const;
+    bool busy() const { return m_busy.load(); }
+    //! Counts finished moves (the owner polls it to notice the end of a move).
+    std::uint64_t finishedMoves() const { return m_finished.load(); }
+    //! Whether the last move ended by halt().
+    bool lastMoveHalted() const { return m_lastHalted.load(); }
+    JitterStats jitter() const;
+    void resetJitter();
+
+private:
+    struct Request {
+        Steps target{};
+        double speed = 0.0;
+        MotorSet motors{};
+    };
+    void run();
+    void execute(const Request& request);
+    void sleepUntil(std::int64_t t_ns);
+    bool waitUntil(std::int64_t t_ns, bool watchCancel);
+    void setPin(const Pin& pin, bool level);
+    void flush();
+    void idleOutputs();
+    void writePhase(int motor);
+
+    std::unique_ptr<ParportOutput> m_out;
+    ParportConfig m_config;
+    std::thread m_thread;
+    mutable std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::optional<Request> m_request;
+    bool m_quit = false;
+    std::atomic<bool> m_busy{false};
+    std::atomic<bool> m_cancel{false};
+    std::atomic<bool> m_halt{false};
+    std::atomic<bool> m_realtime{false};
+    std::atomic<bool> m_lastHalted{false};
+    std::atomic<std::uint64_t> m_finished{0};
+    std::array<std::atomic<std::int64_t>, 3> m_pos{};
+    std::string m_realtimeNote;
+    std::vector<std::int32_t> m_samples;       // thread-owned lateness samples [ns]
+    std::vector<std::int32_t> m_published;     // guarded by m_mutex
+    std::uint8_t m_data = 0;
+    std::uint8_t m_control = 0;
+    std::uint8_t m_writtenData = 0xFF;
+    std::uint8_t m_writtenControl = 0xFF;
+    std::array<int, 3> m_phaseIndex{};
+    std::array<int, 3> m_dirLevel{-1, -1, -1};
+    std::int64_t m_lastStepFall = 0;
+};
+
+//! Nanoseconds on CLOCK_MONOTONIC.
+std::int64_t monotonicNs();
+
+}  // namespace rrr::drive
