@@ -1,0 +1,337 @@
+// The thesis's 12×12 / 10×10 velocity model against the compact 3×3 model and against
+// central differences of the position solvers, on seeded random configurations.
+
+#include "kinematics/thesis_velocity.h"
+
+#include "io/robot_file.h"
+#include "kinematics/forward.h"
+#include "kinematics/geometry.h"
+#include "kinematics/inverse.h"
+#include "kinematics/velocity.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace {
+
+using rrr::Configuration;
+using rrr::Robot;
+using rrr::Status;
+using rrr::Vec2;
+
+constexpr double kAgree = 1e-12;  // thesis vs compact: two exact formulations
+constexpr double kFd = 1e-8;     // vs central differences of the position solvers
+constexpr double kH = 1e-4;       // [s] difference step
+
+struct Sample {
+    Robot robot;
+    Configuration config;
+    rrr::WorkingMode mode;
+};
+
+double uniform(std::mt19937& rng, double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
+
+// Bases near a circle, a random triangle platform, random crank and link lengths.
+Robot randomRobot(std::mt19937& rng) {
+    std::array<Vec2, 3> base, platform;
+    std::array<double, 3> crank, link;
+    const double baseR = uniform(rng, 600.0, 1200.0), platR = uniform(rng, 150.0, 400.0);
+    for (int i = 0; i < 3; ++i) {
+        const double a = rrr::degToRad(90.0 + 120.0 * i + uniform(rng, -20.0, 20.0));
+        base[i] = baseR * uniform(rng, 0.8, 1.2) * rrr::unit(a);
+        const double b = rrr::degToRad(-90.0 + 120.0 * i + uniform(rng, -25.0, 25.0));
+        platform[i] = platR * uniform(rng, 0.7, 1.3) * rrr::unit(b) + Vec2(uniform(rng, -50, 50), uniform(rng, -50, 50));
+        crank[i] = uniform(rng, 0.4, 0.9) * baseR;
+        link[i] = uniform(rng, 0.4, 0.9) * baseR;
+    }
+    return Robot("random", "units", base, crank, link, platform);
+}
+
+// A pose and mode the inverse solver closes well away from both singularities, so that
+// differences are well conditioned.
+std::optional<Sample> randomSample(const Robot& robot, std::mt19937& rng) {
+    Vec2 centre = (robot.base(0) + robot.base(1) + robot.base(2)) / 3.0;
+    for (int attempt = 0; attempt < 500; ++attempt) {
+        const double r = 0.4 * robot.size();
+        const rrr::Pose pose{centre.x() + uniform(rng, -r, r), centre.y() + uniform(rng, -r, r),
+                             uniform(rng, -rrr::kPi, rrr::kPi)};
+        const auto mode = rrr::WorkingMode::fromIndex(std::uniform_int_distribution<int>(0, 7)(rng));
+        const auto ik = rrr::solveInverse(robot, pose, mode);
+        if (ik.status != Status::Ok) continue;
+        if (ik.solution.measure.typeI < 0.1 || ik.solution.measure.typeII < 0.1) continue;
+        return Sample{robot, Configuration{pose, ik.solution.angles}, mode};
+    }
+    return std::nullopt;
+}
+
+std::vector<Sample> samples() {
+    std::mt19937 rng(20040624);
+    std::vector<Sample> out;
+    const std::vector<Robot> fixed{Robot::thesis(), rrr::presetRobot("prototype")};
+    for (const Robot& robot : fixed)
+        for (int k = 0; k < 15; ++k)
+            if (auto s = randomSample(robot, rng)) out.push_back(*s);
+    for (int k = 0; k < 30; ++k) {
+        const Robot robot = randomRobot(rng);
+        if (auto s = randomSample(robot, rng)) out.push_back(*s);
+    }
+    return out;
+}
+
+rrr::Twist randomTwist(const Robot& robot, std::mt19937& rng) {
+    const double v = 0.2 * robot.size();
+    return {uniform(rng, -v, v), uniform(rng, -v, v), uniform(rng, -0.5, 0.5)};
+}
+
+double maxAbs(const rrr::JointRates& r) {
+    double m = 0.0;
+    for (int i = 0; i < 3; ++i) m = std::max({m, std::abs(r.crank[i]), std::abs(r.link[i])});
+    return m;
+}
+
+// max |a − b| over the six rates, relative to the larger rate (at least 1 rad/s).
+double rateError(const rrr::JointRates& a, const rrr::JointRates& b) {
+    double e = 0.0;
+    for (int i = 0; i < 3; ++i)
+        e = std::max({e, std::abs(a.crank[i] - b.crank[i]), std::abs(a.link[i] - b.link[i])});
+    return e / std::max({1.0, maxAbs(a), maxAbs(b)});
+}
+
+double twistError(const Robot& robot, const rrr::Twist& a, const rrr::Twist& b) {
+    const double s = robot.size();
+    const double e = std::max({std::abs(a.vx - b.vx) / s, std::abs(a.vy - b.vy) / s, std::abs(a.omega - b.omega)});
+    const double m = std::max({1.0, std::abs(a.vx) / s, std::abs(a.vy) / s, std::abs(a.omega)});
+    return e / m;
+}
+
+rrr::ChainAngles inverseAt(const Sample& s, const rrr::Pose& pose) {
+    const auto ik = rrr::solveInverse(s.robot, pose, s.mode);
+    EXPECT_NE(ik.status, Status::Unreachable);
+    return ik.solution.angles;
+}
+
+// The assembly of solveForward closest to a reference configuration.
+Configuration forwardNear(const Robot& robot, const rrr::Cranks& cranks, const rrr::Pose& ref) {
+    const auto fk = rrr::solveForward(robot, cranks);
+    EXPECT_FALSE(fk.solutions.empty());
+    Configuration best{};
+    double bestD = INFINITY;
+    for (const auto& sol : fk.solutions) {
+        const double d = std::hypot(sol.pose.x - ref.x, sol.pose.y - ref.y) / robot.size() +
+                         std::abs(rrr::wrapPi(sol.pose.phi - ref.phi));
+        if (d < bestD) {
+            bestD = d;
+            best = Configuration{sol.pose, sol.angles};
+        }
+    }
+    return best;
+}
+
+rrr::Pose advance(const rrr::Pose& p, const rrr::Twist& t, double h) {
+    return {p.x + h * t.vx, p.y + h * t.vy, p.phi + h * t.omega};
+}
+
+// Pose and joint angles (or their rates) as one vector: x, y, φ, cranks, links.
+using State = std::array<double, 9>;
+
+// Angles are taken relative to a reference configuration so differences never wrap.
+State stateOf(const Configuration& c, const Configuration& ref) {
+    State s{c.pose.x, c.pose.y, rrr::wrapPi(c.pose.phi - ref.pose.phi)};
+    for (int i = 0; i < 3; ++i) {
+        s[3 + i] = rrr::wrapPi(c.angles.crank[i] - ref.angles.crank[i]);
+        s[6 + i] = rrr::wrapPi(c.angles.link[i] - ref.angles.link[i]);
+    }
+    return s;
+}
+
+// Fourth-order central difference (8(f(h) − f(−h)) − (f(2h) − f(−2h))) / 12h. The random
+// robots move fast enough that 1e-3 s steps leave ~1e-6 truncation error; 1e-4 s leaves
+// ~1e-10, still well above the ε/h rounding.
+template <typename F>
+State derivative(F f, double h) {
+    const State a = f(2 * h), b = f(h), c = f(-h), d = f(-2 * h);
+    State out;
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = (8 * (b[k] - c[k]) - (a[k] - d[k])) / (12 * h);
+    return out;
+}
+
+rrr::Twist twistOf(const State& s) { return {s[0], s[1], s[2]}; }
+
+rrr::JointRates ratesOf(const State& s) {
+    rrr::JointRates r;
+    for (int i = 0; i < 3; ++i) {
+        r.crank[i] = s[3 + i];
+        r.link[i] = s[6 + i];
+    }
+    return r;
+}
+
+
+TEST(ThesisVelocity, SamplesCoverEveryRobotKind) {
+    // Guards the tests below against silently running on too few configurations.
+    EXPECT_GE(samples().size(), 50u);
+}
+
+TEST(ThesisVelocity, InverseAgreesWithCompactModel) {
+    std::mt19937 rng(7);
+    for (const Sample& s : samples()) {
+        const rrr::Twist tw = randomTwist(s.robot, rng);
+        const auto thesis = rrr::thesisInverseVelocity(s.robot, s.config, tw);
+        const auto compact = rrr::inverseVelocity(s.robot, s.config, tw);
+        ASSERT_EQ(thesis.status, Status::Ok) << s.robot.name();
+        ASSERT_EQ(compact.status, Status::Ok);
+        EXPECT_LT(rateError(thesis.rates, compact.rates), kAgree) << s.robot.name();
+        EXPECT_EQ(thesis.twist.vx, tw.vx);
+        EXPECT_EQ(thesis.twist.omega, tw.omega);
+    }
+}
+
+TEST(ThesisVelocity, InverseMatchesDifferencesOfInversePosition) {
+    std::mt19937 rng(11);
+    for (const Sample& s : samples()) {
+        const rrr::Twist tw = randomTwist(s.robot, rng);
+        const auto thesis = rrr::thesisInverseVelocity(s.robot, s.config, tw);
+        ASSERT_EQ(thesis.status, Status::Ok);
+        const State fd = derivative(
+            [&](double t) {
+                const rrr::Pose pose = advance(s.config.pose, tw, t);
+                return stateOf(Configuration{pose, inverseAt(s, pose)}, s.config);
+            },
+            kH);
+        EXPECT_LT(rateError(thesis.rates, ratesOf(fd)), kFd) << s.robot.name() << " mode " << s.mode.toString();
+    }
+}
+
+TEST(ThesisVelocity, DirectAgreesWithCompactModel) {
+    std::mt19937 rng(13);
+    for (const Sample& s : samples()) {
+        const std::array<double, 3> rates{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
+        const auto thesis = rrr::thesisDirectVelocity(s.robot, s.config, rates);
+        const auto compact = rrr::directVelocity(s.robot, s.config, rates);
+        ASSERT_EQ(thesis.status, Status::Ok);
+        ASSERT_EQ(compact.status, Status::Ok);
+        EXPECT_LT(twistError(s.robot, thesis.twist, compact.twist), kAgree) << s.robot.name();
+        EXPECT_LT(rateError(thesis.rates, compact.rates), kAgree) << s.robot.name();
+        EXPECT_EQ(thesis.rates.crank, rates);
+    }
+}
+
+TEST(ThesisVelocity, DirectMatchesDifferencesOfDirectPosition) {
+    std::mt19937 rng(17);
+    for (const Sample& s : samples()) {
+        const std::array<double, 3> rates{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
+        const auto thesis = rrr::thesisDirectVelocity(s.robot, s.config, rates);
+        ASSERT_EQ(thesis.status, Status::Ok);
+        const State fd = derivative(
+            [&](double t) {
+                rrr::Cranks c;
+                for (int i = 0; i < 3; ++i) c.theta[i] = s.config.angles.crank[i] + t * rates[i];
+                return stateOf(forwardNear(s.robot, c, s.config.pose), s.config);
+            },
+            kH);
+        EXPECT_LT(twistError(s.robot, thesis.twist, twistOf(fd)), kFd) << s.robot.name();
+        EXPECT_LT(rateError(thesis.rates, ratesOf(fd)), kFd) << s.robot.name();
+    }
+}
+
+TEST(ThesisVelocity, InverseThenDirectReturnsTheTwist) {
+    std::mt19937 rng(19);
+    for (const Sample& s : samples()) {
+        const rrr::Twist tw = randomTwist(s.robot, rng);
+        const auto inv = rrr::thesisInverseVelocity(s.robot, s.config, tw);
+        const auto dir = rrr::thesisDirectVelocity(s.robot, s.config, inv.rates.crank);
+        ASSERT_EQ(dir.status, Status::Ok);
+        EXPECT_LT(twistError(s.robot, dir.twist, tw), kAgree);
+        EXPECT_LT(rateError(dir.rates, inv.rates), kAgree);
+    }
+}
+
+// A robot built around a chosen closed configuration: the bases are placed where the
+// chosen crank and link angles put them, so any angles (singular ones included) close.
+struct Built {
+    Robot robot;
+    Configuration config;
+};
+
+Built buildAround(const rrr::Pose& pose, const std::array<double, 3>& crankAngles,
+                  const std::array<double, 3>& linkAngles) {
+    const std::array<Vec2, 3> platform{Vec2(-400, 0), Vec2(292.8, -400), Vec2(292.8, 400)};
+    std::array<Vec2, 3> base;
+    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    for (int i = 0; i < 3; ++i) {
+        const Vec2 b = Vec2(pose.x, pose.y) + rrr::rotate(platform[i], c, s);
+        base[i] = b - 800.0 * rrr::unit(linkAngles[i]) - 700.0 * rrr::unit(crankAngles[i]);
+    }
+    Robot robot("built", "units", base, {700, 700, 700}, {800, 800, 800}, platform);
+    return {robot, Configuration{pose, rrr::ChainAngles{crankAngles, linkAngles}}};
+}
+
+TEST(ThesisVelocity, StretchedChainMakesInverseUnreachable) {
+    // Chain 1 with crank and link aligned: type-I singular, the 12×12 system loses rank.
+    const Built b = buildAround({0, 1000, 0.3}, {0.4, 2.0, 4.0}, {0.4, 3.0, 5.2});
+    const rrr::Twist tw{10, -20, 0.1};
+    EXPECT_EQ(rrr::thesisInverseVelocity(b.robot, b.config, tw).status, Status::Unreachable);
+    EXPECT_EQ(rrr::inverseVelocity(b.robot, b.config, tw).status, Status::Unreachable);
+    // The direct problem does not invert B, so it still has an answer here.
+    const std::array<double, 3> rates{0.3, -0.2, 0.5};
+    const auto thesis = rrr::thesisDirectVelocity(b.robot, b.config, rates);
+    const auto compact = rrr::directVelocity(b.robot, b.config, rates);
+    ASSERT_NE(thesis.status, Status::Unreachable);
+    EXPECT_LT(twistError(b.robot, thesis.twist, compact.twist), kAgree);
+}
+
+TEST(ThesisVelocity, NearlyStretchedChainIsDegradedButSolved) {
+    const Built b = buildAround({0, 1000, 0.3}, {0.4, 2.0, 4.0}, {0.4 + rrr::degToRad(0.5), 3.0, 5.2});
+    const rrr::Twist tw{10, -20, 0.1};
+    const auto thesis = rrr::thesisInverseVelocity(b.robot, b.config, tw);
+    const auto compact = rrr::inverseVelocity(b.robot, b.config, tw);
+    EXPECT_EQ(thesis.status, Status::Degraded);
+    EXPECT_EQ(compact.status, Status::Degraded);
+    EXPECT_LT(rateError(thesis.rates, compact.rates), kAgree);
+}
+
+TEST(ThesisVelocity, ConcurrentLinksMakeDirectUnreachable) {
+    // All three link lines through one point O: the platform can turn about O with the
+    // cranks held (type II), so the 10×10 system is singular.
+    const rrr::Pose pose{100, 900, 0.2};
+    const std::array<Vec2, 3> platform{Vec2(-400, 0), Vec2(292.8, -400), Vec2(292.8, 400)};
+    const Vec2 o(150, 850);
+    std::array<double, 3> links, cranks{1.0, 2.5, 4.2};
+    for (int i = 0; i < 3; ++i) {
+        const Vec2 b = Vec2(pose.x, pose.y) + rrr::rotate(platform[i], std::cos(pose.phi), std::sin(pose.phi));
+        const Vec2 d = b - o;
+        links[i] = std::atan2(d.y(), d.x());
+    }
+    const Built b = buildAround(pose, cranks, links);
+    const std::array<double, 3> rates{0.3, -0.2, 0.5};
+    EXPECT_EQ(rrr::thesisDirectVelocity(b.robot, b.config, rates).status, Status::Unreachable);
+    EXPECT_EQ(rrr::directVelocity(b.robot, b.config, rates).status, Status::Unreachable);
+    // The inverse problem is regular there.
+    const auto inv = rrr::thesisInverseVelocity(b.robot, b.config, {5, 5, 0.1});
+    EXPECT_NE(inv.status, Status::Unreachable);
+}
+
+TEST(ThesisVelocity, NonFiniteInputIsInvalid) {
+    const Robot robot = Robot::thesis();
+    const auto ik = rrr::solveInverse(robot, {0, 1000, rrr::degToRad(150)}, rrr::WorkingMode{});
+    const Configuration good{{0, 1000, rrr::degToRad(150)}, ik.solution.angles};
+    EXPECT_EQ(rrr::thesisInverseVelocity(robot, good, {NAN, 0, 0}).status, Status::InvalidInput);
+    EXPECT_EQ(rrr::thesisInverseVelocity(robot, good, {0, 0, INFINITY}).status, Status::InvalidInput);
+    EXPECT_EQ(rrr::thesisDirectVelocity(robot, good, {0, NAN, 0}).status, Status::InvalidInput);
+    Configuration bad = good;
+    bad.angles.link[2] = NAN;
+    EXPECT_EQ(rrr::thesisInverseVelocity(robot, bad, {1, 0, 0}).status, Status::InvalidInput);
+    EXPECT_EQ(rrr::thesisDirectVelocity(robot, bad, {1, 0, 0}).status, Status::InvalidInput);
+    bad = good;
+    bad.pose.phi = -INFINITY;
+    EXPECT_EQ(rrr::thesisInverseVelocity(robot, bad, {1, 0, 0}).status, Status::InvalidInput);
+    // And the good configuration itself is fine.
+    EXPECT_EQ(rrr::thesisInverseVelocity(robot, good, {1, 0, 0}).status, Status::Ok);
+}
+
+}  // namespace
