@@ -1,1 +1,36 @@
-# (filled by its module)
+# The studio's model, robot view, panels and image export (Qt Widgets, no main()).
+add_library(rrr_widgets STATIC
+  robot_model.cpp
+  view_transform.cpp
+  robot_scene.cpp
+  robot_view.cpp
+  panel_util.cpp
+  inverse_panel.cpp
+  direct_panel.cpp
+  image_export.cpp
+  export_dialog.cpp
+)
+add_library(rrr::widgets ALIAS rrr_widgets)
+target_include_directories(rrr_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(rrr_widgets PUBLIC rrr::kinematics rrr::io Qt6::Widgets Qt6::Svg)
+target_compile_features(rrr_widgets PUBLIC cxx_std_20)
+set_target_properties(rrr_widgets PROPERTIES AUTOMOC ON)
+rrr_target_warnings(rrr_widgets)
+
+# The machine (jog) panel over the drive module.
+file(GLOB _jog_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jog_*.cpp)
+if(_jog_sources)
+  target_sources(rrr_widgets PRIVATE ${_jog_sources})
+  target_link_libraries(rrr_widgets PUBLIC rrr::drive)
+  target_compile_definitions(rrr_widgets PUBLIC RRR_HAVE_JOG_PANEL)
+endif()
+
+# English and Spanish (the thesis's language); compiled into the library's resources as
+# :/i18n/rrr_studio_<lang>.qm, so the program and the tests both have them.
+file(GLOB _tr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+     ${PROJECT_SOURCE_DIR}/app/studio/*.cpp ${PROJECT_SOURCE_DIR}/app/studio/*.h)
+qt_add_translations(rrr_widgets
+  TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_en.ts
+           ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_es.ts
+  SOURCES ${_tr_sources}
+  LUPDATE_OPTIONS -no-obsolete -locations none)

@@ -9,9 +9,17 @@
 #include <QObject>
 #include <QString>
 
+#include <array>
 #include <optional>
+#include <vector>
 
 namespace rrr {
+
+//! Why the last request to the model was refused; the model kept its previous state.
+struct ModelIssue {
+    QString text;    //!< user-facing explanation (translated)
+    int chain = -1;  //!< failing chain 0..2, or -1 when no single chain is to blame
+};
 
 class RobotModel : public QObject {
     Q_OBJECT
@@ -29,12 +37,72 @@ public:
     //! beside the model pose by the view when they differ.
     std::optional<Cranks> machineCranks() const;
     void setMachineCranks(std::optional<Cranks> cranks);
+    //! The machine's configuration (assembly nearest the model pose), if it closes.
+    std::optional<Configuration> machineConfiguration() const;
+
+    //! Replaces the robot and moves it to its home pose. Returns false (state unchanged)
+    //! when the home pose cannot be assembled.
+    bool setRobot(const Robot& robot);
+
+    //! Inverse solve in the current working mode; on failure keeps the pose and sets issue().
+    bool setPose(const Pose& pose);
+    //! Re-solves the current pose in another working mode; refused when unreachable there.
+    bool setWorkingMode(const WorkingMode& mode);
+    //! Direct solve; picks the assembly mode nearest the current pose (continuity).
+    bool setCranks(const Cranks& cranks);
+    //! Live drag of one crank: tracking direct solve that stays on the current branch.
+    bool dragCrank(int chain, double theta);
+    //! Selects one of assemblyModes() as the current configuration.
+    bool selectAssemblyMode(int index);
+
+    //! Every assembly mode of the current cranks (the current one included).
+    const std::vector<FkSolution>& assemblyModes() const { return m_assemblies; }
+    //! Index of the current configuration in assemblyModes(), -1 if not listed.
+    int assemblyIndex() const { return m_assemblyIndex; }
+    //! Working modes in which the current pose can be reached (index = mode index).
+    const std::array<bool, 8>& reachableModes() const { return m_reachable; }
+
+    //! Singularity closeness of the current configuration.
+    const SingularityMeasure& measure() const { return m_measure; }
+    SingularityKind singularity() const { return m_singular; }
+
+    //! The refusal of the last request, if it was refused; cleared by the next success.
+    const std::optional<ModelIssue>& issue() const { return m_issue; }
+
+    //! Positions of P visited since the robot was set (capped, oldest dropped).
+    const std::vector<Vec2>& trace() const { return m_trace; }
+    void clearTrace();
+
+    //! The thesis's home pose (0, 1000, 150°), scaled to this robot's size.
+    static Pose homePose(const Robot& robot);
+    //! The thesis's direct-form home cranks (9°, 115°, 235°).
+    static Cranks homeCranks();
 
 signals:
     //! Any change of robot, configuration or modes.
     void changed();
     void robotChanged();
     void machineCranksChanged();
+    //! A request was refused (issue() says why) or the refusal was cleared.
+    void issueChanged();
+
+private:
+    void adopt(const Configuration& config, bool recomputeAssemblies);
+    void refreshDerived(bool recomputeAssemblies);
+    void setIssue(std::optional<ModelIssue> issue);
+    QString describeUnreachable(const SmallVec<ChainFailure, 3>& failures) const;
+
+    Robot m_robot;
+    Configuration m_config;
+    WorkingMode m_mode;
+    std::vector<FkSolution> m_assemblies;
+    int m_assemblyIndex = -1;
+    std::array<bool, 8> m_reachable{};
+    SingularityMeasure m_measure;
+    SingularityKind m_singular = SingularityKind::None;
+    std::optional<ModelIssue> m_issue;
+    std::optional<Cranks> m_machine;
+    std::vector<Vec2> m_trace;
 };
 
 }  // namespace rrr

@@ -1,1 +1,4 @@
-# (filled by its module)
+# Frame cost of the live view: solve + paint at 1920×1080, offscreen.
+add_executable(bench_widgets bench_widgets.cpp)
+target_link_libraries(bench_widgets PRIVATE rrr::widgets benchmark::benchmark)
+rrr_target_warnings(bench_widgets)

@@ -1,0 +1,309 @@
+#include "main_window.h"
+
+#include "direct_panel.h"
+#include "export_dialog.h"
+#include "image_export.h"
+#include "inverse_panel.h"
+#include "robot_model.h"
+#include "robot_view.h"
+
+#include "io/robot_file.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+
+namespace rrr::studio {
+
+namespace {
+
+QDockWidget* dock(QMainWindow* window, QWidget* content, const QString& title, const QString& name) {
+    auto* d = new QDockWidget(title, window);
+    d->setObjectName(name);
+    auto* scroll = new QScrollArea(d);
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    d->setWidget(scroll);
+    return d;
+}
+
+QIcon icon(const char* name) { return QIcon(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(name))); }
+
+}  // namespace
+
+MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory machinePanel, QWidget* parent)
+    : QMainWindow(parent), m_model(model) {
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowTitle(tr("RRR Studio"));
+    setWindowIcon(icon("rrr-studio"));
+    setDockNestingEnabled(true);
+
+    m_view = new RobotView(m_model, this);
+    setCentralWidget(m_view);
+
+    m_inverse = new InversePanel(m_model);
+    m_direct = new DirectPanel(m_model);
+    addDockWidget(Qt::RightDockWidgetArea, dock(this, m_inverse, tr("Inverse"), QStringLiteral("inverseDock")));
+    addDockWidget(Qt::RightDockWidgetArea, dock(this, m_direct, tr("Direct"), QStringLiteral("directDock")));
+    if (machinePanel) {
+        m_machine = machinePanel(nullptr);
+        if (m_machine) {
+            addDockWidget(Qt::LeftDockWidgetArea, dock(this, m_machine, tr("Machine"), QStringLiteral("machineDock")));
+        }
+    }
+
+    m_poseLabel = new QLabel(this);
+    m_modeLabel = new QLabel(this);
+    m_singularLabel = new QLabel(this);
+    statusBar()->addWidget(m_poseLabel, 1);
+    statusBar()->addPermanentWidget(m_modeLabel);
+    statusBar()->addPermanentWidget(m_singularLabel);
+
+    buildActions(language);
+    connect(m_model, &RobotModel::changed, this, &MainWindow::updateStatus);
+    connect(m_model, &RobotModel::issueChanged, this, &MainWindow::updateStatus);
+    connect(m_model, &RobotModel::robotChanged, this, &MainWindow::updateRobotChooser);
+    m_robotSource = QString::fromStdString(m_model->robot().name());
+    updateStatus();
+    updateRobotChooser();
+    resize(1400, 900);
+}
+
+void MainWindow::buildActions(const QString& language) {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(icon("open"), tr("&Open robot…"), this, &MainWindow::openRobotFile);
+    open->setShortcut(QKeySequence::Open);
+    QMenu* presets = file->addMenu(tr("Robot &preset"));
+    for (const std::string& name : presetNames()) {
+        const QString n = QString::fromStdString(name);
+        presets->addAction(n, this, [this, n] { openRobot(n); });
+    }
+    file->addSeparator();
+    QAction* exportAction = file->addAction(icon("export"), tr("&Export image…"), this, &MainWindow::exportImage);
+    exportAction->setShortcut(QKeySequence(tr("Ctrl+E")));
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* copy = edit->addAction(tr("&Copy image"), this, &MainWindow::copyImage);
+    copy->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
+
+    QMenu* robot = menuBar()->addMenu(tr("&Robot"));
+    QAction* home = robot->addAction(icon("home"), tr("&Home pose"), m_inverse, &InversePanel::home);
+    home->setShortcut(QKeySequence(tr("Ctrl+H")));
+    QAction* homeCranks = robot->addAction(tr("Home &cranks"), m_direct, &DirectPanel::home);
+    homeCranks->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* fit = view->addAction(icon("fit"), tr("&Fit to robot"), m_view, &RobotView::fitToRobot);
+    fit->setShortcut(QKeySequence(tr("Ctrl+0")));
+    QAction* zoomIn = view->addAction(tr("Zoom &in"), m_view, &RobotView::zoomIn);
+    zoomIn->setShortcut(QKeySequence::ZoomIn);
+    QAction* zoomOut = view->addAction(tr("Zoom &out"), m_view, &RobotView::zoomOut);
+    zoomOut->setShortcut(QKeySequence::ZoomOut);
+    view->addSeparator();
+    const auto toggle = [&](const char* iconName, const QString& text, const QString& key, bool on,
+                            void (RobotView::*slot)(bool), const QString& name) {
+        QAction* a = view->addAction(text);
+        if (iconName) a->setIcon(icon(iconName));
+        a->setObjectName(name);
+        a->setCheckable(true);
+        a->setChecked(on);
+        if (!key.isEmpty()) a->setShortcut(QKeySequence(key));
+        connect(a, &QAction::toggled, m_view, slot);
+        return a;
+    };
+    const SceneOptions& o = m_view->scene().options();
+    QAction* ghosts = toggle("ghosts", tr("&Other assembly modes"), tr("Ctrl+G"), o.ghosts, &RobotView::setShowGhosts,
+                             QStringLiteral("showGhosts"));
+    QAction* trace = toggle("trace", tr("&Trace of P"), tr("Ctrl+T"), o.trace, &RobotView::setShowTrace,
+                            QStringLiteral("showTrace"));
+    QAction* workspace = toggle("workspace", tr("&Workspace at this φ"), tr("Ctrl+W"), o.workspace,
+                                &RobotView::setShowWorkspace, QStringLiteral("showWorkspace"));
+    toggle(nullptr, tr("&Grid"), QString(), o.grid, &RobotView::setShowGrid, QStringLiteral("showGrid"));
+    toggle(nullptr, tr("&Legend"), QString(), o.legend, &RobotView::setShowLegend, QStringLiteral("showLegend"));
+    view->addAction(tr("&Clear trace"), m_model, &RobotModel::clearTrace);
+    view->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+    QMenu* lang = menuBar()->addMenu(tr("&Language"));
+    auto* langs = new QActionGroup(this);
+    for (const auto& [code, label] : {std::pair{QStringLiteral("en"), QStringLiteral("English")},
+                                      std::pair{QStringLiteral("es"), QStringLiteral("Español")}}) {
+        QAction* a = lang->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(code == language);
+        langs->addAction(a);
+        connect(a, &QAction::triggered, this, [this, code, language] {
+            if (code == language) return;
+            // The window is rebuilt in the new language: keep its layout for the new one.
+            saveLayout();
+            emit languageRequested(code);
+        });
+    }
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About RRR Studio"), this, &MainWindow::about);
+
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("mainToolBar"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    bar->addWidget(new QLabel(tr(" Robot: "), bar));
+    m_robotChooser = new QComboBox(bar);
+    m_robotChooser->setObjectName(QStringLiteral("robotChooser"));
+    m_robotChooser->setToolTip(tr("Robot preset"));
+    for (const std::string& name : presetNames()) m_robotChooser->addItem(QString::fromStdString(name));
+    connect(m_robotChooser, &QComboBox::activated, this,
+            [this](int index) { openRobot(m_robotChooser->itemText(index)); });
+    bar->addWidget(m_robotChooser);
+    bar->addAction(open);
+    bar->addSeparator();
+    bar->addAction(home);
+    bar->addAction(fit);
+    bar->addSeparator();
+    bar->addAction(ghosts);
+    bar->addAction(trace);
+    bar->addAction(workspace);
+    bar->addSeparator();
+    bar->addAction(exportAction);
+}
+
+bool MainWindow::openRobot(const QString& nameOrPath) {
+    try {
+        const Robot robot = resolveRobot(nameOrPath.toStdString());
+        if (!m_model->setRobot(robot)) {
+            QMessageBox::warning(this, tr("Open robot"),
+                                 m_model->issue() ? m_model->issue()->text : tr("The robot cannot be assembled."));
+            updateRobotChooser();
+            return false;
+        }
+        m_robotSource = nameOrPath;
+        updateRobotChooser();
+        return true;
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Open robot"),
+                             tr("Cannot open the robot “%1”:\n%2").arg(nameOrPath, QString::fromUtf8(e.what())));
+        updateRobotChooser();
+        return false;
+    }
+}
+
+void MainWindow::setRobotSource(const QString& nameOrPath) { m_robotSource = nameOrPath; }
+
+void MainWindow::openRobotFile() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open robot"), QString(),
+                                                      tr("Robot files (*.json);;All files (*)"));
+    if (!path.isEmpty()) openRobot(path);
+}
+
+void MainWindow::exportImage() {
+    ExportOptions initial;
+    initial.scene = m_view->scene().options();
+    initial.size = m_view->size().expandedTo(QSize(800, 600));
+    ExportDialog dialog(*m_model, initial, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export image"),
+                                                      QString::fromStdString(m_model->robot().name()) +
+                                                          QStringLiteral(".png"),
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    if (path.isEmpty()) return;
+    if (const auto error = ImageExport::write(path, *m_model, dialog.options())) {
+        QMessageBox::warning(this, tr("Export image"), *error);
+    } else {
+        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 4000);
+    }
+}
+
+void MainWindow::copyImage() {
+    ExportOptions o;
+    o.scene = m_view->scene().options();
+    o.size = m_view->size();
+    o.pixelRatio = m_view->devicePixelRatioF();
+    QApplication::clipboard()->setImage(ImageExport::renderImage(*m_model, o));
+    statusBar()->showMessage(tr("Image copied to the clipboard"), 3000);
+}
+
+void MainWindow::about() {
+    QMessageBox::about(this, tr("About RRR Studio"),
+                       tr("<h3>RRR Studio</h3><p>Kinematics of the planar 3-RRR parallel robot: inverse and "
+                          "direct position problems, working and assembly modes, singularities and "
+                          "workspace.</p><p>After the 2004 UNAM thesis “Análisis cinemático de un robot "
+                          "paralelo planar de tres grados de libertad tipo RRR”.</p>"));
+}
+
+void MainWindow::updateStatus() {
+    const Pose p = m_model->pose();
+    const QString units = QString::fromStdString(m_model->robot().units());
+    m_poseLabel->setText(tr("P = (%1, %2) %3   θ_pot = %4°")
+                             .arg(QString::number(p.x, 'f', 2), QString::number(p.y, 'f', 2), units,
+                                  QString::number(wrap360(radToDeg(p.phi)), 'f', 2)));
+    m_modeLabel->setText(tr("Working mode %1   Assembly %2/%3")
+                             .arg(QString::fromStdString(m_model->workingMode().toString()))
+                             .arg(m_model->assemblyIndex() + 1)
+                             .arg(m_model->assemblyModes().size()));
+    const SingularityMeasure& m = m_model->measure();
+    QString text = tr("Singularity closeness: type I %1, type II %2")
+                       .arg(QString::number(m.typeI, 'f', 3), QString::number(m.typeII, 'f', 3));
+    if (m_model->singularity() == SingularityKind::TypeI) text += tr(" — near a type-I singularity (chain %1)").arg(m.typeIChain + 1);
+    if (m_model->singularity() == SingularityKind::TypeII) text += tr(" — near a type-II singularity");
+    m_singularLabel->setText(text);
+    m_singularLabel->setStyleSheet(m_model->singularity() == SingularityKind::None
+                                       ? QString()
+                                       : QStringLiteral("color: #b45309; font-weight: bold;"));
+}
+
+void MainWindow::updateRobotChooser() {
+    if (!m_robotChooser) return;
+    const int index = m_robotChooser->findText(QString::fromStdString(m_model->robot().name()));
+    const QSignalBlocker block(m_robotChooser);
+    m_robotChooser->setCurrentIndex(index);
+}
+
+void MainWindow::restoreLayout() {
+    QSettings s;
+    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    for (const char* name : {"showGhosts", "showTrace", "showWorkspace", "showGrid", "showLegend"}) {
+        const QString key = QStringLiteral("view/%1").arg(QLatin1String(name));
+        if (auto* a = findChild<QAction*>(QLatin1String(name)); a && s.contains(key)) a->setChecked(s.value(key).toBool());
+    }
+}
+
+void MainWindow::saveLayout() {
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    for (const char* name : {"showGhosts", "showTrace", "showWorkspace", "showGrid", "showLegend"}) {
+        if (auto* a = findChild<QAction*>(QLatin1String(name))) {
+            s.setValue(QStringLiteral("view/%1").arg(QLatin1String(name)), a->isChecked());
+        }
+    }
+    s.setValue(QStringLiteral("robot/source"), m_robotSource);
+    const Pose p = m_model->pose();
+    s.setValue(QStringLiteral("pose/x"), p.x);
+    s.setValue(QStringLiteral("pose/y"), p.y);
+    s.setValue(QStringLiteral("pose/phiDeg"), radToDeg(p.phi));
+    s.setValue(QStringLiteral("pose/mode"), QString::fromStdString(m_model->workingMode().toString()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    saveLayout();
+    QMainWindow::closeEvent(event);
+}
+
+}  // namespace rrr::studio

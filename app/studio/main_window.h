@@ -1,0 +1,71 @@
+#pragma once
+//! The studio's main window: the robot view in the centre, the inverse, direct and machine
+//! panels as docks, menus, toolbar and status bar. It holds no robot state: the model does.
+
+#include <QMainWindow>
+
+#include <functional>
+
+class QActionGroup;
+class QComboBox;
+class QLabel;
+
+namespace rrr {
+class RobotModel;
+class RobotView;
+class InversePanel;
+class DirectPanel;
+}  // namespace rrr
+
+namespace rrr::studio {
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    //! Builds a machine panel for a parent widget (the jog panel), or none.
+    using PanelFactory = std::function<QWidget*(QWidget* parent)>;
+
+    MainWindow(RobotModel* model, const QString& language, PanelFactory machinePanel = {},
+               QWidget* parent = nullptr);
+
+    RobotView* view() const { return m_view; }
+    InversePanel* inversePanel() const { return m_inverse; }
+    DirectPanel* directPanel() const { return m_direct; }
+
+    //! Loads a preset or robot file into the model; shows a message box on failure.
+    bool openRobot(const QString& nameOrPath);
+    //! Where the current robot came from (preset name or file), remembered for the next start.
+    void setRobotSource(const QString& nameOrPath);
+    //! Restores the window geometry, dock layout and overlay choices.
+    void restoreLayout();
+
+signals:
+    //! The user picked another interface language ("en", "es").
+    void languageRequested(const QString& language);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildActions(const QString& language);
+    void openRobotFile();
+    void exportImage();
+    void copyImage();
+    void about();
+    void updateStatus();
+    void updateRobotChooser();
+    void saveLayout();
+
+    RobotModel* m_model;
+    RobotView* m_view;
+    InversePanel* m_inverse;
+    DirectPanel* m_direct;
+    QWidget* m_machine = nullptr;
+    QComboBox* m_robotChooser = nullptr;
+    QLabel* m_poseLabel;
+    QLabel* m_modeLabel;
+    QLabel* m_singularLabel;
+    QString m_robotSource;  // preset name or file path of the robot shown
+};
+
+}  // namespace rrr::studio

@@ -1,0 +1,128 @@
+#include "studio_args.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+
+namespace rrr::studio {
+
+namespace {
+
+// Three comma-separated finite numbers.
+std::optional<std::array<double, 3>> triple(const QString& text) {
+    const QStringList parts = text.split(QChar(','));
+    if (parts.size() != 3) return std::nullopt;
+    std::array<double, 3> v{};
+    for (int i = 0; i < 3; ++i) {
+        bool ok = false;
+        v[i] = parts[i].trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(v[i])) return std::nullopt;
+    }
+    return v;
+}
+
+}  // namespace
+
+QString studioUsage() {
+    return StudioArgs::tr("Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]\n"
+              "                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]\n"
+              "  --robot R       preset (thesis, prototype) or robot file (.json)\n"
+              "  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees\n"
+              "  --cranks T1,T3,T5  crank angles in degrees (direct solve)\n"
+              "  --mode M        working mode for --pose, e.g. +-+\n"
+              "  --screenshot F  render the robot view to F without showing a window, then exit\n"
+              "  --size WxH      size of the screenshot in pixels (default 1600x1000)\n"
+              "  --lang L        language of the interface: en or es\n");
+}
+
+std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& error) {
+    StudioArgs out;
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& arg = args[i];
+        if (arg == QLatin1String("-h") || arg == QLatin1String("--help")) {
+            out.help = true;
+            continue;
+        }
+        // Qt's own options (-platform, -style, …) are consumed by QApplication before us.
+        static const QStringList withValue{"--robot", "--pose", "--cranks", "--mode", "--screenshot", "--size",
+                                           "--lang"};
+        QString name = arg, value;
+        const int eq = arg.indexOf(QChar('='));
+        if (arg.startsWith(QLatin1String("--")) && eq > 0) {
+            name = arg.left(eq);
+            value = arg.mid(eq + 1);
+        } else if (withValue.contains(arg)) {
+            if (i + 1 >= args.size()) {
+                error = StudioArgs::tr("%1 needs a value.").arg(arg);
+                return std::nullopt;
+            }
+            value = args[++i];
+        }
+        if (!withValue.contains(name)) {
+            error = StudioArgs::tr("Unknown argument “%1”.").arg(arg);
+            return std::nullopt;
+        }
+        if (name == QLatin1String("--robot")) {
+            if (value.trimmed().isEmpty()) {
+                error = StudioArgs::tr("--robot needs a preset name or a file.");
+                return std::nullopt;
+            }
+            out.robot = value;
+        } else if (name == QLatin1String("--pose")) {
+            const auto v = triple(value);
+            if (!v) {
+                error = StudioArgs::tr("--pose “%1”: expected three numbers X,Y,PHI (PHI in degrees).").arg(value);
+                return std::nullopt;
+            }
+            out.pose = Pose{(*v)[0], (*v)[1], degToRad((*v)[2])};
+        } else if (name == QLatin1String("--cranks")) {
+            const auto v = triple(value);
+            if (!v) {
+                error = StudioArgs::tr("--cranks “%1”: expected three angles T1,T3,T5 in degrees.").arg(value);
+                return std::nullopt;
+            }
+            out.cranks = Cranks{{degToRad((*v)[0]), degToRad((*v)[1]), degToRad((*v)[2])}};
+        } else if (name == QLatin1String("--mode")) {
+            out.mode = WorkingMode::parse(value.toStdString());
+            if (!out.mode) {
+                error = StudioArgs::tr("--mode “%1”: expected three signs such as +-+.").arg(value);
+                return std::nullopt;
+            }
+        } else if (name == QLatin1String("--screenshot")) {
+            const QString suffix = value.section(QChar('.'), -1).toLower();
+            if (value.isEmpty() || !value.contains(QChar('.')) ||
+                (suffix != QLatin1String("png") && suffix != QLatin1String("svg"))) {
+                error = StudioArgs::tr("--screenshot “%1”: the file must end in .png or .svg.").arg(value);
+                return std::nullopt;
+            }
+            out.screenshot = value;
+        } else if (name == QLatin1String("--size")) {
+            const QStringList wh = value.toLower().split(QChar('x'));
+            bool okW = false, okH = false;
+            const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0;
+            const int h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
+            if (!okW || !okH || w < 16 || h < 16 || w > 16384 || h > 16384) {
+                error = StudioArgs::tr("--size “%1”: expected WIDTHxHEIGHT in pixels, each 16…16384.").arg(value);
+                return std::nullopt;
+            }
+            out.size = QSize(w, h);
+        } else if (name == QLatin1String("--lang")) {
+            if (value != QLatin1String("en") && value != QLatin1String("es")) {
+                error = StudioArgs::tr("--lang “%1”: expected en or es.").arg(value);
+                return std::nullopt;
+            }
+            out.language = value;
+        }
+    }
+    if (out.pose && out.cranks) {
+        error = StudioArgs::tr("Give either --pose or --cranks, not both.");
+        return std::nullopt;
+    }
+    if (out.mode && out.cranks) {
+        error = StudioArgs::tr("--mode applies to --pose; the cranks fix the working mode themselves.");
+        return std::nullopt;
+    }
+    return out;
+}
+
+}  // namespace rrr::studio

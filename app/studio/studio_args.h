@@ -1,0 +1,36 @@
+#pragma once
+//! Command line of rrr-studio.
+
+#include "kinematics/types.h"
+
+#include <QCoreApplication>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace rrr::studio {
+
+struct StudioArgs {
+    Q_DECLARE_TR_FUNCTIONS(rrr::studio::StudioArgs)
+
+public:
+    std::optional<QString> robot;        //!< preset name or robot file
+    std::optional<Pose> pose;            //!< --pose X,Y,PHI (PHI in degrees at the boundary, radians here)
+    std::optional<Cranks> cranks;        //!< --cranks T1,T3,T5 (degrees there, radians here)
+    std::optional<WorkingMode> mode;     //!< --mode +-+
+    std::optional<QString> screenshot;   //!< --screenshot FILE.png|.svg: render and exit
+    QSize size{1600, 1000};              //!< --size WxH of the screenshot
+    std::optional<QString> language;     //!< --lang en|es
+    bool help = false;
+};
+
+//! Parses the arguments (without the program name). On bad input returns nullopt and sets
+//! `error` to a message naming the offending argument.
+std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& error);
+
+//! The usage text.
+QString studioUsage();
+
+}  // namespace rrr::studio

@@ -1,0 +1,113 @@
+#include "image_export.h"
+
+#include <QFileInfo>
+#include <QPainter>
+#include <QSvgGenerator>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rrr {
+
+namespace {
+
+// Pens and text grow with the picture so that a poster-size export stays readable.
+double uiScale(const QSize& size) { return std::clamp(std::min(size.width(), size.height()) / 700.0, 1.0, 6.0); }
+
+double captionHeight(const ExportOptions& o) { return o.caption ? 34.0 * uiScale(o.size) : 0.0; }
+
+QString deg(double rad) { return QString::number(wrap360(radToDeg(rad)), 'f', 2) + QChar(0x00B0); }
+
+}  // namespace
+
+QString ImageExport::defaultCaption(const RobotModel& model) {
+    const Configuration& c = model.configuration();
+    QStringList angles;
+    for (int chain = 0; chain < 3; ++chain) {
+        angles << QStringLiteral("θ%1 %2").arg(2 * chain + 1).arg(deg(c.angles.crank[chain]))
+               << QStringLiteral("θ%1 %2").arg(2 * chain + 2).arg(deg(c.angles.link[chain]));
+    }
+    return tr("%1 · P = (%2, %3) %4 · θ_pot = %5 · mode %6 · %7")
+        .arg(QString::fromStdString(model.robot().name()), QString::number(c.pose.x, 'f', 2),
+             QString::number(c.pose.y, 'f', 2), QString::fromStdString(model.robot().units()), deg(c.pose.phi),
+             QString::fromStdString(model.workingMode().toString()), angles.join(QStringLiteral(", ")));
+}
+
+ViewTransform ImageExport::transformFor(const RobotModel& model, const ExportOptions& options) {
+    RobotScene scene(&model);
+    scene.options() = options.scene;
+    const QRectF area(0, 0, options.size.width(), options.size.height() - captionHeight(options));
+    return ViewTransform::fit(scene.robotBounds(), area, 24.0 * uiScale(options.size));
+}
+
+void ImageExport::paint(QPainter& painter, const RobotModel& model, const ExportOptions& options) {
+    RobotScene scene(&model);
+    scene.options() = options.scene;
+    scene.options().message = false;
+    const double ui = uiScale(options.size);
+    scene.paint(painter, transformFor(model, options), {}, ui);
+    if (!options.caption) return;
+    const QRectF strip(0, options.size.height() - captionHeight(options), options.size.width(), captionHeight(options));
+    painter.fillRect(strip, Qt::white);
+    painter.setPen(QPen(QColor(0xd3, 0xd7, 0xe0), ui));
+    painter.drawLine(strip.topLeft(), strip.topRight());
+    QFont font = painter.font();
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(12 * ui))));
+    painter.setFont(font);
+    painter.setPen(QColor(0x1f, 0x29, 0x37));
+    const QString text = options.captionText.isEmpty() ? defaultCaption(model) : options.captionText;
+    const QFontMetricsF fm(font);
+    painter.drawText(strip.adjusted(12 * ui, 0, -12 * ui, 0), Qt::AlignVCenter | Qt::AlignLeft,
+                     fm.elidedText(text, Qt::ElideRight, strip.width() - 24 * ui));
+}
+
+QImage ImageExport::renderImage(const RobotModel& model, const ExportOptions& options) {
+    const QSize pixels(static_cast<int>(std::lround(options.size.width() * options.pixelRatio)),
+                       static_cast<int>(std::lround(options.size.height() * options.pixelRatio)));
+    QImage image(pixels, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(options.pixelRatio);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    paint(painter, model, options);
+    painter.end();
+    return image;
+}
+
+std::optional<QString> ImageExport::write(const QString& path, const RobotModel& model, const ExportOptions& options) {
+    const auto valid = [](int side) { return side >= kMinSide && side <= kMaxSide; };
+    if (!valid(options.size.width()) || !valid(options.size.height())) {
+        return tr("The image size %1×%2 is outside %3…%4 pixels.")
+            .arg(options.size.width())
+            .arg(options.size.height())
+            .arg(kMinSide)
+            .arg(kMaxSide);
+    }
+    if (!(options.pixelRatio >= 0.25 && options.pixelRatio <= 8.0)) {
+        return tr("The scale %1 is outside 0.25…8.").arg(options.pixelRatio);
+    }
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("svg")) {
+        QSvgGenerator svg;
+        svg.setFileName(path);
+        svg.setSize(options.size);
+        svg.setViewBox(QRect(QPoint(0, 0), options.size));
+        svg.setTitle(QString::fromStdString(model.robot().name()));
+        svg.setDescription(defaultCaption(model));
+        QPainter painter;
+        if (!painter.begin(&svg)) return tr("Cannot write “%1”.").arg(path);
+        paint(painter, model, options);
+        painter.end();
+        if (!QFileInfo::exists(path)) return tr("Cannot write “%1”.").arg(path);
+        return std::nullopt;
+    }
+    if (suffix == QLatin1String("png")) {
+        const long long pixels = std::llround(options.size.width() * options.pixelRatio) *
+                                 std::llround(options.size.height() * options.pixelRatio);
+        if (pixels > 16384LL * 16384LL) return tr("The image would be too large (%1 pixels).").arg(pixels);
+        if (!renderImage(model, options).save(path, "PNG")) return tr("Cannot write “%1”.").arg(path);
+        return std::nullopt;
+    }
+    return tr("“%1” is neither a .png nor a .svg file.").arg(path);
+}
+
+}  // namespace rrr

@@ -1,0 +1,152 @@
+#include "inverse_panel.h"
+
+#include "panel_util.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QStandardItemModel>
+#include <QVBoxLayout>
+
+namespace rrr {
+
+InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent), m_model(model) {
+    setObjectName(QStringLiteral("inversePanel"));
+    auto* layout = new QVBoxLayout(this);
+
+    auto* input = new QGroupBox(tr("Platform pose"), this);
+    auto* form = new QFormLayout(input);
+    m_x = panel::lengthSpin(input, QStringLiteral("xPot"));
+    m_y = panel::lengthSpin(input, QStringLiteral("yPot"));
+    m_phi = panel::angleSpin(input, QStringLiteral("thetaPot"));
+    m_x->setToolTip(tr("X of the operation point P"));
+    m_y->setToolTip(tr("Y of the operation point P"));
+    m_phi->setToolTip(tr("Platform angle: direction from platform point 3 to P, from +x, counter-clockwise"));
+    form->addRow(tr("X_pot"), m_x);
+    form->addRow(tr("Y_pot"), m_y);
+    form->addRow(tr("θ_pot"), m_phi);
+    m_mode = new QComboBox(input);
+    m_mode->setObjectName(QStringLiteral("workingMode"));
+    m_mode->setToolTip(tr("Elbow sign of chains 1, 2, 3: + when crank × link points out of the screen"));
+    for (int i = 0; i < 8; ++i) m_mode->addItem(QString::fromStdString(WorkingMode::fromIndex(i).toString()));
+    form->addRow(tr("Working mode"), m_mode);
+    layout->addWidget(input);
+
+    auto* buttons = new QHBoxLayout;
+    m_apply = new QPushButton(tr("Apply"), this);
+    m_apply->setObjectName(QStringLiteral("apply"));
+    m_apply->setDefault(true);
+    m_home = new QPushButton(tr("Home"), this);
+    m_home->setObjectName(QStringLiteral("home"));
+    m_home->setToolTip(tr("The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)"));
+    m_live = new QCheckBox(tr("Live"), this);
+    m_live->setObjectName(QStringLiteral("live"));
+    m_live->setToolTip(tr("Solve as soon as a value changes"));
+    m_live->setChecked(true);
+    buttons->addWidget(m_apply);
+    buttons->addWidget(m_home);
+    buttons->addStretch();
+    buttons->addWidget(m_live);
+    layout->addLayout(buttons);
+
+    auto* output = new QGroupBox(tr("Joint angles"), this);
+    auto* grid = new QGridLayout(output);
+    grid->addWidget(new QLabel(tr("Crank"), output), 0, 1, Qt::AlignRight);
+    grid->addWidget(new QLabel(tr("Passive link"), output), 0, 2, Qt::AlignRight);
+    for (int chain = 0; chain < 3; ++chain) {
+        grid->addWidget(new QLabel(tr("Chain %1").arg(chain + 1), output), chain + 1, 0);
+        for (int kind = 0; kind < 2; ++kind) {
+            const int k = 2 * chain + kind;
+            auto* label = panel::valueLabel(output, QStringLiteral("theta%1").arg(k + 1));
+            label->setToolTip(kind == 0 ? tr("θ%1: crank E%1, driven by motor M%2").arg(k + 1).arg(chain + 1)
+                                        : tr("θ%1: passive link E%1").arg(k + 1));
+            m_angles[k] = label;
+            auto* cell = new QHBoxLayout;
+            cell->addWidget(new QLabel(QStringLiteral("θ%1").arg(k + 1), output));
+            cell->addWidget(label, 1);
+            grid->addLayout(cell, chain + 1, kind + 1);
+        }
+    }
+    layout->addWidget(output);
+    m_message = panel::messageLabel(this, QStringLiteral("message"));
+    layout->addWidget(m_message);
+    layout->addStretch();
+
+    connect(m_apply, &QPushButton::clicked, this, &InversePanel::apply);
+    connect(m_home, &QPushButton::clicked, this, &InversePanel::home);
+    for (QDoubleSpinBox* spin : {m_x, m_y, m_phi}) {
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this] {
+            if (m_live->isChecked()) apply();
+        });
+    }
+    connect(m_mode, &QComboBox::activated, this, &InversePanel::chooseMode);
+    connect(m_model, &RobotModel::changed, this, &InversePanel::refresh);
+    connect(m_model, &RobotModel::robotChanged, this, &InversePanel::configureForRobot);
+    configureForRobot();
+}
+
+void InversePanel::apply() {
+    const Pose pose{m_x->value(), m_y->value(), degToRad(m_phi->value())};
+    if (m_model->setPose(pose)) {
+        panel::showMessage(m_message, {});
+    } else if (m_model->issue()) {
+        panel::showMessage(m_message, m_model->issue()->text);
+    }
+}
+
+void InversePanel::home() {
+    const Pose pose = RobotModel::homePose(m_model->robot());
+    panel::setQuietly(m_x, pose.x);
+    panel::setQuietly(m_y, pose.y);
+    panel::setQuietly(m_phi, radToDeg(pose.phi));
+    apply();
+}
+
+void InversePanel::chooseMode(int index) {
+    if (m_model->setWorkingMode(WorkingMode::fromIndex(index))) {
+        panel::showMessage(m_message, {});
+    } else {
+        if (m_model->issue()) panel::showMessage(m_message, m_model->issue()->text);
+        const QSignalBlocker block(m_mode);
+        m_mode->setCurrentIndex(m_model->workingMode().index());
+    }
+}
+
+void InversePanel::configureForRobot() {
+    const QString units = QString::fromStdString(m_model->robot().units());
+    panel::configureLength(m_x, m_model->robot().size(), units);
+    panel::configureLength(m_y, m_model->robot().size(), units);
+    panel::showMessage(m_message, {});
+    refresh();
+}
+
+void InversePanel::refresh() {
+    const Configuration& c = m_model->configuration();
+    panel::setQuietly(m_x, c.pose.x);
+    panel::setQuietly(m_y, c.pose.y);
+    // Keep the user's own way of writing the same angle (e.g. -210° for 150°).
+    if (std::abs(wrapPi(degToRad(m_phi->value()) - c.pose.phi)) > 1e-9) {
+        panel::setQuietly(m_phi, wrap360(radToDeg(c.pose.phi)));
+    }
+    for (int chain = 0; chain < 3; ++chain) {
+        m_angles[2 * chain]->setText(panel::degrees(c.angles.crank[chain]));
+        m_angles[2 * chain + 1]->setText(panel::degrees(c.angles.link[chain]));
+    }
+    auto* items = qobject_cast<QStandardItemModel*>(m_mode->model());
+    const auto& reachable = m_model->reachableModes();
+    for (int i = 0; i < 8; ++i) {
+        if (items) items->item(i)->setEnabled(reachable[i]);
+    }
+    const QSignalBlocker block(m_mode);
+    m_mode->setCurrentIndex(m_model->workingMode().index());
+    // A success anywhere (a drag in the view, the other panel) clears an old refusal here.
+    if (!m_model->issue()) panel::showMessage(m_message, {});
+}
+
+}  // namespace rrr

@@ -1,0 +1,67 @@
+#include "panel_util.h"
+
+#include <QFontDatabase>
+#include <QSignalBlocker>
+
+namespace rrr::panel {
+
+QDoubleSpinBox* angleSpin(QWidget* parent, const QString& objectName) {
+    auto* spin = new QDoubleSpinBox(parent);
+    spin->setObjectName(objectName);
+    spin->setRange(-720.0, 720.0);
+    spin->setDecimals(2);
+    spin->setSingleStep(0.9);  // the thesis's actuator resolution
+    spin->setSuffix(QStringLiteral("°"));
+    spin->setKeyboardTracking(false);
+    spin->setAccelerated(true);
+    return spin;
+}
+
+QDoubleSpinBox* lengthSpin(QWidget* parent, const QString& objectName) {
+    auto* spin = new QDoubleSpinBox(parent);
+    spin->setObjectName(objectName);
+    spin->setDecimals(2);
+    spin->setKeyboardTracking(false);
+    spin->setAccelerated(true);
+    return spin;
+}
+
+void configureLength(QDoubleSpinBox* spin, double size, const QString& units) {
+    const QSignalBlocker block(spin);
+    // Far enough to type any pose near the robot, including unreachable ones.
+    spin->setRange(-10.0 * size, 10.0 * size);
+    spin->setSingleStep(size / 100.0);
+    spin->setSuffix(QChar(' ') + units);
+}
+
+void setQuietly(QDoubleSpinBox* spin, double value) {
+    const QSignalBlocker block(spin);
+    spin->setValue(value);
+}
+
+QLabel* valueLabel(QWidget* parent, const QString& objectName) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(objectName);
+    label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    label->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    label->setMinimumWidth(label->fontMetrics().horizontalAdvance(QStringLiteral("0000.00 mm°")));
+    return label;
+}
+
+QLabel* messageLabel(QWidget* parent, const QString& objectName) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(objectName);
+    label->setWordWrap(true);
+    label->setStyleSheet(QStringLiteral("QLabel { color: #991b1b; background: #fef2f2; border: 1px solid #dc2626;"
+                                        " border-radius: 4px; padding: 4px; }"));
+    label->setVisible(false);
+    return label;
+}
+
+void showMessage(QLabel* label, const QString& text) {
+    label->setText(text);
+    label->setVisible(!text.isEmpty());
+}
+
+}  // namespace rrr::panel

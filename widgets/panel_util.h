@@ -1,0 +1,34 @@
+#pragma once
+//! Small helpers shared by the inverse and direct panels.
+
+#include "kinematics/types.h"
+
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QString>
+
+namespace rrr::panel {
+
+//! An angle [rad] as degrees in [0, 360) with two decimals and the degree sign.
+inline QString degrees(double rad) { return QString::number(wrap360(radToDeg(rad)), 'f', 2) + QChar(0x00B0); }
+
+//! A length with two decimals and the robot's units.
+inline QString length(double v, const QString& units) { return QString::number(v, 'f', 2) + QChar(' ') + units; }
+
+//! Spin box for an angle in degrees; only numbers can be typed, so NaN and text never reach
+//! the model.
+QDoubleSpinBox* angleSpin(QWidget* parent, const QString& objectName);
+//! Spin box for a length in robot units, ranged to `size` (the robot's size) around 0.
+QDoubleSpinBox* lengthSpin(QWidget* parent, const QString& objectName);
+//! Sets the range, step and suffix of a length spin box for a robot.
+void configureLength(QDoubleSpinBox* spin, double size, const QString& units);
+//! Sets a value without emitting valueChanged (the model is the source here).
+void setQuietly(QDoubleSpinBox* spin, double value);
+//! Label for results: selectable, right aligned, tabular digits.
+QLabel* valueLabel(QWidget* parent, const QString& objectName);
+//! Label for inline errors: red, wrapped, hidden while empty.
+QLabel* messageLabel(QWidget* parent, const QString& objectName);
+//! Shows `text` in a message label, hiding it when empty.
+void showMessage(QLabel* label, const QString& text);
+
+}  // namespace rrr::panel

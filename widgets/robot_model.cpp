@@ -1,0 +1,288 @@
+#include "robot_model.h"
+
+#include "kinematics/tracking.h"
+
+#include <cmath>
+
+namespace rrr {
+
+namespace {
+
+// Enough for a long drag session; the oldest half is dropped so appending stays cheap.
+constexpr std::size_t kTraceCapacity = 4000;
+
+// Crank drags are split into steps no larger than this so that the tracking solver always
+// starts close to the answer, even when the mouse jumps.
+constexpr double kMaxCrankStep = degToRad(2.0);
+
+bool finite(const Pose& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.phi); }
+
+bool finite(const Cranks& c) {
+    for (double t : c.theta) {
+        if (!std::isfinite(t)) return false;
+    }
+    return true;
+}
+
+// Unit-free distance between two poses, used to keep continuity when choosing among
+// assembly modes.
+double poseDistance(const Robot& robot, const Pose& a, const Pose& b) {
+    return std::hypot(a.x - b.x, a.y - b.y) / robot.size() + std::abs(wrapPi(a.phi - b.phi));
+}
+
+int nearestSolution(const Robot& robot, const SmallVec<FkSolution, 6>& solutions, const Pose& near) {
+    int best = -1;
+    double bestDistance = 0.0;
+    for (int i = 0; i < solutions.size(); ++i) {
+        const double d = poseDistance(robot, solutions[i].pose, near);
+        if (best < 0 || d < bestDistance) {
+            best = i;
+            bestDistance = d;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+RobotModel::RobotModel(QObject* parent) : QObject(parent), m_robot(Robot::thesis()) {
+    // The thesis's home pose in "+++" is the configuration of its direct-form home cranks.
+    const IkModeResult r = solveInverse(m_robot, homePose(m_robot), m_mode);
+    if (r.status == Status::Ok || r.status == Status::Degraded) {
+        m_config = Configuration{homePose(m_robot), r.solution.angles};
+    }
+    refreshDerived(true);
+}
+
+const Robot& RobotModel::robot() const { return m_robot; }
+
+const Configuration& RobotModel::configuration() const { return m_config; }
+
+Cranks RobotModel::cranks() const { return Cranks{m_config.angles.crank}; }
+
+WorkingMode RobotModel::workingMode() const { return m_mode; }
+
+std::optional<Cranks> RobotModel::machineCranks() const { return m_machine; }
+
+void RobotModel::setMachineCranks(std::optional<Cranks> cranks) {
+    m_machine = cranks;
+    emit machineCranksChanged();
+}
+
+std::optional<Configuration> RobotModel::machineConfiguration() const {
+    if (!m_machine || !finite(*m_machine)) return std::nullopt;
+    const FkResult r = solveForward(m_robot, *m_machine);
+    const int best = nearestSolution(m_robot, r.solutions, m_config.pose);
+    if (best < 0) return std::nullopt;
+    return Configuration{r.solutions[best].pose, r.solutions[best].angles};
+}
+
+Pose RobotModel::homePose(const Robot& robot) {
+    const double scale = robot.size() / Robot::thesis().size();
+    return Pose{0.0, 1000.0 * scale, degToRad(150.0)};
+}
+
+Cranks RobotModel::homeCranks() { return Cranks{{degToRad(9.0), degToRad(115.0), degToRad(235.0)}}; }
+
+bool RobotModel::setRobot(const Robot& robot) {
+    std::optional<Configuration> start;
+    WorkingMode mode = m_mode;
+    const Pose home = homePose(robot);
+    // Prefer the current working mode at the home pose, then any mode, then the home
+    // cranks, then the centre of the base: a user robot may not reach the thesis's home.
+    const IkModeResult inMode = solveInverse(robot, home, mode);
+    if (inMode.status == Status::Ok || inMode.status == Status::Degraded) {
+        start = Configuration{home, inMode.solution.angles};
+    }
+    const auto anyMode = [&](const Pose& candidate) -> std::optional<Configuration> {
+        const IkResult all = solveInverse(robot, candidate);
+        if (all.solutions.empty()) return std::nullopt;
+        return Configuration{candidate, all.solutions[0].angles};
+    };
+    if (!start) start = anyMode(home);
+    if (!start) {
+        const FkResult fk = solveForward(robot, homeCranks());
+        if (!fk.solutions.empty()) start = Configuration{fk.solutions[0].pose, fk.solutions[0].angles};
+    }
+    const Vec2 centre = (robot.base(0) + robot.base(1) + robot.base(2)) / 3.0;
+    if (!start) start = anyMode(Pose{centre.x(), centre.y(), home.phi});
+    if (!start) start = anyMode(Pose{centre.x(), centre.y(), 0.0});
+    if (!start) {
+        setIssue(ModelIssue{tr("The robot “%1” cannot be assembled at its home pose.")
+                                .arg(QString::fromStdString(robot.name())),
+                            -1});
+        return false;
+    }
+    m_robot = robot;
+    m_trace.clear();
+    m_machine.reset();
+    adopt(*start, true);
+    setIssue(std::nullopt);
+    emit robotChanged();
+    emit changed();
+    return true;
+}
+
+bool RobotModel::setPose(const Pose& pose) {
+    if (!finite(pose)) {
+        setIssue(ModelIssue{tr("The pose is not a number."), -1});
+        return false;
+    }
+    const IkModeResult r = solveInverse(m_robot, pose, m_mode);
+    if (r.status == Status::Unreachable) {
+        setIssue(ModelIssue{describeUnreachable(r.unreachable), r.unreachable.empty() ? -1 : r.unreachable[0].chain});
+        return false;
+    }
+    if (r.status == Status::InvalidInput) {
+        setIssue(ModelIssue{tr("The system had no solution: the pose is not valid."), -1});
+        return false;
+    }
+    adopt(Configuration{pose, r.solution.angles}, true);
+    setIssue(std::nullopt);
+    emit changed();
+    return true;
+}
+
+bool RobotModel::setWorkingMode(const WorkingMode& mode) {
+    const IkModeResult r = solveInverse(m_robot, m_config.pose, mode);
+    if (r.status != Status::Ok && r.status != Status::Degraded) {
+        setIssue(ModelIssue{tr("Working mode %1 cannot reach the current pose.")
+                                .arg(QString::fromStdString(mode.toString())),
+                            r.unreachable.empty() ? -1 : r.unreachable[0].chain});
+        return false;
+    }
+    m_mode = mode;
+    adopt(Configuration{m_config.pose, r.solution.angles}, true);
+    setIssue(std::nullopt);
+    emit changed();
+    return true;
+}
+
+bool RobotModel::setCranks(const Cranks& cranks) {
+    if (!finite(cranks)) {
+        setIssue(ModelIssue{tr("The crank angles are not numbers."), -1});
+        return false;
+    }
+    const FkResult r = solveForward(m_robot, cranks);
+    const int best = nearestSolution(m_robot, r.solutions, m_config.pose);
+    if (best < 0) {
+        setIssue(ModelIssue{r.status == Status::InvalidInput
+                                ? tr("No solution was found: these cranks leave the platform free to move.")
+                                : tr("No solution was found: no assembly mode closes with these cranks."),
+                            -1});
+        return false;
+    }
+    adopt(Configuration{r.solutions[best].pose, r.solutions[best].angles}, true);
+    setIssue(std::nullopt);
+    emit changed();
+    return true;
+}
+
+bool RobotModel::dragCrank(int chain, double theta) {
+    if (chain < 0 || chain > 2 || !std::isfinite(theta)) {
+        setIssue(ModelIssue{tr("The crank angle is not a number."), chain});
+        return false;
+    }
+    const double total = wrapPi(theta - m_config.angles.crank[chain]);
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(total) / kMaxCrankStep)));
+    Configuration current = m_config;
+    std::optional<ModelIssue> failure;
+    for (int k = 1; k <= steps; ++k) {
+        Cranks target{m_config.angles.crank};
+        target.theta[chain] = m_config.angles.crank[chain] + total * k / steps;
+        const TrackResult r = trackForward(m_robot, current, target);
+        if (r.status == Status::Ok || r.status == Status::Degraded) {
+            current = Configuration{r.solution.pose, r.solution.angles};
+            continue;
+        }
+        const QString who = tr("Chain %1").arg(chain + 1);
+        failure = ModelIssue{r.reason == TrackResult::Reason::BranchChange
+                                 ? tr("%1: turning further would cross a type-II singularity "
+                                      "(change of assembly mode).").arg(who)
+                                 : tr("%1: the crank cannot turn there, no assembly mode is near "
+                                      "the current one.").arg(who),
+                             chain};
+        break;
+    }
+    const bool moved = current.angles.crank != m_config.angles.crank;
+    if (moved) {
+        adopt(current, true);
+        m_mode = workingModeOf(current.angles);
+    }
+    setIssue(failure);
+    if (moved) emit changed();
+    return !failure;
+}
+
+bool RobotModel::selectAssemblyMode(int index) {
+    if (index < 0 || index >= static_cast<int>(m_assemblies.size())) {
+        setIssue(ModelIssue{tr("There is no assembly mode %1.").arg(index + 1), -1});
+        return false;
+    }
+    if (index == m_assemblyIndex) return true;
+    const FkSolution& s = m_assemblies[index];
+    adopt(Configuration{s.pose, s.angles}, false);
+    m_assemblyIndex = index;
+    setIssue(std::nullopt);
+    emit changed();
+    return true;
+}
+
+void RobotModel::clearTrace() {
+    m_trace.clear();
+    emit changed();
+}
+
+void RobotModel::adopt(const Configuration& config, bool recomputeAssemblies) {
+    m_config = config;
+    m_mode = workingModeOf(config.angles);
+    if (m_trace.size() >= kTraceCapacity) {
+        m_trace.erase(m_trace.begin(), m_trace.begin() + kTraceCapacity / 2);
+    }
+    m_trace.push_back(Vec2(config.pose.x, config.pose.y));
+    refreshDerived(recomputeAssemblies);
+}
+
+void RobotModel::refreshDerived(bool recomputeAssemblies) {
+    const IkResult all = solveInverse(m_robot, m_config.pose);
+    m_reachable.fill(false);
+    for (const IkSolution& s : all.solutions) m_reachable[s.mode.index()] = true;
+
+    m_measure = singularityMeasure(m_robot, jacobians(m_robot, m_config));
+    m_singular = classify(m_measure);
+    if (!recomputeAssemblies) return;
+
+    const FkResult fk = solveForward(m_robot, cranks());
+    m_assemblies.assign(fk.solutions.begin(), fk.solutions.end());
+    m_assemblyIndex = nearestSolution(m_robot, fk.solutions, m_config.pose);
+    // A configuration the direct solver did not list (e.g. exactly singular) is still the
+    // current one: keep it in the list so that the panels can show it.
+    if (m_assemblyIndex < 0 ||
+        poseDistance(m_robot, m_assemblies[m_assemblyIndex].pose, m_config.pose) > 1e-6) {
+        m_assemblies.push_back(completeForward(m_robot, m_config.pose, cranks()));
+        m_assemblyIndex = static_cast<int>(m_assemblies.size()) - 1;
+    }
+}
+
+void RobotModel::setIssue(std::optional<ModelIssue> issue) {
+    const bool same = (!issue && !m_issue) ||
+                      (issue && m_issue && issue->text == m_issue->text && issue->chain == m_issue->chain);
+    m_issue = std::move(issue);
+    if (!same) emit issueChanged();
+}
+
+QString RobotModel::describeUnreachable(const SmallVec<ChainFailure, 3>& failures) const {
+    if (failures.empty()) return tr("The system had no solution.");
+    QStringList parts;
+    const QString units = QString::fromStdString(m_robot.units());
+    for (const ChainFailure& f : failures) {
+        const QString amount = QString::number(std::abs(f.excess), 'f', 1);
+        parts << (f.excess > 0 ? tr("chain %1 is %2 %3 too far from its platform joint")
+                               : tr("chain %1 is %2 %3 too close to its platform joint"))
+                     .arg(f.chain + 1)
+                     .arg(amount, units);
+    }
+    return tr("The system had no solution: %1.").arg(parts.join(QStringLiteral("; ")));
+}
+
+}  // namespace rrr

@@ -1,0 +1,544 @@
+#include "robot_scene.h"
+
+#include <QCoreApplication>
+#include <QPaintEngine>
+#include <QPainterPath>
+#include <QVarLengthArray>
+
+#include <functional>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rrr {
+
+namespace {
+
+enum Style { Main = 0, Ghost = 1, Machine = 2 };
+
+// One palette, chosen for contrast on a light background and for colour-blind readers
+// (blue/orange pairs rather than red/green for the main elements).
+const QColor kBackground(0xfb, 0xfb, 0xfd);
+const QColor kGridMinor(0xec, 0xee, 0xf3);
+const QColor kGridMajor(0xd3, 0xd7, 0xe0);
+const QColor kAxis(0xa9, 0xaf, 0xbd);
+const QColor kLabel(0x6b, 0x72, 0x80);
+const QColor kInk(0x1f, 0x29, 0x37);
+const QColor kCrank(0x1d, 0x4e, 0xd8);
+const QColor kLink(0x38, 0xbd, 0xf8);
+const QColor kPlatformEdge(0xc2, 0x41, 0x0c);
+// Opaque (the acrylic plate), which also spares a blended fill every frame.
+const QColor kPlatformFill(0xfd, 0xdc, 0xc0);
+const QColor kPoint(0xdc, 0x26, 0x26);
+const QColor kGhost(0x9c, 0xa3, 0xaf);
+const QColor kMachine(0xa2, 0x1c, 0xaf);
+const QColor kWorkspaceFill(0x22, 0xc5, 0x5e, 0x30);
+const QColor kWorkspaceEdge(0x16, 0xa3, 0x4a);
+const QColor kTrace(0x7c, 0x3a, 0xed);
+const QColor kFail(0xdc, 0x26, 0x26);
+const QColor kHover(0xfa, 0xcc, 0x15);
+
+QPointF px(const ViewTransform& t, const Vec2& p) { return t.toScreen(p); }
+
+// 1, 2 or 5 times a power of ten, the smallest such step at least `minimum`.
+double niceStep(double minimum) {
+    const double base = std::pow(10.0, std::floor(std::log10(minimum)));
+    for (double m : {1.0, 2.0, 5.0, 10.0}) {
+        if (m * base >= minimum) return m * base;
+    }
+    return 10.0 * base;
+}
+
+QString formatLength(double v, double step) {
+    // Values that are multiples of the step come out of floating point a hair off.
+    if (std::abs(v) < step * 1e-6) v = 0.0;
+    return QString::number(v, 'g', 7);
+}
+
+void drawJoint(QPainter& p, const QPointF& c, double r, const QColor& edge, const QColor& fill, double width) {
+    p.setPen(QPen(edge, width));
+    p.setBrush(fill);
+    p.drawEllipse(c, r, r);
+}
+
+}  // namespace
+
+QRectF RobotScene::robotBounds() const {
+    const Robot& robot = m_model->robot();
+    double x0 = robot.base(0).x(), x1 = x0, y0 = robot.base(0).y(), y1 = y0;
+    const auto add = [&](const Vec2& v) {
+        x0 = std::min(x0, v.x());
+        x1 = std::max(x1, v.x());
+        y0 = std::min(y0, v.y());
+        y1 = std::max(y1, v.y());
+    };
+    const auto addConfig = [&](const Configuration& c) {
+        add(Vec2(c.pose.x, c.pose.y));
+        for (int i = 0; i < 3; ++i) {
+            add(robot.crankTip(i, c.angles.crank[i]));
+            add(robot.platformJoint(c.pose, i));
+        }
+    };
+    for (int i = 0; i < 3; ++i) add(robot.base(i));
+    addConfig(m_model->configuration());
+    if (m_options.ghosts) {
+        for (const FkSolution& s : m_model->assemblyModes()) addConfig(Configuration{s.pose, s.angles});
+    }
+    // Room for the joint circles and the ground symbols.
+    const double pad = 0.08 * robot.size();
+    return QRectF(QPointF(x0 - pad, y0 - pad), QPointF(x1 + pad, y1 + pad));
+}
+
+double RobotScene::axisLengthPx(const ViewTransform& t) const {
+    const Robot& robot = m_model->robot();
+    double radius = 0.0;
+    for (int i = 0; i < 3; ++i) radius = std::max(radius, robot.platform(i).norm());
+    return std::max(1.2 * t.toPixels(radius), 40.0);
+}
+
+QPointF RobotScene::rotationHandle(const ViewTransform& t) const {
+    const Pose pose = m_model->pose();
+    const QPointF p = px(t, Vec2(pose.x, pose.y));
+    const double len = axisLengthPx(t);
+    // Screen y points down, world y up.
+    return p + QPointF(std::cos(pose.phi) * len, -std::sin(pose.phi) * len);
+}
+
+SceneHandle RobotScene::hitTest(const QPointF& at, const ViewTransform& t) const {
+    const auto near = [&](const QPointF& q) {
+        const QPointF d = q - at;
+        return std::hypot(d.x(), d.y()) <= kGrabRadius;
+    };
+    const Pose pose = m_model->pose();
+    if (near(px(t, Vec2(pose.x, pose.y)))) return SceneHandle::Point;
+    if (near(rotationHandle(t))) return SceneHandle::Rotation;
+    const Configuration& c = m_model->configuration();
+    for (int i = 0; i < 3; ++i) {
+        if (near(px(t, m_model->robot().crankTip(i, c.angles.crank[i])))) {
+            return static_cast<SceneHandle>(static_cast<int>(SceneHandle::Crank0) + i);
+        }
+    }
+    return SceneHandle::None;
+}
+
+void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const {
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setRenderHint(QPainter::TextAntialiasing, true);
+    p.setClipRect(t.viewport());
+    paintStatic(p, t, ui);
+
+    if (m_options.trace && m_model->trace().size() > 1) {
+        // Separate segments take the raster engine's fast line path; a polyline is stroked as
+        // one path, which costs several milliseconds per frame on a long trace.
+        const auto& trace = m_model->trace();
+        QVarLengthArray<QLineF, 512> segments;
+        QPointF previous = px(t, trace.front());
+        for (std::size_t k = 1; k < trace.size(); ++k) {
+            const QPointF next = px(t, trace[k]);
+            // Points closer than a pixel add nothing visible.
+            if (std::abs(next.x() - previous.x()) + std::abs(next.y() - previous.y()) < 1.0 * ui &&
+                k + 1 < trace.size()) {
+                continue;
+            }
+            segments.append(QLineF(previous, next));
+            previous = next;
+        }
+        p.setPen(QPen(kTrace, 1.5 * ui, Qt::SolidLine, Qt::FlatCap));
+        p.drawLines(segments.constData(), static_cast<int>(segments.size()));
+    }
+
+    if (m_options.ghosts) {
+        const auto& modes = m_model->assemblyModes();
+        for (int i = 0; i < static_cast<int>(modes.size()); ++i) {
+            if (i == m_model->assemblyIndex()) continue;
+            paintRobot(p, t, Configuration{modes[i].pose, modes[i].angles}, Ghost, h, ui);
+        }
+    }
+    if (m_options.machine) {
+        const std::optional<Configuration> machine = m_model->machineConfiguration();
+        if (machine) {
+            const Configuration& c = m_model->configuration();
+            double diff = 0.0;
+            for (int i = 0; i < 3; ++i) {
+                diff = std::max(diff, std::abs(wrapPi(machine->angles.crank[i] - c.angles.crank[i])));
+            }
+            // Below a hundredth of a degree the two outlines would sit on top of each other.
+            if (diff > degToRad(0.01)) paintRobot(p, t, *machine, Machine, h, ui);
+        }
+    }
+    paintFailure(p, t, h, ui);
+    paintRobot(p, t, m_model->configuration(), Main, h, ui);
+    if (m_options.legend) paintLegend(p, t, ui);
+    if (m_options.message) paintMessage(p, t, ui);
+    p.restore();
+}
+
+void RobotScene::paintStatic(QPainter& p, const ViewTransform& t, double ui) const {
+    const auto direct = [&](QPainter& q) {
+        q.fillRect(t.viewport(), kBackground);
+        if (m_options.grid) paintGrid(q, t, ui);
+        if (m_options.workspace) paintWorkspace(q, t, ui);
+        paintBase(q, t, ui);
+    };
+    // Vector output (SVG) must stay vector; raster targets reuse the background while only
+    // the robot moves, which is what keeps a drag frame cheap.
+    if (!p.paintEngine() || p.paintEngine()->type() != QPaintEngine::Raster) {
+        direct(p);
+        return;
+    }
+    const Robot& r = m_model->robot();
+    const double dpr = p.device()->devicePixelRatioF();
+    const QRectF vp = t.viewport();
+    const std::array<double, 20> key{vp.x(), vp.y(), vp.width(), vp.height(), t.scale(), t.center().x(),
+                                     t.center().y(), ui, dpr, m_options.grid ? 1.0 : 0.0, r.base(0).x(),
+                                     r.base(0).y(), r.base(1).x(), r.base(1).y(), r.base(2).x(), r.base(2).y(),
+                                     r.size(), static_cast<double>(std::hash<std::string>{}(r.units()) % 1000003),
+                                     m_options.workspace ? 1.0 : 0.0,
+                                     m_options.workspace ? m_model->pose().phi : 0.0};
+    if (m_static.isNull() || key != m_staticKey) {
+        m_static = QImage((vp.size() * dpr).toSize(), QImage::Format_RGB32);
+        m_static.setDevicePixelRatio(dpr);
+        QPainter q(&m_static);
+        q.setRenderHint(QPainter::Antialiasing, true);
+        q.setRenderHint(QPainter::TextAntialiasing, true);
+        q.setFont(p.font());
+        q.translate(-vp.topLeft());
+        direct(q);
+        q.end();
+        m_staticKey = key;
+    }
+    p.drawImage(vp.topLeft(), m_static);
+}
+
+void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const {
+    const QRectF vp = t.viewport();
+    const Vec2 a = t.toWorld(vp.bottomLeft());
+    const Vec2 b = t.toWorld(vp.topRight());
+    const double step = niceStep(60.0 * ui / t.scale());
+    const double minor = step / 5.0;
+    const auto lines = [&](double s, const QColor& colour, double width) {
+        p.setPen(QPen(colour, width));
+        for (double x = std::ceil(a.x() / s) * s; x <= b.x(); x += s) {
+            const double sx = px(t, Vec2(x, 0)).x();
+            p.drawLine(QPointF(sx, vp.top()), QPointF(sx, vp.bottom()));
+        }
+        for (double y = std::ceil(a.y() / s) * s; y <= b.y(); y += s) {
+            const double sy = px(t, Vec2(0, y)).y();
+            p.drawLine(QPointF(vp.left(), sy), QPointF(vp.right(), sy));
+        }
+    };
+    if (t.toPixels(minor) >= 8.0 * ui) lines(minor, kGridMinor, 1.0 * ui);
+    lines(step, kGridMajor, 1.0 * ui);
+
+    const QPointF origin = px(t, Vec2(0, 0));
+    p.setPen(QPen(kAxis, 1.2 * ui));
+    p.drawLine(QPointF(origin.x(), vp.top()), QPointF(origin.x(), vp.bottom()));
+    p.drawLine(QPointF(vp.left(), origin.y()), QPointF(vp.right(), origin.y()));
+
+    QFont font = p.font();
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(10.5 * ui))));
+    p.setFont(font);
+    p.setPen(kLabel);
+    const double pad = 4.0 * ui;
+    for (double x = std::ceil(a.x() / step) * step; x <= b.x(); x += step) {
+        const double sx = px(t, Vec2(x, 0)).x();
+        p.drawText(QPointF(sx + pad, vp.bottom() - pad), formatLength(x, step));
+    }
+    for (double y = std::ceil(a.y() / step) * step; y <= b.y(); y += step) {
+        const double sy = px(t, Vec2(0, y)).y();
+        p.drawText(QPointF(vp.left() + pad, sy - pad), formatLength(y, step));
+    }
+
+    // Scale bar, bottom right: one grid step with the robot's units.
+    const double len = t.toPixels(step);
+    const QString text = QStringLiteral("%1 %2").arg(formatLength(step, step),
+                                                     QString::fromStdString(m_model->robot().units()));
+    const QFontMetricsF fm(font);
+    const double right = vp.right() - 14.0 * ui;
+    const double y = vp.bottom() - 22.0 * ui;
+    const QRectF box(right - std::max(len, fm.horizontalAdvance(text)) - 8 * ui, y - fm.height() - 8 * ui,
+                     std::max(len, fm.horizontalAdvance(text)) + 16 * ui, fm.height() + 18 * ui);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 220));
+    p.drawRoundedRect(box, 4 * ui, 4 * ui);
+    p.setPen(QPen(kInk, 2.0 * ui, Qt::SolidLine, Qt::FlatCap));
+    p.drawLine(QPointF(right - len, y), QPointF(right, y));
+    p.drawLine(QPointF(right - len, y - 4 * ui), QPointF(right - len, y + 4 * ui));
+    p.drawLine(QPointF(right, y - 4 * ui), QPointF(right, y + 4 * ui));
+    p.setPen(kInk);
+    p.drawText(QRectF(right - len - 40 * ui, y - fm.height() - 5 * ui, len + 40 * ui, fm.height()),
+               Qt::AlignRight | Qt::AlignBottom, text);
+}
+
+const Workspace& RobotScene::workspace() const {
+    const Robot& r = m_model->robot();
+    const std::array<double, 16> key{m_model->pose().phi, r.base(0).x(), r.base(0).y(), r.base(1).x(),
+                                     r.base(1).y(), r.base(2).x(), r.base(2).y(), r.crank(0), r.crank(1),
+                                     r.crank(2), r.link(0), r.link(1), r.link(2), r.platform(0).x(),
+                                     r.platform(1).x(), r.platform(2).y()};
+    if (!m_workspace || key != m_workspaceKey) {
+        m_workspace = constantOrientationWorkspace(r, m_model->pose().phi);
+        m_workspaceKey = key;
+    }
+    return *m_workspace;
+}
+
+void RobotScene::paintWorkspace(QPainter& p, const ViewTransform& t, double ui) const {
+    const Workspace& ws = workspace();
+    if (ws.boundary.empty()) return;
+    QPainterPath path;
+    path.setFillRule(Qt::WindingFill);
+    QPointF last;
+    bool open = false;
+    for (const Arc& arc : ws.boundary) {
+        const Vec2 startWorld = arc.center + arc.radius * Vec2(std::cos(arc.start), std::sin(arc.start));
+        const QPointF start = px(t, startWorld);
+        const QPointF gap = start - last;
+        // Arcs of one loop meet end to start; a jump means the next loop begins.
+        if (!open || std::hypot(gap.x(), gap.y()) > 0.5) {
+            if (open) path.closeSubpath();
+            path.moveTo(start);
+            open = true;
+        }
+        const double r = t.toPixels(arc.radius);
+        const QPointF c = px(t, arc.center);
+        // World y is up, so a counter-clockwise world sweep is counter-clockwise on screen,
+        // which is what QPainterPath's positive angles mean.
+        path.arcTo(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), radToDeg(arc.start), radToDeg(arc.sweep));
+        last = path.currentPosition();
+    }
+    if (open) path.closeSubpath();
+    p.setPen(QPen(kWorkspaceEdge, 1.5 * ui, Qt::SolidLine, Qt::FlatCap));
+    p.setBrush(kWorkspaceFill);
+    p.drawPath(path);
+}
+
+void RobotScene::paintBase(QPainter& p, const ViewTransform& t, double ui) const {
+    const Robot& robot = m_model->robot();
+    QPolygonF base;
+    for (int i = 0; i < 3; ++i) base << px(t, robot.base(i));
+    p.setPen(QPen(kAxis, 1.2 * ui, Qt::DashDotLine, Qt::FlatCap));
+    const QLineF sides[3] = {{base[0], base[1]}, {base[1], base[2]}, {base[2], base[0]}};
+    p.drawLines(sides, 3);
+    // Ground symbol: a short hatched bar under each fixed joint.
+    const double w = 14.0 * ui;
+    for (const QPointF& a : base) {
+        p.setPen(QPen(kInk, 1.6 * ui));
+        p.drawLine(a + QPointF(-w, 9 * ui), a + QPointF(w, 9 * ui));
+        p.setPen(QPen(kInk, 1.0 * ui));
+        for (double x = -w; x < w; x += 5.0 * ui) {
+            p.drawLine(a + QPointF(x + 4 * ui, 9 * ui), a + QPointF(x, 15 * ui));
+        }
+        p.setPen(QPen(kInk, 1.6 * ui));
+        p.drawLine(a, a + QPointF(-6 * ui, 9 * ui));
+        p.drawLine(a, a + QPointF(6 * ui, 9 * ui));
+    }
+}
+
+void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configuration& c, int style,
+                            const SceneHighlight& h, double ui) const {
+    const Robot& robot = m_model->robot();
+    const std::optional<ModelIssue>& issue = m_model->issue();
+    const int failing = (style == Main && issue) ? issue->chain : -1;
+    const bool main = style == Main;
+    const Qt::PenStyle line = main ? Qt::SolidLine : (style == Ghost ? Qt::DashLine : Qt::DashDotLine);
+    const QColor ghost = style == Ghost ? kGhost : kMachine;
+
+    QPointF A[3], C[3], B[3];
+    for (int i = 0; i < 3; ++i) {
+        A[i] = px(t, robot.base(i));
+        C[i] = px(t, robot.crankTip(i, c.angles.crank[i]));
+        B[i] = px(t, robot.platformJoint(c.pose, i));
+    }
+    const QPointF P = px(t, Vec2(c.pose.x, c.pose.y));
+
+    // Platform under the chains, so that the joints sit on top of both.
+    // Edges as lines, not a stroked polygon outline: the raster engine draws lines on a fast
+    // path, and round caps or joins cost more than the whole rest of the frame. The joint
+    // circles cover the line ends anyway.
+    if (main) {
+        p.setPen(Qt::NoPen);
+        p.setBrush(kPlatformFill);
+        p.drawPolygon(QPolygonF{B[0], B[1], B[2]});
+    }
+    p.setPen(QPen(main ? kPlatformEdge : ghost, (main ? 2.5 : 1.5) * ui, line, Qt::SquareCap));
+    const QLineF edges[3] = {{B[0], B[1]}, {B[1], B[2]}, {B[2], B[0]}};
+    p.drawLines(edges, 3);
+    if (main) {
+        // Arm from platform point 3 (chain 1's joint) to P: the thesis's L_pot.
+        p.setPen(QPen(kPlatformEdge, 1.2 * ui, Qt::DotLine));
+        p.drawLine(B[0], P);
+    }
+
+    for (int i = 0; i < 3; ++i) {
+        const bool fail = i == failing;
+        const QColor crank = fail ? kFail : (main ? kCrank : ghost);
+        const QColor link = fail ? kFail.lighter(130) : (main ? kLink : ghost);
+        const bool hot = main && (h.hover == static_cast<SceneHandle>(static_cast<int>(SceneHandle::Crank0) + i) ||
+                                  h.active == static_cast<SceneHandle>(static_cast<int>(SceneHandle::Crank0) + i));
+        p.setPen(QPen(link, (main ? 4.5 : 1.6) * ui, line, Qt::FlatCap));
+        p.drawLine(C[i], B[i]);
+        p.setPen(QPen(crank, (main ? 6.0 : 1.8) * ui, line, Qt::FlatCap));
+        p.drawLine(A[i], C[i]);
+        if (hot) drawJoint(p, C[i], 10 * ui, kHover, kHover, 1.0 * ui);
+    }
+    const double r = (main ? 5.0 : 3.0) * ui;
+    const QColor edge = main ? kInk : ghost;
+    const QColor fill = main ? QColor(Qt::white) : kBackground;
+    for (int i = 0; i < 3; ++i) {
+        drawJoint(p, A[i], r + ui, edge, fill, 1.6 * ui);
+        drawJoint(p, C[i], r, edge, fill, 1.6 * ui);
+        drawJoint(p, B[i], r, edge, fill, 1.6 * ui);
+    }
+
+    if (!main) {
+        p.setPen(QPen(ghost, 1.2 * ui));
+        p.setBrush(ghost);
+        p.drawEllipse(P, 2.5 * ui, 2.5 * ui);
+        return;
+    }
+
+    // P and its axis along φ, ending in the rotation handle.
+    const QPointF handle = rotationHandle(t);
+    p.setPen(QPen(kPoint, 2.0 * ui, Qt::SolidLine, Qt::FlatCap));
+    p.drawLine(P, handle);
+    const QPointF dir = (handle - P) / std::max(1e-9, std::hypot((handle - P).x(), (handle - P).y()));
+    const QPointF normal(-dir.y(), dir.x());
+    const double head = 9 * ui;
+    p.setBrush(kPoint);
+    p.drawPolygon(QPolygonF{handle - dir * 12 * ui, handle - dir * (12 * ui + head) + normal * head * 0.45,
+                            handle - dir * (12 * ui + head) - normal * head * 0.45});
+    const bool rotHot = h.hover == SceneHandle::Rotation || h.active == SceneHandle::Rotation;
+    drawJoint(p, handle, (rotHot ? 8 : 6) * ui, kPoint, rotHot ? kHover : QColor(Qt::white), 2.0 * ui);
+    const bool pHot = h.hover == SceneHandle::Point || h.active == SceneHandle::Point;
+    if (pHot) drawJoint(p, P, 11 * ui, kHover, kHover, 1.0 * ui);
+    drawJoint(p, P, 6 * ui, Qt::white, kPoint, 2.0 * ui);
+
+    QFont font = p.font();
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(12 * ui))));
+    font.setBold(true);
+    p.setFont(font);
+    p.setPen(kPoint);
+    p.drawText(P + QPointF(9 * ui, 16 * ui), QStringLiteral("P"));
+    p.setPen(kInk);
+    font.setBold(false);
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(11 * ui))));
+    p.setFont(font);
+    for (int i = 0; i < 3; ++i) {
+        p.drawText(A[i] + QPointF(10 * ui, -6 * ui), QStringLiteral("A%1").arg(i + 1));
+    }
+}
+
+void RobotScene::paintFailure(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const {
+    const std::optional<ModelIssue>& issue = m_model->issue();
+    if (!issue || issue->chain < 0 || issue->chain > 2 || !h.failedTarget) return;
+    const Robot& robot = m_model->robot();
+    const int i = issue->chain;
+    const QPointF a = px(t, robot.base(i));
+    const double outer = t.toPixels(robot.crank(i) + robot.link(i));
+    const double inner = t.toPixels(std::abs(robot.crank(i) - robot.link(i)));
+    // The reach annulus of the failing chain against where its joint would have to go.
+    p.setPen(QPen(kFail, 1.2 * ui, Qt::DashLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(a, outer, outer);
+    if (inner > 1.0) p.drawEllipse(a, inner, inner);
+    const QPointF target = px(t, robot.platformJoint(*h.failedTarget, i));
+    p.setPen(QPen(kFail, 2.0 * ui));
+    const double k = 7 * ui;
+    p.drawLine(target + QPointF(-k, -k), target + QPointF(k, k));
+    p.drawLine(target + QPointF(-k, k), target + QPointF(k, -k));
+    p.setPen(QPen(kFail, 1.0 * ui, Qt::DotLine));
+    p.drawLine(a, target);
+    QPointF tri[3];
+    for (int j = 0; j < 3; ++j) tri[j] = px(t, robot.platformJoint(*h.failedTarget, j));
+    p.setPen(QPen(kFail, 1.2 * ui, Qt::DashLine, Qt::FlatCap));
+    const QLineF sides[3] = {{tri[0], tri[1]}, {tri[1], tri[2]}, {tri[2], tri[0]}};
+    p.drawLines(sides, 3);
+}
+
+void RobotScene::paintLegend(QPainter& p, const ViewTransform& t, double ui) const {
+    struct Entry {
+        QString text;
+        QColor colour;
+        int kind;  // 0 line, 1 fill, 2 dot, 3 dashed line
+        double width;
+    };
+    std::vector<Entry> entries{{tr("Crank (θ1, θ3, θ5)"), kCrank, 0, 6.0},
+                               {tr("Passive link (θ2, θ4, θ6)"), kLink, 0, 4.5},
+                               {tr("Platform"), kPlatformEdge, 1, 2.0},
+                               {tr("P and platform axis φ"), kPoint, 2, 2.0}};
+    if (m_options.ghosts && m_model->assemblyModes().size() > 1) {
+        entries.push_back({tr("Other assembly modes"), kGhost, 3, 1.6});
+    }
+    if (m_options.machine && m_model->machineCranks()) entries.push_back({tr("Machine position"), kMachine, 3, 1.8});
+    if (m_options.workspace) entries.push_back({tr("Workspace at this φ"), kWorkspaceEdge, 1, 1.5});
+    if (m_options.trace) entries.push_back({tr("Trace of P"), kTrace, 0, 1.5});
+
+    QFont font = p.font();
+    font.setBold(false);
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(12 * ui))));
+    p.setFont(font);
+    const QFontMetricsF fm(font);
+    double textWidth = 0;
+    for (const Entry& e : entries) textWidth = std::max(textWidth, fm.horizontalAdvance(e.text));
+    const double row = fm.height() + 6 * ui;
+    const double swatch = 26 * ui;
+    const QRectF box(t.viewport().left() + 12 * ui, t.viewport().top() + 12 * ui, textWidth + swatch + 30 * ui,
+                     row * entries.size() + 14 * ui);
+    p.setPen(QPen(kGridMajor, 1.0 * ui));
+    p.setBrush(QColor(255, 255, 255, 235));
+    p.drawRoundedRect(box, 6 * ui, 6 * ui);
+    double y = box.top() + 7 * ui + row / 2;
+    for (const Entry& e : entries) {
+        const QPointF s0(box.left() + 10 * ui, y), s1(box.left() + 10 * ui + swatch, y);
+        switch (e.kind) {
+        case 0:
+            p.setPen(QPen(e.colour, e.width * ui, Qt::SolidLine, Qt::RoundCap));
+            p.drawLine(s0, s1);
+            break;
+        case 1:
+            p.setPen(QPen(e.colour, e.width * ui));
+            p.setBrush(e.colour == kPlatformEdge ? kPlatformFill : kWorkspaceFill);
+            p.drawRect(QRectF(s0 - QPointF(0, 5 * ui), s1 + QPointF(0, 5 * ui)));
+            break;
+        case 2:
+            p.setPen(QPen(e.colour, e.width * ui));
+            p.drawLine(s0 + QPointF(6 * ui, 0), s1);
+            p.setBrush(e.colour);
+            p.drawEllipse(s0 + QPointF(6 * ui, 0), 4.5 * ui, 4.5 * ui);
+            break;
+        default:
+            p.setPen(QPen(e.colour, e.width * ui, Qt::DashLine));
+            p.drawLine(s0, s1);
+            break;
+        }
+        p.setPen(kInk);
+        p.drawText(QRectF(s1.x() + 10 * ui, y - row / 2, textWidth + 8 * ui, row), Qt::AlignVCenter | Qt::AlignLeft,
+                   e.text);
+        y += row;
+    }
+}
+
+void RobotScene::paintMessage(QPainter& p, const ViewTransform& t, double ui) const {
+    const std::optional<ModelIssue>& issue = m_model->issue();
+    if (!issue) return;
+    QFont font = p.font();
+    font.setBold(true);
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(13 * ui))));
+    p.setFont(font);
+    const QRectF vp = t.viewport();
+    const double maxWidth = std::max(80.0, vp.width() - 60 * ui);
+    const QFontMetricsF fm(font);
+    QRectF text = fm.boundingRect(QRectF(0, 0, maxWidth, vp.height()), Qt::TextWordWrap | Qt::AlignCenter,
+                                  issue->text);
+    QRectF box(0, 0, text.width() + 28 * ui, text.height() + 16 * ui);
+    box.moveCenter(QPointF(vp.center().x(), vp.bottom() - 52 * ui - box.height() / 2));
+    p.setPen(QPen(kFail, 1.5 * ui));
+    p.setBrush(QColor(0xfe, 0xf2, 0xf2, 240));
+    p.drawRoundedRect(box, 6 * ui, 6 * ui);
+    p.setPen(QColor(0x99, 0x1b, 0x1b));
+    p.drawText(box.adjusted(14 * ui, 8 * ui, -14 * ui, -8 * ui), Qt::TextWordWrap | Qt::AlignCenter, issue->text);
+}
+
+}  // namespace rrr

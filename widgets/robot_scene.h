@@ -1,0 +1,89 @@
+#pragma once
+//! Painting of the robot and its overlays into any QPainter (widget, image, SVG), and hit
+//! testing of its handles. Used by the view, the image export and the frame benchmark.
+
+#include "robot_model.h"
+#include "view_transform.h"
+
+#include "kinematics/workspace.h"
+
+#include <QCoreApplication>
+#include <QImage>
+#include <QPainter>
+
+#include <optional>
+
+namespace rrr {
+
+//! Which optional layers are drawn.
+struct SceneOptions {
+    bool grid = true;
+    bool legend = true;
+    bool ghosts = true;      //!< the other assembly modes
+    bool trace = false;      //!< the path of P
+    bool workspace = false;  //!< constant-orientation workspace for the current φ
+    bool machine = true;     //!< the drive's reported pose, when it differs
+    bool message = true;     //!< the model's refusal, inline
+};
+
+//! Grabbable parts of the drawing.
+enum class SceneHandle { None, Point, Rotation, Crank0, Crank1, Crank2 };
+
+//! Transient interaction state that the view passes to the painter.
+struct SceneHighlight {
+    SceneHandle hover = SceneHandle::None;
+    SceneHandle active = SceneHandle::None;
+    //! Pose the user asked for and the model refused; drawn dashed with the failing chain.
+    std::optional<Pose> failedTarget;
+};
+
+class RobotScene {
+    Q_DECLARE_TR_FUNCTIONS(rrr::RobotScene)
+
+public:
+    explicit RobotScene(const RobotModel* model) : m_model(model) {}
+
+    SceneOptions& options() { return m_options; }
+    const SceneOptions& options() const { return m_options; }
+
+    //! Box (robot units) holding the base, the current configuration and its ghosts.
+    QRectF robotBounds() const;
+
+    //! Draws everything into `t.viewport()`. `ui` scales pens and text (1 on screen; larger
+    //! for big exports so that they stay readable).
+    void paint(QPainter& painter, const ViewTransform& t, const SceneHighlight& highlight = {},
+               double ui = 1.0) const;
+
+    //! The handle under a pixel position, if any (P first, then the rotation handle, cranks).
+    SceneHandle hitTest(const QPointF& px, const ViewTransform& t) const;
+    //! Pixel position of the rotation handle.
+    QPointF rotationHandle(const ViewTransform& t) const;
+
+    //! Pixel radius within which a handle is grabbed.
+    static constexpr double kGrabRadius = 12.0;
+
+private:
+    void paintStatic(QPainter& p, const ViewTransform& t, double ui) const;
+    void paintGrid(QPainter& p, const ViewTransform& t, double ui) const;
+    void paintWorkspace(QPainter& p, const ViewTransform& t, double ui) const;
+    void paintBase(QPainter& p, const ViewTransform& t, double ui) const;
+    void paintRobot(QPainter& p, const ViewTransform& t, const Configuration& c, int style,
+                    const SceneHighlight& h, double ui) const;
+    void paintFailure(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const;
+    void paintLegend(QPainter& p, const ViewTransform& t, double ui) const;
+    void paintMessage(QPainter& p, const ViewTransform& t, double ui) const;
+    double axisLengthPx(const ViewTransform& t) const;
+    const Workspace& workspace() const;
+
+    const RobotModel* m_model;
+    SceneOptions m_options;
+    // The workspace depends only on the robot and φ; recomputing it per frame while
+    // dragging P would be wasted work.
+    mutable std::optional<Workspace> m_workspace;
+    mutable std::array<double, 16> m_workspaceKey{};
+    // Background, grid and base for raster targets, redrawn only when the view changes.
+    mutable QImage m_static;
+    mutable std::array<double, 20> m_staticKey{};
+};
+
+}  // namespace rrr

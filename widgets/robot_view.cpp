@@ -1,0 +1,251 @@
+#include "robot_view.h"
+
+#include <QGestureEvent>
+#include <QMouseEvent>
+#include <QNativeGestureEvent>
+#include <QPainter>
+#include <QPinchGesture>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace rrr {
+
+namespace {
+constexpr double kZoomStep = 1.25;
+constexpr double kFitMarginPx = 24.0;
+}  // namespace
+
+RobotView::RobotView(RobotModel* model, QWidget* parent) : QWidget(parent), m_model(model), m_scene(model) {
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setAttribute(Qt::WA_AcceptTouchEvents);
+    grabGesture(Qt::PinchGesture);
+    setToolTip(tr("Drag P to move the platform, the arrow tip to turn it, a crank tip to turn "
+                  "that crank.\nWheel: zoom · Shift+wheel: turn the platform · drag empty space: pan"));
+
+    connect(m_model, &RobotModel::changed, this, [this] {
+        if (!m_model->issue()) m_highlight.failedTarget.reset();
+        update();
+    });
+    connect(m_model, &RobotModel::issueChanged, this, [this] {
+        if (!m_model->issue()) m_highlight.failedTarget.reset();
+        update();
+    });
+    connect(m_model, &RobotModel::machineCranksChanged, this, qOverload<>(&RobotView::update));
+    connect(m_model, &RobotModel::robotChanged, this, &RobotView::fitToRobot);
+}
+
+void RobotView::fitToRobot() {
+    m_transform = ViewTransform::fit(m_scene.robotBounds(), QRectF(rect()), kFitMarginPx);
+    m_userView = false;
+    update();
+}
+
+void RobotView::zoomIn() {
+    m_transform.zoomAt(QRectF(rect()).center(), kZoomStep);
+    m_userView = true;
+    update();
+}
+
+void RobotView::zoomOut() {
+    m_transform.zoomAt(QRectF(rect()).center(), 1.0 / kZoomStep);
+    m_userView = true;
+    update();
+}
+
+void RobotView::setShowGhosts(bool on) {
+    m_scene.options().ghosts = on;
+    update();
+}
+
+void RobotView::setShowTrace(bool on) {
+    m_scene.options().trace = on;
+    update();
+}
+
+void RobotView::setShowWorkspace(bool on) {
+    m_scene.options().workspace = on;
+    update();
+}
+
+void RobotView::setShowGrid(bool on) {
+    m_scene.options().grid = on;
+    update();
+}
+
+void RobotView::setShowLegend(bool on) {
+    m_scene.options().legend = on;
+    update();
+}
+
+void RobotView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    m_scene.paint(painter, m_transform, m_highlight);
+}
+
+void RobotView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    // Until the user has zoomed or panned the robot stays fitted; afterwards the centre is kept.
+    if (!m_userView) {
+        fitToRobot();
+    } else {
+        m_transform.setViewport(QRectF(rect()));
+    }
+}
+
+void RobotView::mousePressEvent(QMouseEvent* event) {
+    m_lastMouse = event->position();
+    if (event->button() == Qt::MiddleButton) {
+        m_panning = true;
+        m_userView = true;
+        updateCursor();
+        return;
+    }
+    if (event->button() != Qt::LeftButton) return;
+    const SceneHandle handle = m_scene.hitTest(event->position(), m_transform);
+    m_highlight.active = handle;
+    if (handle == SceneHandle::None) {
+        m_panning = true;
+        m_userView = true;
+    } else if (handle == SceneHandle::Point) {
+        const Pose pose = m_model->pose();
+        m_grabOffset = Vec2(pose.x, pose.y) - m_transform.toWorld(event->position());
+    }
+    updateCursor();
+    update();
+}
+
+void RobotView::mouseMoveEvent(QMouseEvent* event) {
+    const QPointF at = event->position();
+    if (m_panning) {
+        m_transform.panBy(at - m_lastMouse);
+        m_lastMouse = at;
+        update();
+        return;
+    }
+    m_lastMouse = at;
+    if (m_highlight.active != SceneHandle::None) {
+        dragTo(at);
+        return;
+    }
+    const SceneHandle hover = m_scene.hitTest(at, m_transform);
+    if (hover != m_highlight.hover) {
+        m_highlight.hover = hover;
+        updateCursor();
+        update();
+    }
+}
+
+void RobotView::mouseReleaseEvent(QMouseEvent* event) {
+    if (m_highlight.active != SceneHandle::None && event->button() == Qt::LeftButton) dragTo(event->position());
+    m_panning = false;
+    m_highlight.active = SceneHandle::None;
+    m_highlight.hover = m_scene.hitTest(event->position(), m_transform);
+    updateCursor();
+    update();
+}
+
+void RobotView::mouseDoubleClickEvent(QMouseEvent* event) {
+    // Double-click on empty space brings the robot back into view.
+    if (event->button() == Qt::LeftButton && m_scene.hitTest(event->position(), m_transform) == SceneHandle::None) {
+        fitToRobot();
+    }
+}
+
+void RobotView::dragTo(const QPointF& at) {
+    const Vec2 world = m_transform.toWorld(at);
+    const Pose pose = m_model->pose();
+    switch (m_highlight.active) {
+    case SceneHandle::Point: {
+        const Vec2 p = world + m_grabOffset;
+        setPoseFromView(Pose{p.x(), p.y(), pose.phi});
+        break;
+    }
+    case SceneHandle::Rotation: {
+        const Vec2 d = world - Vec2(pose.x, pose.y);
+        if (d.norm() > 0.0) setPoseFromView(Pose{pose.x, pose.y, std::atan2(d.y(), d.x())});
+        break;
+    }
+    case SceneHandle::Crank0:
+    case SceneHandle::Crank1:
+    case SceneHandle::Crank2: {
+        const int chain = static_cast<int>(m_highlight.active) - static_cast<int>(SceneHandle::Crank0);
+        const Vec2 d = world - m_model->robot().base(chain);
+        if (d.norm() > 0.0) m_model->dragCrank(chain, std::atan2(d.y(), d.x()));
+        break;
+    }
+    case SceneHandle::None:
+        break;
+    }
+}
+
+void RobotView::setPoseFromView(const Pose& pose) {
+    if (m_model->setPose(pose)) return;
+    // The model kept its pose and says why; remember where the user wanted to go so that
+    // the failing chain can be shown against it.
+    m_highlight.failedTarget = pose;
+    update();
+}
+
+void RobotView::wheelEvent(QWheelEvent* event) {
+    const double notches = event->angleDelta().y() / 120.0 + event->angleDelta().x() / 120.0;
+    if (notches == 0.0) return;
+    if (event->modifiers() & Qt::ShiftModifier) {
+        const Pose pose = m_model->pose();
+        setPoseFromView(Pose{pose.x, pose.y, pose.phi + notches * kWheelRotation});
+    } else {
+        m_transform.zoomAt(event->position(), std::pow(kZoomStep, event->angleDelta().y() / 120.0));
+        m_userView = true;
+        update();
+    }
+    event->accept();
+}
+
+void RobotView::leaveEvent(QEvent* event) {
+    QWidget::leaveEvent(event);
+    if (m_highlight.hover != SceneHandle::None) {
+        m_highlight.hover = SceneHandle::None;
+        update();
+    }
+}
+
+bool RobotView::event(QEvent* event) {
+    if (event->type() == QEvent::NativeGesture) {
+        auto* gesture = static_cast<QNativeGestureEvent*>(event);
+        if (gesture->gestureType() == Qt::ZoomNativeGesture) {
+            m_transform.zoomAt(gesture->position(), 1.0 + gesture->value());
+            m_userView = true;
+            update();
+            return true;
+        }
+    }
+    if (event->type() == QEvent::Gesture) {
+        auto* gestures = static_cast<QGestureEvent*>(event);
+        if (auto* pinch = static_cast<QPinchGesture*>(gestures->gesture(Qt::PinchGesture))) {
+            if (pinch->changeFlags() & QPinchGesture::ScaleFactorChanged) {
+                m_transform.zoomAt(mapFromGlobal(pinch->centerPoint()), pinch->scaleFactor());
+                m_userView = true;
+                update();
+            }
+            return true;
+        }
+    }
+    return QWidget::event(event);
+}
+
+void RobotView::updateCursor() {
+    if (m_panning) {
+        setCursor(Qt::ClosedHandCursor);
+        return;
+    }
+    const SceneHandle h = m_highlight.active != SceneHandle::None ? m_highlight.active : m_highlight.hover;
+    switch (h) {
+    case SceneHandle::Point: setCursor(Qt::SizeAllCursor); break;
+    case SceneHandle::None: setCursor(Qt::ArrowCursor); break;
+    default: setCursor(Qt::PointingHandCursor); break;
+    }
+}
+
+}  // namespace rrr

@@ -1,0 +1,63 @@
+#pragma once
+//! The live robot view: draws the model and lets the user drag P, turn the platform and
+//! turn the cranks; zoom (wheel, pinch), pan and fit.
+
+#include "robot_scene.h"
+
+#include <QWidget>
+
+namespace rrr {
+
+class RobotView : public QWidget {
+    Q_OBJECT
+public:
+    explicit RobotView(RobotModel* model, QWidget* parent = nullptr);
+
+    RobotScene& scene() { return m_scene; }
+    const ViewTransform& transform() const { return m_transform; }
+    //! The pose a drag asked for that the model refused, if the refusal still stands.
+    const std::optional<Pose>& failedTarget() const { return m_highlight.failedTarget; }
+
+    //! Turns the platform by this much per wheel notch with Shift held [rad].
+    static constexpr double kWheelRotation = degToRad(2.0);
+
+    QSize sizeHint() const override { return {900, 700}; }
+    QSize minimumSizeHint() const override { return {200, 160}; }
+
+public slots:
+    void fitToRobot();
+    void zoomIn();
+    void zoomOut();
+    void setShowGhosts(bool on);
+    void setShowTrace(bool on);
+    void setShowWorkspace(bool on);
+    void setShowGrid(bool on);
+    void setShowLegend(bool on);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+    bool event(QEvent* event) override;
+
+private:
+    void dragTo(const QPointF& at);
+    void setPoseFromView(const Pose& pose);
+    void updateCursor();
+
+    RobotModel* m_model;
+    RobotScene m_scene;
+    ViewTransform m_transform;
+    SceneHighlight m_highlight;
+    bool m_userView = false;  // zoomed or panned by the user: keep it on resize
+    bool m_panning = false;
+    QPointF m_lastMouse;
+    Vec2 m_grabOffset = Vec2::Zero();  // P minus the world point grabbed [robot units]
+};
+
+}  // namespace rrr
