@@ -1,1 +1,5 @@
-# (filled by its module)
+# Position solvers against the VB6 search (bench/legacy), on the thesis robot.
+add_executable(bench_kinematics bench_kinematics.cpp)
+target_include_directories(bench_kinematics PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(bench_kinematics PRIVATE rrr::kinematics rrr_legacy benchmark::benchmark)
+rrr_target_warnings(bench_kinematics)
