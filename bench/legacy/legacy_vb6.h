@@ -39,7 +39,8 @@ struct InverseResult {
     bool found = false;                 //!< all three chains found an angle pair
     std::array<bool, 3> chainFound{};   //!< banderacc1..3
     //! θ1..θ6 [deg]: crank and link of chains 1, 2, 3, as the loop counters held them at the
-    //! accepted hit (the form displays Int() of these).
+    //! accepted hit (the form displays Int() of these). For a chain that failed: its last
+    //! geometric hit whose norm test failed, or 0.
     std::array<double, 6> angleDeg{};
     //! Platform points 3, 6, 9 the program computes from the pose (already truncated).
     std::array<std::array<double, 2>, 3> vertex{};
@@ -56,7 +57,8 @@ struct DirectResult {
     double x = 0.0, y = 0.0;  //!< Rpot, as truncated vectors sum it [units]
     double thetaDeg = 0.0;    //!< tethapot: the platform loop counter [deg]
     //! θ1..θ6 [deg]: the given cranks and the passive link angles found (the listing stores
-    //! the third link in a variable it calls tetha5).
+    //! the third link in a variable it calls tetha5). Pose and links are meaningful only
+    //! when found (otherwise the last rejected hit, or 0).
     std::array<double, 6> angleDeg{};
     std::int64_t evaluations = 0;  //!< innermost-loop iterations run
 };
