@@ -91,6 +91,8 @@ std::optional<QString> ImageExport::write(const QString& path, const RobotModel&
         svg.setFileName(path);
         svg.setSize(options.size);
         svg.setViewBox(QRect(QPoint(0, 0), options.size));
+        // 96 dpi is the CSS pixel: browsers and Inkscape then show the drawing at its size in px.
+        svg.setResolution(96);
         svg.setTitle(QString::fromStdString(model.robot().name()));
         svg.setDescription(defaultCaption(model));
         QPainter painter;

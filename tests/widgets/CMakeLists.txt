@@ -1,1 +1,18 @@
-# (filled by its module)
+# Widget tests: QtTest with real widgets and QTest mouse/keyboard events, offscreen.
+function(rrr_widget_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE rrr::widgets rrr::io Qt6::Svg Qt6::Test)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  rrr_target_warnings(${name})
+  add_test(NAME widgets.${name} COMMAND ${name})
+  set_tests_properties(widgets.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120 LABELS widgets)
+endfunction()
+
+rrr_widget_test(test_robot_model)
+rrr_widget_test(test_panels)
+rrr_widget_test(test_robot_view)
+rrr_widget_test(test_export)
+# The headless command line runs the real program.
+rrr_widget_test(test_studio_cli)
+target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
+add_dependencies(test_studio_cli rrr-studio)

@@ -1,0 +1,229 @@
+// The studio's model against the solver core: poses, working and assembly modes, refusals.
+
+#include "robot_model.h"
+
+#include "io/robot_file.h"
+#include "kinematics/inverse.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <random>
+
+using namespace rrr;
+
+namespace {
+
+double angleDiff(double a, double b) { return std::abs(wrapPi(a - b)); }
+
+}  // namespace
+
+class TestRobotModel : public QObject {
+    Q_OBJECT
+private slots:
+    void startsAtTheThesisHome();
+    void setPoseMatchesInverseSolver();
+    void unreachablePoseIsRefusedAndKept();
+    void invalidPoseIsRefused();
+    void workingModeSwitch();
+    void setCranksListsAssemblyModes();
+    void selectAssemblyMode();
+    void cranksWithoutAssemblyAreRefused();
+    void dragCrankTracksTheBranch();
+    void prototypeHomeIsScaled();
+    void machineCranks();
+    void randomPosesRoundTrip();
+};
+
+void TestRobotModel::startsAtTheThesisHome() {
+    RobotModel model;
+    QCOMPARE(QString::fromStdString(model.robot().name()), QStringLiteral("thesis"));
+    QCOMPARE(model.pose().x, 0.0);
+    QCOMPARE(model.pose().y, 1000.0);
+    QVERIFY(angleDiff(model.pose().phi, degToRad(150.0)) < 1e-12);
+    QCOMPARE(QString::fromStdString(model.workingMode().toString()), QStringLiteral("+++"));
+    // In "+++" the home pose is (to the thesis's rounding) its direct-form home cranks.
+    const Cranks home = RobotModel::homeCranks();
+    for (int i = 0; i < 3; ++i) QVERIFY2(angleDiff(model.cranks().theta[i], home.theta[i]) < degToRad(1.0), qPrintable(QString::number(i)));
+    QVERIFY(!model.issue());
+    QVERIFY(model.assemblyIndex() >= 0);
+}
+
+void TestRobotModel::setPoseMatchesInverseSolver() {
+    RobotModel model;
+    QSignalSpy changed(&model, &RobotModel::changed);
+    const Pose target{120.0, 950.0, degToRad(140.0)};
+    QVERIFY(model.setPose(target));
+    QCOMPARE(changed.count(), 1);
+    const IkModeResult r = solveInverse(model.robot(), target, model.workingMode());
+    QVERIFY(r.status == Status::Ok || r.status == Status::Degraded);
+    for (int i = 0; i < 3; ++i) {
+        QCOMPARE(model.configuration().angles.crank[i], r.solution.angles.crank[i]);
+        QCOMPARE(model.configuration().angles.link[i], r.solution.angles.link[i]);
+    }
+    QCOMPARE(model.trace().back().x(), 120.0);
+}
+
+void TestRobotModel::unreachablePoseIsRefusedAndKept() {
+    RobotModel model;
+    const Configuration before = model.configuration();
+    QSignalSpy changed(&model, &RobotModel::changed);
+    QSignalSpy issue(&model, &RobotModel::issueChanged);
+    // Far below the base: chains 2 and 3 cannot reach.
+    QVERIFY(!model.setPose(Pose{0.0, -2500.0, 0.0}));
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(issue.count(), 1);
+    QVERIFY(model.issue());
+    QVERIFY(model.issue()->chain >= 0);
+    QVERIFY2(model.issue()->text.contains(QStringLiteral("chain %1").arg(model.issue()->chain + 1)),
+             qPrintable(model.issue()->text));
+    QVERIFY(model.issue()->text.contains(QStringLiteral("too far")));
+    QCOMPARE(model.pose().x, before.pose.x);
+    QCOMPARE(model.pose().y, before.pose.y);
+    QCOMPARE(model.cranks().theta, before.angles.crank);
+    // The next success clears the refusal.
+    QVERIFY(model.setPose(Pose{0.0, 1000.0, degToRad(150.0)}));
+    QVERIFY(!model.issue());
+}
+
+void TestRobotModel::invalidPoseIsRefused() {
+    RobotModel model;
+    QVERIFY(!model.setPose(Pose{std::nan(""), 1000.0, 0.0}));
+    QVERIFY(model.issue());
+    QVERIFY(model.issue()->text.contains(QStringLiteral("not a number")));
+    QVERIFY(!model.setCranks(Cranks{{0.0, std::numeric_limits<double>::infinity(), 0.0}}));
+    QVERIFY(!model.dragCrank(0, std::nan("")));
+    QCOMPARE(model.pose().y, 1000.0);
+}
+
+void TestRobotModel::workingModeSwitch() {
+    RobotModel model;
+    for (const bool ok : model.reachableModes()) QVERIFY(ok);
+    const WorkingMode target = *WorkingMode::parse("+-+");
+    QVERIFY(model.setWorkingMode(target));
+    QCOMPARE(model.workingMode(), target);
+    const IkModeResult r = solveInverse(model.robot(), model.pose(), target);
+    for (int i = 0; i < 3; ++i) QCOMPARE(model.cranks().theta[i], r.solution.angles.crank[i]);
+    QCOMPARE(model.pose().y, 1000.0);
+    // Chain 2 changed elbow, chains 1 and 3 kept theirs.
+    QCOMPARE(workingModeOf(model.configuration().angles), target);
+}
+
+void TestRobotModel::setCranksListsAssemblyModes() {
+    RobotModel model;
+    const Cranks home = RobotModel::homeCranks();
+    QVERIFY(model.setCranks(home));
+    const FkResult fk = solveForward(model.robot(), home);
+    QVERIFY(!fk.solutions.empty());
+    QCOMPARE(static_cast<int>(model.assemblyModes().size()), fk.solutions.size());
+    QVERIFY(model.assemblyIndex() >= 0);
+    // The chosen assembly is the one nearest the previous pose (the thesis home).
+    const Pose p = model.pose();
+    QVERIFY(std::hypot(p.x - 0.0, p.y - 1000.0) < 30.0);
+    // Round trip: the inverse solver in the reported mode gives back the cranks.
+    const IkModeResult back = solveInverse(model.robot(), p, model.workingMode());
+    for (int i = 0; i < 3; ++i) QVERIFY(angleDiff(back.solution.angles.crank[i], home.theta[i]) < 1e-7);
+}
+
+void TestRobotModel::selectAssemblyMode() {
+    RobotModel model;
+    QVERIFY(model.setCranks(RobotModel::homeCranks()));
+    const std::vector<FkSolution> modes = model.assemblyModes();
+    QVERIFY2(modes.size() >= 2, "the thesis home cranks have several assembly modes");
+    for (int i = 0; i < static_cast<int>(modes.size()); ++i) {
+        QVERIFY(model.selectAssemblyMode(i));
+        QCOMPARE(model.assemblyIndex(), i);
+        QCOMPARE(model.pose().x, modes[i].pose.x);
+        QCOMPARE(model.pose().phi, modes[i].pose.phi);
+        QCOMPARE(model.workingMode(), modes[i].mode);
+        QCOMPARE(model.cranks().theta, RobotModel::homeCranks().theta);
+    }
+    QVERIFY(!model.selectAssemblyMode(static_cast<int>(modes.size())));
+    QVERIFY(model.issue());
+}
+
+void TestRobotModel::cranksWithoutAssemblyAreRefused() {
+    RobotModel model;
+    const Configuration before = model.configuration();
+    // All three cranks pointing away from the centre: the elbows are too far apart.
+    QVERIFY(!model.setCranks(Cranks{{degToRad(270.0), degToRad(30.0), degToRad(150.0)}}));
+    QVERIFY(model.issue());
+    QVERIFY2(model.issue()->text.contains(QStringLiteral("No solution was found")), qPrintable(model.issue()->text));
+    QCOMPARE(model.pose().x, before.pose.x);
+    QCOMPARE(model.cranks().theta, before.angles.crank);
+}
+
+void TestRobotModel::dragCrankTracksTheBranch() {
+    RobotModel model;
+    const int index = model.assemblyIndex();
+    QVERIFY(index >= 0);
+    const double start = model.cranks().theta[0];
+    // Several small steps, as a mouse drag produces.
+    for (int k = 1; k <= 5; ++k) {
+        QVERIFY2(model.dragCrank(0, start + degToRad(1.0 * k)), model.issue() ? qPrintable(model.issue()->text) : "");
+    }
+    QVERIFY(angleDiff(model.cranks().theta[0], start + degToRad(5.0)) < 1e-9);
+    // The configuration closes: the inverse of the new pose in its mode gives these cranks.
+    const IkModeResult back = solveInverse(model.robot(), model.pose(), model.workingMode());
+    for (int i = 0; i < 3; ++i) QVERIFY(angleDiff(back.solution.angles.crank[i], model.cranks().theta[i]) < 1e-6);
+    // One big jump is split up internally and still lands.
+    QVERIFY(model.dragCrank(0, start - degToRad(10.0)));
+    QVERIFY(angleDiff(model.cranks().theta[0], start - degToRad(10.0)) < 1e-9);
+}
+
+void TestRobotModel::prototypeHomeIsScaled() {
+    RobotModel model;
+    QSignalSpy robotChanged(&model, &RobotModel::robotChanged);
+    QVERIFY(model.setRobot(presetRobot("prototype")));
+    QCOMPARE(robotChanged.count(), 1);
+    QCOMPARE(QString::fromStdString(model.robot().units()), QStringLiteral("mm"));
+    QVERIFY(std::abs(model.pose().y - 250.0) < 1e-9);
+    QVERIFY(angleDiff(model.pose().phi, degToRad(150.0)) < 1e-12);
+    QCOMPARE(model.trace().size(), std::size_t{1});
+}
+
+void TestRobotModel::machineCranks() {
+    RobotModel model;
+    QSignalSpy spy(&model, &RobotModel::machineCranksChanged);
+    QVERIFY(!model.machineConfiguration());
+    Cranks c = model.cranks();
+    c.theta[1] += degToRad(3.0);
+    model.setMachineCranks(c);
+    QCOMPARE(spy.count(), 1);
+    const auto machine = model.machineConfiguration();
+    QVERIFY(machine);
+    QVERIFY(angleDiff(machine->angles.crank[1], c.theta[1]) < 1e-9);
+    // The nearest assembly: close to the model pose.
+    QVERIFY(std::hypot(machine->pose.x - model.pose().x, machine->pose.y - model.pose().y) < 200.0);
+    model.setMachineCranks(std::nullopt);
+    QVERIFY(!model.machineConfiguration());
+}
+
+void TestRobotModel::randomPosesRoundTrip() {
+    RobotModel model;
+    std::mt19937 rng(20040);
+    std::uniform_real_distribution<double> x(-600.0, 600.0), y(300.0, 1500.0), phi(-kPi, kPi);
+    int reached = 0;
+    for (int k = 0; k < 200; ++k) {
+        const Pose target{x(rng), y(rng), phi(rng)};
+        const Configuration before = model.configuration();
+        const WorkingMode mode = model.workingMode();
+        const bool ok = model.setPose(target);
+        const IkModeResult r = solveInverse(model.robot(), target, mode);
+        QCOMPARE(ok, r.status == Status::Ok || r.status == Status::Degraded);
+        if (!ok) {
+            QCOMPARE(model.configuration().angles.crank, before.angles.crank);
+            QVERIFY(model.issue());
+            continue;
+        }
+        ++reached;
+        QCOMPARE(model.workingMode(), mode);
+        // The direct solver lists the configuration among the assembly modes.
+        const FkSolution& listed = model.assemblyModes()[model.assemblyIndex()];
+        QVERIFY(std::hypot(listed.pose.x - target.x, listed.pose.y - target.y) < 1e-6 * model.robot().size());
+    }
+    QVERIFY2(reached > 20, "enough random poses are reachable to mean something");
+}
+
+QTEST_MAIN(TestRobotModel)
+#include "test_robot_model.moc"

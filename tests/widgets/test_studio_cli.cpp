@@ -1,0 +1,134 @@
+// The headless command line of the real rrr-studio program.
+
+#include <QImage>
+#include <QProcess>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString err;
+};
+
+// Runs rrr-studio with its own empty settings, offscreen.
+Run studio(const QStringList& args, const QTemporaryDir& home) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("HOME"), home.path());
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
+    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
+    env.remove(QStringLiteral("LANGUAGE"));
+    env.remove(QStringLiteral("LC_ALL"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(RRR_STUDIO_EXE), args);
+    if (!p.waitForFinished(30000)) {
+        p.kill();
+        p.waitForFinished();
+        return {};
+    }
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError())};
+}
+
+}  // namespace
+
+class TestStudioCli : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QVERIFY(m_home.isValid()); }
+    void pngScreenshotOfAPose();
+    void svgScreenshotOfCranks();
+    void prototypeWithMode();
+    void unreachablePoseFails();
+    void spanishMessage();
+    void badArguments_data();
+    void badArguments();
+
+private:
+    QTemporaryDir m_home;
+};
+
+void TestStudioCli::pngScreenshotOfAPose() {
+    const QString out = m_home.filePath(QStringLiteral("pose.png"));
+    const Run r = studio({"--robot", "thesis", "--pose", "0,1000,150", "--screenshot", out, "--size", "640x480"}, m_home);
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QImage image(out);
+    QCOMPARE(image.size(), QSize(640, 480));
+    // Not blank: the robot's blue cranks are in it.
+    int blue = 0;
+    for (int y = 0; y < image.height(); y += 2) {
+        for (int x = 0; x < image.width(); x += 2) {
+            const QColor c = image.pixelColor(x, y);
+            blue += c.blue() > 180 && c.red() < 80 && c.green() < 120;
+        }
+    }
+    QVERIFY2(blue > 100, qPrintable(QString::number(blue)));
+}
+
+void TestStudioCli::svgScreenshotOfCranks() {
+    const QString out = m_home.filePath(QStringLiteral("cranks.svg"));
+    const Run r = studio({"--cranks", "9,115,235", "--screenshot", out}, m_home);
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QSvgRenderer svg(out);
+    QVERIFY(svg.isValid());
+    QCOMPARE(svg.viewBox(), QRect(0, 0, 1600, 1000));
+}
+
+void TestStudioCli::prototypeWithMode() {
+    const QString out = m_home.filePath(QStringLiteral("proto.png"));
+    const Run r = studio({"--robot=prototype", "--pose=0,250,150", "--mode=+-+", "--screenshot=" + out, "--size=320x200"},
+                         m_home);
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QCOMPARE(QImage(out).size(), QSize(320, 200));
+}
+
+void TestStudioCli::unreachablePoseFails() {
+    const QString out = m_home.filePath(QStringLiteral("never.png"));
+    const Run r = studio({"--pose", "0,-3000,0", "--screenshot", out}, m_home);
+    QVERIFY(r.code != 0);
+    QVERIFY2(r.err.contains(QStringLiteral("no solution")) && r.err.contains(QStringLiteral("chain")), qPrintable(r.err));
+    QVERIFY(!QFile::exists(out));
+}
+
+void TestStudioCli::spanishMessage() {
+    const Run r = studio({"--lang", "es", "--pose", "0,-3000,0", "--screenshot", m_home.filePath("x.png")}, m_home);
+    QVERIFY(r.code != 0);
+    QVERIFY2(r.err.contains(QStringLiteral("El sistema no tuvo solución")), qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("cadena")), qPrintable(r.err));
+}
+
+void TestStudioCli::badArguments_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("mentions");
+    const QString png = m_home.filePath(QStringLiteral("bad.png"));
+    QTest::newRow("pose text") << QStringList{"--pose", "a,b,c", "--screenshot", png} << "--pose";
+    QTest::newRow("pose count") << QStringList{"--pose", "1,2", "--screenshot", png} << "--pose";
+    QTest::newRow("pose nan") << QStringList{"--pose", "nan,1000,0", "--screenshot", png} << "--pose";
+    QTest::newRow("cranks") << QStringList{"--cranks", "9,115", "--screenshot", png} << "--cranks";
+    QTest::newRow("both") << QStringList{"--pose", "0,1000,150", "--cranks", "9,115,235", "--screenshot", png}
+                          << "--pose";
+    QTest::newRow("size") << QStringList{"--screenshot", png, "--size", "10x10"} << "--size";
+    QTest::newRow("size text") << QStringList{"--screenshot", png, "--size", "big"} << "--size";
+    QTest::newRow("format") << QStringList{"--screenshot", m_home.filePath("bad.jpg")} << ".png";
+    QTest::newRow("robot") << QStringList{"--robot", "nosuch", "--screenshot", png} << "nosuch";
+    QTest::newRow("robot file") << QStringList{"--robot", "/nonexistent/r.json", "--screenshot", png} << "r.json";
+    QTest::newRow("mode") << QStringList{"--mode", "+x+", "--screenshot", png} << "--mode";
+    QTest::newRow("lang") << QStringList{"--lang", "fr", "--screenshot", png} << "--lang";
+    QTest::newRow("unknown") << QStringList{"--frobnicate", "--screenshot", png} << "--frobnicate";
+    QTest::newRow("missing value") << QStringList{"--screenshot", png, "--pose"} << "--pose";
+}
+
+void TestStudioCli::badArguments() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, mentions);
+    const Run r = studio(args, m_home);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(mentions), qPrintable(r.err));
+    QVERIFY(!QFile::exists(m_home.filePath(QStringLiteral("bad.png"))));
+}
+
+QTEST_GUILESS_MAIN(TestStudioCli)
+#include "test_studio_cli.moc"
