@@ -5,7 +5,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
-#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -56,22 +55,18 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
     layout->addLayout(buttons);
 
     auto* output = new QGroupBox(tr("Joint angles"), this);
-    auto* grid = new QGridLayout(output);
-    grid->addWidget(new QLabel(tr("Crank"), output), 0, 1, Qt::AlignRight);
-    grid->addWidget(new QLabel(tr("Passive link"), output), 0, 2, Qt::AlignRight);
-    for (int chain = 0; chain < 3; ++chain) {
-        grid->addWidget(new QLabel(tr("Chain %1").arg(chain + 1), output), chain + 1, 0);
-        for (int kind = 0; kind < 2; ++kind) {
-            const int k = 2 * chain + kind;
-            auto* label = panel::valueLabel(output, QStringLiteral("theta%1").arg(k + 1));
-            label->setToolTip(kind == 0 ? tr("θ%1: crank E%1, driven by motor M%2").arg(k + 1).arg(chain + 1)
-                                        : tr("θ%1: passive link E%1").arg(k + 1));
-            m_angles[k] = label;
-            auto* cell = new QHBoxLayout;
-            cell->addWidget(new QLabel(QStringLiteral("θ%1").arg(k + 1), output));
-            cell->addWidget(label, 1);
-            grid->addLayout(cell, chain + 1, kind + 1);
-        }
+    auto* angles = new QFormLayout(output);
+    // θ1…θ6 in the thesis's order: crank then passive link of each chain.
+    for (int k = 0; k < 6; ++k) {
+        const int chain = k / 2;
+        const bool crank = k % 2 == 0;
+        auto* label = panel::valueLabel(output, QStringLiteral("theta%1").arg(k + 1));
+        label->setToolTip(crank ? tr("θ%1: crank E%1, driven by motor M%2").arg(k + 1).arg(chain + 1)
+                                : tr("θ%1: passive link E%1").arg(k + 1));
+        m_angles[k] = label;
+        angles->addRow(crank ? tr("θ%1  crank, chain %2").arg(k + 1).arg(chain + 1)
+                             : tr("θ%1  passive link, chain %2").arg(k + 1).arg(chain + 1),
+                       label);
     }
     layout->addWidget(output);
     m_message = panel::messageLabel(this, QStringLiteral("message"));

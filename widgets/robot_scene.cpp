@@ -245,9 +245,12 @@ void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const
         const double sx = px(t, Vec2(x, 0)).x();
         p.drawText(QPointF(sx + pad, vp.bottom() - pad), formatLength(x, step));
     }
+    // y labels on the right edge, clear of the legend in the top-left corner.
+    const QFontMetricsF labels(font);
     for (double y = std::ceil(a.y() / step) * step; y <= b.y(); y += step) {
         const double sy = px(t, Vec2(0, y)).y();
-        p.drawText(QPointF(vp.left() + pad, sy - pad), formatLength(y, step));
+        const QString text = formatLength(y, step);
+        p.drawText(QPointF(vp.right() - pad - labels.horizontalAdvance(text), sy - pad), text);
     }
 
     // Scale bar, bottom right: one grid step with the robot's units.

@@ -1,329 +1,325 @@
-<?xml version="1.0" encoding="utf-8"?>
+<?xml version='1.0' encoding='utf-8'?>
 <!DOCTYPE TS>
-<TS version="2.1" language="en_US">
+<TS version="2.1" language="en">
 <context>
     <name>main</name>
     <message>
         <source>cannot use the robot “%1”: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>cannot use the robot “%1”: %2</translation>
     </message>
 </context>
 <context>
     <name>rrr::DirectPanel</name>
     <message>
         <source>Crank angles</source>
-        <translation type="unfinished"></translation>
+        <translation>Crank angles</translation>
     </message>
     <message>
         <source>Crank E%1 of chain %2, turned by motor M%2</source>
-        <translation type="unfinished"></translation>
+        <translation>Crank E%1 of chain %2, turned by motor M%2</translation>
     </message>
     <message>
         <source>Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>Apply</translation>
     </message>
     <message>
         <source>Home</source>
-        <translation type="unfinished"></translation>
+        <translation>Home</translation>
     </message>
     <message>
-        <source>The thesis&apos;s start cranks: 9°, 115°, 235°</source>
-        <translation type="unfinished"></translation>
+        <source>The thesis's start cranks: 9°, 115°, 235°</source>
+        <translation>The thesis's start cranks: 9°, 115°, 235°</translation>
     </message>
     <message>
         <source>Live</source>
-        <translation type="unfinished"></translation>
+        <translation>Live</translation>
     </message>
     <message>
         <source>Solve as soon as a value changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Solve as soon as a value changes</translation>
     </message>
     <message>
         <source>Platform and passive links</source>
-        <translation type="unfinished"></translation>
+        <translation>Platform and passive links</translation>
     </message>
     <message>
         <source>X_pot</source>
-        <translation type="unfinished"></translation>
+        <translation>X_pot</translation>
     </message>
     <message>
         <source>Y_pot</source>
-        <translation type="unfinished"></translation>
+        <translation>Y_pot</translation>
     </message>
     <message>
         <source>θ_pot</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_pot</translation>
     </message>
     <message>
         <source>θ%1: passive link E%1 of chain %2</source>
-        <translation type="unfinished"></translation>
+        <translation>θ%1: passive link E%1 of chain %2</translation>
     </message>
     <message>
         <source>Assembly modes</source>
-        <translation type="unfinished"></translation>
+        <translation>Assembly modes</translation>
     </message>
     <message>
         <source>Every platform pose that closes with these cranks; pick one to draw it</source>
-        <translation type="unfinished"></translation>
+        <translation>Every platform pose that closes with these cranks; pick one to draw it</translation>
     </message>
     <message>
         <source>%1.  X %2  Y %3  θ_pot %4  (%5)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1.  X %2  Y %3  θ_pot %4  (%5)</translation>
     </message>
     <message>
         <source>near a singularity</source>
-        <translation type="unfinished"></translation>
+        <translation>near a singularity</translation>
     </message>
 </context>
 <context>
     <name>rrr::ExportDialog</name>
     <message>
         <source>Export image</source>
-        <translation type="unfinished"></translation>
+        <translation>Export image</translation>
     </message>
     <message>
         <source> px</source>
-        <translation type="unfinished"></translation>
+        <translation> px</translation>
     </message>
     <message>
         <source>Width</source>
-        <translation type="unfinished"></translation>
+        <translation>Width</translation>
     </message>
     <message>
         <source>Height</source>
-        <translation type="unfinished"></translation>
+        <translation>Height</translation>
     </message>
     <message>
         <source>%1× (PNG only)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1× (PNG only)</translation>
     </message>
     <message>
         <source>Scale</source>
-        <translation type="unfinished"></translation>
+        <translation>Scale</translation>
     </message>
     <message>
         <source>Caption with robot, pose and angles</source>
-        <translation type="unfinished"></translation>
+        <translation>Caption with robot, pose and angles</translation>
     </message>
     <message>
         <source>Leave empty for the default caption</source>
-        <translation type="unfinished"></translation>
+        <translation>Leave empty for the default caption</translation>
     </message>
     <message>
         <source>Caption text</source>
-        <translation type="unfinished"></translation>
+        <translation>Caption text</translation>
     </message>
 </context>
 <context>
     <name>rrr::ImageExport</name>
     <message>
         <source>%1 · P = (%2, %3) %4 · θ_pot = %5 · mode %6 · %7</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 · P = (%2, %3) %4 · θ_pot = %5 · mode %6 · %7</translation>
     </message>
     <message>
         <source>The image size %1×%2 is outside %3…%4 pixels.</source>
-        <translation type="unfinished"></translation>
+        <translation>The image size %1×%2 is outside %3…%4 pixels.</translation>
     </message>
     <message>
         <source>The scale %1 is outside 0.25…8.</source>
-        <translation type="unfinished"></translation>
+        <translation>The scale %1 is outside 0.25…8.</translation>
     </message>
     <message>
         <source>Cannot write “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cannot write “%1”.</translation>
     </message>
     <message>
         <source>The image would be too large (%1 pixels).</source>
-        <translation type="unfinished"></translation>
+        <translation>The image would be too large (%1 pixels).</translation>
     </message>
     <message>
         <source>“%1” is neither a .png nor a .svg file.</source>
-        <translation type="unfinished"></translation>
+        <translation>“%1” is neither a .png nor a .svg file.</translation>
     </message>
 </context>
 <context>
     <name>rrr::InversePanel</name>
     <message>
         <source>Platform pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Platform pose</translation>
     </message>
     <message>
         <source>X of the operation point P</source>
-        <translation type="unfinished"></translation>
+        <translation>X of the operation point P</translation>
     </message>
     <message>
         <source>Y of the operation point P</source>
-        <translation type="unfinished"></translation>
+        <translation>Y of the operation point P</translation>
     </message>
     <message>
         <source>Platform angle: direction from platform point 3 to P, from +x, counter-clockwise</source>
-        <translation type="unfinished"></translation>
+        <translation>Platform angle: direction from platform point 3 to P, from +x, counter-clockwise</translation>
     </message>
     <message>
         <source>X_pot</source>
-        <translation type="unfinished"></translation>
+        <translation>X_pot</translation>
     </message>
     <message>
         <source>Y_pot</source>
-        <translation type="unfinished"></translation>
+        <translation>Y_pot</translation>
     </message>
     <message>
         <source>θ_pot</source>
-        <translation type="unfinished"></translation>
+        <translation>θ_pot</translation>
     </message>
     <message>
         <source>Elbow sign of chains 1, 2, 3: + when crank × link points out of the screen</source>
-        <translation type="unfinished"></translation>
+        <translation>Elbow sign of chains 1, 2, 3: + when crank × link points out of the screen</translation>
     </message>
     <message>
         <source>Working mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Working mode</translation>
     </message>
     <message>
         <source>Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>Apply</translation>
     </message>
     <message>
         <source>Home</source>
-        <translation type="unfinished"></translation>
+        <translation>Home</translation>
     </message>
     <message>
-        <source>The thesis&apos;s start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</source>
-        <translation type="unfinished"></translation>
+        <source>The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</source>
+        <translation>The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</translation>
     </message>
     <message>
         <source>Live</source>
-        <translation type="unfinished"></translation>
+        <translation>Live</translation>
     </message>
     <message>
         <source>Solve as soon as a value changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Solve as soon as a value changes</translation>
     </message>
     <message>
         <source>Joint angles</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Crank</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Passive link</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Chain %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Joint angles</translation>
     </message>
     <message>
         <source>θ%1: crank E%1, driven by motor M%2</source>
-        <translation type="unfinished"></translation>
+        <translation>θ%1: crank E%1, driven by motor M%2</translation>
     </message>
     <message>
         <source>θ%1: passive link E%1</source>
-        <translation type="unfinished"></translation>
+        <translation>θ%1: passive link E%1</translation>
+    </message>
+    <message>
+        <source>θ%1  crank, chain %2</source>
+        <translation>θ%1  crank, chain %2</translation>
+    </message>
+    <message>
+        <source>θ%1  passive link, chain %2</source>
+        <translation>θ%1  passive link, chain %2</translation>
     </message>
 </context>
 <context>
     <name>rrr::RobotModel</name>
     <message>
         <source>The robot “%1” cannot be assembled at its home pose.</source>
-        <translation type="unfinished"></translation>
+        <translation>The robot “%1” cannot be assembled at its home pose.</translation>
     </message>
     <message>
         <source>The pose is not a number.</source>
-        <translation type="unfinished"></translation>
+        <translation>The pose is not a number.</translation>
     </message>
     <message>
         <source>The system had no solution: the pose is not valid.</source>
-        <translation type="unfinished"></translation>
+        <translation>The system had no solution: the pose is not valid.</translation>
     </message>
     <message>
         <source>Working mode %1 cannot reach the current pose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Working mode %1 cannot reach the current pose.</translation>
     </message>
     <message>
         <source>The crank angles are not numbers.</source>
-        <translation type="unfinished"></translation>
+        <translation>The crank angles are not numbers.</translation>
     </message>
     <message>
         <source>No solution was found: these cranks leave the platform free to move.</source>
-        <translation type="unfinished"></translation>
+        <translation>No solution was found: these cranks leave the platform free to move.</translation>
     </message>
     <message>
         <source>No solution was found: no assembly mode closes with these cranks.</source>
-        <translation type="unfinished"></translation>
+        <translation>No solution was found: no assembly mode closes with these cranks.</translation>
     </message>
     <message>
         <source>The crank angle is not a number.</source>
-        <translation type="unfinished"></translation>
+        <translation>The crank angle is not a number.</translation>
     </message>
     <message>
         <source>Chain %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Chain %1</translation>
     </message>
     <message>
         <source>%1: turning further would cross a type-II singularity (change of assembly mode).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: turning further would cross a type-II singularity (change of assembly mode).</translation>
     </message>
     <message>
         <source>%1: the crank cannot turn there, no assembly mode is near the current one.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: the crank cannot turn there, no assembly mode is near the current one.</translation>
     </message>
     <message>
         <source>There is no assembly mode %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>There is no assembly mode %1.</translation>
     </message>
     <message>
         <source>The system had no solution.</source>
-        <translation type="unfinished"></translation>
+        <translation>The system had no solution.</translation>
     </message>
     <message>
         <source>chain %1 is %2 %3 too far from its platform joint</source>
-        <translation type="unfinished"></translation>
+        <translation>chain %1 is %2 %3 too far from its platform joint</translation>
     </message>
     <message>
         <source>chain %1 is %2 %3 too close to its platform joint</source>
-        <translation type="unfinished"></translation>
+        <translation>chain %1 is %2 %3 too close to its platform joint</translation>
     </message>
     <message>
         <source>The system had no solution: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>The system had no solution: %1.</translation>
     </message>
 </context>
 <context>
     <name>rrr::RobotScene</name>
     <message>
         <source>Crank (θ1, θ3, θ5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Crank (θ1, θ3, θ5)</translation>
     </message>
     <message>
         <source>Passive link (θ2, θ4, θ6)</source>
-        <translation type="unfinished"></translation>
+        <translation>Passive link (θ2, θ4, θ6)</translation>
     </message>
     <message>
         <source>Platform</source>
-        <translation type="unfinished"></translation>
+        <translation>Platform</translation>
     </message>
     <message>
         <source>P and platform axis φ</source>
-        <translation type="unfinished"></translation>
+        <translation>P and platform axis φ</translation>
     </message>
     <message>
         <source>Other assembly modes</source>
-        <translation type="unfinished"></translation>
+        <translation>Other assembly modes</translation>
     </message>
     <message>
         <source>Machine position</source>
-        <translation type="unfinished"></translation>
+        <translation>Machine position</translation>
     </message>
     <message>
         <source>Workspace at this φ</source>
-        <translation type="unfinished"></translation>
+        <translation>Workspace at this φ</translation>
     </message>
     <message>
         <source>Trace of P</source>
-        <translation type="unfinished"></translation>
+        <translation>Trace of P</translation>
     </message>
 </context>
 <context>
@@ -331,223 +327,225 @@
     <message>
         <source>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank.
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
-        <translation type="unfinished"></translation>
+        <translation>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank.
+Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translation>
     </message>
 </context>
 <context>
     <name>rrr::studio::MainWindow</name>
     <message>
         <source>RRR Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>RRR Studio</translation>
     </message>
     <message>
         <source>Inverse</source>
-        <translation type="unfinished"></translation>
+        <translation>Inverse</translation>
     </message>
     <message>
         <source>Direct</source>
-        <translation type="unfinished"></translation>
+        <translation>Direct</translation>
     </message>
     <message>
         <source>Machine</source>
-        <translation type="unfinished"></translation>
+        <translation>Machine</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;File</translation>
     </message>
     <message>
         <source>&amp;Open robot…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Open robot…</translation>
     </message>
     <message>
         <source>Robot &amp;preset</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot &amp;preset</translation>
     </message>
     <message>
         <source>&amp;Export image…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Export image…</translation>
     </message>
     <message>
         <source>Ctrl+E</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+E</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quit</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Edit</translation>
     </message>
     <message>
         <source>&amp;Copy image</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Copy image</translation>
     </message>
     <message>
         <source>Ctrl+Shift+C</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+Shift+C</translation>
     </message>
     <message>
         <source>&amp;Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Robot</translation>
     </message>
     <message>
         <source>&amp;Home pose</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Home pose</translation>
     </message>
     <message>
         <source>Ctrl+H</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+H</translation>
     </message>
     <message>
         <source>Home &amp;cranks</source>
-        <translation type="unfinished"></translation>
+        <translation>Home &amp;cranks</translation>
     </message>
     <message>
         <source>Ctrl+Shift+H</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+Shift+H</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;View</translation>
     </message>
     <message>
         <source>&amp;Fit to robot</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fit to robot</translation>
     </message>
     <message>
         <source>Ctrl+0</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+0</translation>
     </message>
     <message>
         <source>Zoom &amp;in</source>
-        <translation type="unfinished"></translation>
+        <translation>Zoom &amp;in</translation>
     </message>
     <message>
         <source>Zoom &amp;out</source>
-        <translation type="unfinished"></translation>
+        <translation>Zoom &amp;out</translation>
     </message>
     <message>
         <source>&amp;Other assembly modes</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Other assembly modes</translation>
     </message>
     <message>
         <source>Ctrl+G</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+G</translation>
     </message>
     <message>
         <source>&amp;Trace of P</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Trace of P</translation>
     </message>
     <message>
         <source>Ctrl+T</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+T</translation>
     </message>
     <message>
         <source>&amp;Workspace at this φ</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Workspace at this φ</translation>
     </message>
     <message>
         <source>Ctrl+W</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+W</translation>
     </message>
     <message>
         <source>&amp;Grid</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Grid</translation>
     </message>
     <message>
         <source>&amp;Legend</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Legend</translation>
     </message>
     <message>
         <source>&amp;Clear trace</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Clear trace</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Language</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Help</translation>
     </message>
     <message>
         <source>&amp;About RRR Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;About RRR Studio</translation>
     </message>
     <message>
         <source>Main</source>
-        <translation type="unfinished"></translation>
+        <translation>Main</translation>
     </message>
     <message>
         <source> Robot: </source>
-        <translation type="unfinished"></translation>
+        <translation> Robot: </translation>
     </message>
     <message>
         <source>Robot preset</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot preset</translation>
     </message>
     <message>
         <source>Open robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Open robot</translation>
     </message>
     <message>
         <source>The robot cannot be assembled.</source>
-        <translation type="unfinished"></translation>
+        <translation>The robot cannot be assembled.</translation>
     </message>
     <message>
         <source>Cannot open the robot “%1”:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Cannot open the robot “%1”:
+%2</translation>
     </message>
     <message>
         <source>Robot files (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot files (*.json);;All files (*)</translation>
     </message>
     <message>
         <source>Export image</source>
-        <translation type="unfinished"></translation>
+        <translation>Export image</translation>
     </message>
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG image (*.png);;SVG drawing (*.svg)</translation>
     </message>
     <message>
         <source>Exported %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Exported %1</translation>
     </message>
     <message>
         <source>Image copied to the clipboard</source>
-        <translation type="unfinished"></translation>
+        <translation>Image copied to the clipboard</translation>
     </message>
     <message>
         <source>About RRR Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>About RRR Studio</translation>
     </message>
     <message>
         <source>&lt;h3&gt;RRR Studio&lt;/h3&gt;&lt;p&gt;Kinematics of the planar 3-RRR parallel robot: inverse and direct position problems, working and assembly modes, singularities and workspace.&lt;/p&gt;&lt;p&gt;After the 2004 UNAM thesis “Análisis cinemático de un robot paralelo planar de tres grados de libertad tipo RRR”.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;RRR Studio&lt;/h3&gt;&lt;p&gt;Kinematics of the planar 3-RRR parallel robot: inverse and direct position problems, working and assembly modes, singularities and workspace.&lt;/p&gt;&lt;p&gt;After the 2004 UNAM thesis “Análisis cinemático de un robot paralelo planar de tres grados de libertad tipo RRR”.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>P = (%1, %2) %3   θ_pot = %4°</source>
-        <translation type="unfinished"></translation>
+        <translation>P = (%1, %2) %3   θ_pot = %4°</translation>
     </message>
     <message>
         <source>Working mode %1   Assembly %2/%3</source>
-        <translation type="unfinished"></translation>
+        <translation>Working mode %1   Assembly %2/%3</translation>
     </message>
     <message>
         <source>Singularity closeness: type I %1, type II %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Singularity closeness: type I %1, type II %2</translation>
     </message>
     <message>
         <source> — near a type-I singularity (chain %1)</source>
-        <translation type="unfinished"></translation>
+        <translation> — near a type-I singularity (chain %1)</translation>
     </message>
     <message>
         <source> — near a type-II singularity</source>
-        <translation type="unfinished"></translation>
+        <translation> — near a type-II singularity</translation>
     </message>
 </context>
 <context>
@@ -563,51 +561,60 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
   --size WxH      size of the screenshot in pixels (default 1600x1000)
   --lang L        language of the interface: en or es
 </source>
-        <translation type="unfinished"></translation>
+        <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+  --robot R       preset (thesis, prototype) or robot file (.json)
+  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
+  --cranks T1,T3,T5  crank angles in degrees (direct solve)
+  --mode M        working mode for --pose, e.g. +-+
+  --screenshot F  render the robot view to F without showing a window, then exit
+  --size WxH      size of the screenshot in pixels (default 1600x1000)
+  --lang L        language of the interface: en or es
+</translation>
     </message>
     <message>
         <source>%1 needs a value.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 needs a value.</translation>
     </message>
     <message>
         <source>Unknown argument “%1”.</source>
-        <translation type="unfinished"></translation>
+        <translation>Unknown argument “%1”.</translation>
     </message>
     <message>
         <source>--robot needs a preset name or a file.</source>
-        <translation type="unfinished"></translation>
+        <translation>--robot needs a preset name or a file.</translation>
     </message>
     <message>
         <source>--pose “%1”: expected three numbers X,Y,PHI (PHI in degrees).</source>
-        <translation type="unfinished"></translation>
+        <translation>--pose “%1”: expected three numbers X,Y,PHI (PHI in degrees).</translation>
     </message>
     <message>
         <source>--cranks “%1”: expected three angles T1,T3,T5 in degrees.</source>
-        <translation type="unfinished"></translation>
+        <translation>--cranks “%1”: expected three angles T1,T3,T5 in degrees.</translation>
     </message>
     <message>
         <source>--mode “%1”: expected three signs such as +-+.</source>
-        <translation type="unfinished"></translation>
+        <translation>--mode “%1”: expected three signs such as +-+.</translation>
     </message>
     <message>
         <source>--screenshot “%1”: the file must end in .png or .svg.</source>
-        <translation type="unfinished"></translation>
+        <translation>--screenshot “%1”: the file must end in .png or .svg.</translation>
     </message>
     <message>
         <source>--size “%1”: expected WIDTHxHEIGHT in pixels, each 16…16384.</source>
-        <translation type="unfinished"></translation>
+        <translation>--size “%1”: expected WIDTHxHEIGHT in pixels, each 16…16384.</translation>
     </message>
     <message>
         <source>--lang “%1”: expected en or es.</source>
-        <translation type="unfinished"></translation>
+        <translation>--lang “%1”: expected en or es.</translation>
     </message>
     <message>
         <source>Give either --pose or --cranks, not both.</source>
-        <translation type="unfinished"></translation>
+        <translation>Give either --pose or --cranks, not both.</translation>
     </message>
     <message>
         <source>--mode applies to --pose; the cranks fix the working mode themselves.</source>
-        <translation type="unfinished"></translation>
+        <translation>--mode applies to --pose; the cranks fix the working mode themselves.</translation>
     </message>
 </context>
 </TS>
