@@ -17,6 +17,12 @@ target_compile_features(rrr_widgets PUBLIC cxx_std_20)
 set_target_properties(rrr_widgets PROPERTIES AUTOMOC ON)
 rrr_target_warnings(rrr_widgets)
 
+# Toolbar and window icons, :/icons/<name>.svg.
+set(_icons rrr-studio open export home fit ghosts trace workspace)
+list(TRANSFORM _icons PREPEND ${PROJECT_SOURCE_DIR}/resources/icons/)
+list(TRANSFORM _icons APPEND .svg)
+qt_add_resources(rrr_widgets icons PREFIX /icons BASE ${PROJECT_SOURCE_DIR}/resources/icons FILES ${_icons})
+
 # The machine (jog) panel over the drive module.
 file(GLOB _jog_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jog_*.cpp)
 if(_jog_sources)

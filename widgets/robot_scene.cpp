@@ -84,6 +84,14 @@ QRectF RobotScene::robotBounds() const {
     if (m_options.ghosts) {
         for (const FkSolution& s : m_model->assemblyModes()) addConfig(Configuration{s.pose, s.angles});
     }
+    if (m_options.workspace) {
+        for (const Arc& arc : workspace().boundary) {
+            for (int k = 0; k <= 16; ++k) {
+                const double a = arc.start + arc.sweep * k / 16.0;
+                add(arc.center + arc.radius * Vec2(std::cos(a), std::sin(a)));
+            }
+        }
+    }
     // Room for the joint circles and the ground symbols.
     const double pad = 0.08 * robot.size();
     return QRectF(QPointF(x0 - pad, y0 - pad), QPointF(x1 + pad, y1 + pad));

@@ -2,6 +2,7 @@
 // machine session), then either renders a screenshot headless or opens the main window.
 
 #include "main_window.h"
+#include "session_settings.h"
 #include "studio_args.h"
 
 #include "image_export.h"
@@ -55,11 +56,13 @@ QString systemLanguage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // A screenshot never needs a display: fall back to the offscreen platform by itself.
-    bool headless = false;
-    for (int i = 1; i < argc; ++i) {
-        if (QByteArray(argv[i]).startsWith("--screenshot")) headless = true;
-    }
+    // A screenshot, the help text and a bad argument never need a display: fall back to the
+    // offscreen platform by themselves. (The arguments are parsed again below, translated.)
+    QStringList raw;
+    for (int i = 1; i < argc; ++i) raw << QString::fromLocal8Bit(argv[i]);
+    QString early;
+    const std::optional<StudioArgs> pre = rrr::studio::parseStudioArgs(raw, early);
+    const bool headless = !pre || pre->help || pre->screenshot;
     if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
 
     QApplication app(argc, argv);
@@ -89,25 +92,22 @@ int main(int argc, char** argv) {
     rrr::RobotModel model;
     // The command line wins; otherwise the window comes back as it was left.
     const bool restore = !headless && !args.robot && !args.pose && !args.cranks;
-    QString source = args.robot.value_or(
-        restore ? settings.value(QStringLiteral("robot/source"), QStringLiteral("thesis")).toString()
-                : QStringLiteral("thesis"));
-    try {
-        if (!model.setRobot(rrr::resolveRobot(source.toStdString()))) {
-            printError(model.issue() ? model.issue()->text : QString());
-            return 3;
-        }
-    } catch (const std::exception& e) {
-        if (args.robot) {
+    QString source = args.robot.value_or(QStringLiteral("thesis"));
+    if (restore) {
+        source = rrr::studio::restoreSession(settings, model);
+    } else {
+        try {
+            if (!model.setRobot(rrr::resolveRobot(source.toStdString()))) {
+                printError(model.issue() ? model.issue()->text : QString());
+                return 3;
+            }
+        } catch (const std::exception& e) {
             printError(QCoreApplication::translate("main", "cannot use the robot “%1”: %2")
                            .arg(source, QString::fromUtf8(e.what())));
             return 2;
         }
-        // A robot file remembered from last time may have moved: start with the thesis robot.
-        source = QStringLiteral("thesis");
-        model.setRobot(rrr::presetRobot("thesis"));
     }
-
+    // A refusal below leaves the model as it was, so its issue() says why.
     if (args.mode && !model.setWorkingMode(*args.mode)) {
         printError(model.issue()->text);
         return 3;
@@ -120,20 +120,18 @@ int main(int argc, char** argv) {
         printError(model.issue()->text);
         return 3;
     }
-    if (restore && settings.contains(QStringLiteral("pose/x"))) {
-        if (const auto mode = rrr::WorkingMode::parse(settings.value(QStringLiteral("pose/mode")).toString().toStdString())) {
-            model.setWorkingMode(*mode);
-        }
-        const rrr::Pose last{settings.value(QStringLiteral("pose/x")).toDouble(),
-                             settings.value(QStringLiteral("pose/y")).toDouble(),
-                             rrr::degToRad(settings.value(QStringLiteral("pose/phiDeg")).toDouble())};
-        // A pose that no longer closes (edited robot file) just leaves the home pose.
-        model.setPose(last);
-    }
 
     if (args.screenshot) {
         rrr::ExportOptions options;
         options.size = args.size;
+        if (args.layers) {
+            const QStringList& l = *args.layers;
+            options.scene.grid = l.contains(QLatin1String("grid"));
+            options.scene.legend = l.contains(QLatin1String("legend"));
+            options.scene.ghosts = l.contains(QLatin1String("ghosts"));
+            options.scene.workspace = l.contains(QLatin1String("workspace"));
+            options.scene.trace = l.contains(QLatin1String("trace"));
+        }
         if (const auto failure = rrr::ImageExport::write(*args.screenshot, model, options)) {
             printError(*failure);
             return 1;

@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "session_settings.h"
 
 #include "direct_panel.h"
 #include "export_dialog.h"
@@ -183,24 +184,26 @@ void MainWindow::buildActions(const QString& language) {
     bar->addAction(exportAction);
 }
 
-bool MainWindow::openRobot(const QString& nameOrPath) {
+std::optional<QString> MainWindow::loadRobot(const QString& nameOrPath) {
+    std::optional<QString> error;
     try {
         const Robot robot = resolveRobot(nameOrPath.toStdString());
-        if (!m_model->setRobot(robot)) {
-            QMessageBox::warning(this, tr("Open robot"),
-                                 m_model->issue() ? m_model->issue()->text : tr("The robot cannot be assembled."));
-            updateRobotChooser();
-            return false;
+        if (m_model->setRobot(robot)) {
+            m_robotSource = nameOrPath;
+        } else {
+            error = m_model->issue() ? m_model->issue()->text : tr("The robot cannot be assembled.");
         }
-        m_robotSource = nameOrPath;
-        updateRobotChooser();
-        return true;
     } catch (const std::exception& e) {
-        QMessageBox::warning(this, tr("Open robot"),
-                             tr("Cannot open the robot “%1”:\n%2").arg(nameOrPath, QString::fromUtf8(e.what())));
-        updateRobotChooser();
-        return false;
+        error = tr("Cannot open the robot “%1”:\n%2").arg(nameOrPath, QString::fromUtf8(e.what()));
     }
+    updateRobotChooser();
+    return error;
+}
+
+bool MainWindow::openRobot(const QString& nameOrPath) {
+    const std::optional<QString> error = loadRobot(nameOrPath);
+    if (error) QMessageBox::warning(this, tr("Open robot"), *error);
+    return !error;
 }
 
 void MainWindow::setRobotSource(const QString& nameOrPath) { m_robotSource = nameOrPath; }
@@ -293,12 +296,7 @@ void MainWindow::saveLayout() {
             s.setValue(QStringLiteral("view/%1").arg(QLatin1String(name)), a->isChecked());
         }
     }
-    s.setValue(QStringLiteral("robot/source"), m_robotSource);
-    const Pose p = m_model->pose();
-    s.setValue(QStringLiteral("pose/x"), p.x);
-    s.setValue(QStringLiteral("pose/y"), p.y);
-    s.setValue(QStringLiteral("pose/phiDeg"), radToDeg(p.phi));
-    s.setValue(QStringLiteral("pose/mode"), QString::fromStdString(m_model->workingMode().toString()));
+    saveSession(s, *m_model, m_robotSource);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

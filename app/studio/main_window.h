@@ -5,6 +5,7 @@
 #include <QMainWindow>
 
 #include <functional>
+#include <optional>
 
 class QActionGroup;
 class QComboBox;
@@ -32,7 +33,9 @@ public:
     InversePanel* inversePanel() const { return m_inverse; }
     DirectPanel* directPanel() const { return m_direct; }
 
-    //! Loads a preset or robot file into the model; shows a message box on failure.
+    //! Loads a preset or robot file into the model; the reason when it cannot.
+    std::optional<QString> loadRobot(const QString& nameOrPath);
+    //! loadRobot() with a message box on failure (menu and toolbar).
     bool openRobot(const QString& nameOrPath);
     //! Where the current robot came from (preset name or file), remembered for the next start.
     void setRobotSource(const QString& nameOrPath);

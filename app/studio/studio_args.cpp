@@ -32,6 +32,7 @@ QString studioUsage() {
               "  --mode M        working mode for --pose, e.g. +-+\n"
               "  --screenshot F  render the robot view to F without showing a window, then exit\n"
               "  --size WxH      size of the screenshot in pixels (default 1600x1000)\n"
+              "  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace\n"
               "  --lang L        language of the interface: en or es\n");
 }
 
@@ -45,7 +46,7 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         }
         // Qt's own options (-platform, -style, …) are consumed by QApplication before us.
         static const QStringList withValue{"--robot", "--pose", "--cranks", "--mode", "--screenshot", "--size",
-                                           "--lang"};
+                                           "--lang", "--layers"};
         QString name = arg, value;
         const int eq = arg.indexOf(QChar('='));
         if (arg.startsWith(QLatin1String("--")) && eq > 0) {
@@ -106,6 +107,17 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
                 return std::nullopt;
             }
             out.size = QSize(w, h);
+        } else if (name == QLatin1String("--layers")) {
+            static const QStringList known{"grid", "legend", "ghosts", "workspace", "trace"};
+            QStringList layers = value.split(QChar(','), Qt::SkipEmptyParts);
+            for (QString& layer : layers) {
+                layer = layer.trimmed();
+                if (!known.contains(layer)) {
+                    error = StudioArgs::tr("--layers: unknown layer “%1” (known: %2).").arg(layer, known.join(QStringLiteral(", ")));
+                    return std::nullopt;
+                }
+            }
+            out.layers = layers;
         } else if (name == QLatin1String("--lang")) {
             if (value != QLatin1String("en") && value != QLatin1String("es")) {
                 error = StudioArgs::tr("--lang “%1”: expected en or es.").arg(value);

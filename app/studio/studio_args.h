@@ -23,6 +23,9 @@ public:
     std::optional<QString> screenshot;   //!< --screenshot FILE.png|.svg: render and exit
     QSize size{1600, 1000};              //!< --size WxH of the screenshot
     std::optional<QString> language;     //!< --lang en|es
+    //! --layers grid,legend,ghosts,workspace,trace: the layers of the screenshot (all named
+    //! ones on, the others off); unset: the view's defaults.
+    std::optional<QStringList> layers;
     bool help = false;
 };
 

@@ -551,28 +551,6 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
 <context>
     <name>rrr::studio::StudioArgs</name>
     <message>
-        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
-  --robot R       preset (thesis, prototype) or robot file (.json)
-  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
-  --cranks T1,T3,T5  crank angles in degrees (direct solve)
-  --mode M        working mode for --pose, e.g. +-+
-  --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000)
-  --lang L        language of the interface: en or es
-</source>
-        <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
-  --robot R       preset (thesis, prototype) or robot file (.json)
-  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
-  --cranks T1,T3,T5  crank angles in degrees (direct solve)
-  --mode M        working mode for --pose, e.g. +-+
-  --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000)
-  --lang L        language of the interface: en or es
-</translation>
-    </message>
-    <message>
         <source>%1 needs a value.</source>
         <translation>%1 needs a value.</translation>
     </message>
@@ -615,6 +593,34 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>--mode applies to --pose; the cranks fix the working mode themselves.</source>
         <translation>--mode applies to --pose; the cranks fix the working mode themselves.</translation>
+    </message>
+    <message>
+        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+  --robot R       preset (thesis, prototype) or robot file (.json)
+  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
+  --cranks T1,T3,T5  crank angles in degrees (direct solve)
+  --mode M        working mode for --pose, e.g. +-+
+  --screenshot F  render the robot view to F without showing a window, then exit
+  --size WxH      size of the screenshot in pixels (default 1600x1000)
+  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace
+  --lang L        language of the interface: en or es
+</source>
+        <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+  --robot R       preset (thesis, prototype) or robot file (.json)
+  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
+  --cranks T1,T3,T5  crank angles in degrees (direct solve)
+  --mode M        working mode for --pose, e.g. +-+
+  --screenshot F  render the robot view to F without showing a window, then exit
+  --size WxH      size of the screenshot in pixels (default 1600x1000)
+  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace
+  --lang L        language of the interface: en or es
+</translation>
+    </message>
+    <message>
+        <source>--layers: unknown layer “%1” (known: %2).</source>
+        <translation>--layers: unknown layer “%1” (known: %2).</translation>
     </message>
 </context>
 </TS>

@@ -551,28 +551,6 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
 <context>
     <name>rrr::studio::StudioArgs</name>
     <message>
-        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
-  --robot R       preset (thesis, prototype) or robot file (.json)
-  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
-  --cranks T1,T3,T5  crank angles in degrees (direct solve)
-  --mode M        working mode for --pose, e.g. +-+
-  --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000)
-  --lang L        language of the interface: en or es
-</source>
-        <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                 [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
-  --robot R       robot predefinido (thesis, prototype) o archivo de robot (.json)
-  --pose X,Y,PHI  posición de la plataforma: P en unidades del robot, PHI (θ_pot) en grados
-  --cranks T1,T3,T5  ángulos de las manivelas en grados (problema directo)
-  --mode M        modo de trabajo para --pose, p. ej. +-+
-  --screenshot F  dibuja la vista del robot en F sin mostrar ventana y termina
-  --size AxA      tamaño de la captura en píxeles (1600x1000 si no se indica)
-  --lang L        idioma de la interfaz: en o es
-</translation>
-    </message>
-    <message>
         <source>%1 needs a value.</source>
         <translation>%1 necesita un valor.</translation>
     </message>
@@ -615,6 +593,34 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>--mode applies to --pose; the cranks fix the working mode themselves.</source>
         <translation>--mode se aplica a --pose; las manivelas fijan por sí mismas el modo de trabajo.</translation>
+    </message>
+    <message>
+        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+  --robot R       preset (thesis, prototype) or robot file (.json)
+  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
+  --cranks T1,T3,T5  crank angles in degrees (direct solve)
+  --mode M        working mode for --pose, e.g. +-+
+  --screenshot F  render the robot view to F without showing a window, then exit
+  --size WxH      size of the screenshot in pixels (default 1600x1000)
+  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace
+  --lang L        language of the interface: en or es
+</source>
+        <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                 [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
+  --robot R       robot predefinido (thesis, prototype) o archivo de robot (.json)
+  --pose X,Y,PHI  posición de la plataforma: P en unidades del robot, PHI (θ_pot) en grados
+  --cranks T1,T3,T5  ángulos de las manivelas en grados (problema directo)
+  --mode M        modo de trabajo para --pose, p. ej. +-+
+  --screenshot F  dibuja la vista del robot en F sin mostrar ventana y termina
+  --size AxA      tamaño de la captura en píxeles (1600x1000 si no se indica)
+  --layers L      capas de la captura, p. ej. grid,legend,ghosts,workspace,trace (cuadrícula, leyenda, otros modos, espacio de trabajo, trayectoria)
+  --lang L        idioma de la interfaz: en o es
+</translation>
+    </message>
+    <message>
+        <source>--layers: unknown layer “%1” (known: %2).</source>
+        <translation>--layers: capa desconocida «%1» (conocidas: %2).</translation>
     </message>
 </context>
 </TS>

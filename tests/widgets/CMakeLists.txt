@@ -16,3 +16,7 @@ rrr_widget_test(test_export)
 rrr_widget_test(test_studio_cli)
 target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
 add_dependencies(test_studio_cli rrr-studio)
+# The main window is built from the program's own sources.
+rrr_widget_test(test_main_window ${PROJECT_SOURCE_DIR}/app/studio/main_window.cpp
+  ${PROJECT_SOURCE_DIR}/app/studio/session_settings.cpp)
+target_include_directories(test_main_window PRIVATE ${PROJECT_SOURCE_DIR}/app/studio)

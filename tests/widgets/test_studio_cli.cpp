@@ -11,6 +11,7 @@ namespace {
 struct Run {
     int code = -1;
     QString err;
+    QString out;
 };
 
 // Runs rrr-studio with its own empty settings, offscreen.
@@ -30,7 +31,8 @@ Run studio(const QStringList& args, const QTemporaryDir& home) {
         p.waitForFinished();
         return {};
     }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError())};
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError()),
+            QString::fromUtf8(p.readAllStandardOutput())};
 }
 
 }  // namespace
@@ -44,6 +46,7 @@ private slots:
     void prototypeWithMode();
     void unreachablePoseFails();
     void spanishMessage();
+    void helpNeedsNoDisplay();
     void badArguments_data();
     void badArguments();
 
@@ -98,6 +101,22 @@ void TestStudioCli::spanishMessage() {
     QVERIFY(r.code != 0);
     QVERIFY2(r.err.contains(QStringLiteral("El sistema no tuvo solución")), qPrintable(r.err));
     QVERIFY2(r.err.contains(QStringLiteral("cadena")), qPrintable(r.err));
+}
+
+void TestStudioCli::helpNeedsNoDisplay() {
+    // Without QT_QPA_PLATFORM and without a display, --help still works.
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    env.insert(QStringLiteral("HOME"), m_home.path());
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), m_home.filePath(QStringLiteral("config")));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(RRR_STUDIO_EXE), {QStringLiteral("--help")});
+    QVERIFY(p.waitForFinished(30000));
+    QCOMPARE(p.exitCode(), 0);
+    QVERIFY(QString::fromUtf8(p.readAllStandardOutput()).contains(QStringLiteral("--screenshot")));
 }
 
 void TestStudioCli::badArguments_data() {
