@@ -87,7 +87,7 @@ void GrblMachine::clearQueues(const QString& reason) {
     m_outbox.clear();
     m_inflight.clear();
     m_inflightBytes = 0;
-    m_jogAcked = m_jogActive = m_cancelPending = m_cancelled = false;
+    m_jogAcked = m_jogActive = m_cancelPending = m_cancelled = m_awaitFinalStatus = false;
     if (m_configLeft > 0) {
         m_configLeft = 0;
         emit configured(false, reason);
@@ -217,7 +217,7 @@ void GrblMachine::onBanner() {
     m_inflight.clear();
     m_inflightBytes = 0;
     m_outbox.clear();
-    m_jogAcked = m_jogActive = m_cancelPending = false;
+    m_jogAcked = m_jogActive = m_cancelPending = m_awaitFinalStatus = false;
     finishMotion(false, tr("controller reset"));
     m_bannerTimer.stop();
     m_bannerSeen = true;
@@ -271,8 +271,13 @@ void GrblMachine::onAck(bool ok, int code) {
     case Kind::MoveSync:
         // G4 P0 is acknowledged only once the planner has run empty: the move is done.
         if (isMoving()) {
-            finishMotion(ok, errorMessage);
-            writeRaw(QByteArray(1, grbl::kStatusQuery));
+            if (ok) {
+                // Report the end once a status shows where the motors stopped.
+                m_awaitFinalStatus = true;
+                writeRaw(QByteArray(1, grbl::kStatusQuery));
+            } else {
+                finishMotion(false, errorMessage);
+            }
         }
         break;
     case Kind::Setting:
@@ -301,6 +306,10 @@ void GrblMachine::onStatus(const grbl::StatusReport& report) {
         steps[i] = static_cast<std::int64_t>(std::llround(wpos[i] * motors()[i].stepsPerDegree()));
     setPosition(steps);
     setState(report.state);
+    if (m_awaitFinalStatus) {
+        m_awaitFinalStatus = false;
+        finishMotion(true);
+    }
     if (m_jogActive && m_jogAcked && report.state != MachineState::Jog) {
         m_jogActive = false;
         const bool cancelled = m_cancelled;

@@ -102,6 +102,7 @@ private:
     bool m_jogActive = false;
     bool m_cancelPending = false;
     bool m_cancelled = false;
+    bool m_awaitFinalStatus = false;
     int m_configLeft = 0;
     QString m_configError;
 };

@@ -347,7 +347,8 @@ void StepGenerator::execute(const Request& req) {
         flush();
         m_samples.push_back(static_cast<std::int32_t>(std::min<std::int64_t>(rise - next, INT32_MAX)));
         if (stepDir) {
-            sleepUntil(rise + m_config.stepLength_ns);
+            // Timed from the end of the write, so the pulse is at least as long as asked.
+            sleepUntil(monotonicNs() + m_config.stepLength_ns);
             for (int i = 0; i < 3; ++i)
                 if (fire[i]) setPin(m_config.step[i], false);
             flush();

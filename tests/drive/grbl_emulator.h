@@ -1,0 +1,120 @@
+#pragma once
+//! A GRBL 1.1 controller emulated on a pty pair, for tests and benchmarks: the driver
+//! opens slavePath() with a real QSerialPort. Motion advances in (optionally scaled) real
+//! time; the 128-byte receive buffer is modelled and overruns are recorded.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace rrr::test {
+
+class GrblEmulator {
+public:
+    struct Options {
+        //! Motion runs this many times faster than its feed (fast mode for long tests).
+        double timeScale = 1.0;
+        //! Print the banner as soon as the emulator starts (like a board already booted).
+        bool bannerOnStart = false;
+        //! Planner blocks (GRBL: 15 usable on an Uno).
+        int plannerBlocks = 15;
+        //! Steps per degree ($100..$102) at start.
+        double stepsPerDegree = 200.0 * 122.0 / 28.0 / 360.0;
+        //! Answer nothing at all (a dead or wrong device).
+        bool mute = false;
+    };
+
+    explicit GrblEmulator(const Options& options);
+    ~GrblEmulator();
+    GrblEmulator(const GrblEmulator&) = delete;
+    GrblEmulator& operator=(const GrblEmulator&) = delete;
+
+    //! Path of the pty slave for the driver to open.
+    const std::string& slavePath() const { return m_slavePath; }
+
+    //! Pulls the cable: the master side closes and the emulator stops.
+    void unplug();
+    //! Raises `ALARM:code` as a limit switch would (motion stops).
+    void raiseAlarm(int code);
+
+    // Observations (thread-safe).
+    std::array<std::int64_t, 3> positionSteps() const;
+    std::string stateName() const;
+    bool rxOverrun() const { return m_overrun.load(); }
+    int maxRxFill() const { return m_maxFill.load(); }
+    std::vector<std::string> lines() const;
+    int realtimeCount(unsigned char byte) const;
+    double setting(int number) const;
+    std::size_t bytesReceivedAfterUnplug() const { return m_afterUnplug.load(); }
+    //! Monotonic time [ns] of the first byte of the most recent line starting with "$J=".
+    std::int64_t lastJogLineTime() const { return m_lastJogTime.load(); }
+    //! Monotonic time [ns] of the most recent jog-cancel byte.
+    std::int64_t lastCancelTime() const { return m_lastCancelTime.load(); }
+
+private:
+    enum class State { Idle, Run, Jog, Hold, Alarm, Home };
+    struct Block {
+        std::array<std::int64_t, 3> target{};
+        double feed = 0.0;  // [deg/min]
+        bool jog = false;
+    };
+
+    void run();
+    void onByte(unsigned char c, std::int64_t now);
+    void processLines();
+    bool execute(const std::string& line);  // false: cannot run yet (planner full, sync)
+    void advance(std::int64_t now);
+    void startNextBlock(std::int64_t now);
+    void stopMotion();
+    void send(const std::string& text);
+    void sendStatus();
+    void softReset();
+    std::string format(double v) const;
+    double spd(int axis) const;
+    std::array<double, 3> mposDeg() const;
+
+    Options m_options;
+    int m_master = -1;
+    int m_slaveKeep = -1;
+    std::string m_slavePath;
+    std::thread m_thread;
+    std::atomic<bool> m_quit{false};
+    std::atomic<bool> m_unplugged{false};
+    std::atomic<bool> m_overrun{false};
+    std::atomic<int> m_maxFill{0};
+    std::atomic<std::size_t> m_afterUnplug{0};
+    std::atomic<std::int64_t> m_lastJogTime{0};
+    std::atomic<std::int64_t> m_lastCancelTime{0};
+
+    mutable std::mutex m_mutex;  // guards everything below
+    State m_state = State::Idle;
+    bool m_holdPending = false;
+    std::deque<char> m_rx;
+    std::int64_t m_lineStart = 0;
+    std::vector<std::string> m_lines;
+    std::map<unsigned char, int> m_realtime;
+    std::map<int, double> m_settings;
+    std::deque<Block> m_planner;
+    bool m_moving = false;
+    Block m_current;
+    std::array<std::int64_t, 3> m_from{};
+    std::int64_t m_t0 = 0;
+    double m_duration_ns = 0.0;
+    std::int64_t m_holdAt = 0;
+    std::array<std::int64_t, 3> m_steps{};
+    std::array<double, 3> m_wco{};
+    std::array<double, 3> m_gcPos{};  // commanded position [deg, machine coordinates]
+    bool m_absolute = true;
+    double m_feed = 0.0;
+    int m_wcoCounter = 0;
+    std::int64_t m_homeUntil = 0;
+    int m_pendingAlarm = 0;
+};
+
+}  // namespace rrr::test

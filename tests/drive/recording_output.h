@@ -1,0 +1,62 @@
+#pragma once
+//! A parallel port that records every register write with its time, and a decoder that
+//! turns the recorded pin levels back into motor steps and checks the timing rules.
+
+#include "drive/parport.h"
+#include "drive/step_generator.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace rrr::test {
+
+struct PortWrite {
+    std::int64_t t_ns = 0;
+    bool control = false;
+    std::uint8_t value = 0;
+};
+
+class RecordingOutput : public drive::ParportOutput {
+public:
+    //! Shared so that the test keeps reading it after the generator took ownership.
+    struct Log {
+        std::mutex mutex;
+        std::vector<PortWrite> writes;
+        std::string openedDevice;
+        bool open = false;
+        std::vector<PortWrite> snapshot() {
+            std::lock_guard lock(mutex);
+            return writes;
+        }
+    };
+    explicit RecordingOutput(std::shared_ptr<Log> log) : m_log(std::move(log)) {}
+    std::optional<std::string> open(const std::string& device) override;
+    void close() override;
+    bool isOpen() const override { return m_log->open; }
+    void writeData(std::uint8_t value) override;
+    void writeControl(std::uint8_t value) override;
+
+private:
+    std::shared_ptr<Log> m_log;
+};
+
+//! Result of decoding a recorded pin history.
+struct Decoded {
+    std::array<std::int64_t, 3> steps{};
+    //! Timing rules broken ("M1 step length 3100 ns < 20000 ns"), empty when all held.
+    std::vector<std::string> violations;
+    //! Times [ns] of each motor's steps.
+    std::array<std::vector<std::int64_t>, 3> stepTimes;
+};
+
+//! Step/direction: counts rising step edges by the direction level, checks step length,
+//! step space, direction setup and hold.
+Decoded decodeStepDir(const std::vector<PortWrite>& writes, const drive::ParportConfig& config);
+//! Phase modes: every change of a motor's four pins must be one place along the sequence.
+Decoded decodePhases(const std::vector<PortWrite>& writes, const drive::ParportConfig& config);
+
+}  // namespace rrr::test

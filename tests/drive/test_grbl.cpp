@@ -1,0 +1,377 @@
+// The GRBL driver against the emulator on a pty, through a real QSerialPort.
+#include "grbl_emulator.h"
+
+#include "drive/grbl_machine.h"
+#include "drive/grbl_protocol.h"
+#include "kinematics/types.h"
+
+#include <QEventLoop>
+#include <QSignalSpy>
+#include <QTimer>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace rrr::drive;
+using rrr::test::GrblEmulator;
+
+namespace {
+
+MotorSet fastMotors() {
+    MotorSet motors;
+    for (auto& m : motors) {
+        m.maxSpeed_deg_s = 90;
+        m.accel_deg_s2 = 900;
+    }
+    return motors;
+}
+
+GrblOptions quickOptions() {
+    GrblOptions o;
+    o.bannerWait_ms = 150;
+    o.answerTimeout_ms = 1000;
+    return o;
+}
+
+struct Rig {
+    explicit Rig(GrblEmulator::Options eo = {}, MotorSet motors = fastMotors())
+        : emu(eo), grbl(QString::fromStdString(emu.slavePath()), quickOptions(), motors) {
+        QObject::connect(&grbl, &Machine::error, [this](const QString& e) { errors << e; });
+        QObject::connect(&grbl, &Machine::motionFinished, [this](bool ok, const QString& why) {
+            ++finished;
+            lastOk = ok;
+            lastReason = why;
+        });
+    }
+    bool connect() {
+        grbl.connectMachine();
+        return QTest::qWaitFor([&] { return grbl.state() == MachineState::Idle; }, 3000);
+    }
+    //! Woken by the signal itself: QTest::qWaitFor polls in 10 ms sleeps, too slow for
+    //! thousands of jogs.
+    bool waitFinished(int count, int timeout_ms = 5000) {
+        if (finished >= count) return true;
+        QEventLoop loop;
+        QTimer timer;
+        timer.setSingleShot(true);
+        QObject::connect(&timer, &QTimer::timeout, &loop, &QEventLoop::quit);
+        auto c = QObject::connect(&grbl, &Machine::motionFinished, &loop, [&] {
+            if (finished >= count) loop.quit();
+        });
+        timer.start(timeout_ms);
+        loop.exec();
+        QObject::disconnect(c);
+        return finished >= count;
+    }
+    bool hasError(const QString& part) const {
+        for (const QString& e : errors)
+            if (e.contains(part, Qt::CaseInsensitive)) return true;
+        return false;
+    }
+    GrblEmulator emu;
+    GrblMachine grbl;
+    QStringList errors;
+    int finished = 0;
+    bool lastOk = false;
+    QString lastReason;
+};
+
+}  // namespace
+
+TEST(GrblProtocol, ParsesStatusReports) {
+    auto r = grbl::parseStatus("<Idle|MPos:1.000,-2.500,3.250|FS:0,0|WCO:0.500,0.000,-1.000>");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->state, MachineState::Idle);
+    ASSERT_TRUE(r->mpos);
+    EXPECT_DOUBLE_EQ((*r->mpos)[1], -2.5);
+    ASSERT_TRUE(r->wco);
+    EXPECT_DOUBLE_EQ((*r->wco)[2], -1.0);
+    r = grbl::parseStatus("<Hold:1|WPos:0.000,0.000,0.000,5.000|Bf:15,128>");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->state, MachineState::Hold);
+    EXPECT_EQ(r->subState, 1);
+    EXPECT_TRUE(r->wpos);
+    EXPECT_EQ(grbl::parseStatus("<Door:2|MPos:0,0,0>")->state, MachineState::Door);
+    for (const char* bad : {"<Idle>", "<Flying|MPos:0,0,0>", "<Idle|MPos:1,2>", "<Idle|MPos:1,x,3>",
+                            "Idle|MPos:0,0,0", "<Hold:a|MPos:0,0,0>", "<Idle|MPos:nan,0,0>"})
+        EXPECT_FALSE(grbl::parseStatus(bad)) << bad;
+}
+
+TEST(GrblProtocol, CodesHaveMeanings) {
+    EXPECT_TRUE(grbl::alarmText(1).contains("hard limit"));
+    EXPECT_TRUE(grbl::alarmText(3).contains("reset while in motion"));
+    EXPECT_TRUE(grbl::errorText(22).contains("feed rate"));
+    EXPECT_TRUE(grbl::errorText(9).contains("locked"));
+    EXPECT_TRUE(grbl::errorText(999).contains("unknown"));
+    EXPECT_EQ(grbl::number(2.4206349206, 4), "2.4206");
+    EXPECT_EQ(grbl::number(-0.00001, 3), "0");
+    EXPECT_EQ(grbl::number(90.0, 3), "90");
+}
+
+TEST(GrblMachine, ConnectsAfterSoftResetWhenNoBanner) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect()) << rig.errors.join("; ").toStdString();
+    // No banner at first: the driver asked with a soft reset, once.
+    EXPECT_EQ(rig.emu.realtimeCount(0x18), 1);
+    EXPECT_TRUE(rig.errors.isEmpty());
+}
+
+TEST(GrblMachine, ConnectsOnTheBannerOfARebootingBoard) {
+    GrblEmulator::Options eo;
+    eo.bannerOnStart = true;
+    Rig rig(eo);
+    ASSERT_TRUE(rig.connect());
+    EXPECT_EQ(rig.emu.realtimeCount(0x18), 0);
+    // Polled at no more than 5 Hz.
+    const int before = rig.emu.realtimeCount('?');
+    QTest::qWait(1000);
+    EXPECT_LE(rig.emu.realtimeCount('?') - before, 6);
+    EXPECT_GE(rig.emu.realtimeCount('?') - before, 4);
+}
+
+TEST(GrblMachine, SilentDeviceIsReported) {
+    GrblEmulator::Options eo;
+    eo.mute = true;
+    Rig rig(eo);
+    rig.grbl.connectMachine();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return rig.hasError("no GRBL banner"); }, 4000)) << rig.errors.join("; ").toStdString();
+    EXPECT_EQ(rig.grbl.state(), MachineState::Disconnected);
+}
+
+TEST(GrblMachine, MissingPortIsReported) {
+    GrblMachine grbl("/dev/does-not-exist-rrr", quickOptions(), fastMotors());
+    QSignalSpy errors(&grbl, &Machine::error);
+    grbl.connectMachine();
+    ASSERT_EQ(errors.count(), 1);
+    EXPECT_TRUE(errors[0][0].toString().contains("/dev/does-not-exist-rrr"));
+    EXPECT_EQ(grbl.state(), MachineState::Disconnected);
+}
+
+TEST(GrblMachine, ConfigureWritesSettingsOneAtATime) {
+    MotorSet motors = fastMotors();
+    motors[0].microsteps = 8;
+    motors[1].maxSpeed_deg_s = 45;
+    motors[2].accel_deg_s2 = 120;
+    motors[2].minDeg = -90;
+    motors[2].maxDeg = 270;
+    Rig rig({}, motors);
+    ASSERT_TRUE(rig.connect());
+    QSignalSpy done(&rig.grbl, &Machine::configured);
+    rig.grbl.configure();
+    ASSERT_TRUE(done.wait(3000));
+    EXPECT_TRUE(done[0][0].toBool()) << done[0][1].toString().toStdString();
+    EXPECT_NEAR(rig.emu.setting(100), motors[0].stepsPerDegree(), 1e-6);
+    EXPECT_NEAR(rig.emu.setting(101), motors[1].stepsPerDegree(), 1e-6);
+    EXPECT_NEAR(rig.emu.setting(111), 45 * 60.0, 1e-6);
+    EXPECT_NEAR(rig.emu.setting(122), 120.0, 1e-6);
+    EXPECT_NEAR(rig.emu.setting(132), 360.0, 1e-6);
+    // Send-response: never more than one settings line in GRBL's buffer.
+    EXPECT_LE(rig.emu.maxRxFill(), 16);
+    int settingLines = 0;
+    for (const auto& l : rig.emu.lines()) settingLines += l.rfind("$1", 0) == 0;
+    EXPECT_EQ(settingLines, 12);
+}
+
+TEST(GrblMachine, JogReportsTheTargetPosition) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    const Steps target{120, -75, 33};
+    ASSERT_FALSE(rig.grbl.jogTo(target, 60.0));
+    ASSERT_TRUE(rig.waitFinished(1));
+    EXPECT_TRUE(rig.lastOk) << rig.lastReason.toStdString();
+    EXPECT_EQ(rig.grbl.position(), target);
+    const auto emu = rig.emu.positionSteps();
+    EXPECT_EQ(emu, target);
+    ASSERT_FALSE(rig.emu.lines().empty());
+    EXPECT_EQ(rig.emu.lines().back().rfind("$J=G90 X", 0), 0u) << rig.emu.lines().back();
+}
+
+TEST(GrblMachine, MoveIsCoordinatedAndWaitsForTheEnd) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    const Steps target{200, 100, -50};
+    ASSERT_FALSE(rig.grbl.moveTo(target, 90.0));
+    ASSERT_TRUE(rig.waitFinished(1));
+    EXPECT_TRUE(rig.lastOk);
+    EXPECT_EQ(rig.grbl.position(), target);
+    bool sawG1 = false;
+    for (const auto& l : rig.emu.lines()) sawG1 |= l.rfind("G90 G1 X", 0) == 0;
+    EXPECT_TRUE(sawG1);
+}
+
+TEST(GrblMachine, ContinuousJogStopsOnCancel) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    ASSERT_FALSE(rig.grbl.jogContinuous(1, +1, 20.0));
+    QTest::qWait(400);
+    EXPECT_EQ(rig.emu.stateName(), "Jog");
+    rig.grbl.cancelJog();
+    ASSERT_TRUE(rig.waitFinished(1));
+    EXPECT_EQ(rig.emu.realtimeCount(0x85), 1);
+    EXPECT_EQ(rig.emu.stateName(), "Idle");
+    const auto stopped = rig.emu.positionSteps();
+    // About 0.4 s at 20°/s ≈ 19 steps; far from the +720° limit.
+    EXPECT_GT(stopped[1], 5);
+    EXPECT_LT(stopped[1], 200);
+    QTest::qWait(300);
+    EXPECT_EQ(rig.emu.positionSteps()[1], stopped[1]);
+    EXPECT_EQ(rig.grbl.position()[1], stopped[1]);
+    EXPECT_EQ(rig.emu.lines().back().rfind("$J=G91", 0), 0u);
+}
+
+TEST(GrblMachine, CancelBeforeTheJogStartsStillStopsIt) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    ASSERT_FALSE(rig.grbl.jogContinuous(0, -1, 20.0));
+    rig.grbl.cancelJog();  // the jog line has not been acknowledged yet
+    ASSERT_TRUE(rig.waitFinished(1));
+    QTest::qWait(300);
+    EXPECT_EQ(rig.emu.stateName(), "Idle");
+    EXPECT_GT(rig.emu.positionSteps()[0], -20);
+}
+
+TEST(GrblMachine, HoldAndResume) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    const Steps target{0, 0, 100};
+    ASSERT_FALSE(rig.grbl.moveTo(target, 40.0));
+    QTest::qWait(300);
+    rig.grbl.hold();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.grbl.state() == MachineState::Hold; }, 2000));
+    const auto held = rig.emu.positionSteps()[2];
+    EXPECT_GT(held, 0);
+    EXPECT_LT(held, 100);
+    QTest::qWait(400);
+    EXPECT_EQ(rig.emu.positionSteps()[2], held);
+    EXPECT_EQ(rig.finished, 0);
+    rig.grbl.resume();
+    ASSERT_TRUE(rig.waitFinished(1));
+    EXPECT_TRUE(rig.lastOk);
+    EXPECT_EQ(rig.grbl.position(), target);
+}
+
+TEST(GrblMachine, AlarmStopsAndLocksUntilUnlocked) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    ASSERT_FALSE(rig.grbl.moveTo({0, 300, 0}, 30.0));
+    QTest::qWait(200);
+    rig.emu.raiseAlarm(1);
+    ASSERT_TRUE(rig.waitFinished(1));
+    EXPECT_FALSE(rig.lastOk);
+    EXPECT_TRUE(rig.lastReason.contains("hard limit")) << rig.lastReason.toStdString();
+    EXPECT_TRUE(rig.hasError("Alarm 1: hard limit"));
+    EXPECT_TRUE(QTest::qWaitFor([&] { return rig.grbl.state() == MachineState::Alarm; }, 1000));
+    auto refused = rig.grbl.jogTo({0, 0, 0}, 10.0);
+    ASSERT_TRUE(refused);
+    EXPECT_TRUE(refused->contains("alarm"));
+    rig.grbl.unlock();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return rig.grbl.state() == MachineState::Idle; }, 2000));
+}
+
+TEST(GrblMachine, ErrorsAreExplained) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    rig.grbl.sendCommand("$J=G91 X1");  // no feed rate
+    EXPECT_TRUE(QTest::qWaitFor([&] { return rig.hasError("error 22"); }, 2000)) << rig.errors.join("; ").toStdString();
+    EXPECT_TRUE(rig.hasError("feed rate has not yet been set"));
+    rig.grbl.sendCommand("$J=G91 X1 F100 M3");
+    EXPECT_TRUE(QTest::qWaitFor([&] { return rig.hasError("prohibited"); }, 2000));
+    rig.grbl.sendCommand("$777=1");
+    EXPECT_TRUE(QTest::qWaitFor([&] { return rig.hasError("not recognized"); }, 2000));
+    // The connection survives errors.
+    EXPECT_EQ(rig.grbl.state(), MachineState::Idle);
+}
+
+TEST(GrblMachine, SoftLimitRefusedBeforeAnythingIsSent) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    const auto before = rig.emu.lines().size();
+    const MotorSettings m;
+    auto refused = rig.grbl.jogTo({m.toSteps(rrr::degToRad(721.0)), 0, 0}, 10.0);
+    ASSERT_TRUE(refused);
+    EXPECT_TRUE(refused->contains("M1"));
+    QTest::qWait(200);
+    EXPECT_EQ(rig.emu.lines().size(), before);
+}
+
+TEST(GrblMachine, SetZeroUsesWorkCoordinates) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    const MotorSettings m;
+    const Steps home{m.toSteps(rrr::degToRad(9.0)), m.toSteps(rrr::degToRad(115.0)), m.toSteps(rrr::degToRad(235.0))};
+    rig.grbl.setZero(home);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.grbl.position() == home; }, 2000));
+    bool sawG10 = false;
+    for (const auto& l : rig.emu.lines()) sawG10 |= l.rfind("G10 L20 P1 X9", 0) == 0;
+    EXPECT_TRUE(sawG10);
+    // Machine coordinates stay at zero; the next move is in crank angles.
+    EXPECT_EQ(rig.emu.positionSteps()[0], 0);
+    const Steps target{home[0] + 10, home[1] - 10, home[2]};
+    ASSERT_FALSE(rig.grbl.jogTo(target, 30.0));
+    ASSERT_TRUE(rig.waitFinished(1));
+    EXPECT_EQ(rig.grbl.position(), target);
+    EXPECT_EQ(rig.emu.positionSteps()[0], 10);
+}
+
+TEST(GrblMachine, UnplugDuringJogDisconnectsAndSendsNothingMore) {
+    Rig rig;
+    ASSERT_TRUE(rig.connect());
+    QSignalSpy states(&rig.grbl, &Machine::stateChanged);
+    ASSERT_FALSE(rig.grbl.jogContinuous(0, +1, 10.0));
+    QTest::qWait(300);
+    rig.emu.unplug();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.grbl.state() == MachineState::Disconnected; }, 3000));
+    EXPECT_TRUE(rig.hasError("Machine lost")) << rig.errors.join("; ").toStdString();
+    ASSERT_TRUE(rig.waitFinished(1, 100));
+    EXPECT_FALSE(rig.lastOk);
+    const qint64 sent = rig.grbl.bytesSent();
+    // Key presses after the loss are refused and nothing is written.
+    EXPECT_TRUE(rig.grbl.jogContinuous(0, +1, 10.0));
+    rig.grbl.cancelJog();
+    rig.grbl.emergencyStop();
+    QTest::qWait(600);
+    EXPECT_EQ(rig.grbl.bytesSent(), sent);
+}
+
+TEST(GrblMachine, CharacterCountingNeverOverrunsTheRxBuffer) {
+    GrblEmulator::Options eo;
+    eo.plannerBlocks = 4;  // a small planner keeps lines waiting in the RX buffer
+    Rig rig(eo);
+    ASSERT_TRUE(rig.connect());
+    for (int i = 0; i < 60; ++i) rig.grbl.sendCommand("$J=G91 X0.5 Y-0.25 Z0.125 F3000");
+    EXPECT_LE(rig.grbl.bufferedBytes(), grbl::kRxBufferSize - 1);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.grbl.bufferedBytes() == 0; }, 15000));
+    EXPECT_FALSE(rig.emu.rxOverrun());
+    EXPECT_LE(rig.emu.maxRxFill(), grbl::kRxBufferSize);
+    // Streaming, not send-response: the buffer really held several lines at once.
+    EXPECT_GT(rig.emu.maxRxFill(), 64);
+    int jogs = 0;
+    for (const auto& l : rig.emu.lines()) jogs += l.rfind("$J=", 0) == 0;
+    EXPECT_EQ(jogs, 60);
+}
+
+TEST(GrblMachine, TenThousandJogsEndExactlyInSteps) {
+    GrblEmulator::Options eo;
+    eo.timeScale = 1e5;  // fast mode: motion takes no time
+    Rig rig(eo);
+    ASSERT_TRUE(rig.connect());
+    std::mt19937 rng(20041);
+    std::uniform_int_distribution<int> delta(-40, 40);
+    Steps expected{};
+    for (int i = 0; i < 10000; ++i) {
+        for (auto& e : expected) {
+            const int d = delta(rng);
+            // Mean-reverting walk: stays well inside the ±360° soft limits.
+            e += e > 400 ? -std::abs(d) : e < -400 ? std::abs(d) : d;
+        }
+        ASSERT_FALSE(rig.grbl.jogTo(expected, 90.0)) << "jog " << i;
+        ASSERT_TRUE(rig.waitFinished(i + 1, 3000)) << "jog " << i;
+        ASSERT_TRUE(rig.lastOk) << rig.lastReason.toStdString();
+    }
+    EXPECT_EQ(rig.grbl.position(), expected);
+    const auto emu = rig.emu.positionSteps();
+    EXPECT_EQ(emu, expected);
+    EXPECT_FALSE(rig.emu.rxOverrun());
+}

@@ -1,0 +1,261 @@
+// Parallel port: the step generator against a recording port, decoded back into steps.
+#include "recording_output.h"
+
+#include "drive/parport.h"
+#include "drive/parport_machine.h"
+#include "drive/step_generator.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+using namespace rrr::drive;
+using rrr::test::Decoded;
+using rrr::test::RecordingOutput;
+
+namespace {
+
+MotorSet brisk() {
+    MotorSet motors;
+    for (auto& m : motors) {
+        m.maxSpeed_deg_s = 400;   // ≈ 970 steps/s
+        m.accel_deg_s2 = 4000;
+    }
+    return motors;
+}
+
+bool waitIdle(const StepGenerator& g, int timeout_ms = 10000) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (g.busy()) {
+        if (std::chrono::steady_clock::now() > end) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return true;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size() && i < 5; ++i) s += v[i] + "; ";
+    return s;
+}
+
+}  // namespace
+
+TEST(Parport, PinNames) {
+    auto p = parsePin("!D5");
+    ASSERT_TRUE(p);
+    EXPECT_EQ(p->port, Pin::Port::Data);
+    EXPECT_EQ(p->bit, 5);
+    EXPECT_TRUE(p->invert);
+    EXPECT_EQ(pinName(*p), "!D5");
+    EXPECT_EQ(parsePin("c3")->port, Pin::Port::Control);
+    for (const char* bad : {"D8", "C4", "X1", "", "D", "D12", "!"}) EXPECT_FALSE(parsePin(bad)) << bad;
+}
+
+TEST(Parport, ConfigRejectsPinsUsedTwice) {
+    ParportConfig c;
+    c.dir[2] = c.step[0];
+    auto e = c.validate();
+    ASSERT_TRUE(e);
+    EXPECT_NE(e->find("M3 direction"), std::string::npos) << *e;
+    EXPECT_NE(e->find("D0"), std::string::npos) << *e;
+    c = {};
+    c.stepLength_ns = -1;
+    EXPECT_TRUE(c.validate());
+}
+
+TEST(Parport, PpdevErrorsAreExplained) {
+    PpdevOutput out;
+    auto e = out.open("/dev/rrr-no-such-parport");
+    ASSERT_TRUE(e);
+    EXPECT_NE(e->find("no such device"), std::string::npos) << *e;
+    EXPECT_NE(e->find("/dev/rrr-no-such-parport"), std::string::npos);
+    EXPECT_FALSE(out.isOpen());
+    // A device that is not a parallel port fails at the claim.
+    e = out.open("/dev/null");
+    ASSERT_TRUE(e);
+    EXPECT_NE(e->find("PPEXCL"), std::string::npos) << *e;
+    EXPECT_NE(e->find("not a parallel port"), std::string::npos) << *e;
+    EXPECT_NE(explainParportError("/dev/parport0", EACCES, "open").find("'lp' group"), std::string::npos);
+    EXPECT_NE(explainParportError("/dev/parport0", EBUSY, "PPCLAIM").find("another driver"), std::string::npos);
+}
+
+TEST(Parport, MachineReportsMissingDevice) {
+    ParportConfig c;
+    c.device = "/dev/rrr-no-such-parport";
+    ParportMachine machine(c, brisk());
+    QSignalSpy errors(&machine, &Machine::error);
+    machine.connectMachine();
+    ASSERT_EQ(errors.count(), 1);
+    EXPECT_TRUE(errors[0][0].toString().contains("no such device"));
+    EXPECT_EQ(machine.state(), MachineState::Disconnected);
+}
+
+TEST(StepGenerator, StepDirMoveDecodesToTheTargetWithinTimingLimits) {
+    auto log = std::make_shared<RecordingOutput::Log>();
+    ParportConfig cfg;
+    cfg.realtime = false;
+    StepGenerator gen(std::make_unique<RecordingOutput>(log), cfg);
+    ASSERT_FALSE(gen.start());
+    EXPECT_EQ(log->openedDevice, "/dev/parport0");
+    const MotorSet motors = brisk();
+    const Steps target{300, -180, 75};
+    ASSERT_TRUE(gen.move(target, 900.0, motors));
+    ASSERT_TRUE(waitIdle(gen));
+    // And back through zero: every direction flips.
+    const Steps back{-40, 20, -10};
+    ASSERT_TRUE(gen.move(back, 900.0, motors));
+    ASSERT_TRUE(waitIdle(gen));
+    gen.stop();
+    EXPECT_FALSE(log->open);
+    const Decoded d = rrr::test::decodeStepDir(log->snapshot(), cfg);
+    EXPECT_EQ(gen.position(), back);
+    EXPECT_EQ(d.steps, back);
+    EXPECT_TRUE(d.violations.empty()) << joined(d.violations);
+    EXPECT_EQ(d.stepTimes[0].size(), 300u + 340u);
+    // Speed ramps: the first intervals are longer than the cruise ones.
+    const auto& t = d.stepTimes[0];
+    EXPECT_GT(t[1] - t[0], 2 * (t[150] - t[149]));
+    EXPECT_GT(gen.jitter().count, 0u);
+}
+
+TEST(StepGenerator, InvertedPinsAndCustomTimings) {
+    auto log = std::make_shared<RecordingOutput::Log>();
+    ParportConfig cfg;
+    cfg.realtime = false;
+    cfg.step[1] = *parsePin("!C2");
+    cfg.dir[1] = *parsePin("!D7");
+    cfg.stepLength_ns = 50000;
+    cfg.stepSpace_ns = 30000;
+    cfg.dirSetup_ns = 100000;
+    cfg.dirHold_ns = 100000;
+    StepGenerator gen(std::make_unique<RecordingOutput>(log), cfg);
+    ASSERT_FALSE(gen.start());
+    ASSERT_TRUE(gen.move({-25, 60, 0}, 500.0, brisk()));
+    ASSERT_TRUE(waitIdle(gen));
+    ASSERT_TRUE(gen.move({0, -60, 5}, 500.0, brisk()));
+    ASSERT_TRUE(waitIdle(gen));
+    gen.stop();
+    const Decoded d = rrr::test::decodeStepDir(log->snapshot(), cfg);
+    EXPECT_EQ(d.steps, (Steps{0, -60, 5}));
+    EXPECT_TRUE(d.violations.empty()) << joined(d.violations);
+    // The decoder does catch a broken rule: demanding longer pulses fails.
+    ParportConfig stricter = cfg;
+    stricter.stepLength_ns = 5000000;
+    EXPECT_FALSE(rrr::test::decodeStepDir(log->snapshot(), stricter).violations.empty());
+}
+
+class PhaseModes : public ::testing::TestWithParam<DriveMode> {};
+
+TEST_P(PhaseModes, SequencesDecodeToTheTarget) {
+    auto log = std::make_shared<RecordingOutput::Log>();
+    ParportConfig cfg;
+    cfg.realtime = false;
+    cfg.mode = GetParam();
+    StepGenerator gen(std::make_unique<RecordingOutput>(log), cfg);
+    ASSERT_FALSE(gen.start());
+    ASSERT_TRUE(gen.move({37, -22, 13}, 800.0, brisk()));
+    ASSERT_TRUE(waitIdle(gen));
+    ASSERT_TRUE(gen.move({30, -10, -3}, 800.0, brisk()));
+    ASSERT_TRUE(waitIdle(gen));
+    gen.stop();
+    const auto writes = log->snapshot();
+    const Decoded d = rrr::test::decodePhases(writes, cfg);
+    EXPECT_EQ(d.steps, (Steps{30, -10, -3}));
+    EXPECT_TRUE(d.violations.empty()) << joined(d.violations);
+    // M3 is on the control port: its pins were written there.
+    bool control = false;
+    for (const auto& w : writes) control |= w.control;
+    EXPECT_TRUE(control);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bipolar, PhaseModes, ::testing::Values(DriveMode::FullStep, DriveMode::HalfStep));
+
+TEST(StepGenerator, SequencesAreBipolar) {
+    // Full step: two coils on in every state; half step alternates one and two.
+    for (auto p : fullStepSequence()) EXPECT_EQ(__builtin_popcount(p), 2);
+    for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(__builtin_popcount(halfStepSequence()[i]), i % 2 ? 2 : 1);
+    // Never both ends of a coil driven high (a short through the H-bridge).
+    for (auto p : halfStepSequence()) {
+        EXPECT_NE(p & 0b0011, 0b0011);
+        EXPECT_NE(p & 0b1100, 0b1100);
+    }
+}
+
+TEST(StepGenerator, HaltClearsStepOutputsAtOnce) {
+    auto log = std::make_shared<RecordingOutput::Log>();
+    ParportConfig cfg;
+    cfg.realtime = false;
+    StepGenerator gen(std::make_unique<RecordingOutput>(log), cfg);
+    ASSERT_FALSE(gen.start());
+    ASSERT_TRUE(gen.move({5000, 5000, 5000}, 900.0, brisk()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    const std::int64_t haltAt = monotonicNs();
+    gen.halt();
+    ASSERT_TRUE(waitIdle(gen, 1000));
+    const auto writes = log->snapshot();
+    ASSERT_FALSE(writes.empty());
+    // The last write came within 3 ms of the halt and leaves every step pin low.
+    EXPECT_LT(writes.back().t_ns - haltAt, 3000000);
+    EXPECT_EQ(writes.back().value & 0b010101, 0);
+    EXPECT_TRUE(gen.lastMoveHalted());
+    const Steps p = gen.position();
+    EXPECT_GT(p[0], 0);
+    EXPECT_LT(p[0], 5000);
+    const Decoded d = rrr::test::decodeStepDir(writes, cfg);
+    EXPECT_EQ(d.steps, p);
+    gen.stop();
+}
+
+TEST(StepGenerator, CancelDeceleratesToAStop) {
+    auto log = std::make_shared<RecordingOutput::Log>();
+    ParportConfig cfg;
+    cfg.realtime = false;
+    StepGenerator gen(std::make_unique<RecordingOutput>(log), cfg);
+    ASSERT_FALSE(gen.start());
+    MotorSet motors = brisk();
+    for (auto& m : motors) m.accel_deg_s2 = 1000;
+    ASSERT_TRUE(gen.move({4000, 0, 0}, 900.0, motors));
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    gen.cancel();
+    ASSERT_TRUE(waitIdle(gen, 3000));
+    gen.stop();
+    const Decoded d = rrr::test::decodeStepDir(log->snapshot(), cfg);
+    const auto& t = d.stepTimes[0];
+    ASSERT_GT(t.size(), 20u);
+    EXPECT_LT(t.size(), 4000u);
+    EXPECT_EQ(d.steps[0], gen.position()[0]);
+    // The last intervals grow: a ramp down, not a dead stop.
+    const auto n = t.size();
+    EXPECT_GT(t[n - 1] - t[n - 2], 2 * (t[n / 2 + 1] - t[n / 2]));
+}
+
+TEST(ParportMachine, MovesThroughTheMachineInterface) {
+    auto log = std::make_shared<RecordingOutput::Log>();
+    ParportConfig cfg;
+    cfg.realtime = false;
+    ParportMachine machine(cfg, brisk(), std::make_unique<RecordingOutput>(log));
+    machine.connectMachine();
+    ASSERT_EQ(machine.state(), MachineState::Idle);
+    QSignalSpy done(&machine, &Machine::motionFinished);
+    const Steps target{120, 60, -30};
+    ASSERT_FALSE(machine.moveTo(target, 300.0));
+    ASSERT_TRUE(done.wait(5000));
+    EXPECT_TRUE(done[0][0].toBool());
+    EXPECT_EQ(machine.position(), target);
+    machine.setZero({0, 0, 0});
+    EXPECT_EQ(machine.position(), (Steps{0, 0, 0}));
+    // E-stop during a jog.
+    ASSERT_FALSE(machine.jogContinuous(0, +1, 100.0));
+    QTest::qWait(100);
+    machine.emergencyStop();
+    ASSERT_TRUE(done.wait(2000));
+    EXPECT_FALSE(done[1][0].toBool());
+    EXPECT_EQ(done[1][1].toString(), "emergency stop");
+    machine.disconnectMachine();
+    EXPECT_FALSE(log->open);
+}
