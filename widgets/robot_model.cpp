@@ -114,6 +114,7 @@ bool RobotModel::setRobot(const Robot& robot) {
         return false;
     }
     m_robot = robot;
+    ++m_robotGeneration;
     m_trace.clear();
     m_machine.reset();
     adopt(*start, true);

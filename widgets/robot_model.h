@@ -73,6 +73,9 @@ public:
     const std::vector<Vec2>& trace() const { return m_trace; }
     void clearTrace();
 
+    //! Counts robot replacements, so that caches of robot-dependent drawing know when to renew.
+    int robotGeneration() const { return m_robotGeneration; }
+
     //! The thesis's home pose (0, 1000, 150°), scaled to this robot's size.
     static Pose homePose(const Robot& robot);
     //! The thesis's direct-form home cranks (9°, 115°, 235°).
@@ -103,6 +106,7 @@ private:
     std::optional<ModelIssue> m_issue;
     std::optional<Cranks> m_machine;
     std::vector<Vec2> m_trace;
+    int m_robotGeneration = 0;
 };
 
 }  // namespace rrr

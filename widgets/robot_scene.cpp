@@ -183,40 +183,53 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
 }
 
 void RobotScene::paintStatic(QPainter& p, const ViewTransform& t, double ui) const {
-    const auto direct = [&](QPainter& q) {
+    const auto background = [&](QPainter& q) {
         q.fillRect(t.viewport(), kBackground);
         if (m_options.grid) paintGrid(q, t, ui);
-        if (m_options.workspace) paintWorkspace(q, t, ui);
         paintBase(q, t, ui);
     };
     // Vector output (SVG) must stay vector; raster targets reuse the background while only
     // the robot moves, which is what keeps a drag frame cheap.
     if (!p.paintEngine() || p.paintEngine()->type() != QPaintEngine::Raster) {
-        direct(p);
+        background(p);
+        if (m_options.workspace) paintWorkspace(p, t, ui);
         return;
     }
-    const Robot& r = m_model->robot();
     const double dpr = p.device()->devicePixelRatioF();
     const QRectF vp = t.viewport();
-    const std::array<double, 20> key{vp.x(), vp.y(), vp.width(), vp.height(), t.scale(), t.center().x(),
-                                     t.center().y(), ui, dpr, m_options.grid ? 1.0 : 0.0, r.base(0).x(),
-                                     r.base(0).y(), r.base(1).x(), r.base(1).y(), r.base(2).x(), r.base(2).y(),
-                                     r.size(), static_cast<double>(std::hash<std::string>{}(r.units()) % 1000003),
-                                     m_options.workspace ? 1.0 : 0.0,
-                                     m_options.workspace ? m_model->pose().phi : 0.0};
-    if (m_static.isNull() || key != m_staticKey) {
-        m_static = QImage((vp.size() * dpr).toSize(), QImage::Format_RGB32);
-        m_static.setDevicePixelRatio(dpr);
-        QPainter q(&m_static);
+    const std::array<double, 12> key{vp.x(), vp.y(), vp.width(), vp.height(), t.scale(), t.center().x(),
+                                     t.center().y(), ui, dpr, m_options.grid ? 1.0 : 0.0,
+                                     static_cast<double>(m_model->robotGeneration()),
+                                     static_cast<double>(p.font().pixelSize() + 1000 * p.font().pointSizeF())};
+    const auto layer = [&](const std::function<void(QPainter&)>& paint, QImage* from) {
+        QImage image = from ? from->copy() : QImage((vp.size() * dpr).toSize(), QImage::Format_RGB32);
+        image.setDevicePixelRatio(dpr);
+        QPainter q(&image);
         q.setRenderHint(QPainter::Antialiasing, true);
         q.setRenderHint(QPainter::TextAntialiasing, true);
         q.setFont(p.font());
         q.translate(-vp.topLeft());
-        direct(q);
+        paint(q);
         q.end();
+        return image;
+    };
+    if (m_static.isNull() || key != m_staticKey) {
+        m_static = layer(background, nullptr);
         m_staticKey = key;
+        m_withWorkspace = QImage();
     }
-    p.drawImage(vp.topLeft(), m_static);
+    if (!m_options.workspace) {
+        p.drawImage(vp.topLeft(), m_static);
+        return;
+    }
+    // The workspace changes with φ only: while P is dragged it is drawn once; while the
+    // platform turns only this layer is redone on top of the cached grid.
+    const double phi = m_model->pose().phi;
+    if (m_withWorkspace.isNull() || phi != m_withWorkspacePhi) {
+        m_withWorkspace = layer([&](QPainter& q) { paintWorkspace(q, t, ui); }, &m_static);
+        m_withWorkspacePhi = phi;
+    }
+    p.drawImage(vp.topLeft(), m_withWorkspace);
 }
 
 void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const {
@@ -283,13 +296,9 @@ void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const
 }
 
 const Workspace& RobotScene::workspace() const {
-    const Robot& r = m_model->robot();
-    const std::array<double, 16> key{m_model->pose().phi, r.base(0).x(), r.base(0).y(), r.base(1).x(),
-                                     r.base(1).y(), r.base(2).x(), r.base(2).y(), r.crank(0), r.crank(1),
-                                     r.crank(2), r.link(0), r.link(1), r.link(2), r.platform(0).x(),
-                                     r.platform(1).x(), r.platform(2).y()};
+    const std::array<double, 2> key{m_model->pose().phi, static_cast<double>(m_model->robotGeneration())};
     if (!m_workspace || key != m_workspaceKey) {
-        m_workspace = constantOrientationWorkspace(r, m_model->pose().phi);
+        m_workspace = constantOrientationWorkspace(m_model->robot(), m_model->pose().phi);
         m_workspaceKey = key;
     }
     return *m_workspace;

@@ -80,10 +80,13 @@ private:
     // The workspace depends only on the robot and φ; recomputing it per frame while
     // dragging P would be wasted work.
     mutable std::optional<Workspace> m_workspace;
-    mutable std::array<double, 16> m_workspaceKey{};
+    mutable std::array<double, 2> m_workspaceKey{};
     // Background, grid and base for raster targets, redrawn only when the view changes.
     mutable QImage m_static;
-    mutable std::array<double, 20> m_staticKey{};
+    mutable std::array<double, 12> m_staticKey{};
+    // m_static plus the workspace of the current φ.
+    mutable QImage m_withWorkspace;
+    mutable double m_withWorkspacePhi = 0.0;
 };
 
 }  // namespace rrr

@@ -51,6 +51,7 @@ private slots:
     void svgIsVectorAndRendersTheRobot();
     void captionStrip();
     void badRequestsAreExplained();
+    void machineOutlineWhenItDiffers();
 };
 
 void TestExport::pngSizeAndPixels() {
@@ -151,6 +152,35 @@ void TestExport::badRequestsAreExplained() {
     QVERIFY(error);
     QVERIFY2(error->contains(QStringLiteral("Cannot write")), qPrintable(*error));
     QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("robot.png"))));
+}
+
+void TestExport::machineOutlineWhenItDiffers() {
+    RobotModel model;
+    ExportOptions o;
+    o.size = QSize(1000, 700);
+    o.scene.ghosts = false;
+    const auto machinePixels = [&](const Configuration& machine) {
+        const QImage image = ImageExport::renderImage(model, o);
+        const ViewTransform t = ImageExport::transformFor(model, o);
+        int hits = 0;
+        // Along the machine's crank 1, away from the joints; the outline is dash-dotted.
+        const Vec2 a = model.robot().base(0);
+        const Vec2 tip = model.robot().crankTip(0, machine.angles.crank[0]);
+        for (int k = 20; k <= 80; ++k) {
+            const QPointF p = t.toScreen(a + (tip - a) * (k / 100.0));
+            hits += near(image.pixelColor(p.toPoint()), 0xa2, 0x1c, 0xaf, 50);
+        }
+        return hits;
+    };
+    Cranks c = model.cranks();
+    c.theta[0] += degToRad(12.0);
+    model.setMachineCranks(c);
+    const auto machine = model.machineConfiguration();
+    QVERIFY(machine);
+    QVERIFY2(machinePixels(*machine) > 10, qPrintable(QString::number(machinePixels(*machine))));
+    // At the model pose the machine outline is not drawn (it would hide under the robot).
+    model.setMachineCranks(model.cranks());
+    QCOMPARE(machinePixels(*model.machineConfiguration()), 0);
 }
 
 QTEST_MAIN(TestExport)
