@@ -64,7 +64,7 @@ Robot parseRobot(const std::string& jsonText) {
     json doc;
     try {
         doc = json::parse(jsonText);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // syntax errors and out-of-range numbers
         throw RobotError("file", std::string("not valid JSON (") + e.what() + ")");
     }
     if (!doc.is_object()) throw RobotError("file", "must hold a JSON object");

@@ -18,6 +18,13 @@ void requireLength(double v, const std::string& field) {
     if (!(v > 0.0)) throw RobotError(field, "must be positive");
 }
 
+// "name[i]"; built by appending (GCC 12 warns falsely on operator+ chains at -O3).
+std::string indexed(const char* name, int i) {
+    std::string s(name);
+    s.append(1, '[').append(std::to_string(i)).append(1, ']');
+    return s;
+}
+
 }  // namespace
 
 Robot::Robot(std::string name, std::string units, std::array<Vec2, 3> base,
@@ -26,11 +33,10 @@ Robot::Robot(std::string name, std::string units, std::array<Vec2, 3> base,
     : m_name(std::move(name)), m_units(std::move(units)), m_base(base), m_crank(crank),
       m_link(link), m_platform(platform) {
     for (int i = 0; i < 3; ++i) {
-        const std::string idx = "[" + std::to_string(i) + "]";
-        requireFinite(m_base[i], "base" + idx);
-        requireLength(m_crank[i], "crank" + idx);
-        requireLength(m_link[i], "link" + idx);
-        requireFinite(m_platform[i], "platform" + idx);
+        requireFinite(m_base[i], indexed("base", i));
+        requireLength(m_crank[i], indexed("crank", i));
+        requireLength(m_link[i], indexed("link", i));
+        requireFinite(m_platform[i], indexed("platform", i));
     }
     double reach = 0.0, baseRadius = 0.0, platformRadius = 0.0;
     const Vec2 baseCentre = (m_base[0] + m_base[1] + m_base[2]) / 3.0;

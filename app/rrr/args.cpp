@@ -1,0 +1,111 @@
+#include "args.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace rrr::cli {
+
+namespace {
+
+std::string describe(const std::string& text) { return "'" + text + "'"; }
+
+}  // namespace
+
+double parseNumber(const std::string& text, const std::string& what) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(begin, &end);
+    if (text.empty() || end == begin || *end != '\0' || std::isspace(static_cast<unsigned char>(text[0])))
+        throw UsageError(what + ": expected a number, got " + describe(text));
+    if (!std::isfinite(v) || errno == ERANGE)
+        throw UsageError(what + ": expected a finite number, got " + describe(text));
+    return v;
+}
+
+std::vector<double> parseNumbers(const std::string& text, std::size_t n, const std::string& what) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        parts.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (parts.size() != n)
+        throw UsageError(what + ": expected " + std::to_string(n) + " comma-separated numbers, got " +
+                         describe(text));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n; ++i)
+        out.push_back(parseNumber(parts[i], what + " (value " + std::to_string(i + 1) + ")"));
+    return out;
+}
+
+Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>& known,
+           const std::vector<std::string>& flags)
+    : m_flags() {
+    auto isIn = [](const std::vector<std::string>& v, const std::string& k) {
+        return std::find(v.begin(), v.end(), k) != v.end();
+    };
+    for (std::size_t i = 0; i < argv.size(); ++i) {
+        std::string arg = argv[i];
+        if (arg.rfind("--", 0) != 0 || arg.size() < 3)
+            throw UsageError("unexpected argument " + describe(arg) + " (options start with --)");
+        std::string key = arg.substr(2), value;
+        bool inlineValue = false;
+        if (const auto eq = key.find('='); eq != std::string::npos) {
+            value = key.substr(eq + 1);
+            key = key.substr(0, eq);
+            inlineValue = true;
+        }
+        if (isIn(flags, key)) {
+            if (inlineValue) throw UsageError("--" + key + " takes no value");
+            if (isIn(m_flags, key)) throw UsageError("--" + key + " given twice");
+            m_flags.push_back(key);
+            continue;
+        }
+        if (!isIn(known, key)) throw UsageError("unknown option --" + key);
+        if (m_values.count(key)) throw UsageError("--" + key + " given twice");
+        if (!inlineValue) {
+            if (i + 1 >= argv.size()) throw UsageError("--" + key + " needs a value");
+            value = argv[++i];
+        }
+        m_values[key] = value;
+    }
+}
+
+bool Args::has(const std::string& key) const {
+    return m_values.count(key) || std::find(m_flags.begin(), m_flags.end(), key) != m_flags.end();
+}
+
+const std::string& Args::required(const std::string& key) const {
+    const auto it = m_values.find(key);
+    if (it == m_values.end()) throw UsageError("--" + key + " is required");
+    return it->second;
+}
+
+std::optional<std::string> Args::optional(const std::string& key) const {
+    const auto it = m_values.find(key);
+    if (it == m_values.end()) return std::nullopt;
+    return it->second;
+}
+
+std::vector<double> Args::numbers(const std::string& key, std::size_t n) const {
+    return parseNumbers(required(key), n, "--" + key);
+}
+
+double Args::number(const std::string& key) const { return parseNumber(required(key), "--" + key); }
+
+long Args::integer(const std::string& key) const {
+    const std::string& text = required(key);
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno == ERANGE || v <= 0)
+        throw UsageError("--" + key + ": expected a positive integer, got " + describe(text));
+    return v;
+}
+
+}  // namespace rrr::cli

@@ -1,0 +1,69 @@
+// rrr: the command-line front end of the RRR Studio solver core and drive module.
+#include "args.h"
+#include "commands.h"
+
+#include "kinematics/robot.h"
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <iostream>
+#include <map>
+
+namespace {
+
+const char* kUsage = R"(usage: rrr <command> [options]
+
+Kinematics of a planar 3-RRR robot. Angles in degrees, lengths in the robot's units.
+Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototype), --json.
+
+  ik         --pose X,Y,PHI [--mode +-+]            inverse position, every working mode
+  fk         --cranks T1,T3,T5                        direct position, every assembly mode
+  vel        --pose X,Y,PHI --mode M --twist VX,VY,W  inverse velocity (W in deg/s)
+             --cranks T1,T3,T5 --rates R1,R3,R5       direct velocity (deg/s)
+  acc        --pose .. --mode .. --twist .. --accel AX,AY,ALPHA       inverse acceleration
+             --cranks .. --rates .. --crank-accels A1,A3,A5          direct acceleration
+  workspace  --phi PHI                                constant-orientation workspace
+  machine    --port PATH [--baud N] (--status | --configure) [--json]
+  jog        --port PATH|--parport DEV|--simulated (--move T1,T3,T5 [--relative] |
+             --pose X,Y,PHI [--mode +++]) [--speed DEG_S] [--json]
+
+Exit status: 0 solved, 2 bad input, 3 no solution / refused, 4 machine lost, 1 internal error.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace rrr::cli;
+    const std::map<std::string, std::function<int(const ArgList&)>> commands = {
+        {"ik", runIk},         {"fk", runFk},           {"vel", runVel}, {"acc", runAcc},
+        {"workspace", runWorkspace}, {"machine", runMachine}, {"jog", runJog},
+    };
+    if (argc < 2) {
+        std::cerr << kUsage;
+        return kBadInput;
+    }
+    const std::string name = argv[1];
+    if (name == "--help" || name == "-h" || name == "help") {
+        std::cout << kUsage;
+        return kOk;
+    }
+    const auto it = commands.find(name);
+    if (it == commands.end()) {
+        std::cerr << "rrr: unknown command '" << name << "'\n\n" << kUsage;
+        return kBadInput;
+    }
+    const ArgList args(argv + 2, argv + argc);
+    try {
+        return it->second(args);
+    } catch (const UsageError& e) {
+        std::cerr << "rrr " << name << ": " << e.what() << "\n";
+        return kBadInput;
+    } catch (const rrr::RobotError& e) {
+        std::cerr << "rrr " << name << ": robot: " << e.what() << "\n";
+        return kBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "rrr " << name << ": internal error: " << e.what() << "\n";
+        return kInternal;
+    }
+}

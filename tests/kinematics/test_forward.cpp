@@ -1,0 +1,222 @@
+#include "kinematics/forward.h"
+
+#include "kinematics/geometry.h"
+#include "kinematics/inverse.h"
+#include "random_robots.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+using namespace rrr;
+
+namespace {
+
+// An independent count of the assembly modes: for each φ on a fine grid, B_0 is on the
+// circle around C_0 and B_1 = B_0 + R(φ)(b_1 − b_0) on the circle around C_1; the two
+// intersection branches give B_2, and each sign change of |B_2 − C_2|² − l_2² along the
+// branches is an assembly mode. Where the circles stop meeting, the two branches join, so
+// each run of φ with two intersections is walked as one closed loop: branch 0 forward,
+// branch 1 back. Returns -1 when the scan passes too near a root to be sure.
+int countAssembliesByScan(const Robot& robot, const Cranks& cranks, int steps) {
+    Vec2 c[3];
+    for (int i = 0; i < 3; ++i) c[i] = robot.crankTip(i, cranks.theta[i]);
+    std::vector<double> v0(steps), v1(steps);
+    std::vector<bool> valid(steps);
+    for (int k = 0; k < steps; ++k) {
+        const double phi = 2 * kPi * k / steps;
+        const double cs = std::cos(phi), sn = std::sin(phi);
+        const Vec2 d1 = rotate(robot.platform(1) - robot.platform(0), cs, sn);
+        const Vec2 d2 = rotate(robot.platform(2) - robot.platform(0), cs, sn);
+        const CircleIntersection x = intersectCircles(c[0], robot.link(0), c[1] - d1, robot.link(1));
+        valid[k] = x.count == 2;
+        if (!valid[k]) continue;
+        v0[k] = (x.points[0] + d2 - c[2]).squaredNorm() - robot.link(2) * robot.link(2);
+        v1[k] = (x.points[1] + d2 - c[2]).squaredNorm() - robot.link(2) * robot.link(2);
+        const double tiny = 1e-6 * robot.size() * robot.size();
+        if (std::abs(v0[k]) < tiny || std::abs(v1[k]) < tiny) return -1;
+    }
+    auto cyclicChanges = [](const std::vector<double>& seq) {
+        int n = 0;
+        for (std::size_t k = 0; k < seq.size(); ++k) n += (seq[k] > 0) != (seq[(k + 1) % seq.size()] > 0);
+        return n;
+    };
+    int start = -1;
+    for (int k = 0; k < steps; ++k)
+        if (!valid[k]) start = k;
+    if (start < 0) return cyclicChanges(v0) + cyclicChanges(v1);
+    int count = 0;
+    std::vector<double> loop;
+    for (int m = 1; m <= steps; ++m) {
+        const int k = (start + m) % steps;
+        if (valid[k]) loop.push_back(v0[k]);
+        if ((!valid[k] || m == steps) && !loop.empty()) {
+            // Close the run: branch 1 walked back over the same φ.
+            const std::size_t n = loop.size();
+            for (std::size_t q = 0; q < n; ++q) loop.push_back(v1[(k - (valid[k] ? 0 : 1) - int(q) + 2 * steps) % steps]);
+            count += cyclicChanges(loop);
+            loop.clear();
+        }
+    }
+    return count;
+}
+
+TEST(Forward, ThesisHomeCranksGiveBothAssemblyModes) {
+    const Robot robot = Robot::thesis();
+    const FkResult r = solveForward(robot, {{degToRad(9), degToRad(115), degToRad(235)}});
+    ASSERT_EQ(r.status, Status::Ok);
+    ASSERT_EQ(r.solutions.size(), 2);
+    bool found = false;
+    for (const FkSolution& s : r.solutions) {
+        EXPECT_LT(s.residual, 1e-9 * robot.size());
+        if (std::abs(s.pose.x + 3.2266) < 1e-4 && std::abs(s.pose.y - 994.8698) < 1e-4 &&
+            std::abs(radToDeg(s.pose.phi) - 148.2464) < 1e-4)
+            found = true;
+    }
+    EXPECT_TRUE(found);
+}
+
+TEST(Forward, RoundTripFromEveryInverseModeOnRandomRobots) {
+    test::RandomRobots rnd(2024);
+    int checked = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const auto [robot, pose] = rnd.robotAndPose();
+        const IkResult ik = solveInverse(robot, pose);
+        for (const IkSolution& s : ik.solutions) {
+            const Cranks cranks{s.angles.crank};
+            const FkResult fk = solveForward(robot, cranks);
+            ASSERT_GE(fk.solutions.size(), 1);
+            ASSERT_LE(fk.solutions.size(), 6);
+            double best = 1e9;
+            for (const FkSolution& f : fk.solutions) {
+                // No spurious solution: each one closes every chain.
+                EXPECT_LT(test::closureError(robot, f.pose, cranks.theta), 1e-9 * robot.size());
+                EXPECT_LT(f.residual, 1e-9 * robot.size());
+                best = std::min(best, test::poseDistance(robot, f.pose, pose));
+            }
+            // None missed: the pose we started from is among them (looser only at a
+            // type-II singularity, where the pose is ill-determined).
+            EXPECT_LT(best, s.measure.typeII > 1e-3 ? 1e-9 : 1e-5) << "trial " << trial << " mode " << s.mode.toString();
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 400 * 8);
+}
+
+TEST(Forward, CountMatchesAnIndependentScanOnRandomCranks) {
+    test::RandomRobots rnd(77);
+    int compared = 0, withSolutions = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+        const Robot robot = rnd.robot();
+        const Cranks cranks = rnd.cranks();
+        const int scan = countAssembliesByScan(robot, cranks, 20000);
+        if (scan < 0) continue;
+        const FkResult fk = solveForward(robot, cranks);
+        EXPECT_EQ(fk.solutions.size(), scan) << "trial " << trial;
+        if (fk.solutions.empty()) {
+            EXPECT_EQ(fk.status, Status::Unreachable);
+        }
+        withSolutions += scan > 0;
+        ++compared;
+    }
+    EXPECT_GT(compared, 500);
+    EXPECT_GT(withSolutions, 80);
+}
+
+TEST(Forward, HundredThousandSeededRoundTripsOnTheThesisRobot) {
+    const Robot robot = Robot::thesis();
+    test::RandomRobots rnd(100000);
+    double worst = 0;
+    int done = 0;
+    while (done < 100000) {
+        const Pose pose{rnd.uniform(-600, 600), rnd.uniform(500, 1500), rnd.uniform(-kPi, kPi)};
+        const IkModeResult ik = solveInverse(robot, pose, WorkingMode::fromIndex(done % 8));
+        if (ik.status == Status::Unreachable) continue;
+        // Stay clear of type-II singularities, where the pose is not determined by the cranks.
+        if (ik.solution.measure.typeII < 1e-3) continue;
+        const FkResult fk = solveForward(robot, {ik.solution.angles.crank});
+        double best = 1e9;
+        for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
+        worst = std::max(worst, best);
+        ++done;
+    }
+    EXPECT_LT(worst, 1e-9);
+}
+
+TEST(Forward, PlatformAngleOfExactly180Degrees) {
+    const Robot robot = Robot::thesis();
+    for (double x : {-50.0, 0.0, 80.0}) {
+        const Pose pose{x, 1100, kPi};
+        const IkResult ik = solveInverse(robot, pose);
+        ASSERT_NE(ik.status, Status::Unreachable);
+        for (const IkSolution& s : ik.solutions) {
+            const FkResult fk = solveForward(robot, {s.angles.crank});
+            double best = 1e9;
+            for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
+            EXPECT_LT(best, 1e-8) << s.mode.toString();
+        }
+    }
+}
+
+// Walk a crank until two assembly modes meet (a type-II singularity: a double root), and
+// check both are still found right next to the meeting point.
+TEST(Forward, NearDoubleRootsAreBothFound) {
+    const Robot robot = Robot::thesis();
+    const Cranks start{{degToRad(9), degToRad(115), degToRad(235)}};
+    const int n0 = solveForward(robot, start).solutions.size();
+    ASSERT_EQ(n0, 2);
+    // Find where the count drops, turning crank 1.
+    double lo = degToRad(9), hi = lo;
+    int nHi = n0;
+    for (int k = 1; k < 720 && nHi == n0; ++k) {
+        hi = degToRad(9 + 0.5 * k);
+        nHi = solveForward(robot, {{hi, start.theta[1], start.theta[2]}}).solutions.size();
+        if (nHi == n0) lo = hi;
+    }
+    ASSERT_NE(nHi, n0) << "no change of the number of assembly modes found";
+    for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const int n = solveForward(robot, {{mid, start.theta[1], start.theta[2]}}).solutions.size();
+        (n == n0 ? lo : hi) = mid;
+    }
+    // Just on the side with more solutions, the two merging ones are both there, closing.
+    const FkResult r = solveForward(robot, {{lo, start.theta[1], start.theta[2]}});
+    ASSERT_EQ(r.solutions.size(), std::max(n0, nHi));
+    double minTypeII = 1;
+    for (const FkSolution& s : r.solutions) {
+        EXPECT_LT(s.residual, 1e-9 * robot.size());
+        minTypeII = std::min(minTypeII, s.measure.typeII);
+    }
+    EXPECT_LT(minTypeII, 1e-3);  // the merging pair sits on the type-II singularity
+}
+
+TEST(Forward, NoAssemblyIsUnreachable) {
+    const Robot robot = Robot::thesis();
+    // Cranks 1 and 2 pointing away from each other: their tips are 3200+ apart, more than
+    // link + edge + link allows.
+    const FkResult r = solveForward(robot, {{degToRad(240), degToRad(30), degToRad(150)}});
+    EXPECT_EQ(r.status, Status::Unreachable);
+    EXPECT_TRUE(r.solutions.empty());
+}
+
+TEST(Forward, NonFiniteCranksAreInvalid) {
+    EXPECT_EQ(solveForward(Robot::thesis(), {{0, std::nan(""), 0}}).status, Status::InvalidInput);
+}
+
+TEST(Forward, SolutionsAreSortedAndDistinct) {
+    test::RandomRobots rnd(5);
+    for (int trial = 0; trial < 200; ++trial) {
+        const Robot robot = rnd.robot();
+        const FkResult r = solveForward(robot, rnd.cranks());
+        for (int k = 1; k < r.solutions.size(); ++k) {
+            EXPECT_LE(r.solutions[k - 1].pose.phi, r.solutions[k].pose.phi);
+            EXPECT_GT(test::poseDistance(robot, r.solutions[k - 1].pose, r.solutions[k].pose), 1e-9);
+        }
+        for (const FkSolution& s : r.solutions) {
+            EXPECT_GE(s.pose.phi, 0);
+            EXPECT_LT(s.pose.phi, 2 * kPi);
+        }
+    }
+}
+
+}  // namespace

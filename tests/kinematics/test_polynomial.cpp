@@ -1,0 +1,104 @@
+#include "kinematics/fast_atan2.h"
+#include "kinematics/polynomial.h"
+#include "kinematics/types.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+using namespace rrr;
+
+namespace {
+
+// Coefficients (ascending) of the product of (t − r) over the roots, times `lead`.
+std::vector<double> fromRoots(const std::vector<double>& roots, double lead = 1.0) {
+    std::vector<double> p{lead};
+    for (double r : roots) {
+        std::vector<double> q(p.size() + 1, 0.0);
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            q[i + 1] += p[i];
+            q[i] -= r * p[i];
+        }
+        p = q;
+    }
+    return p;
+}
+
+std::vector<double> roots(const std::vector<double>& p) {
+    double out[kMaxPolyDegree];
+    const int n = realPolynomialRoots(p.data(), int(p.size()) - 1, out);
+    return {out, out + n};
+}
+
+TEST(Polynomial, SimpleRealRoots) {
+    const std::vector<double> r = roots(fromRoots({-3, -1, 0.5, 2, 7, 11}, 2.5));
+    ASSERT_EQ(r.size(), 6u);
+    const double expect[] = {-3, -1, 0.5, 2, 7, 11};
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(r[i], expect[i], 1e-10);
+}
+
+TEST(Polynomial, DoubleRootIsReportedOnce) {
+    const std::vector<double> r = roots(fromRoots({-2, 1, 1, 4}));
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_NEAR(r[0], -2, 1e-12);
+    EXPECT_NEAR(r[1], 1, 1e-7);
+    EXPECT_NEAR(r[2], 4, 1e-12);
+}
+
+TEST(Polynomial, ComplexPairsGiveNoRoot) {
+    // (t² + 1)(t² + 0.01)(t − 3)(t + 5)
+    std::vector<double> p = fromRoots({3, -5});
+    auto times = [](const std::vector<double>& a, const std::vector<double>& b) {
+        std::vector<double> c(a.size() + b.size() - 1, 0.0);
+        for (std::size_t i = 0; i < a.size(); ++i)
+            for (std::size_t j = 0; j < b.size(); ++j) c[i + j] += a[i] * b[j];
+        return c;
+    };
+    p = times(times(p, {1, 0, 1}), {0.01, 0, 1});
+    const std::vector<double> r = roots(p);
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_NEAR(r[0], -5, 1e-10);
+    EXPECT_NEAR(r[1], 3, 1e-10);
+}
+
+TEST(Polynomial, RandomRootSetsAreRecovered) {
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(-20, 20);
+    for (int trial = 0; trial < 2000; ++trial) {
+        const int n = 1 + trial % 6;
+        std::vector<double> rs;
+        for (int i = 0; i < n; ++i) rs.push_back(u(gen));
+        std::sort(rs.begin(), rs.end());
+        bool separated = true;
+        for (int i = 1; i < n; ++i) separated &= rs[i] - rs[i - 1] > 1e-2;
+        if (!separated) continue;
+        const std::vector<double> r = roots(fromRoots(rs, u(gen) + 30));
+        ASSERT_EQ(r.size(), rs.size()) << trial;
+        for (int i = 0; i < n; ++i) EXPECT_NEAR(r[i], rs[i], 1e-8 * (1 + std::abs(rs[i])));
+    }
+}
+
+TEST(FastAtan2, MatchesTheLibraryEverywhere) {
+    std::mt19937 gen(4);
+    std::uniform_real_distribution<double> u(-1, 1);
+    double worst = 0;
+    for (int k = 0; k < 1000000; ++k) {
+        const double scale = std::pow(10.0, 6 * u(gen));
+        const double y = u(gen) * scale, x = u(gen) * scale;
+        worst = std::max(worst, std::abs(fastAtan2(y, x) - std::atan2(y, x)));
+    }
+    EXPECT_LT(worst, 4.5e-16);
+    // Axes and octant edges.
+    for (double a : {0.0, 1.0, -1.0}) {
+        for (double b : {1.0, -1.0, 1e-300, -1e-300}) {
+            EXPECT_NEAR(fastAtan2(a, b), std::atan2(a, b), 4.5e-16) << a << " " << b;
+            EXPECT_NEAR(fastAtan2(b, a), std::atan2(b, a), 4.5e-16) << b << " " << a;
+        }
+    }
+    EXPECT_NEAR(fastAtan2(0.41421356237309503, 1.0), kPi / 8, 4.5e-16);
+    EXPECT_EQ(fastAtan2(0.0, 0.0), 0.0);
+}
+
+}  // namespace

@@ -1,0 +1,118 @@
+#include "io/robot_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+using namespace rrr;
+
+namespace {
+
+const std::string kValid = R"({"name": "t", "units": "mm",
+  "base": [[0, 0], [800, 1385.6406460551018], [-800, 1385.6406460551018]],
+  "crank": [800, 800, 800], "link": [800, 800, 800],
+  "platform": [[-400, 0], [292.82032302755092, -400], [292.82032302755092, 400]]})";
+
+// The field named by the error for a JSON text where `from` is replaced by `to`.
+std::string failingField(const std::string& from, const std::string& to) {
+    std::string text = kValid;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    try {
+        parseRobot(text);
+    } catch (const RobotError& e) {
+        EXPECT_NE(std::string(e.what()).find(e.field()), std::string::npos);
+        return e.field();
+    }
+    ADD_FAILURE() << "accepted: " << text;
+    return "";
+}
+
+TEST(RobotFile, PresetsMatchTheThesisNumbers) {
+    const Robot thesis = presetRobot("thesis");
+    const Robot reference = Robot::thesis();
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR((thesis.base(i) - reference.base(i)).norm(), 0, 1e-12);
+        EXPECT_NEAR((thesis.platform(i) - reference.platform(i)).norm(), 0, 1e-12);
+        EXPECT_EQ(thesis.crank(i), 800);
+        EXPECT_EQ(thesis.link(i), 800);
+    }
+    // Platform: equilateral, edges 800, P 400 from point 3 along the platform axis.
+    EXPECT_NEAR((thesis.platform(1) - thesis.platform(0)).norm(), 800, 1e-9);
+    EXPECT_NEAR((thesis.platform(2) - thesis.platform(0)).norm(), 800, 1e-9);
+    EXPECT_NEAR((thesis.platform(2) - thesis.platform(1)).norm(), 800, 1e-9);
+    EXPECT_NEAR(thesis.platform(0).norm(), 400, 1e-12);
+    const Robot proto = presetRobot("prototype");
+    EXPECT_EQ(proto.units(), "mm");
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR((proto.base(i) * 4 - thesis.base(i)).norm(), 0, 1e-9);
+        EXPECT_NEAR((proto.platform(i) * 4 - thesis.platform(i)).norm(), 0, 1e-9);
+        EXPECT_EQ(proto.crank(i), 200);
+        EXPECT_EQ(proto.link(i), 200);
+    }
+    EXPECT_EQ(presetNames(), (std::vector<std::string>{"thesis", "prototype"}));
+}
+
+TEST(RobotFile, InvalidFilesNameTheField) {
+    EXPECT_EQ(failingField(R"("crank": [800, 800, 800],)", ""), "crank");                     // missing
+    EXPECT_EQ(failingField("[800, 800, 800], \"link\"", "[800, 800], \"link\""), "crank");       // count
+    EXPECT_EQ(failingField(R"("link": [800, 800, 800])", R"("link": [800, -1, 800])"), "link[1]");  // negative
+    EXPECT_EQ(failingField(R"("link": [800, 800, 800])", R"("link": [800, 0, 800])"), "link[1]");   // zero
+    EXPECT_EQ(failingField(R"("link": [800, 800, 800])", R"("link": [800, "x", 800])"), "link[1]"); // text
+    EXPECT_EQ(failingField("[[0, 0],", "[[0, 1e999],"), "file");            // overflows: invalid JSON number
+    EXPECT_EQ(failingField("[[0, 0],", "[[0, null],"), "base[0][1]");
+    EXPECT_EQ(failingField("[[0, 0],", "[[0],"), "base[0]");
+    EXPECT_EQ(failingField(R"("units": "mm",)", R"("units": "mm", "colour": 3,)"), "colour");  // unknown key
+    EXPECT_EQ(failingField(R"("name": "t")", R"("name": 5)"), "name");
+    EXPECT_EQ(failingField("{", "["), "file");                                                  // not JSON
+    // Collinear platform joints.
+    EXPECT_EQ(failingField("[[-400, 0], [292.82032302755092, -400], [292.82032302755092, 400]]",
+                           "[[-400, 0], [0, 0], [400, 0]]"),
+              "platform");
+}
+
+TEST(RobotFile, NanAndInfinityAreRejectedInCode) {
+    EXPECT_THROW(Robot("x", "u", {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)}, {1, std::nan(""), 1}, {1, 1, 1},
+                       {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)}),
+                 RobotError);
+    try {
+        Robot("x", "u", {Vec2(0, 0), Vec2(INFINITY, 0), Vec2(0, 1)}, {1, 1, 1}, {1, 1, 1},
+              {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)});
+        ADD_FAILURE();
+    } catch (const RobotError& e) {
+        EXPECT_EQ(e.field(), "base[1]");
+    }
+}
+
+TEST(RobotFile, WriteReadRoundTripAndFiles) {
+    const Robot thesis = presetRobot("thesis");
+    const Robot again = parseRobot(robotToJson(thesis));
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(again.base(i), thesis.base(i));
+        EXPECT_EQ(again.platform(i), thesis.platform(i));
+    }
+    const std::string path = ::testing::TempDir() + "/rrr_robot_file_test.json";
+    {
+        std::ofstream(path) << kValid;
+    }
+    EXPECT_EQ(resolveRobot(path).name(), "t");
+    std::remove(path.c_str());
+    try {
+        resolveRobot(path);
+        ADD_FAILURE();
+    } catch (const RobotError& e) {
+        EXPECT_EQ(e.field(), "file");
+        EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+    }
+    try {
+        resolveRobot("nonesuch");
+        ADD_FAILURE();
+    } catch (const RobotError& e) {
+        EXPECT_EQ(e.field(), "robot");
+        EXPECT_NE(std::string(e.what()).find("thesis"), std::string::npos);
+    }
+}
+
+}  // namespace
