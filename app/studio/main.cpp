@@ -141,7 +141,12 @@ int main(int argc, char** argv) {
 
     rrr::studio::MainWindow::PanelFactory machinePanel;
 #ifdef RRR_HAVE_JOG_PANEL
+    // The machine lives beside the model, not in the window: it survives a language switch.
     rrr::drive::MachineSession session;
+    const auto report = [&model, &session] { model.setMachineCranks(session.reportedCranks()); };
+    QObject::connect(&session, &rrr::drive::MachineSession::positionChanged, &model, report);
+    QObject::connect(&session, &rrr::drive::MachineSession::stateChanged, &model, report);
+    QObject::connect(&session, &rrr::drive::MachineSession::machineChanged, &model, report);
     machinePanel = [&model, &session](QWidget* parent) -> QWidget* { return new rrr::JogPanel(&model, &session, parent); };
 #endif
 
