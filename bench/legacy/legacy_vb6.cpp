@@ -19,6 +19,7 @@
 // - The acceptance tests print "R3(0) rango <" with the minus sign lost; read as
 //   "R3(0) - rango <", matching chain 3's test that keeps it.
 // - `ropq(a, b)` is the complex product a·b (the thesis's ρ); `.x(o)` is `.x(0)`.
+// - Chain 3's printed test repeats LL6t(1); see Chain3Test in the header for the reading.
 // - A geometric hit whose exact norm test fails does not end the search: the angles are
 //   stored, the loops go on, and the chain fails if no later hit passes. This is what the
 //   printed nesting (If … Exit Sub End If inside the hit) does.
