@@ -10,6 +10,8 @@
 #include "robot_view.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QClipboard>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -34,6 +36,7 @@ private slots:
     void languageSwitchIsRequested();
     void sessionIsRestored();
     void machinePanelIsDocked();
+    void copyImageToClipboard();
 };
 
 void TestMainWindow::initTestCase() {
@@ -154,6 +157,23 @@ void TestMainWindow::machinePanelIsDocked() {
     QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("machineDock")));
     QVERIFY(panel);
     QVERIFY(w.isAncestorOf(panel));
+}
+
+void TestMainWindow::copyImageToClipboard() {
+    RobotModel model;
+    MainWindow w(&model, QStringLiteral("en"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QApplication::clipboard()->clear();
+    QAction* copy = nullptr;
+    for (QAction* a : w.findChildren<QAction*>()) {
+        if (a->text() == QStringLiteral("&Copy image")) copy = a;
+    }
+    QVERIFY(copy);
+    copy->trigger();
+    const QImage image = QApplication::clipboard()->image();
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), w.view()->size() * w.view()->devicePixelRatio());
 }
 
 QTEST_MAIN(TestMainWindow)
