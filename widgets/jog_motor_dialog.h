@@ -1,0 +1,39 @@
+#pragma once
+//! Edits the three motors' settings (steps/rev, microsteps, gear, direction, soft limits,
+//! speed and acceleration).
+
+#include "drive/motor_settings.h"
+
+#include <QDialog>
+
+#include <array>
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QSpinBox;
+
+namespace rrr {
+
+class JogMotorDialog : public QDialog {
+    Q_OBJECT
+public:
+    JogMotorDialog(const drive::MotorSet& motors, QWidget* parent = nullptr);
+    //! The edited settings.
+    drive::MotorSet motors() const;
+
+private:
+    struct Row {
+        QSpinBox* stepsPerRev;
+        QSpinBox* microsteps;
+        QDoubleSpinBox* gear;
+        QCheckBox* invert;
+        QCheckBox* limits;
+        QDoubleSpinBox* minDeg;
+        QDoubleSpinBox* maxDeg;
+        QDoubleSpinBox* speed;
+        QDoubleSpinBox* accel;
+    };
+    std::array<Row, 3> m_rows{};
+};
+
+}  // namespace rrr
