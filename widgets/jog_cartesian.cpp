@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rrr {
@@ -26,8 +27,12 @@ CartesianPlan planCartesianJog(const Robot& robot, const Configuration& from, co
     }
     double prevDet = jacobians(robot, from).A.determinant();
     std::array<double, 3> prevCranks = from.angles.crank;
-    samples = std::max(1, samples);
     const double dphi = wrapPi(to.phi - from.pose.phi);
+    // Fine enough that neighbouring samples are close (1 % of the robot size, 1°), so a
+    // branch jump between them means a real one.
+    const double dist = std::hypot(to.x - from.pose.x, to.y - from.pose.y);
+    const double needed = std::ceil(dist / (0.01 * robot.size())) + std::ceil(std::abs(dphi) / degToRad(1.0));
+    samples = std::clamp(static_cast<int>(std::min(needed, 5000.0)), std::max(1, samples), 5000);
     for (int k = 1; k <= samples; ++k) {
         const double s = static_cast<double>(k) / samples;
         const Pose p{from.pose.x + s * (to.x - from.pose.x), from.pose.y + s * (to.y - from.pose.y),

@@ -18,7 +18,8 @@ struct CartesianPlan {
 };
 
 //! Plans a jog from `from` (a closed configuration, e.g. the machine's) to `to`, keeping
-//! working mode `mode`. `samples` intermediate poses are checked along the way.
+//! working mode `mode`. At least `samples` intermediate poses are checked along the way
+//! (more on long paths).
 CartesianPlan planCartesianJog(const Robot& robot, const Configuration& from, const Pose& to,
                                const WorkingMode& mode, int samples = 24);
 

@@ -9,3 +9,13 @@ target_link_libraries(test_drive PRIVATE rrr_drive_testkit rrr::drive Qt6::Test 
 rrr_target_warnings(test_drive)
 gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+
+# The jog panel offscreen (needs the widgets library, which holds the panel).
+if(TARGET rrr_widgets)
+  add_executable(test_jog_panel test_jog_panel.cpp)
+  target_link_libraries(test_jog_panel PRIVATE rrr_drive_testkit rrr::widgets Qt6::Test)
+  set_target_properties(test_jog_panel PROPERTIES AUTOMOC ON)
+  rrr_target_warnings(test_jog_panel)
+  add_test(NAME jog_panel COMMAND test_jog_panel)
+  set_tests_properties(jog_panel PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+endif()
