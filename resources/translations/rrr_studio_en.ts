@@ -2,10 +2,44 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>cannot use the robot “%1”: %2</source>
         <translation>cannot use the robot “%1”: %2</translation>
+    </message>
+</context>
+<context>
+    <name>rrr</name>
+    <message>
+        <source>refused: it would change the working mode (machine %1, model %2)</source>
+        <translation>refused: it would change the working mode (machine %1, model %2)</translation>
+    </message>
+    <message>
+        <source>refused: the target pose is not valid</source>
+        <translation>refused: the target pose is not valid</translation>
+    </message>
+    <message>
+        <source>refused: it would leave the workspace (chain %1 cannot reach)</source>
+        <translation>refused: it would leave the workspace (chain %1 cannot reach)</translation>
+    </message>
+    <message>
+        <source>refused: it would cross a singularity (type II, platform)</source>
+        <translation>refused: it would cross a singularity (type II, platform)</translation>
+    </message>
+    <message>
+        <source>refused: it would cross a singularity (type I, chain %1 stretched or folded)</source>
+        <translation>refused: it would cross a singularity (type I, chain %1 stretched or folded)</translation>
+    </message>
+    <message>
+        <source>refused: crank %1 would jump; the path changes branch</source>
+        <translation>refused: crank %1 would jump; the path changes branch</translation>
     </message>
 </context>
 <context>
@@ -218,6 +252,316 @@
     <message>
         <source>θ%1  passive link, chain %2</source>
         <translation>θ%1  passive link, chain %2</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::JogMotorDialog</name>
+    <message>
+        <source>Motor settings</source>
+        <translation>Motor settings</translation>
+    </message>
+    <message>
+        <source>Steps/rev</source>
+        <translation>Steps/rev</translation>
+    </message>
+    <message>
+        <source>Microsteps</source>
+        <translation>Microsteps</translation>
+    </message>
+    <message>
+        <source>Gear ratio</source>
+        <translation>Gear ratio</translation>
+    </message>
+    <message>
+        <source>Invert direction</source>
+        <translation>Invert direction</translation>
+    </message>
+    <message>
+        <source>Soft limits</source>
+        <translation>Soft limits</translation>
+    </message>
+    <message>
+        <source>Min crank angle</source>
+        <translation>Min crank angle</translation>
+    </message>
+    <message>
+        <source>Max crank angle</source>
+        <translation>Max crank angle</translation>
+    </message>
+    <message>
+        <source>Max speed</source>
+        <translation>Max speed</translation>
+    </message>
+    <message>
+        <source>Acceleration</source>
+        <translation>Acceleration</translation>
+    </message>
+    <message>
+        <source>M%1</source>
+        <translation>M%1</translation>
+    </message>
+    <message>
+        <source>Motor turns per crank turn (122/28 on the prototype)</source>
+        <translation>Motor turns per crank turn (122/28 on the prototype)</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source> °/s²</source>
+        <translation> °/s²</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::JogPanel</name>
+    <message>
+        <source>Connection</source>
+        <translation>Connection</translation>
+    </message>
+    <message>
+        <source>Simulated</source>
+        <translation>Simulated</translation>
+    </message>
+    <message>
+        <source>GRBL (serial)</source>
+        <translation>GRBL (serial)</translation>
+    </message>
+    <message>
+        <source>Parallel port</source>
+        <translation>Parallel port</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation>Drive</translation>
+    </message>
+    <message>
+        <source>No hardware: the motors are simulated.</source>
+        <translation>No hardware: the motors are simulated.</translation>
+    </message>
+    <message>
+        <source>Serial port, or any device path</source>
+        <translation>Serial port, or any device path</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Device</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Connect</translation>
+    </message>
+    <message>
+        <source>M%1 (θ%2)</source>
+        <translation>M%1 (θ%2)</translation>
+    </message>
+    <message>
+        <source>Joint jog</source>
+        <translation>Joint jog</translation>
+    </message>
+    <message>
+        <source>Continuous (hold)</source>
+        <translation>Continuous (hold)</translation>
+    </message>
+    <message>
+        <source>1 step</source>
+        <translation>1 step</translation>
+    </message>
+    <message>
+        <source>0.1°</source>
+        <translation>0.1°</translation>
+    </message>
+    <message>
+        <source>1°</source>
+        <translation>1°</translation>
+    </message>
+    <message>
+        <source>5°</source>
+        <translation>5°</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Step</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Speed</translation>
+    </message>
+    <message>
+        <source>M%1</source>
+        <translation>M%1</translation>
+    </message>
+    <message>
+        <source>−</source>
+        <translation>−</translation>
+    </message>
+    <message>
+        <source>+</source>
+        <translation>+</translation>
+    </message>
+    <message>
+        <source>Hold for a continuous jog; keys %1</source>
+        <translation>Hold for a continuous jog; keys %1</translation>
+    </message>
+    <message>
+        <source>Platform jog (current working mode)</source>
+        <translation>Platform jog (current working mode)</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>φ</source>
+        <translation>φ</translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation>Machine</translation>
+    </message>
+    <message>
+        <source>Go to model pose</source>
+        <translation>Go to model pose</translation>
+    </message>
+    <message>
+        <source>Follow the model</source>
+        <translation>Follow the model</translation>
+    </message>
+    <message>
+        <source>Set zero: model cranks</source>
+        <translation>Set zero: model cranks</translation>
+    </message>
+    <message>
+        <source>Declare the machine to be at the cranks shown by the model now</source>
+        <translation>Declare the machine to be at the cranks shown by the model now</translation>
+    </message>
+    <message>
+        <source>Set zero: home (9°, 115°, 235°)</source>
+        <translation>Set zero: home (9°, 115°, 235°)</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Hold</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Resume</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Reset</translation>
+    </message>
+    <message>
+        <source>Unlock</source>
+        <translation>Unlock</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Home</translation>
+    </message>
+    <message>
+        <source>Configure controller</source>
+        <translation>Configure controller</translation>
+    </message>
+    <message>
+        <source>Write $100..$132 from the motor settings</source>
+        <translation>Write $100..$132 from the motor settings</translation>
+    </message>
+    <message>
+        <source>Motor settings…</source>
+        <translation>Motor settings…</translation>
+    </message>
+    <message>
+        <source>E-STOP (Esc)</source>
+        <translation>E-STOP (Esc)</translation>
+    </message>
+    <message>
+        <source>Controller configured from the motor settings</source>
+        <translation>Controller configured from the motor settings</translation>
+    </message>
+    <message>
+        <source>Configuration failed: %1</source>
+        <translation>Configuration failed: %1</translation>
+    </message>
+    <message>
+        <source>Choose a serial port or type its path</source>
+        <translation>Choose a serial port or type its path</translation>
+    </message>
+    <message>
+        <source>Type the parallel port device, e.g. /dev/parport0</source>
+        <translation>Type the parallel port device, e.g. /dev/parport0</translation>
+    </message>
+    <message>
+        <source>Platform jog refused: %1</source>
+        <translation>Platform jog refused: %1</translation>
+    </message>
+    <message>
+        <source>Platform jog refused: the machine's cranks do not assemble the robot (set zero first)</source>
+        <translation>Platform jog refused: the machine's cranks do not assemble the robot (set zero first)</translation>
+    </message>
+    <message>
+        <source>Platform jog %1</source>
+        <translation>Platform jog %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop</source>
+        <translation>Emergency stop</translation>
+    </message>
+    <message>
+        <source>Follow stopped: %1</source>
+        <translation>Follow stopped: %1</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Disconnect</translation>
+    </message>
+    <message>
+        <source>%1°  (%2 steps)</source>
+        <translation>%1°  (%2 steps)</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>jog cancelled</source>
+        <translation>jog cancelled</translation>
+    </message>
+    <message>
+        <source>Move ended: %1</source>
+        <translation>Move ended: %1</translation>
+    </message>
+    <message>
+        <source>Motor settings refused: %1</source>
+        <translation>Motor settings refused: %1</translation>
+    </message>
+    <message>
+        <source>Motor settings saved</source>
+        <translation>Motor settings saved</translation>
     </message>
 </context>
 <context>

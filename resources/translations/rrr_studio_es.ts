@@ -2,10 +2,44 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>stopped</source>
+        <translation>detenido</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>cannot use the robot “%1”: %2</source>
         <translation>no se puede usar el robot «%1»: %2</translation>
+    </message>
+</context>
+<context>
+    <name>rrr</name>
+    <message>
+        <source>refused: it would change the working mode (machine %1, model %2)</source>
+        <translation>rechazado: cambiaría el modo de trabajo (máquina %1, modelo %2)</translation>
+    </message>
+    <message>
+        <source>refused: the target pose is not valid</source>
+        <translation>rechazado: la posición objetivo no es válida</translation>
+    </message>
+    <message>
+        <source>refused: it would leave the workspace (chain %1 cannot reach)</source>
+        <translation>rechazado: saldría del espacio de trabajo (la cadena %1 no alcanza)</translation>
+    </message>
+    <message>
+        <source>refused: it would cross a singularity (type II, platform)</source>
+        <translation>rechazado: cruzaría una singularidad (tipo II, plataforma)</translation>
+    </message>
+    <message>
+        <source>refused: it would cross a singularity (type I, chain %1 stretched or folded)</source>
+        <translation>rechazado: cruzaría una singularidad (tipo I, cadena %1 estirada o plegada)</translation>
+    </message>
+    <message>
+        <source>refused: crank %1 would jump; the path changes branch</source>
+        <translation>rechazado: la manivela %1 saltaría; la trayectoria cambia de rama</translation>
     </message>
 </context>
 <context>
@@ -218,6 +252,316 @@
     <message>
         <source>θ%1  passive link, chain %2</source>
         <translation>θ%1  eslabón pasivo, cadena %2</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::JogMotorDialog</name>
+    <message>
+        <source>Motor settings</source>
+        <translation>Ajustes de los motores</translation>
+    </message>
+    <message>
+        <source>Steps/rev</source>
+        <translation>Pasos/vuelta</translation>
+    </message>
+    <message>
+        <source>Microsteps</source>
+        <translation>Micropasos</translation>
+    </message>
+    <message>
+        <source>Gear ratio</source>
+        <translation>Relación de engranes</translation>
+    </message>
+    <message>
+        <source>Invert direction</source>
+        <translation>Invertir sentido</translation>
+    </message>
+    <message>
+        <source>Soft limits</source>
+        <translation>Límites por software</translation>
+    </message>
+    <message>
+        <source>Min crank angle</source>
+        <translation>Ángulo mínimo de la manivela</translation>
+    </message>
+    <message>
+        <source>Max crank angle</source>
+        <translation>Ángulo máximo de la manivela</translation>
+    </message>
+    <message>
+        <source>Max speed</source>
+        <translation>Velocidad máxima</translation>
+    </message>
+    <message>
+        <source>Acceleration</source>
+        <translation>Aceleración</translation>
+    </message>
+    <message>
+        <source>M%1</source>
+        <translation>M%1</translation>
+    </message>
+    <message>
+        <source>Motor turns per crank turn (122/28 on the prototype)</source>
+        <translation>Vueltas del motor por vuelta de la manivela (122/28 en el prototipo)</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source> °/s²</source>
+        <translation> °/s²</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::JogPanel</name>
+    <message>
+        <source>Connection</source>
+        <translation>Conexión</translation>
+    </message>
+    <message>
+        <source>Simulated</source>
+        <translation>Simulada</translation>
+    </message>
+    <message>
+        <source>GRBL (serial)</source>
+        <translation>GRBL (serie)</translation>
+    </message>
+    <message>
+        <source>Parallel port</source>
+        <translation>Puerto paralelo</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation>Accionamiento</translation>
+    </message>
+    <message>
+        <source>No hardware: the motors are simulated.</source>
+        <translation>Sin hardware: los motores se simulan.</translation>
+    </message>
+    <message>
+        <source>Serial port, or any device path</source>
+        <translation>Puerto serie, o cualquier ruta de dispositivo</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Actualizar</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Puerto</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baudios</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Conectar</translation>
+    </message>
+    <message>
+        <source>M%1 (θ%2)</source>
+        <translation>M%1 (θ%2)</translation>
+    </message>
+    <message>
+        <source>Joint jog</source>
+        <translation>Movimiento por articulación</translation>
+    </message>
+    <message>
+        <source>Continuous (hold)</source>
+        <translation>Continuo (mantener pulsado)</translation>
+    </message>
+    <message>
+        <source>1 step</source>
+        <translation>1 paso</translation>
+    </message>
+    <message>
+        <source>0.1°</source>
+        <translation>0.1°</translation>
+    </message>
+    <message>
+        <source>1°</source>
+        <translation>1°</translation>
+    </message>
+    <message>
+        <source>5°</source>
+        <translation>5°</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Paso</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Velocidad</translation>
+    </message>
+    <message>
+        <source>M%1</source>
+        <translation>M%1</translation>
+    </message>
+    <message>
+        <source>−</source>
+        <translation>−</translation>
+    </message>
+    <message>
+        <source>+</source>
+        <translation>+</translation>
+    </message>
+    <message>
+        <source>Hold for a continuous jog; keys %1</source>
+        <translation>Mantenga pulsado para un movimiento continuo; teclas %1</translation>
+    </message>
+    <message>
+        <source>Platform jog (current working mode)</source>
+        <translation>Movimiento de la plataforma (modo de trabajo actual)</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>φ</source>
+        <translation>φ</translation>
+    </message>
+    <message>
+        <source>Machine</source>
+        <translation>Máquina</translation>
+    </message>
+    <message>
+        <source>Go to model pose</source>
+        <translation>Ir a la posición del modelo</translation>
+    </message>
+    <message>
+        <source>Follow the model</source>
+        <translation>Seguir al modelo</translation>
+    </message>
+    <message>
+        <source>Set zero: model cranks</source>
+        <translation>Fijar cero: manivelas del modelo</translation>
+    </message>
+    <message>
+        <source>Declare the machine to be at the cranks shown by the model now</source>
+        <translation>Declarar que la máquina está ahora en las manivelas que muestra el modelo</translation>
+    </message>
+    <message>
+        <source>Set zero: home (9°, 115°, 235°)</source>
+        <translation>Fijar cero: inicio (9°, 115°, 235°)</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Reiniciar</translation>
+    </message>
+    <message>
+        <source>Unlock</source>
+        <translation>Desbloquear</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Configure controller</source>
+        <translation>Configurar controlador</translation>
+    </message>
+    <message>
+        <source>Write $100..$132 from the motor settings</source>
+        <translation>Escribir $100..$132 a partir de los ajustes de los motores</translation>
+    </message>
+    <message>
+        <source>Motor settings…</source>
+        <translation>Ajustes de los motores…</translation>
+    </message>
+    <message>
+        <source>E-STOP (Esc)</source>
+        <translation>PARO DE EMERGENCIA (Esc)</translation>
+    </message>
+    <message>
+        <source>Controller configured from the motor settings</source>
+        <translation>Controlador configurado con los ajustes de los motores</translation>
+    </message>
+    <message>
+        <source>Configuration failed: %1</source>
+        <translation>La configuración falló: %1</translation>
+    </message>
+    <message>
+        <source>Choose a serial port or type its path</source>
+        <translation>Elija un puerto serie o escriba su ruta</translation>
+    </message>
+    <message>
+        <source>Type the parallel port device, e.g. /dev/parport0</source>
+        <translation>Escriba el dispositivo del puerto paralelo, p. ej. /dev/parport0</translation>
+    </message>
+    <message>
+        <source>Platform jog refused: %1</source>
+        <translation>Movimiento de la plataforma rechazado: %1</translation>
+    </message>
+    <message>
+        <source>Platform jog refused: the machine's cranks do not assemble the robot (set zero first)</source>
+        <translation>Movimiento de la plataforma rechazado: las manivelas de la máquina no ensamblan el robot (fije el cero primero)</translation>
+    </message>
+    <message>
+        <source>Platform jog %1</source>
+        <translation>Movimiento de la plataforma %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop</source>
+        <translation>Paro de emergencia</translation>
+    </message>
+    <message>
+        <source>Follow stopped: %1</source>
+        <translation>Seguimiento detenido: %1</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Desconectar</translation>
+    </message>
+    <message>
+        <source>%1°  (%2 steps)</source>
+        <translation>%1°  (%2 pasos)</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>jog cancelled</source>
+        <translation>movimiento cancelado</translation>
+    </message>
+    <message>
+        <source>Move ended: %1</source>
+        <translation>Movimiento terminado: %1</translation>
+    </message>
+    <message>
+        <source>Motor settings refused: %1</source>
+        <translation>Ajustes de los motores rechazados: %1</translation>
+    </message>
+    <message>
+        <source>Motor settings saved</source>
+        <translation>Ajustes de los motores guardados</translation>
     </message>
 </context>
 <context>
