@@ -109,14 +109,15 @@ int candidatesW(const Eliminated& el, double c, double s, Vec2 out[2]) {
 FkSolution completeForward(const Robot& robot, const Pose& pose, const Cranks& cranks) {
     FkSolution sol;
     sol.pose = pose;
-    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    double s, c;
+    fastSinCos(pose.phi, s, c);
     std::array<Vec2, 3> crankVecs, linkVecs, arms;
     for (int i = 0; i < 3; ++i) {
         crankVecs[i] = robot.crank(i) * unit(cranks.theta[i]);
         arms[i] = rotate(robot.platform(i), c, s);
         linkVecs[i] = Vec2(pose.x, pose.y) + arms[i] - robot.base(i) - crankVecs[i];
         sol.angles.crank[i] = cranks.theta[i];
-        sol.angles.link[i] = std::atan2(linkVecs[i].y(), linkVecs[i].x());
+        sol.angles.link[i] = fastAtan2(linkVecs[i].y(), linkVecs[i].x());
         sol.mode.sign[i] = cross(crankVecs[i], linkVecs[i]) > 0 ? 1 : -1;
         sol.residual = std::max(sol.residual, std::abs(linkVecs[i].norm() - robot.link(i)));
     }
@@ -189,10 +190,11 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
     for (int r = 0; r < nRoots; ++r) {
         const double phi = phi0 + 2.0 * std::atan(roots[r]);
         Vec2 ws[2];
-        const int nw = candidatesW(el, std::cos(phi), std::sin(phi), ws);
+        double s, c;
+        fastSinCos(phi, s, c);
+        const int nw = candidatesW(el, c, s, ws);
         for (int q = 0; q < nw; ++q) {
             const Vec2 b0 = (tips[0] + ws[q]) * L;
-            const double c = std::cos(phi), s = std::sin(phi);
             const Vec2 P = b0 - rotate(robot.platform(0), c, s);
             Pose pose{P.x(), P.y(), phi};
             detail::newtonPolish(robot, cranks, pose, 50);

@@ -1,6 +1,7 @@
 #pragma once
 //! Planar geometric primitives used by the solvers.
 
+#include "fast_math.h"
 #include "types.h"
 
 namespace rrr {
@@ -8,7 +9,11 @@ namespace rrr {
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 //! Unit vector at angle a [rad].
-inline Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
+inline Vec2 unit(double a) {
+    double s, c;
+    fastSinCos(a, s, c);
+    return {c, s};
+}
 
 //! Rotates v by the angle whose cosine and sine are c, s.
 inline Vec2 rotate(const Vec2& v, double c, double s) {

@@ -1,6 +1,5 @@
 #include "inverse.h"
 
-#include "fast_atan2.h"
 #include "geometry.h"
 
 #include <algorithm>
@@ -92,7 +91,8 @@ IkSolution assemble(const Robot& robot, const WorkingMode& mode, const ChainSolu
 template <typename Result>
 bool setupAll(const Robot& robot, const Pose& pose, ChainSetup setups[3], Result& result) {
     if (!finite(pose)) return false;  // status stays InvalidInput
-    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    double s, c;
+    fastSinCos(pose.phi, s, c);
     const Vec2 P(pose.x, pose.y);
     for (int i = 0; i < 3; ++i) {
         ChainFailure f;

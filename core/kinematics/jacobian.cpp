@@ -20,7 +20,8 @@ Jacobians jacobians(const std::array<Vec2, 3>& crankVecs, const std::array<Vec2,
 }
 
 Jacobians jacobians(const Robot& robot, const Configuration& config) {
-    const double c = std::cos(config.pose.phi), s = std::sin(config.pose.phi);
+    double s, c;
+    fastSinCos(config.pose.phi, s, c);
     std::array<Vec2, 3> crankVecs, linkVecs, arms;
     for (int i = 0; i < 3; ++i) {
         crankVecs[i] = robot.crank(i) * unit(config.angles.crank[i]);

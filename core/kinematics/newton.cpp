@@ -17,7 +17,8 @@ NewtonOutcome newtonPolish(const Robot& robot, const Cranks& cranks, Pose& pose,
     // About ten rounding units of the robot size: as close as doubles get.
     const double tol = 2e-15 * L;
     for (int it = 0; it <= maxIterations; ++it) {
-        const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+        double s, c;
+        fastSinCos(pose.phi, s, c);
         Eigen::Matrix3d J;
         Eigen::Vector3d F;
         double res = 0.0;

@@ -66,7 +66,9 @@ Robot Robot::thesis() {
 }
 
 Vec2 Robot::platformJoint(const Pose& pose, int i) const {
-    return Vec2(pose.x, pose.y) + rotate(m_platform[i], std::cos(pose.phi), std::sin(pose.phi));
+    double s, c;
+    fastSinCos(pose.phi, s, c);
+    return Vec2(pose.x, pose.y) + rotate(m_platform[i], c, s);
 }
 
 Vec2 Robot::crankTip(int i, double theta) const { return m_base[i] + m_crank[i] * unit(theta); }

@@ -18,7 +18,8 @@ struct Vectors {
 
 Vectors vectorsOf(const Robot& robot, const Configuration& config) {
     Vectors v;
-    const double c = std::cos(config.pose.phi), s = std::sin(config.pose.phi);
+    double s, c;
+    fastSinCos(config.pose.phi, s, c);
     for (int i = 0; i < 3; ++i) {
         v.crank[i] = robot.crank(i) * unit(config.angles.crank[i]);
         v.link[i] = robot.link(i) * unit(config.angles.link[i]);

@@ -1,4 +1,4 @@
-#include "kinematics/fast_atan2.h"
+#include "kinematics/fast_math.h"
 #include "kinematics/polynomial.h"
 #include "kinematics/types.h"
 
@@ -99,6 +99,32 @@ TEST(FastAtan2, MatchesTheLibraryEverywhere) {
     }
     EXPECT_NEAR(fastAtan2(0.41421356237309503, 1.0), kPi / 8, 4.5e-16);
     EXPECT_EQ(fastAtan2(0.0, 0.0), 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FastSinCos, MatchesTheLibraryEverywhere) {
+    std::mt19937 gen(6);
+    std::uniform_real_distribution<double> u(-1, 1);
+    double worst = 0;
+    for (int k = 0; k < 1000000; ++k) {
+        const double x = u(gen) * std::pow(10.0, 7 * std::abs(u(gen)) - 2);  // up to 1e5 and beyond
+        double s, c;
+        fastSinCos(x, s, c);
+        worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+    }
+    EXPECT_LT(worst, 4e-16);
+    for (double x : {0.0, kPi / 4, kPi / 2, kPi, -kPi, 3 * kPi / 4, 2 * kPi, -1e5, 1e5, 1e6}) {
+        double s, c;
+        fastSinCos(x, s, c);
+        EXPECT_NEAR(s, std::sin(x), 4e-16) << x;
+        EXPECT_NEAR(c, std::cos(x), 4e-16) << x;
+    }
+    double s, c;
+    fastSinCos(std::nan(""), s, c);
+    EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
 }  // namespace

@@ -1,0 +1,84 @@
+#pragma once
+//! Inlined atan2 and sincos for the position solvers, which otherwise spend most of their time
+//! in the library calls. Both are accurate to a few units in the last place of π.
+
+#include <cmath>
+
+namespace rrr {
+
+//! cos and sin of x. |x| ≤ 1e5 is reduced by π/2 in three parts (Cody–Waite), then
+//! sin r = r·S(r²) and cos r = C(r²) on |r| ≤ π/4 with degree-7 polynomials from Chebyshev
+//! fits (fit errors 1.8e-21 and 3.0e-20); larger |x| goes to the library.
+inline void fastSinCos(double x, double& sinOut, double& cosOut) {
+    if (!(std::abs(x) <= 1e5)) {
+        sinOut = std::sin(x);
+        cosOut = std::cos(x);
+        return;
+    }
+    constexpr double kTwoOverPi = 0.63661977236758134308;
+    constexpr double kPio2a = 1.5707963267341256;     // 33 bits: k·a is exact
+    constexpr double kPio2b = 6.077100506506192e-11;
+    constexpr double kPio2c = 3.5215598651832e-27;
+    const double k = std::nearbyint(x * kTwoOverPi);
+    const double r = ((x - k * kPio2a) - k * kPio2b) - k * kPio2c;
+    const double w = r * r;
+    double sp = -7.578090160922686e-13;
+    sp = sp * w + 1.6058352428871255e-10;
+    sp = sp * w - 2.5052104779095043e-08;
+    sp = sp * w + 2.7557319213562225e-06;
+    sp = sp * w - 0.00019841269841253478;
+    sp = sp * w + 0.008333333333333321;
+    sp = sp * w - 0.16666666666666666;
+    const double s = r + r * w * sp;
+    double cp = -1.1353379638297575e-11;
+    cp = cp * w + 2.0875582380663952e-09;
+    cp = cp * w - 2.7557313097790086e-07;
+    cp = cp * w + 2.4801587283881152e-05;
+    cp = cp * w - 0.0013888888888861095;
+    cp = cp * w + 0.04166666666666645;
+    cp = cp * w - 0.5;
+    const double c = 1.0 + w * cp;
+    switch (static_cast<long>(k) & 3) {
+    case 0: sinOut = s, cosOut = c; break;
+    case 1: sinOut = c, cosOut = -s; break;
+    case 2: sinOut = -s, cosOut = -c; break;
+    default: sinOut = -c, cosOut = s; break;
+    }
+}
+
+//! atan2(y, x). The octant is reduced to |z| ≤ tan(π/8) and atan(z) = z·P(z²), P of degree
+//! 11 from a Chebyshev fit of atan(√w)/√w on [0, tan²(π/8)] (fit error 1.3e-18).
+
+inline double fastAtan2(double y, double x) {
+    constexpr double kPiOver4 = 0.78539816339744830962;
+    constexpr double kPiOver2 = 1.57079632679489661923;
+    constexpr double kPi = 3.14159265358979323846;
+    constexpr double kTanPiOver8 = 0.41421356237309504880;
+    const double ax = std::abs(x), ay = std::abs(y);
+    const bool swap = ay > ax;
+    const double num = swap ? ax : ay, den = swap ? ay : ax;
+    if (den == 0.0) return 0.0;
+    // atan(n/d) = π/4 + atan((n − d)/(n + d)) above tan(π/8): one division either way.
+    const bool upper = num > kTanPiOver8 * den;
+    const double a = upper ? (num - den) / (num + den) : num / den;
+    const double base = upper ? kPiOver4 : 0.0;
+    const double w = a * a;
+    double p = -0.017805397205419446;
+    p = p * w + 0.03796525745386593;
+    p = p * w - 0.05035102456601552;
+    p = p * w + 0.05846878297330872;
+    p = p * w - 0.06662951813629191;
+    p = p * w + 0.07692045330902225;
+    p = p * w - 0.09090896809064027;
+    p = p * w + 0.11111110744919658;
+    p = p * w - 0.14285714279250245;
+    p = p * w + 0.19999999999940893;
+    p = p * w - 0.3333333333333312;
+    p = p * w + 1.0;
+    double r = base + a * p;
+    if (swap) r = kPiOver2 - r;
+    if (x < 0.0) r = kPi - r;
+    return y < 0.0 ? -r : r;
+}
+
+}  // namespace rrr
