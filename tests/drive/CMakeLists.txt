@@ -19,3 +19,14 @@ if(TARGET rrr_widgets)
   add_test(NAME jog_panel COMMAND test_jog_panel)
   set_tests_properties(jog_panel PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endif()
+
+# `rrr machine` / `rrr jog` in process against the emulator (the CLI's own sources).
+set(_rrr_cli ${PROJECT_SOURCE_DIR}/app/rrr)
+if(EXISTS ${_rrr_cli}/args.cpp AND EXISTS ${_rrr_cli}/machine_commands.cpp)
+  add_executable(test_cli_machine test_cli_machine.cpp ${_rrr_cli}/args.cpp ${_rrr_cli}/machine_commands.cpp)
+  target_include_directories(test_cli_machine PRIVATE ${_rrr_cli})
+  target_link_libraries(test_cli_machine PRIVATE rrr_drive_testkit rrr::drive rrr::io rrr::kinematics
+                        nlohmann_json::nlohmann_json GTest::gtest)
+  rrr_target_warnings(test_cli_machine)
+  gtest_discover_tests(test_cli_machine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
