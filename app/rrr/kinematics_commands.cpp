@@ -78,6 +78,13 @@ std::string fixed(double v, int decimals = 4) {
     return buf;
 }
 
+// Right-aligned in a column of `width`.
+std::string col(double v, int width = 10, int decimals = 4) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
+    return buf;
+}
+
 std::string sci(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.1e", v);
@@ -185,12 +192,11 @@ int runIk(const ArgList& args) {
             std::cout << "no solution:\n";
             printFailures(failures);
         } else {
-            std::cout << "mode   θ1 crank   θ2 link    θ3 crank   θ4 link    θ5 crank   θ6 link    residual  singular\n";
+            std::cout << "mode    θ1 crank   θ2 link  θ3 crank   θ4 link  θ5 crank   θ6 link  residual  singular\n";
             for (const IkSolution& s : solutions) {
-                std::cout << s.mode.toString() << "  ";
-                for (int i = 0; i < 3; ++i)
-                    std::cout << " " << fixed(deg360(s.angles.crank[i])) << "  " << fixed(deg360(s.angles.link[i])) << " ";
-                std::cout << " " << sci(s.residual) << "  " << toString(s.singular) << "\n";
+                std::cout << s.mode.toString() << " ";
+                for (int i = 0; i < 3; ++i) std::cout << col(deg360(s.angles.crank[i])) << col(deg360(s.angles.link[i]));
+                std::cout << "   " << sci(s.residual) << "  " << toString(s.singular) << "\n";
             }
         }
     }
@@ -225,13 +231,12 @@ int runFk(const ArgList& args) {
         if (r.solutions.empty()) std::cout << "no assembly mode: the platform cannot be closed with these cranks\n";
         else
             std::cout << r.solutions.size() << " assembly mode(s):\n"
-                      << "  #  x            y            phi        θ2 link    θ4 link    θ6 link    mode  residual  singular\n";
+                      << " #          x           y       phi   θ2 link   θ4 link   θ6 link  mode  residual  singular\n";
         int k = 1;
         for (const FkSolution& s : r.solutions) {
-            std::cout << "  " << k++ << "  " << fixed(s.pose.x) << "  " << fixed(s.pose.y) << "  " << fixed(deg360(s.pose.phi))
-                      << "  " << fixed(deg360(s.angles.link[0])) << "  " << fixed(deg360(s.angles.link[1])) << "  "
-                      << fixed(deg360(s.angles.link[2])) << "  " << s.mode.toString() << "   " << sci(s.residual) << "   "
-                      << toString(s.singular) << "\n";
+            std::cout << " " << k++ << col(s.pose.x, 11) << col(s.pose.y, 12) << col(deg360(s.pose.phi))
+                      << col(deg360(s.angles.link[0])) << col(deg360(s.angles.link[1])) << col(deg360(s.angles.link[2]))
+                      << "  " << s.mode.toString() << "   " << sci(s.residual) << "   " << toString(s.singular) << "\n";
         }
     }
     return r.solutions.empty() ? kNoSolution : kOk;
