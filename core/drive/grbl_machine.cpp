@@ -21,7 +21,11 @@ GrblMachine::GrblMachine(const QString& portPath, const GrblOptions& options, co
     connect(&m_port, &QSerialPort::readyRead, this, &GrblMachine::onReadyRead);
     connect(&m_port, &QSerialPort::errorOccurred, this, &GrblMachine::onPortError);
     connect(&m_port, &QSerialPort::bytesWritten, this, [this](qint64) {
-        if (m_port.bytesToWrite() == 0) m_writeStall.invalidate();
+        // Progress restarts the stall clock; an empty buffer stops it.
+        if (m_port.bytesToWrite() == 0)
+            m_writeStall.invalidate();
+        else
+            m_writeStall.start();
     });
     connect(&m_pollTimer, &QTimer::timeout, this, [this] { writeRaw(QByteArray(1, grbl::kStatusQuery)); });
     connect(&m_bannerTimer, &QTimer::timeout, this, &GrblMachine::onBannerTimeout);

@@ -69,6 +69,10 @@ void ParportMachine::poll() {
     }
     m_holding = false;
     setState(MachineState::Idle);
+    const JitterStats j = m_generator.jitter();
+    if (j.count > 0)
+        emit message(tr("Step timing: %1 edges, lateness median %2 µs, p99 %3 µs")
+                         .arg(j.count).arg(j.median_us, 0, 'f', 1).arg(j.p99_us, 0, 'f', 1));
     if (m_generator.lastMoveHalted())
         finishMotion(false, tr("emergency stop"));
     else

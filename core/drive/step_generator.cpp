@@ -199,6 +199,10 @@ void StepGenerator::run() {
         {
             std::lock_guard lock(m_mutex);
             m_published.insert(m_published.end(), m_samples.begin(), m_samples.end());
+            // Bounded memory on long runs: keep the most recent samples.
+            constexpr std::size_t kKeep = 1u << 21;
+            if (m_published.size() > kKeep)
+                m_published.erase(m_published.begin(), m_published.end() - static_cast<std::ptrdiff_t>(kKeep / 2));
         }
         m_busy = false;
         ++m_finished;
