@@ -62,7 +62,6 @@ JogPanel::JogPanel(RobotModel* model, drive::MachineSession* session, QWidget* p
     connect(m_session, &drive::MachineSession::message, this, [this](const QString& m) { showMessage(m, false); });
     connect(m_session, &drive::MachineSession::machineChanged, this, &JogPanel::onStateChanged);
     onStateChanged();
-    onPositionChanged();
 }
 
 QWidget* JogPanel::buildConnection() {
@@ -455,6 +454,8 @@ void JogPanel::onStateChanged() {
         m_continuousJog = false;
         m_model->setMachineCranks(std::nullopt);
     }
+    // Connecting does not move the motors, but the positions become known.
+    onPositionChanged();
     updateEnabled();
 }
 
