@@ -2,6 +2,7 @@
 
 #include "jog_cartesian.h"
 #include "jog_motor_dialog.h"
+#include "jog_parport_dialog.h"
 
 #include "drive/grbl_machine.h"
 
@@ -97,10 +98,17 @@ QWidget* JogPanel::buildConnection() {
     auto* par = new QWidget(m_backendPages);
     auto* parLayout = new QHBoxLayout(par);
     parLayout->setContentsMargins(0, 0, 0, 0);
-    m_parport = new QLineEdit(QStringLiteral("/dev/parport0"), par);
+    m_parport = new QLineEdit(QString::fromStdString(m_session->parportConfig().device), par);
     m_parport->setObjectName(QStringLiteral("jogParport"));
+    auto* pins = new QPushButton(tr("Pins…"), par);
     parLayout->addWidget(new QLabel(tr("Device"), par));
     parLayout->addWidget(m_parport);
+    parLayout->addWidget(pins);
+    connect(pins, &QPushButton::clicked, this, [this] {
+        JogParportDialog dialog(m_session->parportConfig(), this);
+        if (dialog.exec() != QDialog::Accepted) return;
+        if (auto why = m_session->setParportConfig(dialog.config())) refuse(tr("Pins refused: %1").arg(*why));
+    });
     m_backendPages->addWidget(par);
     form->addRow(m_backendPages);
 
@@ -289,10 +297,14 @@ void JogPanel::toggleConnection() {
         break;
     }
     case drive::Backend::Parport: {
-        drive::ParportConfig config;
+        drive::ParportConfig config = m_session->parportConfig();
         config.device = m_parport->text().trimmed().toStdString();
         if (config.device.empty()) {
             refuse(tr("Type the parallel port device, e.g. /dev/parport0"));
+            return;
+        }
+        if (auto why = m_session->setParportConfig(config)) {
+            refuse(*why);
             return;
         }
         m_session->useParport(config);

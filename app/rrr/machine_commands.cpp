@@ -83,7 +83,8 @@ void chooseBackend(const Args& a, Link& link) {
         link.backend = "grbl";
         link.session.useGrbl(QString::fromStdString(link.where), options);
     } else if (a.has("parport")) {
-        drive::ParportConfig config;
+        // Pins and timing as set up in the studio; the device from the command line.
+        drive::ParportConfig config = link.session.parportConfig();
         config.device = a.required("parport");
         if (config.device.empty()) throw UsageError("--parport: empty device path");
         link.where = config.device;

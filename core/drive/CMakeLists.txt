@@ -11,6 +11,7 @@ add_library(rrr_drive STATIC
   parport.cpp
   step_generator.cpp
   parport_machine.cpp
+  parport_settings.cpp
   machine_session.cpp
 )
 add_library(rrr::drive ALIAS rrr_drive)

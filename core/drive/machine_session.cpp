@@ -1,6 +1,7 @@
 #include "drive/machine_session.h"
 
 #include "drive/parport_machine.h"
+#include "drive/parport_settings.h"
 #include "drive/simulated_machine.h"
 
 #include <QSettings>
@@ -14,6 +15,7 @@ MachineSession::MachineSession(QObject* parent, bool persist) : QObject(parent),
     if (m_persist) {
         QSettings settings;
         m_motors = loadMotorSettings(settings);
+        m_parport = loadParportConfig(settings);
     }
     useSimulated();
 }
@@ -69,6 +71,17 @@ std::optional<QString> MachineSession::setMotors(const MotorSet& motors) {
     m_machine->setMotors(m_motors);
     emit motorsChanged();
     emit positionChanged();
+    return std::nullopt;
+}
+
+std::optional<QString> MachineSession::setParportConfig(const ParportConfig& config) {
+    if (auto why = config.validate()) return QString::fromStdString(*why);
+    if (config.device.empty()) return tr("no parallel port device given");
+    m_parport = config;
+    if (m_persist) {
+        QSettings settings;
+        saveParportConfig(settings, m_parport);
+    }
     return std::nullopt;
 }
 

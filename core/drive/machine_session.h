@@ -40,6 +40,11 @@ public:
     //! Validates, stores (QSettings) and hands the settings to the backend.
     std::optional<QString> setMotors(const MotorSet& motors);
 
+    //! Parallel-port pins and timing (persisted like the motors).
+    const ParportConfig& parportConfig() const { return m_parport; }
+    //! Validates and stores; the next useParport() takes it.
+    std::optional<QString> setParportConfig(const ParportConfig& config);
+
     //! Reported crank angles [rad] while connected.
     std::optional<Cranks> reportedCranks() const;
     //! Absolute motor steps for crank angles, choosing for each motor the turn (±360°)
@@ -65,6 +70,7 @@ private:
     std::unique_ptr<Machine> m_machine;
     Backend m_backend = Backend::Simulated;
     MotorSet m_motors;
+    ParportConfig m_parport;
     bool m_persist = true;
 };
 

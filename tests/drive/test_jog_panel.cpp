@@ -3,6 +3,7 @@
 
 #include "jog_cartesian.h"
 #include "jog_panel.h"
+#include "jog_parport_dialog.h"
 #include "robot_model.h"
 
 #include "drive/machine_session.h"
@@ -12,6 +13,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
@@ -176,6 +178,35 @@ private slots:
         }
         const drive::Steps want = f.session.stepsFor(f.model.cranks());
         QTRY_COMPARE_WITH_TIMEOUT(f.machine()->position(), want, 3000);
+    }
+
+    void parportDialogChecksPins() {
+        drive::ParportConfig c;
+        JogParportDialog dialog(c);
+        dialog.stepEdit(1)->setText(QStringLiteral("D9"));
+        dialog.tryAccept();
+        QVERIFY(dialog.result() != QDialog::Accepted);
+        QVERIFY2(dialog.errorLabel()->text().contains("M2 step"), qPrintable(dialog.errorLabel()->text()));
+        dialog.stepEdit(1)->setText(QStringLiteral("D1"));  // M1's direction pin
+        dialog.tryAccept();
+        QVERIFY(dialog.errorLabel()->text().contains("used twice"));
+        dialog.stepEdit(1)->setText(QStringLiteral("!C3"));
+        dialog.phaseEdit(0)->setText(QStringLiteral("D0 D1 D2"));
+        dialog.tryAccept();
+        QVERIFY(dialog.errorLabel()->text().contains("four pins"));
+        dialog.phaseEdit(0)->setText(QStringLiteral("D0 D1 D2 D3"));
+        dialog.tryAccept();
+        QCOMPARE(dialog.result(), int(QDialog::Accepted));
+        QCOMPARE(dialog.config().step[1], *drive::parsePin("!C3"));
+    }
+
+    void missingParallelPortIsExplained() {
+        Fixture f;
+        f.panel.backendBox()->setCurrentIndex(2);
+        f.panel.parportEdit()->setText(QStringLiteral("/dev/rrr-no-such-parport"));
+        f.panel.connectButton()->click();
+        QCOMPARE(f.machine()->state(), drive::MachineState::Disconnected);
+        QVERIFY2(f.panel.messageLabel()->text().contains("no such device"), qPrintable(f.panel.messageLabel()->text()));
     }
 
     void lostGrblMachineIsShown() {

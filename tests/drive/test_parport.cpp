@@ -3,8 +3,10 @@
 
 #include "drive/parport.h"
 #include "drive/parport_machine.h"
+#include "drive/parport_settings.h"
 #include "drive/step_generator.h"
 
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -260,4 +262,39 @@ TEST(ParportMachine, MovesThroughTheMachineInterface) {
     EXPECT_EQ(done[1][1].toString(), "emergency stop");
     machine.disconnectMachine();
     EXPECT_FALSE(log->open);
+}
+
+TEST(ParportSettings, RoundTripAndBadValues) {
+    QSettings s(QSettings::IniFormat, QSettings::UserScope, "rrr-studio-tests", "parport");
+    s.clear();
+    ParportConfig c;
+    c.device = "/dev/parport1";
+    c.mode = DriveMode::HalfStep;
+    c.step[0] = *parsePin("!D6");
+    c.phase[2][1] = *parsePin("!C1");
+    c.dirSetup_ns = 35000;
+    c.realtime = false;
+    saveParportConfig(s, c);
+    const ParportConfig back = loadParportConfig(s);
+    EXPECT_EQ(back.device, "/dev/parport1");
+    EXPECT_EQ(back.mode, DriveMode::HalfStep);
+    EXPECT_EQ(back.step[0], c.step[0]);
+    EXPECT_EQ(back.phase[2][1], c.phase[2][1]);
+    EXPECT_EQ(back.dirSetup_ns, 35000);
+    EXPECT_FALSE(back.realtime);
+    EXPECT_EQ(s.value("drive/parport/step1").toString(), "!D6");
+    // Unreadable values keep the defaults; clashing pins fall back to the default set.
+    s.setValue("drive/parport/mode", "warp");
+    s.setValue("drive/parport/stepLength_ns", -5);
+    EXPECT_EQ(loadParportConfig(s).mode, DriveMode::StepDir);
+    EXPECT_EQ(loadParportConfig(s).stepLength_ns, 20000);
+    s.setValue("drive/parport/mode", "step-dir");
+    s.setValue("drive/parport/dir2", "D2");  // the step pin of M2 too
+    const ParportConfig clash = loadParportConfig(s);
+    EXPECT_FALSE(clash.validate());
+    EXPECT_EQ(clash.step, ParportConfig{}.step);
+    EXPECT_EQ(clash.device, "/dev/parport1");
+    EXPECT_EQ(parseDriveMode("Full-Step"), DriveMode::FullStep);
+    EXPECT_FALSE(parseDriveMode("microstep"));
+    s.clear();
 }

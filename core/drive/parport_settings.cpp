@@ -1,0 +1,81 @@
+#include "drive/parport_settings.h"
+
+#include <QSettings>
+#include <QStringList>
+
+namespace rrr::drive {
+
+QString driveModeName(DriveMode mode) {
+    switch (mode) {
+    case DriveMode::StepDir: return QStringLiteral("step-dir");
+    case DriveMode::FullStep: return QStringLiteral("full-step");
+    case DriveMode::HalfStep: return QStringLiteral("half-step");
+    }
+    return QStringLiteral("step-dir");
+}
+
+std::optional<DriveMode> parseDriveMode(const QString& text) {
+    for (DriveMode m : {DriveMode::StepDir, DriveMode::FullStep, DriveMode::HalfStep})
+        if (text.trimmed().compare(driveModeName(m), Qt::CaseInsensitive) == 0) return m;
+    return std::nullopt;
+}
+
+namespace {
+
+void readPin(QSettings& s, const QString& key, Pin& pin) {
+    if (!s.contains(key)) return;
+    if (auto p = parsePin(s.value(key).toString().trimmed().toStdString())) pin = *p;
+}
+
+void readTime(QSettings& s, const QString& key, std::int64_t& value) {
+    bool ok = false;
+    const qlonglong v = s.value(key, static_cast<qlonglong>(value)).toLongLong(&ok);
+    if (ok && v >= 0 && v <= 10000000) value = v;
+}
+
+}  // namespace
+
+ParportConfig loadParportConfig(QSettings& s) {
+    ParportConfig c;
+    s.beginGroup(QStringLiteral("drive/parport"));
+    c.device = s.value(QStringLiteral("device"), QString::fromStdString(c.device)).toString().toStdString();
+    if (auto m = parseDriveMode(s.value(QStringLiteral("mode"), driveModeName(c.mode)).toString())) c.mode = *m;
+    for (int i = 0; i < 3; ++i) {
+        readPin(s, QStringLiteral("step%1").arg(i + 1), c.step[i]);
+        readPin(s, QStringLiteral("dir%1").arg(i + 1), c.dir[i]);
+        for (int k = 0; k < 4; ++k) readPin(s, QStringLiteral("phase%1_%2").arg(i + 1).arg(k + 1), c.phase[i][k]);
+    }
+    readTime(s, QStringLiteral("stepLength_ns"), c.stepLength_ns);
+    readTime(s, QStringLiteral("stepSpace_ns"), c.stepSpace_ns);
+    readTime(s, QStringLiteral("dirSetup_ns"), c.dirSetup_ns);
+    readTime(s, QStringLiteral("dirHold_ns"), c.dirHold_ns);
+    c.realtime = s.value(QStringLiteral("realtime"), c.realtime).toBool();
+    s.endGroup();
+    // Pins read one by one may clash (hand edits): then the defaults are safer.
+    if (c.validate()) {
+        ParportConfig d;
+        d.device = c.device;
+        return d;
+    }
+    return c;
+}
+
+void saveParportConfig(QSettings& s, const ParportConfig& c) {
+    s.beginGroup(QStringLiteral("drive/parport"));
+    s.setValue(QStringLiteral("device"), QString::fromStdString(c.device));
+    s.setValue(QStringLiteral("mode"), driveModeName(c.mode));
+    for (int i = 0; i < 3; ++i) {
+        s.setValue(QStringLiteral("step%1").arg(i + 1), QString::fromStdString(pinName(c.step[i])));
+        s.setValue(QStringLiteral("dir%1").arg(i + 1), QString::fromStdString(pinName(c.dir[i])));
+        for (int k = 0; k < 4; ++k)
+            s.setValue(QStringLiteral("phase%1_%2").arg(i + 1).arg(k + 1), QString::fromStdString(pinName(c.phase[i][k])));
+    }
+    s.setValue(QStringLiteral("stepLength_ns"), static_cast<qlonglong>(c.stepLength_ns));
+    s.setValue(QStringLiteral("stepSpace_ns"), static_cast<qlonglong>(c.stepSpace_ns));
+    s.setValue(QStringLiteral("dirSetup_ns"), static_cast<qlonglong>(c.dirSetup_ns));
+    s.setValue(QStringLiteral("dirHold_ns"), static_cast<qlonglong>(c.dirHold_ns));
+    s.setValue(QStringLiteral("realtime"), c.realtime);
+    s.endGroup();
+}
+
+}  // namespace rrr::drive

@@ -1,0 +1,117 @@
+#include "jog_parport_dialog.h"
+
+#include "drive/parport_settings.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace rrr {
+
+JogParportDialog::JogParportDialog(const drive::ParportConfig& config, QWidget* parent)
+    : QDialog(parent), m_result(config) {
+    setWindowTitle(tr("Parallel port pins"));
+    auto* layout = new QVBoxLayout(this);
+    auto* form = new QFormLayout;
+    m_mode = new QComboBox(this);
+    m_mode->addItem(tr("Step / direction (L297-style controller)"), static_cast<int>(drive::DriveMode::StepDir));
+    m_mode->addItem(tr("Direct phases, full step"), static_cast<int>(drive::DriveMode::FullStep));
+    m_mode->addItem(tr("Direct phases, half step"), static_cast<int>(drive::DriveMode::HalfStep));
+    m_mode->setCurrentIndex(m_mode->findData(static_cast<int>(config.mode)));
+    form->addRow(tr("Mode"), m_mode);
+    layout->addLayout(form);
+
+    auto* grid = new QGridLayout;
+    grid->addWidget(new QLabel(tr("Step"), this), 0, 1);
+    grid->addWidget(new QLabel(tr("Direction"), this), 0, 2);
+    grid->addWidget(new QLabel(tr("Phases A1 A2 B1 B2"), this), 0, 3);
+    for (int i = 0; i < 3; ++i) {
+        grid->addWidget(new QLabel(tr("M%1").arg(i + 1), this), i + 1, 0);
+        m_step[i] = new QLineEdit(QString::fromStdString(drive::pinName(config.step[i])), this);
+        m_dir[i] = new QLineEdit(QString::fromStdString(drive::pinName(config.dir[i])), this);
+        QStringList phases;
+        for (const drive::Pin& p : config.phase[i]) phases << QString::fromStdString(drive::pinName(p));
+        m_phase[i] = new QLineEdit(phases.join(' '), this);
+        m_phase[i]->setToolTip(tr("Four pins: coil A ends, coil B ends, e.g. D0 D1 D2 D3"));
+        grid->addWidget(m_step[i], i + 1, 1);
+        grid->addWidget(m_dir[i], i + 1, 2);
+        grid->addWidget(m_phase[i], i + 1, 3);
+    }
+    layout->addLayout(grid);
+    layout->addWidget(new QLabel(tr("Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); '!' inverts."), this));
+
+    auto* timing = new QFormLayout;
+    const QStringList names = {tr("Step length"), tr("Step space"), tr("Direction setup"), tr("Direction hold")};
+    const std::array<std::int64_t, 4> values{config.stepLength_ns, config.stepSpace_ns, config.dirSetup_ns, config.dirHold_ns};
+    for (int k = 0; k < 4; ++k) {
+        m_times[k] = new QSpinBox(this);
+        m_times[k]->setRange(0, 10000000);
+        m_times[k]->setSingleStep(1000);
+        m_times[k]->setSuffix(tr(" ns"));
+        m_times[k]->setValue(static_cast<int>(values[k]));
+        timing->addRow(names[k], m_times[k]);
+    }
+    m_realtime = new QCheckBox(tr("Real-time priority (SCHED_FIFO) when permitted"), this);
+    m_realtime->setChecked(config.realtime);
+    timing->addRow(m_realtime);
+    layout->addLayout(timing);
+
+    m_error = new QLabel(this);
+    m_error->setStyleSheet(QStringLiteral("color: #b00000;"));
+    m_error->setWordWrap(true);
+    layout->addWidget(m_error);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons, &QDialogButtonBox::accepted, this, &JogParportDialog::tryAccept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    layout->addWidget(buttons);
+}
+
+void JogParportDialog::tryAccept() {
+    drive::ParportConfig c = m_result;
+    c.mode = static_cast<drive::DriveMode>(m_mode->currentData().toInt());
+    auto pin = [this](QLineEdit* edit, const QString& what, drive::Pin& out) {
+        const auto p = drive::parsePin(edit->text().trimmed().toStdString());
+        if (!p) {
+            m_error->setText(tr("%1: '%2' is not a pin (D0–D7 or C0–C3, '!' to invert)").arg(what, edit->text()));
+            return false;
+        }
+        out = *p;
+        return true;
+    };
+    for (int i = 0; i < 3; ++i) {
+        if (!pin(m_step[i], tr("M%1 step").arg(i + 1), c.step[i])) return;
+        if (!pin(m_dir[i], tr("M%1 direction").arg(i + 1), c.dir[i])) return;
+        const QStringList parts = m_phase[i]->text().split(' ', Qt::SkipEmptyParts);
+        if (parts.size() != 4) {
+            m_error->setText(tr("M%1 phases: four pins expected, got %2").arg(i + 1).arg(parts.size()));
+            return;
+        }
+        for (int k = 0; k < 4; ++k) {
+            const auto p = drive::parsePin(parts[k].toStdString());
+            if (!p) {
+                m_error->setText(tr("M%1 phases: '%2' is not a pin").arg(i + 1).arg(parts[k]));
+                return;
+            }
+            c.phase[i][k] = *p;
+        }
+    }
+    c.stepLength_ns = m_times[0]->value();
+    c.stepSpace_ns = m_times[1]->value();
+    c.dirSetup_ns = m_times[2]->value();
+    c.dirHold_ns = m_times[3]->value();
+    c.realtime = m_realtime->isChecked();
+    if (auto why = c.validate()) {
+        m_error->setText(QString::fromStdString(*why));
+        return;
+    }
+    m_result = c;
+    accept();
+}
+
+}  // namespace rrr
