@@ -33,8 +33,11 @@ endif()
 
 # English and Spanish (the thesis's language); compiled into the library's resources as
 # :/i18n/rrr_studio_<lang>.qm, so the program and the tests both have them.
+# The drive module's messages (states, GRBL alarms and errors) show in the machine panel,
+# so they are translated here too.
 file(GLOB _tr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
-     ${PROJECT_SOURCE_DIR}/app/studio/*.cpp ${PROJECT_SOURCE_DIR}/app/studio/*.h)
+     ${PROJECT_SOURCE_DIR}/app/studio/*.cpp ${PROJECT_SOURCE_DIR}/app/studio/*.h
+     ${PROJECT_SOURCE_DIR}/core/drive/*.cpp ${PROJECT_SOURCE_DIR}/core/drive/*.h)
 qt_add_translations(rrr_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_en.ts
            ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_es.ts

@@ -2,10 +2,328 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>GrblMachine</name>
+    <message>
+        <source>GRBL on %1</source>
+        <translation>GRBL on %1</translation>
+    </message>
+    <message>
+        <source>No serial port given</source>
+        <translation>No serial port given</translation>
+    </message>
+    <message>
+        <source> (add the user to the 'dialout' group)</source>
+        <translation> (add the user to the 'dialout' group)</translation>
+    </message>
+    <message>
+        <source>no such device</source>
+        <translation>no such device</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>Cannot open %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot set up %1 at %2 baud: %3</source>
+        <translation>Cannot set up %1 at %2 baud: %3</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>disconnected</translation>
+    </message>
+    <message>
+        <source>Machine lost: %1</source>
+        <translation>Machine lost: %1</translation>
+    </message>
+    <message>
+        <source>serial port error</source>
+        <translation>serial port error</translation>
+    </message>
+    <message>
+        <source>no answer for %1 ms</source>
+        <translation>no answer for %1 ms</translation>
+    </message>
+    <message>
+        <source>writes to %1 are not going out</source>
+        <translation>writes to %1 are not going out</translation>
+    </message>
+    <message>
+        <source>write failed: %1</source>
+        <translation>write failed: %1</translation>
+    </message>
+    <message>
+        <source>Command too long for GRBL (%1 characters): %2</source>
+        <translation>Command too long for GRBL (%1 characters): %2</translation>
+    </message>
+    <message>
+        <source>unexpected data without line ends</source>
+        <translation>unexpected data without line ends</translation>
+    </message>
+    <message>
+        <source>Unreadable status report: %1</source>
+        <translation>Unreadable status report: %1</translation>
+    </message>
+    <message>
+        <source>Alarm %1: %2</source>
+        <translation>Alarm %1: %2</translation>
+    </message>
+    <message>
+        <source>controller reset</source>
+        <translation>controller reset</translation>
+    </message>
+    <message>
+        <source>no GRBL banner from %1 (wrong port or baud rate?)</source>
+        <translation>no GRBL banner from %1 (wrong port or baud rate?)</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>Cannot connect: %1</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2</source>
+        <translation>GRBL error %1: %2</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2 (in "%3")</source>
+        <translation>GRBL error %1: %2 (in "%3")</translation>
+    </message>
+    <message>
+        <source>jog cancelled</source>
+        <translation>jog cancelled</translation>
+    </message>
+    <message>
+        <source>jog ended in state %1</source>
+        <translation>jog ended in state %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop: jog cancel and feed hold sent</source>
+        <translation>Emergency stop: jog cancel and feed hold sent</translation>
+    </message>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>the machine is not connected</translation>
+    </message>
+    <message>
+        <source>GRBL takes settings only when idle</source>
+        <translation>GRBL takes settings only when idle</translation>
+    </message>
+</context>
+<context>
+    <name>Machine</name>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>the machine is not connected</translation>
+    </message>
+    <message>
+        <source>the machine is in alarm: unlock or home it first</source>
+        <translation>the machine is in alarm: unlock or home it first</translation>
+    </message>
+    <message>
+        <source>the machine is in feed hold: resume or reset it first</source>
+        <translation>the machine is in feed hold: resume or reset it first</translation>
+    </message>
+    <message>
+        <source>the safety door is open</source>
+        <translation>the safety door is open</translation>
+    </message>
+    <message>
+        <source>the machine is still moving</source>
+        <translation>the machine is still moving</translation>
+    </message>
+    <message>
+        <source>the machine is busy (%1)</source>
+        <translation>the machine is busy (%1)</translation>
+    </message>
+    <message>
+        <source>the speed must be a positive number</source>
+        <translation>the speed must be a positive number</translation>
+    </message>
+    <message>
+        <source>no such motor: %1</source>
+        <translation>no such motor: %1</translation>
+    </message>
+    <message>
+        <source>the jog direction must be +1 or -1</source>
+        <translation>the jog direction must be +1 or -1</translation>
+    </message>
+    <message>
+        <source>M%1 is at its soft limit</source>
+        <translation>M%1 is at its soft limit</translation>
+    </message>
+</context>
+<context>
+    <name>MachineSession</name>
+    <message>
+        <source>M%1: %2</source>
+        <translation>M%1: %2</translation>
+    </message>
+    <message>
+        <source>no parallel port device given</source>
+        <translation>no parallel port device given</translation>
+    </message>
+</context>
+<context>
+    <name>MotorSettings</name>
+    <message>
+        <source>steps/rev must be between 1 and 100000</source>
+        <translation>steps/rev must be between 1 and 100000</translation>
+    </message>
+    <message>
+        <source>microsteps must be between 1 and 256</source>
+        <translation>microsteps must be between 1 and 256</translation>
+    </message>
+    <message>
+        <source>gear ratio must be a positive number</source>
+        <translation>gear ratio must be a positive number</translation>
+    </message>
+    <message>
+        <source>soft limits must be finite with min &lt; max</source>
+        <translation>soft limits must be finite with min &lt; max</translation>
+    </message>
+    <message>
+        <source>max speed must be positive</source>
+        <translation>max speed must be positive</translation>
+    </message>
+    <message>
+        <source>acceleration must be positive</source>
+        <translation>acceleration must be positive</translation>
+    </message>
+</context>
+<context>
+    <name>ParportMachine</name>
+    <message>
+        <source>Parallel port %1</source>
+        <translation>Parallel port %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the parallel port: %1</source>
+        <translation>Cannot open the parallel port: %1</translation>
+    </message>
+    <message>
+        <source>Step generator: %1</source>
+        <translation>Step generator: %1</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>disconnected</translation>
+    </message>
+    <message>
+        <source>the step generator is busy</source>
+        <translation>the step generator is busy</translation>
+    </message>
+    <message>
+        <source>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</source>
+        <translation>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reset</translation>
+    </message>
+    <message>
+        <source>The parallel port drive has no homing switches: use Set zero at a known pose</source>
+        <translation>The parallel port drive has no homing switches: use Set zero at a known pose</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while the motors move</source>
+        <translation>Cannot set zero while the motors move</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>stopped</source>
         <translation>stopped</translation>
+    </message>
+    <message>
+        <source>Disconnected</source>
+        <translation>Disconnected</translation>
+    </message>
+    <message>
+        <source>Connecting</source>
+        <translation>Connecting</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>Idle</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <source>Jog</source>
+        <translation>Jog</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Hold</translation>
+    </message>
+    <message>
+        <source>Alarm</source>
+        <translation>Alarm</translation>
+    </message>
+    <message>
+        <source>Door</source>
+        <translation>Door</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Check</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Home</translation>
+    </message>
+    <message>
+        <source>Sleep</source>
+        <translation>Sleep</translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation>Unknown</translation>
+    </message>
+</context>
+<context>
+    <name>SimulatedMachine</name>
+    <message>
+        <source>Simulated machine</source>
+        <translation>Simulated machine</translation>
+    </message>
+    <message>
+        <source>Simulated machine ready</source>
+        <translation>Simulated machine ready</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>disconnected</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reset</translation>
+    </message>
+    <message>
+        <source>Cannot home: %1</source>
+        <translation>Cannot home: %1</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while moving</source>
+        <translation>Cannot set zero while moving</translation>
     </message>
 </context>
 <context>
@@ -563,6 +881,105 @@
         <source>Motor settings saved</source>
         <translation>Motor settings saved</translation>
     </message>
+    <message>
+        <source>Pins…</source>
+        <translation>Pins…</translation>
+    </message>
+    <message>
+        <source>Pins refused: %1</source>
+        <translation>Pins refused: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::JogParportDialog</name>
+    <message>
+        <source>Parallel port pins</source>
+        <translation>Parallel port pins</translation>
+    </message>
+    <message>
+        <source>Step / direction (L297-style controller)</source>
+        <translation>Step / direction (L297-style controller)</translation>
+    </message>
+    <message>
+        <source>Direct phases, full step</source>
+        <translation>Direct phases, full step</translation>
+    </message>
+    <message>
+        <source>Direct phases, half step</source>
+        <translation>Direct phases, half step</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Step</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Direction</translation>
+    </message>
+    <message>
+        <source>Phases A1 A2 B1 B2</source>
+        <translation>Phases A1 A2 B1 B2</translation>
+    </message>
+    <message>
+        <source>M%1</source>
+        <translation>M%1</translation>
+    </message>
+    <message>
+        <source>Four pins: coil A ends, coil B ends, e.g. D0 D1 D2 D3</source>
+        <translation>Four pins: coil A ends, coil B ends, e.g. D0 D1 D2 D3</translation>
+    </message>
+    <message>
+        <source>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); '!' inverts.</source>
+        <translation>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); '!' inverts.</translation>
+    </message>
+    <message>
+        <source>Step length</source>
+        <translation>Step length</translation>
+    </message>
+    <message>
+        <source>Step space</source>
+        <translation>Step space</translation>
+    </message>
+    <message>
+        <source>Direction setup</source>
+        <translation>Direction setup</translation>
+    </message>
+    <message>
+        <source>Direction hold</source>
+        <translation>Direction hold</translation>
+    </message>
+    <message>
+        <source> ns</source>
+        <translation> ns</translation>
+    </message>
+    <message>
+        <source>Real-time priority (SCHED_FIFO) when permitted</source>
+        <translation>Real-time priority (SCHED_FIFO) when permitted</translation>
+    </message>
+    <message>
+        <source>%1: '%2' is not a pin (D0–D7 or C0–C3, '!' to invert)</source>
+        <translation>%1: '%2' is not a pin (D0–D7 or C0–C3, '!' to invert)</translation>
+    </message>
+    <message>
+        <source>M%1 step</source>
+        <translation>M%1 step</translation>
+    </message>
+    <message>
+        <source>M%1 direction</source>
+        <translation>M%1 direction</translation>
+    </message>
+    <message>
+        <source>M%1 phases: four pins expected, got %2</source>
+        <translation>M%1 phases: four pins expected, got %2</translation>
+    </message>
+    <message>
+        <source>M%1 phases: '%2' is not a pin</source>
+        <translation>M%1 phases: '%2' is not a pin</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotModel</name>
@@ -673,6 +1090,212 @@
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
         <translation>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank.
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive</name>
+    <message>
+        <source>M%1: %2° is below the soft limit %3°</source>
+        <translation>M%1: %2° is below the soft limit %3°</translation>
+    </message>
+    <message>
+        <source>M%1: %2° is above the soft limit %3°</source>
+        <translation>M%1: %2° is above the soft limit %3°</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::grbl</name>
+    <message>
+        <source>hard limit triggered; position lost, re-home</source>
+        <translation>hard limit triggered; position lost, re-home</translation>
+    </message>
+    <message>
+        <source>soft limit: the target exceeds the machine travel; position kept</source>
+        <translation>soft limit: the target exceeds the machine travel; position kept</translation>
+    </message>
+    <message>
+        <source>reset while in motion; position may be lost, re-home</source>
+        <translation>reset while in motion; position may be lost, re-home</translation>
+    </message>
+    <message>
+        <source>probe fail: probe not in the expected initial state</source>
+        <translation>probe fail: probe not in the expected initial state</translation>
+    </message>
+    <message>
+        <source>probe fail: probe did not contact the workpiece</source>
+        <translation>probe fail: probe did not contact the workpiece</translation>
+    </message>
+    <message>
+        <source>homing fail: reset during the homing cycle</source>
+        <translation>homing fail: reset during the homing cycle</translation>
+    </message>
+    <message>
+        <source>homing fail: safety door opened during homing</source>
+        <translation>homing fail: safety door opened during homing</translation>
+    </message>
+    <message>
+        <source>homing fail: pull-off did not clear the limit switch</source>
+        <translation>homing fail: pull-off did not clear the limit switch</translation>
+    </message>
+    <message>
+        <source>homing fail: limit switch not found within the search distance</source>
+        <translation>homing fail: limit switch not found within the search distance</translation>
+    </message>
+    <message>
+        <source>homing fail: second dual-axis limit switch not found</source>
+        <translation>homing fail: second dual-axis limit switch not found</translation>
+    </message>
+    <message>
+        <source>unknown alarm</source>
+        <translation>unknown alarm</translation>
+    </message>
+    <message>
+        <source>G-code words consist of a letter and a value; letter not found</source>
+        <translation>G-code words consist of a letter and a value; letter not found</translation>
+    </message>
+    <message>
+        <source>numeric value format is not valid or missing an expected value</source>
+        <translation>numeric value format is not valid or missing an expected value</translation>
+    </message>
+    <message>
+        <source>'$' system command was not recognized or supported</source>
+        <translation>'$' system command was not recognized or supported</translation>
+    </message>
+    <message>
+        <source>negative value received for an expected positive value</source>
+        <translation>negative value received for an expected positive value</translation>
+    </message>
+    <message>
+        <source>homing cycle is not enabled via settings</source>
+        <translation>homing cycle is not enabled via settings</translation>
+    </message>
+    <message>
+        <source>minimum step pulse time must be greater than 3 µs</source>
+        <translation>minimum step pulse time must be greater than 3 µs</translation>
+    </message>
+    <message>
+        <source>EEPROM read failed; settings restored to defaults</source>
+        <translation>EEPROM read failed; settings restored to defaults</translation>
+    </message>
+    <message>
+        <source>'$' command cannot be used unless GRBL is idle</source>
+        <translation>'$' command cannot be used unless GRBL is idle</translation>
+    </message>
+    <message>
+        <source>G-code locked out during alarm or jog state</source>
+        <translation>G-code locked out during alarm or jog state</translation>
+    </message>
+    <message>
+        <source>soft limits cannot be enabled without homing also enabled</source>
+        <translation>soft limits cannot be enabled without homing also enabled</translation>
+    </message>
+    <message>
+        <source>maximum line length exceeded</source>
+        <translation>maximum line length exceeded</translation>
+    </message>
+    <message>
+        <source>'$' setting value exceeds the maximum step rate supported</source>
+        <translation>'$' setting value exceeds the maximum step rate supported</translation>
+    </message>
+    <message>
+        <source>safety door detected as opened and door state initiated</source>
+        <translation>safety door detected as opened and door state initiated</translation>
+    </message>
+    <message>
+        <source>build info or startup line exceeded the EEPROM line length limit</source>
+        <translation>build info or startup line exceeded the EEPROM line length limit</translation>
+    </message>
+    <message>
+        <source>jog target exceeds machine travel; command ignored</source>
+        <translation>jog target exceeds machine travel; command ignored</translation>
+    </message>
+    <message>
+        <source>jog command with no '=' or containing prohibited G-code</source>
+        <translation>jog command with no '=' or containing prohibited G-code</translation>
+    </message>
+    <message>
+        <source>laser mode requires PWM output</source>
+        <translation>laser mode requires PWM output</translation>
+    </message>
+    <message>
+        <source>unsupported or invalid G-code command</source>
+        <translation>unsupported or invalid G-code command</translation>
+    </message>
+    <message>
+        <source>more than one G-code command from the same modal group</source>
+        <translation>more than one G-code command from the same modal group</translation>
+    </message>
+    <message>
+        <source>feed rate has not yet been set or is undefined</source>
+        <translation>feed rate has not yet been set or is undefined</translation>
+    </message>
+    <message>
+        <source>G-code command requires an integer value</source>
+        <translation>G-code command requires an integer value</translation>
+    </message>
+    <message>
+        <source>more than one G-code command that requires axis words</source>
+        <translation>more than one G-code command that requires axis words</translation>
+    </message>
+    <message>
+        <source>repeated G-code word</source>
+        <translation>repeated G-code word</translation>
+    </message>
+    <message>
+        <source>no axis words found in a command that requires them</source>
+        <translation>no axis words found in a command that requires them</translation>
+    </message>
+    <message>
+        <source>line number value is invalid</source>
+        <translation>line number value is invalid</translation>
+    </message>
+    <message>
+        <source>G-code command is missing a required value word</source>
+        <translation>G-code command is missing a required value word</translation>
+    </message>
+    <message>
+        <source>G59.x work coordinate systems are not supported</source>
+        <translation>G59.x work coordinate systems are not supported</translation>
+    </message>
+    <message>
+        <source>G53 only allowed with G0 and G1 motion modes</source>
+        <translation>G53 only allowed with G0 and G1 motion modes</translation>
+    </message>
+    <message>
+        <source>axis words found in a command that does not use them</source>
+        <translation>axis words found in a command that does not use them</translation>
+    </message>
+    <message>
+        <source>G2/G3 arcs need at least one in-plane axis word</source>
+        <translation>G2/G3 arcs need at least one in-plane axis word</translation>
+    </message>
+    <message>
+        <source>motion command target is invalid</source>
+        <translation>motion command target is invalid</translation>
+    </message>
+    <message>
+        <source>arc radius value is invalid</source>
+        <translation>arc radius value is invalid</translation>
+    </message>
+    <message>
+        <source>G2/G3 arcs need at least one in-plane offset word</source>
+        <translation>G2/G3 arcs need at least one in-plane offset word</translation>
+    </message>
+    <message>
+        <source>unused value words found in block</source>
+        <translation>unused value words found in block</translation>
+    </message>
+    <message>
+        <source>G43.1 tool length offset is not assigned to the configured axis</source>
+        <translation>G43.1 tool length offset is not assigned to the configured axis</translation>
+    </message>
+    <message>
+        <source>tool number greater than the maximum supported value</source>
+        <translation>tool number greater than the maximum supported value</translation>
+    </message>
+    <message>
+        <source>unknown error</source>
+        <translation>unknown error</translation>
     </message>
 </context>
 <context>

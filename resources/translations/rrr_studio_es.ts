@@ -2,10 +2,328 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
 <context>
+    <name>GrblMachine</name>
+    <message>
+        <source>GRBL on %1</source>
+        <translation>GRBL en %1</translation>
+    </message>
+    <message>
+        <source>No serial port given</source>
+        <translation>No se indicó el puerto serie</translation>
+    </message>
+    <message>
+        <source> (add the user to the 'dialout' group)</source>
+        <translation> (agregue el usuario al grupo 'dialout')</translation>
+    </message>
+    <message>
+        <source>no such device</source>
+        <translation>no existe el dispositivo</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>No se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot set up %1 at %2 baud: %3</source>
+        <translation>No se puede configurar %1 a %2 baudios: %3</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>desconectada</translation>
+    </message>
+    <message>
+        <source>Machine lost: %1</source>
+        <translation>Máquina perdida: %1</translation>
+    </message>
+    <message>
+        <source>serial port error</source>
+        <translation>error del puerto serie</translation>
+    </message>
+    <message>
+        <source>no answer for %1 ms</source>
+        <translation>sin respuesta durante %1 ms</translation>
+    </message>
+    <message>
+        <source>writes to %1 are not going out</source>
+        <translation>las escrituras a %1 no salen</translation>
+    </message>
+    <message>
+        <source>write failed: %1</source>
+        <translation>falló la escritura: %1</translation>
+    </message>
+    <message>
+        <source>Command too long for GRBL (%1 characters): %2</source>
+        <translation>Orden demasiado larga para GRBL (%1 caracteres): %2</translation>
+    </message>
+    <message>
+        <source>unexpected data without line ends</source>
+        <translation>datos inesperados sin fin de línea</translation>
+    </message>
+    <message>
+        <source>Unreadable status report: %1</source>
+        <translation>Informe de estado ilegible: %1</translation>
+    </message>
+    <message>
+        <source>Alarm %1: %2</source>
+        <translation>Alarma %1: %2</translation>
+    </message>
+    <message>
+        <source>controller reset</source>
+        <translation>controlador reiniciado</translation>
+    </message>
+    <message>
+        <source>no GRBL banner from %1 (wrong port or baud rate?)</source>
+        <translation>no llegó el saludo de GRBL desde %1 (¿puerto o velocidad equivocados?)</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>No se puede conectar: %1</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2</source>
+        <translation>Error de GRBL %1: %2</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2 (in "%3")</source>
+        <translation>Error de GRBL %1: %2 (en "%3")</translation>
+    </message>
+    <message>
+        <source>jog cancelled</source>
+        <translation>movimiento cancelado</translation>
+    </message>
+    <message>
+        <source>jog ended in state %1</source>
+        <translation>el movimiento terminó en el estado %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop: jog cancel and feed hold sent</source>
+        <translation>Paro de emergencia: se enviaron cancelación del movimiento y pausa de avance</translation>
+    </message>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>la máquina no está conectada</translation>
+    </message>
+    <message>
+        <source>GRBL takes settings only when idle</source>
+        <translation>GRBL acepta ajustes solo en reposo</translation>
+    </message>
+</context>
+<context>
+    <name>Machine</name>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>la máquina no está conectada</translation>
+    </message>
+    <message>
+        <source>the machine is in alarm: unlock or home it first</source>
+        <translation>la máquina está en alarma: desbloquéela o llévela a origen primero</translation>
+    </message>
+    <message>
+        <source>the machine is in feed hold: resume or reset it first</source>
+        <translation>la máquina está en pausa de avance: reanude o reiníciela primero</translation>
+    </message>
+    <message>
+        <source>the safety door is open</source>
+        <translation>la puerta de seguridad está abierta</translation>
+    </message>
+    <message>
+        <source>the machine is still moving</source>
+        <translation>la máquina aún se mueve</translation>
+    </message>
+    <message>
+        <source>the machine is busy (%1)</source>
+        <translation>la máquina está ocupada (%1)</translation>
+    </message>
+    <message>
+        <source>the speed must be a positive number</source>
+        <translation>la velocidad debe ser un número positivo</translation>
+    </message>
+    <message>
+        <source>no such motor: %1</source>
+        <translation>no existe el motor: %1</translation>
+    </message>
+    <message>
+        <source>the jog direction must be +1 or -1</source>
+        <translation>el sentido del movimiento debe ser +1 o -1</translation>
+    </message>
+    <message>
+        <source>M%1 is at its soft limit</source>
+        <translation>M%1 está en su límite por software</translation>
+    </message>
+</context>
+<context>
+    <name>MachineSession</name>
+    <message>
+        <source>M%1: %2</source>
+        <translation>M%1: %2</translation>
+    </message>
+    <message>
+        <source>no parallel port device given</source>
+        <translation>no se indicó el dispositivo del puerto paralelo</translation>
+    </message>
+</context>
+<context>
+    <name>MotorSettings</name>
+    <message>
+        <source>steps/rev must be between 1 and 100000</source>
+        <translation>los pasos/vuelta deben estar entre 1 y 100000</translation>
+    </message>
+    <message>
+        <source>microsteps must be between 1 and 256</source>
+        <translation>los micropasos deben estar entre 1 y 256</translation>
+    </message>
+    <message>
+        <source>gear ratio must be a positive number</source>
+        <translation>la relación de engranes debe ser un número positivo</translation>
+    </message>
+    <message>
+        <source>soft limits must be finite with min &lt; max</source>
+        <translation>los límites por software deben ser finitos con mín &lt; máx</translation>
+    </message>
+    <message>
+        <source>max speed must be positive</source>
+        <translation>la velocidad máxima debe ser positiva</translation>
+    </message>
+    <message>
+        <source>acceleration must be positive</source>
+        <translation>la aceleración debe ser positiva</translation>
+    </message>
+</context>
+<context>
+    <name>ParportMachine</name>
+    <message>
+        <source>Parallel port %1</source>
+        <translation>Puerto paralelo %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the parallel port: %1</source>
+        <translation>No se puede abrir el puerto paralelo: %1</translation>
+    </message>
+    <message>
+        <source>Step generator: %1</source>
+        <translation>Generador de pasos: %1</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>desconectada</translation>
+    </message>
+    <message>
+        <source>the step generator is busy</source>
+        <translation>el generador de pasos está ocupado</translation>
+    </message>
+    <message>
+        <source>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</source>
+        <translation>Temporización de pasos: %1 flancos, retraso mediano %2 µs, p99 %3 µs</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>paro de emergencia</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>detenido</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reinicio</translation>
+    </message>
+    <message>
+        <source>The parallel port drive has no homing switches: use Set zero at a known pose</source>
+        <translation>El accionamiento por puerto paralelo no tiene interruptores de origen: use Fijar cero en una posición conocida</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while the motors move</source>
+        <translation>No se puede fijar el cero mientras los motores se mueven</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>stopped</source>
         <translation>detenido</translation>
+    </message>
+    <message>
+        <source>Disconnected</source>
+        <translation>Desconectada</translation>
+    </message>
+    <message>
+        <source>Connecting</source>
+        <translation>Conectando</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>En reposo</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>En marcha</translation>
+    </message>
+    <message>
+        <source>Jog</source>
+        <translation>Movimiento manual</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Alarm</source>
+        <translation>Alarma</translation>
+    </message>
+    <message>
+        <source>Door</source>
+        <translation>Puerta</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Verificación</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Origen</translation>
+    </message>
+    <message>
+        <source>Sleep</source>
+        <translation>Suspendida</translation>
+    </message>
+    <message>
+        <source>Unknown</source>
+        <translation>Desconocido</translation>
+    </message>
+</context>
+<context>
+    <name>SimulatedMachine</name>
+    <message>
+        <source>Simulated machine</source>
+        <translation>Máquina simulada</translation>
+    </message>
+    <message>
+        <source>Simulated machine ready</source>
+        <translation>Máquina simulada lista</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>desconectada</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>detenido</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>paro de emergencia</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reinicio</translation>
+    </message>
+    <message>
+        <source>Cannot home: %1</source>
+        <translation>No se puede ir a origen: %1</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while moving</source>
+        <translation>No se puede fijar el cero en movimiento</translation>
     </message>
 </context>
 <context>
@@ -477,7 +795,7 @@
     </message>
     <message>
         <source>Home</source>
-        <translation>Inicio</translation>
+        <translation>Ir a origen</translation>
     </message>
     <message>
         <source>Configure controller</source>
@@ -562,6 +880,105 @@
     <message>
         <source>Motor settings saved</source>
         <translation>Ajustes de los motores guardados</translation>
+    </message>
+    <message>
+        <source>Pins…</source>
+        <translation>Pines…</translation>
+    </message>
+    <message>
+        <source>Pins refused: %1</source>
+        <translation>Pines rechazados: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::JogParportDialog</name>
+    <message>
+        <source>Parallel port pins</source>
+        <translation>Pines del puerto paralelo</translation>
+    </message>
+    <message>
+        <source>Step / direction (L297-style controller)</source>
+        <translation>Paso / dirección (controlador tipo L297)</translation>
+    </message>
+    <message>
+        <source>Direct phases, full step</source>
+        <translation>Fases directas, paso completo</translation>
+    </message>
+    <message>
+        <source>Direct phases, half step</source>
+        <translation>Fases directas, medio paso</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Paso</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Dirección</translation>
+    </message>
+    <message>
+        <source>Phases A1 A2 B1 B2</source>
+        <translation>Fases A1 A2 B1 B2</translation>
+    </message>
+    <message>
+        <source>M%1</source>
+        <translation>M%1</translation>
+    </message>
+    <message>
+        <source>Four pins: coil A ends, coil B ends, e.g. D0 D1 D2 D3</source>
+        <translation>Cuatro pines: extremos de la bobina A, extremos de la bobina B, p. ej. D0 D1 D2 D3</translation>
+    </message>
+    <message>
+        <source>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); '!' inverts.</source>
+        <translation>Pines: D0–D7 (pines 2–9), C0–C3 (pines 1, 14, 16, 17); '!' invierte.</translation>
+    </message>
+    <message>
+        <source>Step length</source>
+        <translation>Duración del paso</translation>
+    </message>
+    <message>
+        <source>Step space</source>
+        <translation>Espacio entre pasos</translation>
+    </message>
+    <message>
+        <source>Direction setup</source>
+        <translation>Preparación de la dirección</translation>
+    </message>
+    <message>
+        <source>Direction hold</source>
+        <translation>Retención de la dirección</translation>
+    </message>
+    <message>
+        <source> ns</source>
+        <translation> ns</translation>
+    </message>
+    <message>
+        <source>Real-time priority (SCHED_FIFO) when permitted</source>
+        <translation>Prioridad de tiempo real (SCHED_FIFO) si se permite</translation>
+    </message>
+    <message>
+        <source>%1: '%2' is not a pin (D0–D7 or C0–C3, '!' to invert)</source>
+        <translation>%1: '%2' no es un pin (D0–D7 o C0–C3, '!' para invertir)</translation>
+    </message>
+    <message>
+        <source>M%1 step</source>
+        <translation>M%1 paso</translation>
+    </message>
+    <message>
+        <source>M%1 direction</source>
+        <translation>M%1 dirección</translation>
+    </message>
+    <message>
+        <source>M%1 phases: four pins expected, got %2</source>
+        <translation>M%1 fases: se esperaban cuatro pines, se recibieron %2</translation>
+    </message>
+    <message>
+        <source>M%1 phases: '%2' is not a pin</source>
+        <translation>M%1 fases: '%2' no es un pin</translation>
     </message>
 </context>
 <context>
@@ -673,6 +1090,212 @@
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
         <translation>Arrastre P para mover la plataforma, la punta de la flecha para girarla, la punta de una manivela para girar esa manivela.
 Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplazar</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive</name>
+    <message>
+        <source>M%1: %2° is below the soft limit %3°</source>
+        <translation>M%1: %2° está por debajo del límite por software %3°</translation>
+    </message>
+    <message>
+        <source>M%1: %2° is above the soft limit %3°</source>
+        <translation>M%1: %2° está por encima del límite por software %3°</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::grbl</name>
+    <message>
+        <source>hard limit triggered; position lost, re-home</source>
+        <translation>se activó un límite físico; posición perdida, vuelva a origen</translation>
+    </message>
+    <message>
+        <source>soft limit: the target exceeds the machine travel; position kept</source>
+        <translation>límite por software: el objetivo excede el recorrido de la máquina; se conserva la posición</translation>
+    </message>
+    <message>
+        <source>reset while in motion; position may be lost, re-home</source>
+        <translation>reinicio en movimiento; la posición puede haberse perdido, vuelva a origen</translation>
+    </message>
+    <message>
+        <source>probe fail: probe not in the expected initial state</source>
+        <translation>falla de la sonda: la sonda no está en el estado inicial esperado</translation>
+    </message>
+    <message>
+        <source>probe fail: probe did not contact the workpiece</source>
+        <translation>falla de la sonda: la sonda no tocó la pieza</translation>
+    </message>
+    <message>
+        <source>homing fail: reset during the homing cycle</source>
+        <translation>falla de origen: reinicio durante el ciclo de origen</translation>
+    </message>
+    <message>
+        <source>homing fail: safety door opened during homing</source>
+        <translation>falla de origen: se abrió la puerta de seguridad durante el ciclo de origen</translation>
+    </message>
+    <message>
+        <source>homing fail: pull-off did not clear the limit switch</source>
+        <translation>falla de origen: el retroceso no liberó el interruptor de límite</translation>
+    </message>
+    <message>
+        <source>homing fail: limit switch not found within the search distance</source>
+        <translation>falla de origen: no se encontró el interruptor de límite dentro de la distancia de búsqueda</translation>
+    </message>
+    <message>
+        <source>homing fail: second dual-axis limit switch not found</source>
+        <translation>falla de origen: no se encontró el segundo interruptor del eje doble</translation>
+    </message>
+    <message>
+        <source>unknown alarm</source>
+        <translation>alarma desconocida</translation>
+    </message>
+    <message>
+        <source>G-code words consist of a letter and a value; letter not found</source>
+        <translation>las palabras de código G constan de una letra y un valor; no se encontró la letra</translation>
+    </message>
+    <message>
+        <source>numeric value format is not valid or missing an expected value</source>
+        <translation>el formato numérico no es válido o falta un valor esperado</translation>
+    </message>
+    <message>
+        <source>'$' system command was not recognized or supported</source>
+        <translation>la orden de sistema '$' no se reconoce o no se admite</translation>
+    </message>
+    <message>
+        <source>negative value received for an expected positive value</source>
+        <translation>se recibió un valor negativo donde se esperaba uno positivo</translation>
+    </message>
+    <message>
+        <source>homing cycle is not enabled via settings</source>
+        <translation>el ciclo de origen no está habilitado en los ajustes</translation>
+    </message>
+    <message>
+        <source>minimum step pulse time must be greater than 3 µs</source>
+        <translation>el tiempo mínimo del pulso de paso debe ser mayor que 3 µs</translation>
+    </message>
+    <message>
+        <source>EEPROM read failed; settings restored to defaults</source>
+        <translation>falló la lectura de la EEPROM; ajustes restablecidos a los valores predeterminados</translation>
+    </message>
+    <message>
+        <source>'$' command cannot be used unless GRBL is idle</source>
+        <translation>la orden '$' solo puede usarse con GRBL en reposo</translation>
+    </message>
+    <message>
+        <source>G-code locked out during alarm or jog state</source>
+        <translation>código G bloqueado durante alarma o movimiento manual</translation>
+    </message>
+    <message>
+        <source>soft limits cannot be enabled without homing also enabled</source>
+        <translation>los límites por software no pueden habilitarse sin habilitar también el ciclo de origen</translation>
+    </message>
+    <message>
+        <source>maximum line length exceeded</source>
+        <translation>se excedió la longitud máxima de línea</translation>
+    </message>
+    <message>
+        <source>'$' setting value exceeds the maximum step rate supported</source>
+        <translation>el valor del ajuste '$' excede la frecuencia de pasos máxima admitida</translation>
+    </message>
+    <message>
+        <source>safety door detected as opened and door state initiated</source>
+        <translation>se detectó la puerta de seguridad abierta y se inició el estado de puerta</translation>
+    </message>
+    <message>
+        <source>build info or startup line exceeded the EEPROM line length limit</source>
+        <translation>la información de compilación o la línea de inicio excedió el límite de longitud de línea de la EEPROM</translation>
+    </message>
+    <message>
+        <source>jog target exceeds machine travel; command ignored</source>
+        <translation>el objetivo del movimiento excede el recorrido de la máquina; orden ignorada</translation>
+    </message>
+    <message>
+        <source>jog command with no '=' or containing prohibited G-code</source>
+        <translation>orden de movimiento sin '=' o con código G prohibido</translation>
+    </message>
+    <message>
+        <source>laser mode requires PWM output</source>
+        <translation>el modo láser requiere salida PWM</translation>
+    </message>
+    <message>
+        <source>unsupported or invalid G-code command</source>
+        <translation>orden de código G no admitida o no válida</translation>
+    </message>
+    <message>
+        <source>more than one G-code command from the same modal group</source>
+        <translation>más de una orden de código G del mismo grupo modal</translation>
+    </message>
+    <message>
+        <source>feed rate has not yet been set or is undefined</source>
+        <translation>la velocidad de avance aún no se ha fijado o no está definida</translation>
+    </message>
+    <message>
+        <source>G-code command requires an integer value</source>
+        <translation>la orden de código G requiere un valor entero</translation>
+    </message>
+    <message>
+        <source>more than one G-code command that requires axis words</source>
+        <translation>más de una orden de código G que requiere palabras de eje</translation>
+    </message>
+    <message>
+        <source>repeated G-code word</source>
+        <translation>palabra de código G repetida</translation>
+    </message>
+    <message>
+        <source>no axis words found in a command that requires them</source>
+        <translation>no se encontraron palabras de eje en una orden que las requiere</translation>
+    </message>
+    <message>
+        <source>line number value is invalid</source>
+        <translation>el número de línea no es válido</translation>
+    </message>
+    <message>
+        <source>G-code command is missing a required value word</source>
+        <translation>a la orden de código G le falta una palabra de valor requerida</translation>
+    </message>
+    <message>
+        <source>G59.x work coordinate systems are not supported</source>
+        <translation>no se admiten los sistemas de coordenadas de trabajo G59.x</translation>
+    </message>
+    <message>
+        <source>G53 only allowed with G0 and G1 motion modes</source>
+        <translation>G53 solo se permite con los modos de movimiento G0 y G1</translation>
+    </message>
+    <message>
+        <source>axis words found in a command that does not use them</source>
+        <translation>se encontraron palabras de eje en una orden que no las usa</translation>
+    </message>
+    <message>
+        <source>G2/G3 arcs need at least one in-plane axis word</source>
+        <translation>los arcos G2/G3 necesitan al menos una palabra de eje en el plano</translation>
+    </message>
+    <message>
+        <source>motion command target is invalid</source>
+        <translation>el objetivo de la orden de movimiento no es válido</translation>
+    </message>
+    <message>
+        <source>arc radius value is invalid</source>
+        <translation>el valor del radio del arco no es válido</translation>
+    </message>
+    <message>
+        <source>G2/G3 arcs need at least one in-plane offset word</source>
+        <translation>los arcos G2/G3 necesitan al menos una palabra de desplazamiento en el plano</translation>
+    </message>
+    <message>
+        <source>unused value words found in block</source>
+        <translation>se encontraron palabras de valor sin usar en el bloque</translation>
+    </message>
+    <message>
+        <source>G43.1 tool length offset is not assigned to the configured axis</source>
+        <translation>la compensación de longitud de herramienta G43.1 no está asignada al eje configurado</translation>
+    </message>
+    <message>
+        <source>tool number greater than the maximum supported value</source>
+        <translation>número de herramienta mayor que el máximo admitido</translation>
+    </message>
+    <message>
+        <source>unknown error</source>
+        <translation>error desconocido</translation>
     </message>
 </context>
 <context>
