@@ -71,7 +71,8 @@ void BM_StepGenerator5kHzThreeMotors10s(benchmark::State& state) {
         gen.stop();
     }
 }
-BENCHMARK(BM_StepGenerator5kHzThreeMotors10s)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+// One 10 s run is the measurement; repeating it would only lengthen bench/run.
+BENCHMARK(BM_StepGenerator5kHzThreeMotors10s)->Iterations(1)->Repetitions(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 void BM_GrblJogLatency(benchmark::State& state) {
     rrr::test::GrblEmulator::Options eo;

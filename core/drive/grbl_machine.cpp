@@ -263,6 +263,7 @@ void GrblMachine::onAck(bool ok, int code) {
                 m_cancelPending = false;
                 writeRaw(QByteArray(1, grbl::kJogCancel));
             }
+            // Then where it is: the jog may already be over.
             writeRaw(QByteArray(1, grbl::kStatusQuery));
         } else {
             m_jogActive = false;
@@ -388,7 +389,8 @@ void GrblMachine::cancelJog() {
         m_cancelPending = true;
         return;
     }
-    writeRaw(QByteArray(1, grbl::kJogCancel));
+    // Ask where it stopped at once rather than at the next poll.
+    writeRaw(QByteArray(1, grbl::kJogCancel) + QByteArray(1, grbl::kStatusQuery));
 }
 
 void GrblMachine::emergencyStop() {
