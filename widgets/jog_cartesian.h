@@ -12,6 +12,7 @@
 
 namespace rrr {
 
+//! Outcome of planCartesianJog().
 struct CartesianPlan {
     std::optional<Cranks> cranks;  //!< target crank angles when the jog is allowed
     QString refusal;               //!< why not, when it is refused

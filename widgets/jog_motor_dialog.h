@@ -14,6 +14,7 @@ class QSpinBox;
 
 namespace rrr {
 
+//! One column per motor; accepted values are validated by MachineSession::setMotors.
 class JogMotorDialog : public QDialog {
     Q_OBJECT
 public:

@@ -23,32 +23,49 @@ class QStackedWidget;
 
 namespace rrr {
 
+//! The machine panel of the studio.
 class JogPanel : public QWidget {
     Q_OBJECT
 public:
+    //! Keys while the panel has focus: Q/A, W/S, E/D jog M1, M2, M3 (+/−) while held; Esc
+    //! is the E-stop anywhere in the window.
     JogPanel(RobotModel* model, drive::MachineSession* session, QWidget* parent = nullptr);
 
     //! Step sizes of the joint jog, in the order of stepBox().
     enum class JogStep { Continuous, OneStep, Tenth, One, Five };
 
+    //! Simulated, GRBL (serial), Parallel port.
     QComboBox* backendBox() const { return m_backend; }
+    //! Serial ports found, editable for any path.
     QComboBox* portBox() const { return m_port; }
+    //! Serial speed (115200 by default).
     QComboBox* baudBox() const { return m_baud; }
+    //! Parallel port device path.
     QLineEdit* parportEdit() const { return m_parport; }
+    //! Connect / Disconnect.
     QPushButton* connectButton() const { return m_connect; }
+    //! Backend and machine state.
     QLabel* stateLabel() const { return m_state; }
+    //! Reported crank angle and steps of `motor` (0..2).
     QLabel* positionLabel(int motor) const { return m_positions[motor]; }
+    //! Joint jog step size, in JogStep order.
     QComboBox* stepBox() const { return m_step; }
+    //! Speed of jogs and moves [°/s of the fastest crank].
     QDoubleSpinBox* speedSpin() const { return m_speed; }
     //! Joint jog button of `motor` (0..2) in `direction` (+1 / -1).
     QPushButton* jogButton(int motor, int direction) const { return m_jog[motor][direction > 0 ? 1 : 0]; }
     //! Cartesian jog button: axis 0 x, 1 y, 2 φ.
     QPushButton* cartesianButton(int axis, int direction) const { return m_cart[axis][direction > 0 ? 1 : 0]; }
+    //! Platform jog step [robot units] and [°].
     QDoubleSpinBox* cartesianLengthSpin() const { return m_cartLength; }
     QDoubleSpinBox* cartesianAngleSpin() const { return m_cartAngle; }
+    //! Moves the machine to the model's cranks, coordinated.
     QPushButton* goToModelButton() const { return m_goTo; }
+    //! The machine follows model changes (at most 10 moves/s).
     QCheckBox* followCheck() const { return m_follow; }
+    //! E-stop, enabled whenever connected.
     QPushButton* estopButton() const { return m_estop; }
+    //! Refusals, errors and controller messages.
     QLabel* messageLabel() const { return m_message; }
 
 public slots:

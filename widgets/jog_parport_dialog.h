@@ -16,6 +16,7 @@ class QSpinBox;
 
 namespace rrr {
 
+//! Edits a ParportConfig; refuses bad or clashing pins with the reason.
 class JogParportDialog : public QDialog {
     Q_OBJECT
 public:

@@ -206,10 +206,7 @@ bool RobotModel::dragCrank(int chain, double theta) {
         break;
     }
     const bool moved = current.angles.crank != m_config.angles.crank;
-    if (moved) {
-        adopt(current, true);
-        m_mode = workingModeOf(current.angles);
-    }
+    if (moved) adopt(current, true);
     setIssue(failure);
     if (moved) emit changed();
     return !failure;

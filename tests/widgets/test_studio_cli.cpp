@@ -44,6 +44,7 @@ private slots:
     void pngScreenshotOfAPose();
     void svgScreenshotOfCranks();
     void prototypeWithMode();
+    void layersChooseWhatIsDrawn();
     void unreachablePoseFails();
     void spanishMessage();
     void helpNeedsNoDisplay();
@@ -86,6 +87,26 @@ void TestStudioCli::prototypeWithMode() {
                          m_home);
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QCOMPARE(QImage(out).size(), QSize(320, 200));
+}
+
+void TestStudioCli::layersChooseWhatIsDrawn() {
+    const auto greenPixels = [&](const QString& layers) {
+        const QString out = m_home.filePath(QStringLiteral("layers.png"));
+        const Run r = studio({"--layers", layers, "--screenshot", out, "--size", "400x300"}, m_home);
+        if (r.code != 0) return -1;
+        const QImage image(out);
+        int n = 0;
+        for (int y = 0; y < image.height(); ++y) {
+            for (int x = 0; x < image.width(); ++x) {
+                const QColor c = image.pixelColor(x, y);
+                n += c.green() > c.red() + 15 && c.green() > c.blue() + 10;  // the translucent green fill
+            }
+        }
+        return n;
+    };
+    const int with = greenPixels(QStringLiteral("grid,workspace"));
+    const int without = greenPixels(QStringLiteral("grid"));
+    QVERIFY2(with > 5000 && without >= 0 && without < 100, qPrintable(QStringLiteral("%1 %2").arg(with).arg(without)));
 }
 
 void TestStudioCli::unreachablePoseFails() {
@@ -136,6 +157,7 @@ void TestStudioCli::badArguments_data() {
     QTest::newRow("robot file") << QStringList{"--robot", "/nonexistent/r.json", "--screenshot", png} << "r.json";
     QTest::newRow("mode") << QStringList{"--mode", "+x+", "--screenshot", png} << "--mode";
     QTest::newRow("lang") << QStringList{"--lang", "fr", "--screenshot", png} << "--lang";
+    QTest::newRow("layers") << QStringList{"--layers", "grid,spline", "--screenshot", png} << "spline";
     QTest::newRow("unknown") << QStringList{"--frobnicate", "--screenshot", png} << "--frobnicate";
     QTest::newRow("missing value") << QStringList{"--screenshot", png, "--pose"} << "--pose";
 }
