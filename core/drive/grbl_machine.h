@@ -15,6 +15,7 @@
 
 namespace rrr::drive {
 
+//! Serial speed and the timeouts of the GRBL link.
 struct GrblOptions {
     qint32 baud = 115200;
     //! Wait for the banner after opening (an Arduino reboots on open); then a soft reset
@@ -26,9 +27,11 @@ struct GrblOptions {
     int pollInterval_ms = 200;
 };
 
+//! The GRBL backend: character-counting streaming, status polling, loss detection.
 class GrblMachine : public Machine {
     Q_OBJECT
 public:
+    //! `portPath`: a serial device or any path (e.g. a pty); nothing opens before connectMachine().
     GrblMachine(const QString& portPath, const GrblOptions& options, const MotorSet& motors,
                 QObject* parent = nullptr);
     ~GrblMachine() override;

@@ -18,6 +18,7 @@ enum class MachineState { Disconnected, Connecting, Idle, Run, Jog, Hold, Alarm,
 //! User-facing name of a state ("Idle", "Disconnected", ...).
 QString stateName(MachineState state);
 
+//! The drive interface every backend implements; positions in absolute motor steps.
 class Machine : public QObject {
     Q_OBJECT
 public:

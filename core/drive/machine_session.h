@@ -16,8 +16,10 @@
 
 namespace rrr::drive {
 
+//! Which kind of machine the session drives.
 enum class Backend { Simulated, Grbl, Parport };
 
+//! Owner of the current machine and of the motor and port settings.
 class MachineSession : public QObject {
     Q_OBJECT
 public:

@@ -10,6 +10,7 @@
 
 namespace rrr::drive {
 
+//! The parallel-port backend: a Machine over a StepGenerator.
 class ParportMachine : public Machine {
     Q_OBJECT
 public:

@@ -12,6 +12,7 @@
 
 namespace rrr::drive {
 
+//! The default backend when no hardware is connected.
 class SimulatedMachine : public Machine {
     Q_OBJECT
 public:

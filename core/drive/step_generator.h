@@ -60,6 +60,7 @@ struct JitterStats {
     double max_us = 0.0;
 };
 
+//! Owns the pulse thread; every public call is thread-safe and returns at once.
 class StepGenerator {
 public:
     StepGenerator(std::unique_ptr<ParportOutput> output, const ParportConfig& config);
