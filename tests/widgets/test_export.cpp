@@ -1,6 +1,11 @@
 // Image export: PNG size and scale, SVG, caption, robot pixels where the joints are.
 
+#include "export_dialog.h"
 #include "image_export.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QSpinBox>
 
 #include <QFile>
 #include <QPainter>
@@ -52,6 +57,7 @@ private slots:
     void captionStrip();
     void badRequestsAreExplained();
     void machineOutlineWhenItDiffers();
+    void dialogReturnsTheChosenOptions();
 };
 
 void TestExport::pngSizeAndPixels() {
@@ -181,6 +187,28 @@ void TestExport::machineOutlineWhenItDiffers() {
     // At the model pose the machine outline is not drawn (it would hide under the robot).
     model.setMachineCranks(model.cranks());
     QCOMPARE(machinePixels(*model.machineConfiguration()), 0);
+}
+
+void TestExport::dialogReturnsTheChosenOptions() {
+    RobotModel model;
+    ExportOptions initial;
+    initial.scene.workspace = true;
+    ExportDialog dialog(model, initial);
+    const auto spins = dialog.findChildren<QSpinBox*>();
+    QCOMPARE(spins.size(), 2);
+    spins[0]->setValue(1200);
+    spins[1]->setValue(900);
+    auto* scale = dialog.findChild<QComboBox*>();
+    QVERIFY(scale);
+    scale->setCurrentIndex(1);
+    auto* caption = dialog.findChild<QCheckBox*>();
+    QVERIFY(caption);
+    caption->setChecked(false);
+    const ExportOptions o = dialog.options();
+    QCOMPARE(o.size, QSize(1200, 900));
+    QCOMPARE(o.pixelRatio, 2.0);
+    QVERIFY(!o.caption);
+    QVERIFY(o.scene.workspace);  // layers are kept from the view
 }
 
 QTEST_MAIN(TestExport)
