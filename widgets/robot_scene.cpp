@@ -197,6 +197,7 @@ void RobotScene::paintStatic(QPainter& p, const ViewTransform& t, double ui) con
     }
     const double dpr = p.device()->devicePixelRatioF();
     const QRectF vp = t.viewport();
+    // Everything the cached layer depends on; the last entry stands for the painter's font.
     const std::array<double, 12> key{vp.x(), vp.y(), vp.width(), vp.height(), t.scale(), t.center().x(),
                                      t.center().y(), ui, dpr, m_options.grid ? 1.0 : 0.0,
                                      static_cast<double>(m_model->robotGeneration()),
