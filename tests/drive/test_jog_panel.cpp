@@ -219,6 +219,22 @@ private slots:
         f.panel.connectButton()->click();
         QTRY_COMPARE_WITH_TIMEOUT(f.machine()->state(), drive::MachineState::Idle, 4000);
         QVERIFY(f.panel.stateLabel()->text().contains("GRBL"));
+        // Hold-to-jog over GRBL: a $J= line on press, the jog cancel byte on release.
+        f.panel.stepBox()->setCurrentIndex(static_cast<int>(JogPanel::JogStep::Continuous));
+        f.panel.speedSpin()->setValue(20.0);
+        QTest::mousePress(f.panel.jogButton(0, -1), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(QString::fromStdString(emu.stateName()), QStringLiteral("Jog"), 2000);
+        QTest::qWait(200);
+        QTest::mouseRelease(f.panel.jogButton(0, -1), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!f.machine()->isMoving(), 2000);
+        QCOMPARE(emu.realtimeCount(0x85), 1);
+        QCOMPARE(QString::fromStdString(emu.stateName()), QStringLiteral("Idle"));
+        QVERIFY(emu.positionSteps()[0] < 0);
+        QTRY_COMPARE_WITH_TIMEOUT(f.machine()->position(), emu.positionSteps(), 1000);
+        // E-stop sends jog cancel and feed hold, raw.
+        f.panel.estopButton()->click();
+        QTRY_COMPARE_WITH_TIMEOUT(emu.realtimeCount('!'), 1, 1000);
+        QCOMPARE(emu.realtimeCount(0x85), 2);
         emu.unplug();
         QTRY_COMPARE_WITH_TIMEOUT(f.machine()->state(), drive::MachineState::Disconnected, 4000);
         QVERIFY(f.panel.stateLabel()->text().contains("Disconnected"));
