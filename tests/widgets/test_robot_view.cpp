@@ -3,6 +3,8 @@
 
 #include "robot_view.h"
 
+#include <QNativeGestureEvent>
+#include <QPointingDevice>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -39,6 +41,7 @@ private slots:
     void dragCrankTurnsIt();
     void wheelZoomsAboutCursor();
     void dragEmptySpacePans();
+    void pinchZooms();
     void fitShowsTheWholeRobot();
 
 private:
@@ -174,6 +177,17 @@ void TestRobotView::dragEmptySpacePans() {
     QVERIFY(std::abs(moved.x() - 100.0 / m_view->transform().scale()) < 1e-9);
     QVERIFY(std::abs(moved.y() - 50.0 / m_view->transform().scale()) < 1e-9);
     QCOMPARE(m_model->pose().x, pose.x);
+}
+
+void TestRobotView::pinchZooms() {
+    const double scale = m_view->transform().scale();
+    const QPointF at(400, 300);
+    const Vec2 before = m_view->transform().toWorld(at);
+    QNativeGestureEvent pinch(Qt::ZoomNativeGesture, QPointingDevice::primaryPointingDevice(), 2, at, at,
+                              m_view->mapToGlobal(at), 0.5, QPointF());
+    QApplication::sendEvent(m_view, &pinch);
+    QVERIFY(std::abs(m_view->transform().scale() - 1.5 * scale) < 1e-9 * scale);
+    QVERIFY((m_view->transform().toWorld(at) - before).norm() < 1e-9 * m_model->robot().size());
 }
 
 void TestRobotView::fitShowsTheWholeRobot() {
