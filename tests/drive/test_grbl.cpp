@@ -124,11 +124,12 @@ TEST(GrblMachine, ConnectsOnTheBannerOfARebootingBoard) {
     Rig rig(eo);
     ASSERT_TRUE(rig.connect());
     EXPECT_EQ(rig.emu.realtimeCount(0x18), 0);
-    // Polled at no more than 5 Hz.
+    // Polled at no more than 5 Hz (one more may fall inside the window); at least 3 even
+    // when a loaded machine delays the timer.
     const int before = rig.emu.realtimeCount('?');
     QTest::qWait(1000);
     EXPECT_LE(rig.emu.realtimeCount('?') - before, 6);
-    EXPECT_GE(rig.emu.realtimeCount('?') - before, 4);
+    EXPECT_GE(rig.emu.realtimeCount('?') - before, 3);
 }
 
 TEST(GrblMachine, SilentDeviceIsReported) {
