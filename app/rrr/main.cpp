@@ -24,9 +24,11 @@ Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototy
   acc        --pose .. --mode .. --twist .. --accel AX,AY,ALPHA       inverse acceleration
              --cranks .. --rates .. --crank-accels A1,A3,A5          direct acceleration
   workspace  --phi PHI                                constant-orientation workspace
-  machine    --port PATH [--baud N] (--status | --configure) [--json]
-  jog        --port PATH|--parport DEV|--simulated (--move T1,T3,T5 [--relative] |
-             --pose X,Y,PHI [--mode +++]) [--speed DEG_S] [--json]
+  machine    --port PATH [--baud N] | --parport DEV | --simulated
+             --status and/or --configure (writes GRBL $100..$132)  [--json]
+  jog        --port PATH [--baud N] | --parport DEV | --simulated
+             --move T1,T3,T5 [--relative] | --pose X,Y,PHI [--mode +++] [--robot R]
+             [--speed DEG_S] [--json]      moves, waits for Idle, prints the positions
 
 Exit status: 0 solved, 2 bad input, 3 no solution / refused, 4 machine lost, 1 internal error.
 )";
