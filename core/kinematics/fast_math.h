@@ -19,7 +19,10 @@ inline void fastSinCos(double x, double& sinOut, double& cosOut) {
     constexpr double kPio2a = 1.5707963267341256;     // 33 bits: k·a is exact
     constexpr double kPio2b = 6.077100506506192e-11;
     constexpr double kPio2c = 3.5215598651832e-27;
-    const double k = std::nearbyint(x * kTwoOverPi);
+    // Round to nearest by adding and removing 1.5·2^52 (|x·2/π| < 2^51 here), which keeps
+    // the library call out of the hot path.
+    constexpr double kRound = 6755399441055744.0;
+    const double k = (x * kTwoOverPi + kRound) - kRound;
     const double r = ((x - k * kPio2a) - k * kPio2b) - k * kPio2c;
     const double w = r * r;
     double sp = -7.578090160922686e-13;
