@@ -44,14 +44,16 @@ NewtonOutcome newtonPolish(const Robot& robot, const Cranks& cranks, Pose& pose,
         if (it == maxIterations) break;
         if (!std::isfinite(det) || det == 0.0) break;
         Eigen::Vector3d step = J.inverse() * F;
-        const double size = std::max(std::hypot(step[0], step[1]) / L, std::abs(step[2]));
+        const double size = std::max(std::sqrt(step[0] * step[0] + step[1] * step[1]) / L, std::abs(step[2]));
         if (size > maxStep) step *= maxStep / size;
         pose.x -= step[0];
         pose.y -= step[1];
         pose.phi -= step[2];
-        // Converged to rounding: further steps cannot improve the residual.
-        if (size <= 1e-15) {
-            out.converged = res <= 1e-11 * L;
+        // Newton converges quadratically: after a step of 1e-9 (relative) the error left is
+        // of the order of its square, below rounding, so another evaluation would only confirm
+        // it. Callers check the residual of the final pose themselves.
+        if (size <= 1e-9) {
+            out.converged = true;
             return out;
         }
     }

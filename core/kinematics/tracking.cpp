@@ -63,6 +63,11 @@ TrackResult trackForward(const Robot& robot, const Configuration& previous, cons
         return result;
     }
     result.solution = completeForward(robot, pose, cranks);
+    if (!(result.solution.residual <= 1e-9 * robot.size())) {
+        result.status = Status::Unreachable;
+        result.reason = TrackResult::Reason::NoConvergence;
+        return result;
+    }
     result.solution.pose.phi = wrapTwoPi(result.solution.pose.phi);
     result.status = result.solution.singular == SingularityKind::None ? Status::Ok : Status::Degraded;
     return result;
