@@ -30,40 +30,6 @@ rrr::Pose advance(const rrr::Pose& p, const rrr::Twist& t, double h) {
     return {p.x + h * t.vx, p.y + h * t.vy, p.phi + h * t.omega};
 }
 
-// Pose and joint angles (or their rates) as one vector: x, y, φ, cranks, links.
-using State = std::array<double, 9>;
-
-// Angles are taken relative to a reference configuration so differences never wrap.
-State stateOf(const Configuration& c, const Configuration& ref) {
-    State s{c.pose.x, c.pose.y, rrr::wrapPi(c.pose.phi - ref.pose.phi)};
-    for (int i = 0; i < 3; ++i) {
-        s[3 + i] = rrr::wrapPi(c.angles.crank[i] - ref.angles.crank[i]);
-        s[6 + i] = rrr::wrapPi(c.angles.link[i] - ref.angles.link[i]);
-    }
-    return s;
-}
-
-// Fourth-order central difference (8(f(h) − f(−h)) − (f(2h) − f(−2h))) / 12h. The random
-// robots move fast enough that 1e-3 s steps leave ~1e-6 truncation error; 1e-4 s leaves
-// ~1e-10, still well above the ε/h rounding.
-template <typename F>
-State derivative(F f, double h) {
-    const State a = f(2 * h), b = f(h), c = f(-h), d = f(-2 * h);
-    State out;
-    for (std::size_t k = 0; k < out.size(); ++k) out[k] = (8 * (b[k] - c[k]) - (a[k] - d[k])) / (12 * h);
-    return out;
-}
-
-rrr::Twist twistOf(const State& s) { return {s[0], s[1], s[2]}; }
-
-rrr::JointRates ratesOf(const State& s) {
-    rrr::JointRates r;
-    for (int i = 0; i < 3; ++i) {
-        r.crank[i] = s[3 + i];
-        r.link[i] = s[6 + i];
-    }
-    return r;
-}
 
 
 TEST(ThesisVelocity, SamplesCoverEveryRobotKind) {
