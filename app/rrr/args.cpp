@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cctype>
 #include <cstdlib>
 
 namespace rrr::cli {
@@ -13,15 +14,52 @@ std::string describe(const std::string& text) { return "'" + text + "'"; }
 
 }  // namespace
 
-double parseNumber(const std::string& text, const std::string& what) {
+namespace {
+
+// A decimal number as people type it: sign, digits, point, exponent. strtod alone would also
+// take hexadecimal ("0x10") and leading blanks.
+bool looksDecimal(const std::string& t) {
+    std::size_t i = 0, digits = 0;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++digits;
+    if (i < t.size() && t[i] == '.') ++i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++digits;
+    if (digits == 0) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        std::size_t exp = 0;
+        while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++exp;
+        if (exp == 0) return false;
+    }
+    return i == t.size();
+}
+
+std::string trimmed(const std::string& t) {
+    const auto b = t.find_first_not_of(" \t");
+    if (b == std::string::npos) return "";
+    return t.substr(b, t.find_last_not_of(" \t") - b + 1);
+}
+
+}  // namespace
+
+double parseNumber(const std::string& raw, const std::string& what) {
+    const std::string text = trimmed(raw);
+    const std::string lower = [&] {
+        std::string l;
+        for (char c : text) l += char(std::tolower(static_cast<unsigned char>(c)));
+        return l;
+    }();
+    if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
+        throw UsageError(what + ": expected a finite number, got " + describe(raw));
+    if (!looksDecimal(text)) throw UsageError(what + ": expected a number, got " + describe(raw));
     const char* begin = text.c_str();
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(begin, &end);
-    if (text.empty() || end == begin || *end != '\0' || std::isspace(static_cast<unsigned char>(text[0])))
-        throw UsageError(what + ": expected a number, got " + describe(text));
+    if (end == begin || *end != '\0') throw UsageError(what + ": expected a number, got " + describe(raw));
     if (!std::isfinite(v) || errno == ERANGE)
-        throw UsageError(what + ": expected a finite number, got " + describe(text));
+        throw UsageError(what + ": expected a finite number, got " + describe(raw));
     return v;
 }
 

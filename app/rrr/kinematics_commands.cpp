@@ -31,15 +31,25 @@ std::vector<std::string> with(std::vector<std::string> extra) {
     return extra;
 }
 
+// Angles beyond this many degrees lose their fraction of a turn to rounding.
+constexpr double kMaxAngleDeg = 1e6;
+
+double angleDeg(double v, const std::string& what) {
+    if (std::abs(v) > kMaxAngleDeg)
+        throw UsageError(what + ": angle out of range (|value| must be at most 1e6 degrees)");
+    return v;
+}
+
 Robot robotFrom(const Args& a) { return resolveRobot(a.optional("robot").value_or("thesis")); }
 
 Pose poseFrom(const Args& a) {
     const auto v = a.numbers("pose", 3);
-    return {v[0], v[1], degToRad(v[2])};
+    return {v[0], v[1], degToRad(angleDeg(v[2], "--pose (value 3, phi)"))};
 }
 
 Cranks cranksFrom(const Args& a) {
     const auto v = a.numbers("cranks", 3);
+    for (int i = 0; i < 3; ++i) angleDeg(v[i], "--cranks (value " + std::to_string(i + 1) + ")");
     return {{degToRad(v[0]), degToRad(v[1]), degToRad(v[2])}};
 }
 
@@ -385,7 +395,7 @@ int runAcc(const ArgList& args) { return runDifferential(args, true); }
 int runWorkspace(const ArgList& args) {
     const Args a(args, with({"phi"}), kFlags);
     const Robot robot = robotFrom(a);
-    const double phi = degToRad(a.number("phi"));
+    const double phi = degToRad(angleDeg(a.number("phi"), "--phi"));
     const Workspace ws = constantOrientationWorkspace(robot, phi);
     if (a.has("json")) {
         json out = {{"robot", robot.name()}, {"phi", deg360(phi)}, {"area", ws.area}};

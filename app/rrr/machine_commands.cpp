@@ -25,6 +25,9 @@ namespace rrr::cli {
 
 namespace {
 
+// "rrr machine" or "rrr jog": how messages on stderr start, as for the other commands.
+std::string g_prefix = "rrr";
+
 using nlohmann::json;
 using drive::Machine;
 using drive::MachineState;
@@ -96,7 +99,7 @@ void chooseBackend(const Args& a, Link& link) {
     }
     QObject::connect(&link.session, &drive::MachineSession::error, [&link](const QString& e) {
         link.errors << e;
-        std::cerr << "rrr: " << e.toStdString() << "\n";
+        std::cerr << g_prefix << ": " << e.toStdString() << "\n";
     });
 }
 
@@ -108,7 +111,7 @@ bool connectMachine(Link& link) {
     const bool up = runUntil([&] { return m->isConnected() || (m->state() == MachineState::Disconnected && !link.errors.isEmpty()); },
                              8000);
     if (up && m->isConnected()) return true;
-    if (link.errors.isEmpty()) std::cerr << "rrr: no answer from the machine within 8 s\n";
+    if (link.errors.isEmpty()) std::cerr << g_prefix << ": no answer from the machine within 8 s\n";
     return false;
 }
 
@@ -140,7 +143,7 @@ void printPositions(const Link& link, bool asJson, json extra) {
 }
 
 int refuse(bool asJson, const std::string& reason, int code) {
-    std::cerr << "rrr: " << reason << "\n";
+    std::cerr << g_prefix << ": " << reason << "\n";
     if (asJson) std::cout << json{{"ok", false}, {"reason", reason}}.dump(2) << "\n";
     return code;
 }
@@ -148,6 +151,7 @@ int refuse(bool asJson, const std::string& reason, int code) {
 }  // namespace
 
 int runMachine(const ArgList& args) {
+    g_prefix = "rrr machine";
     const Args a(args, {"port", "baud", "parport"}, {"status", "configure", "json", "simulated"});
     if (!a.has("status") && !a.has("configure")) throw UsageError("give --status and/or --configure");
     ensureApplication();
@@ -179,6 +183,7 @@ int runMachine(const ArgList& args) {
 }
 
 int runJog(const ArgList& args) {
+    g_prefix = "rrr jog";
     const Args a(args, {"port", "baud", "parport", "move", "pose", "mode", "speed", "robot"},
                  {"relative", "json", "simulated"});
     const bool asJson = a.has("json");
@@ -219,7 +224,7 @@ int runJog(const ArgList& args) {
     ensureApplication();
     Link link;
     chooseBackend(a, link);
-    if (!degradedNote.empty()) std::cerr << "rrr: warning: the target pose is " << degradedNote << "\n";
+    if (!degradedNote.empty()) std::cerr << g_prefix << ": warning: the target pose is " << degradedNote << "\n";
     if (!connectMachine(link)) return refuse(asJson, "machine not available", kMachineLost);
     Machine* m = link.session.machine();
     if (auto why = m->notReadyReason()) {

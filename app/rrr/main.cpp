@@ -56,13 +56,18 @@ int main(int argc, char** argv) {
         return kBadInput;
     }
     const ArgList args(argv + 2, argv + argc);
+    for (const std::string& a : args)
+        if (a == "--help" || a == "-h") {
+            std::cout << kUsage;
+            return kOk;
+        }
     try {
         return it->second(args);
     } catch (const UsageError& e) {
         std::cerr << "rrr " << name << ": " << e.what() << "\n";
         return kBadInput;
     } catch (const rrr::RobotError& e) {
-        std::cerr << "rrr " << name << ": robot: " << e.what() << "\n";
+        std::cerr << "rrr " << name << ": " << e.what() << "\n";  // names the field
         return kBadInput;
     } catch (const std::exception& e) {
         std::cerr << "rrr " << name << ": internal error: " << e.what() << "\n";

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -62,8 +63,20 @@ std::string text(const json& doc, const char* key, const std::string& fallback) 
 
 Robot parseRobot(const std::string& jsonText) {
     json doc;
+    // JSON allows a key twice and the parser keeps the last one; in a robot file that is
+    // almost certainly a mistake, so it is reported.
+    std::vector<std::set<std::string>> keysAtDepth;
+    const json::parser_callback_t noDuplicates = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) keysAtDepth.emplace_back();
+        else if (event == json::parse_event_t::object_end && !keysAtDepth.empty()) keysAtDepth.pop_back();
+        else if (event == json::parse_event_t::key && !keysAtDepth.empty()) {
+            const std::string key = parsed.get<std::string>();
+            if (!keysAtDepth.back().insert(key).second) throw RobotError(key, "given twice");
+        }
+        return true;
+    };
     try {
-        doc = json::parse(jsonText);
+        doc = json::parse(jsonText, noDuplicates);
     } catch (const json::exception& e) {  // syntax errors and out-of-range numbers
         throw RobotError("file", std::string("not valid JSON (") + e.what() + ")");
     }
@@ -89,6 +102,8 @@ std::string robotToJson(const Robot& robot) {
 }
 
 Robot loadRobotFile(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw RobotError("file", "'" + path + "' is a directory, not a robot file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw RobotError("file", "cannot open '" + path + "'");
     std::ostringstream ss;

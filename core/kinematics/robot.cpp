@@ -48,6 +48,17 @@ Robot::Robot(std::string name, std::string units, std::array<Vec2, 3> base,
     }
     m_size = std::max({reach, baseRadius, platformRadius});
 
+    // Lengths far below the robot's size are typing errors (1e-300 for 300), and two chains
+    // on one ground joint is not a robot this model describes.
+    const double tiny = 1e-9 * m_size;
+    for (int i = 0; i < 3; ++i) {
+        if (m_crank[i] < tiny) throw RobotError(indexed("crank", i), "too small for a robot of this size");
+        if (m_link[i] < tiny) throw RobotError(indexed("link", i), "too small for a robot of this size");
+        for (int k = 0; k < i; ++k)
+            if ((m_base[i] - m_base[k]).norm() <= tiny)
+                throw RobotError(indexed("base", i), "coincides with " + indexed("base", k));
+    }
+
     // A platform whose joints are collinear (or coincide) has no orientation stiffness: the
     // model and every solver assume a true triangle.
     const double area2 = cross(m_platform[1] - m_platform[0], m_platform[2] - m_platform[0]);

@@ -67,6 +67,9 @@ TEST(RobotFile, InvalidFilesNameTheField) {
     EXPECT_EQ(failingField(R"("units": "mm",)", R"("units": "mm", "colour": 3,)"), "colour");  // unknown key
     EXPECT_EQ(failingField(R"("name": "t")", R"("name": 5)"), "name");
     EXPECT_EQ(failingField("{", "["), "file");                                                  // not JSON
+    EXPECT_EQ(failingField(R"("units": "mm",)", R"("units": "mm", "name": "again",)"), "name");  // twice
+    EXPECT_EQ(failingField("[800, 1385.6406460551018], [-800", "[0, 0], [-800"), "base[1]");          // coincide
+    EXPECT_EQ(failingField(R"("crank": [800, 800, 800])", R"("crank": [1e-300, 800, 800])"), "crank[0]");  // tiny
     // Collinear platform joints.
     EXPECT_EQ(failingField("[[-400, 0], [292.82032302755092, -400], [292.82032302755092, 400]]",
                            "[[-400, 0], [0, 0], [400, 0]]"),
@@ -105,6 +108,13 @@ TEST(RobotFile, WriteReadRoundTripAndFiles) {
     } catch (const RobotError& e) {
         EXPECT_EQ(e.field(), "file");
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+    }
+    try {
+        resolveRobot(::testing::TempDir());
+        ADD_FAILURE();
+    } catch (const RobotError& e) {
+        EXPECT_EQ(e.field(), "file");
+        EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos);
     }
     try {
         resolveRobot("nonesuch");
