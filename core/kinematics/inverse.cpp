@@ -18,9 +18,10 @@ struct ChainSetup {
 };
 
 struct ChainSolution {
-    Vec2 crankVec, linkVec;
     double crank, link;  // [rad]
     double residual;
+    double aRow[3];      // this chain's row of A: [L_x, L_y, e × L]
+    double b;            // this chain's entry of B: c × L
 };
 
 // Returns false and fills `failure` when the joint is out of the chain's annulus.
@@ -56,12 +57,16 @@ bool setupChain(const Robot& robot, int i, const Vec2& P, double c, double s, Ch
 ChainSolution solveChain(const Robot& robot, int i, const ChainSetup& cs, int sign) {
     ChainSolution out;
     const Vec2 u = rotate(cs.dirUnit, cs.cosG, -sign * cs.sinG);
-    out.crankVec = robot.crank(i) * u;
-    out.linkVec = cs.joint - (robot.base(i) + out.crankVec);
+    const Vec2 crankVec = robot.crank(i) * u;
+    const Vec2 linkVec = cs.joint - (robot.base(i) + crankVec);
     out.crank = fastAtan2(u.y(), u.x());
-    out.link = fastAtan2(out.linkVec.y(), out.linkVec.x());
+    out.link = fastAtan2(linkVec.y(), linkVec.x());
     // | |L| − l | without a square root: (|L|² − l²)/(|L| + l) with |L| ≈ l.
-    out.residual = std::abs(out.linkVec.squaredNorm() - robot.link(i) * robot.link(i)) / (2.0 * robot.link(i));
+    out.residual = std::abs(linkVec.squaredNorm() - robot.link(i) * robot.link(i)) / (2.0 * robot.link(i));
+    out.aRow[0] = linkVec.x();
+    out.aRow[1] = linkVec.y();
+    out.aRow[2] = cross(cs.arm, linkVec);
+    out.b = cross(crankVec, linkVec);
     return out;
 }
 
@@ -69,20 +74,21 @@ bool finite(const Pose& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.phi);
 }
 
-IkSolution assemble(const Robot& robot, const WorkingMode& mode, const ChainSolution* chains[3],
-                    const ChainSetup setups[3]) {
+IkSolution assemble(const Robot& robot, const WorkingMode& mode, const ChainSolution* chains[3]) {
     IkSolution sol;
     sol.mode = mode;
-    std::array<Vec2, 3> crankVecs, linkVecs, arms;
+    Jacobians j;
+    j.B.setZero();
     for (int i = 0; i < 3; ++i) {
         sol.angles.crank[i] = chains[i]->crank;
         sol.angles.link[i] = chains[i]->link;
         sol.residual = std::max(sol.residual, chains[i]->residual);
-        crankVecs[i] = chains[i]->crankVec;
-        linkVecs[i] = chains[i]->linkVec;
-        arms[i] = setups[i].arm;
+        j.A(i, 0) = chains[i]->aRow[0];
+        j.A(i, 1) = chains[i]->aRow[1];
+        j.A(i, 2) = chains[i]->aRow[2];
+        j.B(i, i) = chains[i]->b;
     }
-    sol.measure = singularityMeasure(robot, jacobians(crankVecs, linkVecs, arms));
+    sol.measure = singularityMeasure(robot, j);
     sol.singular = classify(sol.measure);
     return sol;
 }
@@ -123,7 +129,7 @@ IkModeResult solveInverse(const Robot& robot, const Pose& pose, const WorkingMod
         chains[i] = solveChain(robot, i, setups[i], mode.sign[i]);
         ptrs[i] = &chains[i];
     }
-    result.solution = assemble(robot, mode, ptrs, setups);
+    result.solution = assemble(robot, mode, ptrs);
     result.status = result.solution.singular == SingularityKind::None ? Status::Ok : Status::Degraded;
     return result;
 }
@@ -141,7 +147,7 @@ IkResult solveInverse(const Robot& robot, const Pose& pose) {
     for (int k = 0; k < 8; ++k) {
         const ChainSolution* ptrs[3];
         for (int i = 0; i < 3; ++i) ptrs[i] = &chains[i][(k >> i) & 1];
-        result.solutions.push_back(assemble(robot, WorkingMode::fromIndex(k), ptrs, setups));
+        result.solutions.push_back(assemble(robot, WorkingMode::fromIndex(k), ptrs));
         degraded |= result.solutions[k].singular != SingularityKind::None;
     }
     result.status = degraded ? Status::Degraded : Status::Ok;

@@ -43,14 +43,19 @@ SingularityMeasure singularityMeasure(const Robot& robot, const Jacobians& j) {
         }
     }
     // det of A with the moment column divided by the size and each row scaled to unit
-    // length: det(A)/size divided by the product of the scaled row norms.
+    // length: det(A)/size divided by the product of the scaled row norms. Written out: this
+    // runs once per inverse solution.
+    const Eigen::Matrix3d& A = j.A;
     const double inv = 1.0 / robot.size();
     double normProduct = 1.0;
     for (int i = 0; i < 3; ++i) {
-        const double m2 = j.A(i, 2) * inv;
-        normProduct *= j.A(i, 0) * j.A(i, 0) + j.A(i, 1) * j.A(i, 1) + m2 * m2;
+        const double m2 = A(i, 2) * inv;
+        normProduct *= A(i, 0) * A(i, 0) + A(i, 1) * A(i, 1) + m2 * m2;
     }
-    const double det = j.A.determinant() * inv;
+    const double det = (A(0, 0) * (A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1)) -
+                        A(0, 1) * (A(1, 0) * A(2, 2) - A(1, 2) * A(2, 0)) +
+                        A(0, 2) * (A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0))) *
+                       inv;
     m.typeII = normProduct > 0.0 ? std::min(1.0, std::abs(det) / std::sqrt(normProduct)) : 0.0;
     return m;
 }
