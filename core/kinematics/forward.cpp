@@ -82,26 +82,28 @@ bool finite(const Cranks& c) {
     return std::isfinite(c.theta[0]) && std::isfinite(c.theta[1]) && std::isfinite(c.theta[2]);
 }
 
-// Candidate w (scaled) for a root φ; two candidates when the linear system is degenerate.
-int candidatesW(const Eliminated& el, double c, double s, Vec2 out[2]) {
+// Candidates for w (scaled) at a root φ. Normally the linear system gives w. Where its
+// determinant nearly vanishes, the two loop equations nearly coincide and two assemblies can
+// share (almost) the same φ, as a double root of f: then the line of one equation is also
+// intersected with the circle |w| = l0, and Newton and the residual check sort them out.
+int candidatesW(const Eliminated& el, double c, double s, Vec2 out[3]) {
     const Eliminated::Linear L = el.linear(c, s);
     const double scale = L.m1.norm() * L.m2.norm();
-    if (std::abs(L.det) > 1e-9 * scale) {
-        out[0] = Vec2(L.k1 * L.m2.y() - L.k2 * L.m1.y(), L.m1.x() * L.k2 - L.m2.x() * L.k1) / L.det;
-        return 1;
-    }
-    // Both loop equations say (nearly) the same: intersect one line with the circle |w| = l0.
+    int n = 0;
+    if (L.det != 0.0)
+        out[n++] = Vec2(L.k1 * L.m2.y() - L.k2 * L.m1.y(), L.m1.x() * L.k2 - L.m2.x() * L.k1) / L.det;
+    if (std::abs(L.det) > 1e-3 * scale) return n;
     const bool first = L.m1.squaredNorm() >= L.m2.squaredNorm();
     const Vec2 m = first ? L.m1 : L.m2;
     const double k = first ? L.k1 : L.k2;
     const double mn = m.norm();
-    if (mn == 0.0) return 0;
-    const Vec2 u = m / mn, n(-u.y(), u.x());
+    if (mn == 0.0) return n;
+    const Vec2 u = m / mn, nrm(-u.y(), u.x());
     const double along = k / mn;
     const double h = std::sqrt(std::max(0.0, el.l0sq - along * along));
-    out[0] = along * u + h * n;
-    out[1] = along * u - h * n;
-    return 2;
+    out[n++] = along * u + h * nrm;
+    out[n++] = along * u - h * nrm;
+    return n;
 }
 
 }  // namespace
@@ -182,14 +184,14 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
     int degree = 6;
     // The t⁶ coefficient is f(φ_jMax) ≠ 0; guard anyway against lower-degree rounding.
     while (degree > 0 && std::abs(poly[degree]) <= 1e-15 * std::abs(samples[jMax])) --degree;
-    double roots[6];
+    double roots[kMaxRootCandidates];
     const int nRoots = degree > 0 ? realPolynomialRoots(poly, degree, roots) : 0;
 
     const double tol = 1e-9 * L;
     bool degraded = false;
     for (int r = 0; r < nRoots; ++r) {
         const double phi = phi0 + 2.0 * std::atan(roots[r]);
-        Vec2 ws[2];
+        Vec2 ws[3];
         double s, c;
         fastSinCos(phi, s, c);
         const int nw = candidatesW(el, c, s, ws);

@@ -54,7 +54,7 @@ int realPolynomialRoots(const double* a, int n, double* roots) {
     }
     double da[kMaxPolyDegree] = {};
     for (int i = 1; i <= n; ++i) da[i - 1] = i * a[i];
-    double crit[kMaxPolyDegree] = {};
+    double crit[kMaxRootCandidates] = {};
     const int nc = realPolynomialRoots(da, n - 1, crit);
 
     // Cauchy's bound holds every root.
@@ -62,29 +62,56 @@ int realPolynomialRoots(const double* a, int n, double* roots) {
     for (int i = 0; i < n; ++i) bound = std::max(bound, std::abs(a[i] / a[n]));
     bound += 1.0;
 
-    double pts[kMaxPolyDegree + 2];
+    double pts[kMaxRootCandidates + 2];
     int np = 0;
     pts[np++] = -bound;
     for (int k = 0; k < nc; ++k)
         if (crit[k] > -bound && crit[k] < bound) pts[np++] = crit[k];
     pts[np++] = bound;
 
-    int count = 0;
-    auto add = [&](double r) {
-        if (count > 0 && std::abs(r - roots[count - 1]) <= 1e-14 * std::max(1.0, std::abs(r))) return;
-        roots[count++] = r;
-    };
-    double fPrev = evalPolynomial(a, n, pts[0]);
+    // Candidates: a root in every interval where p changes sign (using the sign p really
+    // has at a critical point, however small), and every critical point where p vanishes to
+    // within rounding. Two close roots keep their sign changes even when the critical point
+    // between them is lost in rounding; a tangential root gives the critical point, and the
+    // sign changes rounding may add right next to it are merged into it below.
+    double cand[2 * kMaxRootCandidates + 4];
+    double candValue[2 * kMaxRootCandidates + 4];
+    int nCand = 0;
+    double vals[kMaxRootCandidates + 2];
+    for (int k = 0; k < np; ++k) vals[k] = evalPolynomial(a, n, pts[k]);
     for (int k = 0; k + 1 < np; ++k) {
-        const double x0 = pts[k], x1 = pts[k + 1];
-        const double f1 = evalPolynomial(a, n, x1);
-        if (k > 0 && std::abs(fPrev) <= hornerErrorBound(a, n, x0)) {
-            add(x0);  // a critical point where p vanishes: double (or higher) root
-        } else if (k == 0 || std::abs(fPrev) > hornerErrorBound(a, n, x0)) {
-            if ((fPrev < 0) != (f1 < 0) && std::abs(f1) > hornerErrorBound(a, n, x1))
-                add(refineRoot(a, n, da, x0, x1, fPrev));
+        const double f0 = vals[k], f1 = vals[k + 1];
+        if (f0 != 0.0 && f1 != 0.0 && (f0 < 0) != (f1 < 0)) {
+            const double r = refineRoot(a, n, da, pts[k], pts[k + 1], f0);
+            cand[nCand] = r;
+            candValue[nCand++] = std::abs(evalPolynomial(a, n, r));
         }
-        fPrev = f1;
+    }
+    for (int k = 1; k + 1 < np; ++k)
+        if (std::abs(vals[k]) <= hornerErrorBound(a, n, pts[k])) {
+            cand[nCand] = pts[k];
+            candValue[nCand++] = std::abs(vals[k]);
+        }
+    // Sort, then merge candidates that coincide to rounding (1e-12 relative), keeping the
+    // smallest |p|. Closer merging would lose real pairs: two assemblies can have φ within
+    // 1e-6 of each other near a type-II singularity and still be far apart in position.
+    for (int i = 1; i < nCand; ++i)
+        for (int k = i; k > 0 && cand[k] < cand[k - 1]; --k) {
+            std::swap(cand[k], cand[k - 1]);
+            std::swap(candValue[k], candValue[k - 1]);
+        }
+    int count = 0;
+    double bestValue = 0.0;
+    for (int i = 0; i < nCand; ++i) {
+        if (count > 0 && cand[i] - roots[count - 1] <= 1e-12 * std::max(1.0, std::abs(cand[i]))) {
+            if (candValue[i] < bestValue) {
+                roots[count - 1] = cand[i];
+                bestValue = candValue[i];
+            }
+            continue;
+        }
+        roots[count++] = cand[i];
+        bestValue = candValue[i];
     }
     return count;
 }

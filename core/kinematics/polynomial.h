@@ -5,11 +5,18 @@ namespace rrr {
 
 //! Maximum degree handled by realPolynomialRoots.
 constexpr int kMaxPolyDegree = 8;
+//! Room `roots` must have: two close roots and the critical point between them can all be
+//! returned when rounding hides which is which: the roots (≤ degree) and the critical points
+//! (≤ 2·degree − 3, counting those of the derivatives) at most.
+constexpr int kMaxRootCandidates = 3 * kMaxPolyDegree;
 
 //! Real roots of a[0] + a[1]·t + … + a[n]·t^n (a[n] ≠ 0, 1 ≤ n ≤ kMaxPolyDegree), ascending.
 //! Roots are isolated between the roots of the derivative (found the same way), so a
 //! tangential root shows up as a critical point where the polynomial vanishes to within its
-//! rounding error; it is reported once. Returns the number written to `roots`.
+//! rounding error; it is reported once. Where two roots are so close that rounding blurs the
+//! critical point between them, that point is returned too, so the list may hold a few more
+//! entries than there are roots (at most kMaxRootCandidates): callers that polish and verify
+//! the roots lose none. Returns the number written to `roots`.
 int realPolynomialRoots(const double* a, int n, double* roots);
 
 //! Value of the polynomial at t (Horner).

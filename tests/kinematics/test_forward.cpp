@@ -220,3 +220,35 @@ TEST(Forward, SolutionsAreSortedAndDistinct) {
 }
 
 }  // namespace
+
+namespace {
+
+// Many robots, every working mode: the direct solver must return the pose the inverse one
+// started from, also close to type-II singularities where two assembly modes nearly merge
+// (and may share φ to 1e-6 while lying far apart). Seeded; 1.6 million round trips.
+TEST(Forward, NoAssemblyMissedOnManyRandomRobots) {
+    test::RandomRobots rnd(987654);
+    long checked = 0, missed = 0;
+    for (int trial = 0; trial < 200000; ++trial) {
+        const auto [robot, pose] = rnd.robotAndPose();
+        for (const IkSolution& s : solveInverse(robot, pose).solutions) {
+            if (s.measure.typeII < 1e-9) continue;  // on the singularity the pose is not determined
+            const FkResult fk = solveForward(robot, {s.angles.crank});
+            double best = 1e9;
+            for (const FkSolution& f : fk.solutions) {
+                EXPECT_LT(test::closureError(robot, f.pose, s.angles.crank), 1e-9 * robot.size());
+                best = std::min(best, test::poseDistance(robot, f.pose, pose));
+            }
+            ++checked;
+            if (best > 1e-7) {
+                ++missed;
+                ADD_FAILURE() << "trial " << trial << " mode " << s.mode.toString() << " off by " << best
+                              << " (type II closeness " << s.measure.typeII << ")";
+            }
+        }
+    }
+    EXPECT_EQ(missed, 0);
+    EXPECT_GT(checked, 1500000);
+}
+
+}  // namespace

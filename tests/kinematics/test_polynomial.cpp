@@ -27,7 +27,7 @@ std::vector<double> fromRoots(const std::vector<double>& roots, double lead = 1.
 }
 
 std::vector<double> roots(const std::vector<double>& p) {
-    double out[kMaxPolyDegree];
+    double out[kMaxRootCandidates];
     const int n = realPolynomialRoots(p.data(), int(p.size()) - 1, out);
     return {out, out + n};
 }
