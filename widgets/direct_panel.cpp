@@ -24,7 +24,7 @@ DirectPanel::DirectPanel(RobotModel* model, QWidget* parent) : QWidget(parent), 
     for (int chain = 0; chain < 3; ++chain) {
         const int k = 2 * chain + 1;  // θ1, θ3, θ5
         m_cranks[chain] = panel::angleSpin(input, QStringLiteral("theta%1").arg(k));
-        m_cranks[chain]->setToolTip(tr("Crank E%1 of chain %2, turned by motor M%2").arg(k).arg(chain + 1));
+        panel::showRange(m_cranks[chain], tr("Crank E%1 of chain %2, turned by motor M%2").arg(k).arg(chain + 1));
         form->addRow(QStringLiteral("θ%1").arg(k), m_cranks[chain]);
     }
     layout->addWidget(input);
@@ -44,15 +44,19 @@ DirectPanel::DirectPanel(RobotModel* model, QWidget* parent) : QWidget(parent), 
     buttons->addStretch();
     buttons->addWidget(m_live);
     layout->addLayout(buttons);
+    // Right under the inputs that caused it, not below the (possibly scrolled-away) list.
+    m_message = panel::messageLabel(this, QStringLiteral("message"));
+    layout->addWidget(m_message);
 
     auto* output = new QGroupBox(tr("Platform and passive links"), this);
+    m_output = output;
     auto* out = new QFormLayout(output);
     m_xOut = panel::valueLabel(output, QStringLiteral("xPot"));
     m_yOut = panel::valueLabel(output, QStringLiteral("yPot"));
     m_phiOut = panel::valueLabel(output, QStringLiteral("thetaPot"));
-    out->addRow(tr("X_pot"), m_xOut);
-    out->addRow(tr("Y_pot"), m_yOut);
-    out->addRow(tr("θ_pot"), m_phiOut);
+    out->addRow(tr("X<sub>pot</sub>"), m_xOut);
+    out->addRow(tr("Y<sub>pot</sub>"), m_yOut);
+    out->addRow(tr("θ<sub>pot</sub>"), m_phiOut);
     for (int chain = 0; chain < 3; ++chain) {
         const int k = 2 * chain + 2;  // θ2, θ4, θ6
         m_links[chain] = panel::valueLabel(output, QStringLiteral("theta%1").arg(k));
@@ -62,16 +66,17 @@ DirectPanel::DirectPanel(RobotModel* model, QWidget* parent) : QWidget(parent), 
     layout->addWidget(output);
 
     auto* modes = new QGroupBox(tr("Assembly modes"), this);
+    m_modes = modes;
     auto* modesLayout = new QVBoxLayout(modes);
     m_list = new QListWidget(modes);
     m_list->setObjectName(QStringLiteral("assemblyModes"));
     m_list->setToolTip(tr("Every platform pose that closes with these cranks; pick one to draw it"));
-    m_list->setMinimumHeight(90);
+    // Room for the thesis's usual two to four modes without scrolling; rows are never cut.
+    m_list->setMinimumHeight(4 * m_list->fontMetrics().height() + 16);
+    m_list->setWordWrap(true);
+    m_list->setTextElideMode(Qt::ElideNone);
     modesLayout->addWidget(m_list);
     layout->addWidget(modes);
-
-    m_message = panel::messageLabel(this, QStringLiteral("message"));
-    layout->addWidget(m_message);
     layout->addStretch();
 
     connect(m_apply, &QPushButton::clicked, this, &DirectPanel::apply);
@@ -94,7 +99,19 @@ void DirectPanel::apply() {
         panel::showMessage(m_message, {});
     } else if (m_model->issue()) {
         panel::showMessage(m_message, m_model->issue()->text);
+        setKept(true);
     }
+}
+
+void DirectPanel::setKept(bool kept) {
+    if (kept == m_kept) return;
+    m_kept = kept;
+    // Greyed, and said in the titles: these are not the cranks now typed above.
+    m_output->setTitle(kept ? tr("Platform and passive links (previous solution kept)")
+                            : tr("Platform and passive links"));
+    m_modes->setTitle(kept ? tr("Assembly modes (of the previous cranks)") : tr("Assembly modes"));
+    for (QWidget* w : std::initializer_list<QWidget*>{m_xOut, m_yOut, m_phiOut, m_links[0], m_links[1], m_links[2], m_list})
+        w->setEnabled(!kept);
 }
 
 void DirectPanel::home() {
@@ -110,7 +127,7 @@ void DirectPanel::choose(int row) {
 
 void DirectPanel::refresh() {
     const Configuration& c = m_model->configuration();
-    const QString units = QString::fromStdString(m_model->robot().units());
+    const QString units = panel::unitsName(m_model->robot());
     for (int chain = 0; chain < 3; ++chain) {
         // Keep what the user typed when it is the same angle written another way.
         if (std::abs(wrapPi(degToRad(m_cranks[chain]->value()) - c.angles.crank[chain])) > 1e-9) {
@@ -127,7 +144,7 @@ void DirectPanel::refresh() {
     const auto& modes = m_model->assemblyModes();
     for (int i = 0; i < static_cast<int>(modes.size()); ++i) {
         const FkSolution& s = modes[i];
-        QString text = tr("%1.  X %2  Y %3  θ_pot %4  (%5)")
+        QString text = tr("%1.  X %2  Y %3  θpot %4  (%5)")
                            .arg(i + 1)
                            .arg(QString::number(s.pose.x, 'f', 1), QString::number(s.pose.y, 'f', 1),
                                 panel::degrees(s.pose.phi), QString::fromStdString(s.mode.toString()));
@@ -135,7 +152,10 @@ void DirectPanel::refresh() {
         m_list->addItem(text);
     }
     m_list->setCurrentRow(m_model->assemblyIndex());
-    if (!m_model->issue()) panel::showMessage(m_message, {});
+    if (!m_model->issue()) {
+        panel::showMessage(m_message, {});
+        setKept(false);
+    }
 }
 
 }  // namespace rrr

@@ -10,6 +10,7 @@
 
 class QCheckBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -34,6 +35,8 @@ public:
     //! One row per assembly mode; the current row is the configuration drawn.
     QListWidget* assemblyList() const { return m_list; }
     QLabel* messageLabel() const { return m_message; }
+    //! True while the outputs are those of the last solution, kept after a refused input.
+    bool showsKeptSolution() const { return m_kept; }
 
 public slots:
     //! Solves the cranks typed in the spin boxes.
@@ -44,6 +47,7 @@ public slots:
 private:
     void refresh();
     void choose(int row);
+    void setKept(bool kept);
 
     RobotModel* m_model;
     std::array<QDoubleSpinBox*, 3> m_cranks{};
@@ -56,6 +60,9 @@ private:
     std::array<QLabel*, 3> m_links{};
     QListWidget* m_list;
     QLabel* m_message;
+    QGroupBox* m_output;
+    QGroupBox* m_modes;
+    bool m_kept = false;
 };
 
 }  // namespace rrr

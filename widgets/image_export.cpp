@@ -1,4 +1,5 @@
 #include "image_export.h"
+#include "panel_util.h"
 
 #include <QFileInfo>
 #include <QPainter>
@@ -14,7 +15,26 @@ namespace {
 // Pens and text grow with the picture so that a poster-size export stays readable.
 double uiScale(const QSize& size) { return std::clamp(std::min(size.width(), size.height()) / 700.0, 1.0, 6.0); }
 
-double captionHeight(const ExportOptions& o) { return o.caption ? 34.0 * uiScale(o.size) : 0.0; }
+QFont captionFont(const ExportOptions& o) {
+    QFont font;
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(12 * uiScale(o.size)))));
+    return font;
+}
+
+QString captionText(const RobotModel& model, const ExportOptions& o) {
+    return o.captionText.isEmpty() ? ImageExport::defaultCaption(model) : o.captionText;
+}
+
+// Tall enough for the caption wrapped to the image width (a narrow image gets more lines),
+// but never more than a third of the image.
+double captionHeight(const RobotModel& model, const ExportOptions& o) {
+    if (!o.caption) return 0.0;
+    const double ui = uiScale(o.size);
+    const QFontMetricsF fm(captionFont(o));
+    const QRectF text = fm.boundingRect(QRectF(0, 0, std::max(1.0, o.size.width() - 24 * ui), 1e6),
+                                        Qt::TextWordWrap, captionText(model, o));
+    return std::min(std::max(34.0 * ui, text.height() + 16 * ui), o.size.height() / 3.0);
+}
 
 QString deg(double rad) { return QString::number(wrap360(radToDeg(rad)), 'f', 2) + QChar(0x00B0); }
 
@@ -24,19 +44,20 @@ QString ImageExport::defaultCaption(const RobotModel& model) {
     const Configuration& c = model.configuration();
     QStringList angles;
     for (int chain = 0; chain < 3; ++chain) {
-        angles << QStringLiteral("θ%1 %2").arg(2 * chain + 1).arg(deg(c.angles.crank[chain]))
-               << QStringLiteral("θ%1 %2").arg(2 * chain + 2).arg(deg(c.angles.link[chain]));
+        // No-break spaces keep each angle with its name when the caption wraps.
+        angles << QStringLiteral("θ%1\u00a0%2").arg(2 * chain + 1).arg(deg(c.angles.crank[chain]))
+               << QStringLiteral("θ%1\u00a0%2").arg(2 * chain + 2).arg(deg(c.angles.link[chain]));
     }
     return tr("%1 · P = (%2, %3) %4 · θ_pot = %5 · mode %6 · %7")
         .arg(QString::fromStdString(model.robot().name()), QString::number(c.pose.x, 'f', 2),
-             QString::number(c.pose.y, 'f', 2), QString::fromStdString(model.robot().units()), deg(c.pose.phi),
+             QString::number(c.pose.y, 'f', 2), panel::unitsName(model.robot()), deg(c.pose.phi),
              QString::fromStdString(model.workingMode().toString()), angles.join(QStringLiteral(", ")));
 }
 
 ViewTransform ImageExport::transformFor(const RobotModel& model, const ExportOptions& options) {
     RobotScene scene(&model);
     scene.options() = options.scene;
-    const QRectF area(0, 0, options.size.width(), options.size.height() - captionHeight(options));
+    const QRectF area(0, 0, options.size.width(), options.size.height() - captionHeight(model, options));
     return ViewTransform::fit(scene.robotBounds(), area, 24.0 * uiScale(options.size));
 }
 
@@ -47,18 +68,15 @@ void ImageExport::paint(QPainter& painter, const RobotModel& model, const Export
     const double ui = uiScale(options.size);
     scene.paint(painter, transformFor(model, options), {}, ui);
     if (!options.caption) return;
-    const QRectF strip(0, options.size.height() - captionHeight(options), options.size.width(), captionHeight(options));
+    const double height = captionHeight(model, options);
+    const QRectF strip(0, options.size.height() - height, options.size.width(), height);
     painter.fillRect(strip, Qt::white);
     painter.setPen(QPen(QColor(0xd3, 0xd7, 0xe0), ui));
     painter.drawLine(strip.topLeft(), strip.topRight());
-    QFont font = painter.font();
-    font.setPixelSize(std::max(1, static_cast<int>(std::lround(12 * ui))));
-    painter.setFont(font);
+    painter.setFont(captionFont(options));
     painter.setPen(QColor(0x1f, 0x29, 0x37));
-    const QString text = options.captionText.isEmpty() ? defaultCaption(model) : options.captionText;
-    const QFontMetricsF fm(font);
-    painter.drawText(strip.adjusted(12 * ui, 0, -12 * ui, 0), Qt::AlignVCenter | Qt::AlignLeft,
-                     fm.elidedText(text, Qt::ElideRight, strip.width() - 24 * ui));
+    painter.drawText(strip.adjusted(12 * ui, 0, -12 * ui, 0), Qt::AlignVCenter | Qt::AlignLeft | Qt::TextWordWrap,
+                     captionText(model, options));
 }
 
 QImage ImageExport::renderImage(const RobotModel& model, const ExportOptions& options) {

@@ -24,12 +24,10 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
     m_x = panel::lengthSpin(input, QStringLiteral("xPot"));
     m_y = panel::lengthSpin(input, QStringLiteral("yPot"));
     m_phi = panel::angleSpin(input, QStringLiteral("thetaPot"));
-    m_x->setToolTip(tr("X of the operation point P"));
-    m_y->setToolTip(tr("Y of the operation point P"));
-    m_phi->setToolTip(tr("Platform angle: direction from platform point 3 to P, from +x, counter-clockwise"));
-    form->addRow(tr("X_pot"), m_x);
-    form->addRow(tr("Y_pot"), m_y);
-    form->addRow(tr("θ_pot"), m_phi);
+    panel::showRange(m_phi, tr("Platform angle: direction from platform point 3 to P, from +x, counter-clockwise"));
+    form->addRow(tr("X<sub>pot</sub>"), m_x);
+    form->addRow(tr("Y<sub>pot</sub>"), m_y);
+    form->addRow(tr("θ<sub>pot</sub>"), m_phi);
     m_mode = new QComboBox(input);
     m_mode->setObjectName(QStringLiteral("workingMode"));
     m_mode->setToolTip(tr("Elbow sign of chains 1, 2, 3: + when crank × link points out of the screen"));
@@ -53,6 +51,8 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
     buttons->addStretch();
     buttons->addWidget(m_live);
     layout->addLayout(buttons);
+    m_message = panel::messageLabel(this, QStringLiteral("message"));
+    layout->addWidget(m_message);
 
     auto* output = new QGroupBox(tr("Joint angles"), this);
     auto* angles = new QFormLayout(output);
@@ -69,8 +69,6 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
                        label);
     }
     layout->addWidget(output);
-    m_message = panel::messageLabel(this, QStringLiteral("message"));
-    layout->addWidget(m_message);
     layout->addStretch();
 
     connect(m_apply, &QPushButton::clicked, this, &InversePanel::apply);
@@ -114,9 +112,11 @@ void InversePanel::chooseMode(int index) {
 }
 
 void InversePanel::configureForRobot() {
-    const QString units = QString::fromStdString(m_model->robot().units());
+    const QString units = panel::unitsName(m_model->robot());
     panel::configureLength(m_x, m_model->robot().size(), units);
     panel::configureLength(m_y, m_model->robot().size(), units);
+    panel::showRange(m_x, tr("X of the operation point P"));
+    panel::showRange(m_y, tr("Y of the operation point P"));
     panel::showMessage(m_message, {});
     refresh();
 }

@@ -17,6 +17,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSerialPortInfo>
 #include <QShortcut>
 #include <QStackedWidget>
@@ -35,17 +36,25 @@ JogPanel::JogPanel(RobotModel* model, drive::MachineSession* session, QWidget* p
     : QWidget(parent), m_model(model), m_session(session) {
     setObjectName(QStringLiteral("jogPanel"));
     setFocusPolicy(Qt::StrongFocus);
-    auto* layout = new QVBoxLayout(this);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->setSpacing(0);
+    // The E-stop, the state and the messages stay in view; only the controls below scroll.
+    outer->addWidget(buildSafetyBar());
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("jogScroll"));
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    auto* content = new QWidget(scroll);
+    auto* layout = new QVBoxLayout(content);
     layout->addWidget(buildConnection());
     layout->addWidget(buildJointJog());
     layout->addWidget(buildCartesianJog());
     layout->addWidget(buildActions());
-    m_message = new QLabel(this);
-    m_message->setObjectName(QStringLiteral("jogMessage"));
-    m_message->setWordWrap(true);
-    m_message->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(m_message);
     layout->addStretch(1);
+    scroll->setWidget(content);
+    outer->addWidget(scroll, 1);
 
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
     esc->setContext(Qt::WindowShortcut);
@@ -63,6 +72,40 @@ JogPanel::JogPanel(RobotModel* model, drive::MachineSession* session, QWidget* p
     connect(m_session, &drive::MachineSession::message, this, [this](const QString& m) { showMessage(m, false); });
     connect(m_session, &drive::MachineSession::machineChanged, this, &JogPanel::onStateChanged);
     onStateChanged();
+}
+
+QWidget* JogPanel::buildSafetyBar() {
+    auto* bar = new QWidget(this);
+    bar->setObjectName(QStringLiteral("jogSafetyBar"));
+    auto* layout = new QVBoxLayout(bar);
+    auto* row = new QHBoxLayout;
+    m_estop = new QPushButton(tr("E-STOP (Esc)"), bar);
+    m_estop->setObjectName(QStringLiteral("jogEstop"));
+    m_estop->setMinimumHeight(48);
+    m_estop->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    m_estop->setStyleSheet(QStringLiteral("QPushButton { background: #c00000; color: white; font-weight: bold; }"
+                                          "QPushButton:disabled { background: #e0a0a0; }"));
+    m_clearEstop = new QPushButton(tr("Clear E-stop"), bar);
+    m_clearEstop->setObjectName(QStringLiteral("jogClearEstop"));
+    m_clearEstop->setToolTip(tr("Allow motion again once the machine is safe"));
+    m_clearEstop->setMinimumHeight(48);
+    m_clearEstop->setVisible(false);
+    row->addWidget(m_estop, 1);
+    row->addWidget(m_clearEstop);
+    layout->addLayout(row);
+    m_state = new QLabel(bar);
+    m_state->setObjectName(QStringLiteral("jogState"));
+    m_state->setWordWrap(true);
+    layout->addWidget(m_state);
+    m_message = new QLabel(bar);
+    m_message->setObjectName(QStringLiteral("jogMessage"));
+    m_message->setWordWrap(true);
+    m_message->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_message->setVisible(false);
+    layout->addWidget(m_message);
+    connect(m_estop, &QPushButton::clicked, this, &JogPanel::emergencyStop);
+    connect(m_clearEstop, &QPushButton::clicked, this, &JogPanel::clearEstop);
+    return bar;
 }
 
 QWidget* JogPanel::buildConnection() {
@@ -114,12 +157,7 @@ QWidget* JogPanel::buildConnection() {
 
     m_connect = new QPushButton(tr("Connect"), box);
     m_connect->setObjectName(QStringLiteral("jogConnect"));
-    m_state = new QLabel(box);
-    m_state->setObjectName(QStringLiteral("jogState"));
-    auto* row = new QHBoxLayout;
-    row->addWidget(m_connect);
-    row->addWidget(m_state, 1);
-    form->addRow(row);
+    form->addRow(m_connect);
     for (int i = 0; i < 3; ++i) {
         m_positions[i] = new QLabel(box);
         m_positions[i]->setObjectName(QStringLiteral("jogPosition%1").arg(i + 1));
@@ -209,22 +247,19 @@ QWidget* JogPanel::buildActions() {
     m_goTo->setObjectName(QStringLiteral("jogGoTo"));
     m_follow = new QCheckBox(tr("Follow the model"), box);
     m_follow->setObjectName(QStringLiteral("jogFollow"));
-    m_zeroModel = new QPushButton(tr("Set zero: model cranks"), box);
+    // Short labels (the dock is narrow, Spanish is longer); the details are in the tooltips.
+    m_zeroModel = new QPushButton(tr("Set zero: model"), box);
     m_zeroModel->setToolTip(tr("Declare the machine to be at the cranks shown by the model now"));
-    m_zeroHome = new QPushButton(tr("Set zero: home (9°, 115°, 235°)"), box);
+    m_zeroHome = new QPushButton(tr("Set zero: home"), box);
+    m_zeroHome->setToolTip(tr("Declare the machine to be at the thesis home cranks (9°, 115°, 235°)"));
     m_hold = new QPushButton(tr("Hold"), box);
     m_resume = new QPushButton(tr("Resume"), box);
     m_reset = new QPushButton(tr("Reset"), box);
     m_unlock = new QPushButton(tr("Unlock"), box);
     m_home = new QPushButton(tr("Home"), box);
-    m_configure = new QPushButton(tr("Configure controller"), box);
-    m_configure->setToolTip(tr("Write $100..$132 from the motor settings"));
+    m_configure = new QPushButton(tr("Configure"), box);
+    m_configure->setToolTip(tr("Configure the controller: write $100..$132 from the motor settings"));
     m_motors = new QPushButton(tr("Motor settings…"), box);
-    m_estop = new QPushButton(tr("E-STOP (Esc)"), box);
-    m_estop->setObjectName(QStringLiteral("jogEstop"));
-    m_estop->setMinimumHeight(48);
-    m_estop->setStyleSheet(QStringLiteral("QPushButton { background: #c00000; color: white; font-weight: bold; }"
-                                          "QPushButton:disabled { background: #e0a0a0; }"));
     grid->addWidget(m_goTo, 0, 0);
     grid->addWidget(m_follow, 0, 1);
     grid->addWidget(m_zeroModel, 1, 0);
@@ -236,7 +271,8 @@ QWidget* JogPanel::buildActions() {
     grid->addWidget(m_home, 4, 0);
     grid->addWidget(m_configure, 4, 1);
     grid->addWidget(m_motors, 5, 0, 1, 2);
-    grid->addWidget(m_estop, 6, 0, 1, 2);
+    for (QPushButton* b : {m_goTo, m_zeroModel, m_zeroHome, m_hold, m_resume, m_reset, m_unlock, m_home, m_configure})
+        b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);  // share the width; tooltips explain
     connect(m_goTo, &QPushButton::clicked, this, &JogPanel::goToModelPose);
     connect(m_follow, &QCheckBox::toggled, this, [this](bool on) {
         if (on) onModelChanged();
@@ -256,7 +292,6 @@ QWidget* JogPanel::buildActions() {
         m->configure();
     });
     connect(m_motors, &QPushButton::clicked, this, &JogPanel::editMotors);
-    connect(m_estop, &QPushButton::clicked, this, &JogPanel::emergencyStop);
     return box;
 }
 
@@ -317,7 +352,14 @@ void JogPanel::toggleConnection() {
 
 double JogPanel::jogSpeed() const { return m_speed->value(); }
 
+bool JogPanel::refusedByEstop() {
+    if (!m_estopLatched) return false;
+    refuse(tr("E-stop is active: press Clear E-stop before moving the machine"));
+    return true;
+}
+
 void JogPanel::jogPressed(int motor, int direction) {
+    if (refusedByEstop()) return;
     drive::Machine* m = m_session->machine();
     const auto step = static_cast<JogStep>(m_step->currentIndex());
     if (step == JogStep::Continuous) {
@@ -353,6 +395,8 @@ void JogPanel::keyPressEvent(QKeyEvent* event) {
         for (int i = 0; i < 3; ++i) {
             for (int d = 0; d < 2; ++d) {
                 if (event->key() != keys[i][d]) continue;
+                event->accept();
+                if (refusedByEstop()) return;
                 drive::Machine* m = m_session->machine();
                 if (auto why = m->jogContinuous(i, d == 0 ? -1 : 1, jogSpeed())) {
                     refuse(*why);
@@ -379,6 +423,7 @@ void JogPanel::keyReleaseEvent(QKeyEvent* event) {
 }
 
 void JogPanel::cartesianJog(int axis, int direction) {
+    if (refusedByEstop()) return;
     drive::Machine* m = m_session->machine();
     if (auto why = m->notReadyReason()) {
         refuse(tr("Platform jog refused: %1").arg(*why));
@@ -402,6 +447,7 @@ void JogPanel::cartesianJog(int axis, int direction) {
 }
 
 void JogPanel::goToModelPose() {
+    if (refusedByEstop()) return;
     drive::Machine* m = m_session->machine();
     if (auto why = m->moveTo(m_session->stepsFor(m_model->cranks()), jogSpeed())) refuse(*why);
 }
@@ -433,8 +479,18 @@ void JogPanel::emergencyStop() {
     m_follow->setChecked(false);
     m_continuousJog = false;
     m_heldKey = 0;
-    m_session->machine()->emergencyStop();
-    showMessage(tr("Emergency stop"), true);
+    drive::Machine* m = m_session->machine();
+    m->emergencyStop();
+    if (m->state() != drive::MachineState::Disconnected) m_estopLatched = true;
+    showMessage(tr("Emergency stop: motion stopped. Press Clear E-stop when the machine is safe."), true);
+    onStateChanged();
+}
+
+void JogPanel::clearEstop() {
+    if (!m_estopLatched) return;
+    m_estopLatched = false;
+    showMessage({}, false);
+    onStateChanged();
 }
 
 void JogPanel::onModelChanged() {
@@ -460,7 +516,16 @@ void JogPanel::followTick() {
 
 void JogPanel::onStateChanged() {
     drive::Machine* m = m_session->machine();
-    m_state->setText(tr("%1 — %2").arg(m->description(), drive::stateName(m->state())));
+    if (m->state() == drive::MachineState::Disconnected) m_estopLatched = false;
+    if (m_estopLatched) {
+        m_state->setText(tr("%1 — E-STOP (drive: %2)").arg(m->description(), drive::stateName(m->state())));
+        m_state->setStyleSheet(QStringLiteral("QLabel { color: white; background: #c00000; font-weight: bold;"
+                                              " padding: 3px; }"));
+    } else {
+        m_state->setText(tr("%1 — %2").arg(m->description(), drive::stateName(m->state())));
+        m_state->setStyleSheet(QString());
+    }
+    m_clearEstop->setVisible(m_estopLatched);
     m_connect->setText(m->state() == drive::MachineState::Disconnected ? tr("Connect") : tr("Disconnect"));
     if (m->state() == drive::MachineState::Disconnected) {
         m_continuousJog = false;
@@ -491,6 +556,7 @@ void JogPanel::onMotionFinished(bool ok, const QString& reason) {
 void JogPanel::showMessage(const QString& text, bool isError) {
     m_message->setStyleSheet(isError ? QStringLiteral("color: #b00000;") : QString());
     m_message->setText(text);
+    m_message->setVisible(!text.isEmpty());
 }
 
 void JogPanel::refuse(const QString& text) { showMessage(text, true); }
@@ -498,15 +564,18 @@ void JogPanel::refuse(const QString& text) { showMessage(text, true); }
 void JogPanel::updateEnabled() {
     drive::Machine* m = m_session->machine();
     const bool connected = m->isConnected();
+    // Latched: nothing that can move the motors until the E-stop is cleared.
+    const bool mayMove = connected && !m_estopLatched;
     const bool disconnected = m->state() == drive::MachineState::Disconnected;
     m_backend->setEnabled(disconnected);
     m_backendPages->setEnabled(disconnected);
     for (auto& row : m_jog)
-        for (auto* b : row) b->setEnabled(connected);
+        for (auto* b : row) b->setEnabled(mayMove);
     for (auto& row : m_cart)
-        for (auto* b : row) b->setEnabled(connected);
-    for (QWidget* w : std::initializer_list<QWidget*>{m_goTo, m_follow, m_zeroModel, m_zeroHome, m_hold, m_resume,
-                                                      m_reset, m_unlock, m_home, m_configure})
+        for (auto* b : row) b->setEnabled(mayMove);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_goTo, m_follow, m_resume, m_home})
+        w->setEnabled(mayMove);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_zeroModel, m_zeroHome, m_hold, m_reset, m_unlock, m_configure})
         w->setEnabled(connected);
     m_motors->setEnabled(!m->isMoving());
     // Always available while connected, whatever else is going on.

@@ -63,8 +63,13 @@ public:
     QPushButton* goToModelButton() const { return m_goTo; }
     //! The machine follows model changes (at most 10 moves/s).
     QCheckBox* followCheck() const { return m_follow; }
-    //! E-stop, enabled whenever connected.
+    //! E-stop, enabled whenever connected; above the scrolling part, so always in view.
     QPushButton* estopButton() const { return m_estop; }
+    //! Clears the E-stop latch; shown only while latched.
+    QPushButton* clearEstopButton() const { return m_clearEstop; }
+    //! After an E-stop the panel refuses motion until the user clears it (or disconnects),
+    //! whatever state the drive reports (a simulated machine is simply Idle again).
+    bool estopLatched() const { return m_estopLatched; }
     //! Refusals, errors and controller messages.
     QLabel* messageLabel() const { return m_message; }
 
@@ -78,12 +83,15 @@ public slots:
     void setZeroAtModel();
     //! Declares the machine to be at the thesis home cranks (9°, 115°, 235°).
     void setZeroAtHome();
+    //! Ends the E-stop latch: motion is allowed again.
+    void clearEstop();
 
 protected:
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
+    QWidget* buildSafetyBar();
     QWidget* buildConnection();
     QWidget* buildJointJog();
     QWidget* buildCartesianJog();
@@ -101,6 +109,7 @@ private:
     void updateEnabled();
     void editMotors();
     double jogSpeed() const;
+    bool refusedByEstop();
 
     RobotModel* m_model;
     drive::MachineSession* m_session;
@@ -131,11 +140,13 @@ private:
     QPushButton* m_configure = nullptr;
     QPushButton* m_motors = nullptr;
     QPushButton* m_estop = nullptr;
+    QPushButton* m_clearEstop = nullptr;
     QLabel* m_message = nullptr;
     QTimer m_followTimer;
     bool m_followPending = false;
     bool m_continuousJog = false;
     int m_heldKey = 0;
+    bool m_estopLatched = false;
 };
 
 }  // namespace rrr

@@ -1,9 +1,25 @@
 #include "panel_util.h"
 
+#include <QCoreApplication>
 #include <QFontDatabase>
 #include <QSignalBlocker>
 
 namespace rrr::panel {
+
+QString unitsName(const Robot& robot) {
+    const std::string& units = robot.units();
+    // The thesis preset's name for its dimensionless units; files may use it too.
+    if (units == "program units") return QCoreApplication::translate("rrr::panel", "program units");
+    return QString::fromStdString(units);
+}
+
+void showRange(QDoubleSpinBox* spin, const QString& what) {
+    const QString range = QCoreApplication::translate("rrr::panel", "%1 to %2%3")
+                              .arg(spin->locale().toString(spin->minimum(), 'f', spin->decimals()),
+                                   spin->locale().toString(spin->maximum(), 'f', spin->decimals()), spin->suffix());
+    spin->setToolTip(what.isEmpty() ? QCoreApplication::translate("rrr::panel", "Range: %1").arg(range)
+                                    : QCoreApplication::translate("rrr::panel", "%1 (range %2)").arg(what, range));
+}
 
 QDoubleSpinBox* angleSpin(QWidget* parent, const QString& objectName) {
     auto* spin = new QDoubleSpinBox(parent);

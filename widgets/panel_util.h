@@ -1,6 +1,7 @@
 #pragma once
 //! Small helpers shared by the inverse and direct panels.
 
+#include "kinematics/robot.h"
 #include "kinematics/types.h"
 
 #include <QDoubleSpinBox>
@@ -14,6 +15,12 @@ inline QString degrees(double rad) { return QString::number(wrap360(radToDeg(rad
 
 //! A length with two decimals and the robot's units.
 inline QString length(double v, const QString& units) { return QString::number(v, 'f', 2) + QChar(' ') + units; }
+
+//! The robot's unit name for display: the known names ("program units") translated, any
+//! other (e.g. "mm") as the robot file writes it.
+QString unitsName(const Robot& robot);
+//! Tooltip naming the range of a spin box, so that a clamped entry is no surprise.
+void showRange(QDoubleSpinBox* spin, const QString& what);
 
 //! Spin box for an angle in degrees; only numbers can be typed, so NaN and text never reach
 //! the model.

@@ -1,5 +1,7 @@
 #include "robot_model.h"
 
+#include "panel_util.h"
+
 #include "kinematics/tracking.h"
 
 #include <cmath>
@@ -131,7 +133,7 @@ bool RobotModel::setPose(const Pose& pose) {
     }
     const IkModeResult r = solveInverse(m_robot, pose, m_mode);
     if (r.status == Status::Unreachable) {
-        setIssue(ModelIssue{describeUnreachable(r.unreachable), r.unreachable.empty() ? -1 : r.unreachable[0].chain});
+        setIssue(unreachableIssue(describeUnreachable(r.unreachable), r.unreachable));
         return false;
     }
     if (r.status == Status::InvalidInput) {
@@ -147,9 +149,9 @@ bool RobotModel::setPose(const Pose& pose) {
 bool RobotModel::setWorkingMode(const WorkingMode& mode) {
     const IkModeResult r = solveInverse(m_robot, m_config.pose, mode);
     if (r.status != Status::Ok && r.status != Status::Degraded) {
-        setIssue(ModelIssue{tr("Working mode %1 cannot reach the current pose.")
-                                .arg(QString::fromStdString(mode.toString())),
-                            r.unreachable.empty() ? -1 : r.unreachable[0].chain});
+        setIssue(unreachableIssue(
+            tr("Working mode %1 cannot reach the current pose.").arg(QString::fromStdString(mode.toString())),
+            r.unreachable));
         return false;
     }
     m_mode = mode;
@@ -264,15 +266,24 @@ void RobotModel::refreshDerived(bool recomputeAssemblies) {
 
 void RobotModel::setIssue(std::optional<ModelIssue> issue) {
     const bool same = (!issue && !m_issue) ||
-                      (issue && m_issue && issue->text == m_issue->text && issue->chain == m_issue->chain);
+                      (issue && m_issue && issue->text == m_issue->text && issue->chain == m_issue->chain &&
+                       issue->failing == m_issue->failing);
     m_issue = std::move(issue);
     if (!same) emit issueChanged();
+}
+
+ModelIssue RobotModel::unreachableIssue(QString text, const SmallVec<ChainFailure, 3>& failures) {
+    ModelIssue issue{std::move(text), failures.empty() ? -1 : failures[0].chain};
+    for (const ChainFailure& f : failures) {
+        if (f.chain >= 0 && f.chain < 3) issue.failing[f.chain] = true;
+    }
+    return issue;
 }
 
 QString RobotModel::describeUnreachable(const SmallVec<ChainFailure, 3>& failures) const {
     if (failures.empty()) return tr("The system had no solution.");
     QStringList parts;
-    const QString units = QString::fromStdString(m_robot.units());
+    const QString units = panel::unitsName(m_robot);
     for (const ChainFailure& f : failures) {
         const QString amount = QString::number(std::abs(f.excess), 'f', 1);
         parts << (f.excess > 0 ? tr("chain %1 is %2 %3 too far from its platform joint")

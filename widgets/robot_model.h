@@ -19,6 +19,11 @@ namespace rrr {
 struct ModelIssue {
     QString text;    //!< user-facing explanation (translated)
     int chain = -1;  //!< failing chain 0..2, or -1 when no single chain is to blame
+    //! Every chain that fails (chain is the first of them), so that all can be marked.
+    std::array<bool, 3> failing{};
+
+    //! Whether chain `i` (0..2) is among the failing ones.
+    bool fails(int i) const { return i >= 0 && i < 3 && (failing[i] || i == chain); }
 };
 
 class RobotModel : public QObject {
@@ -94,6 +99,7 @@ private:
     void refreshDerived(bool recomputeAssemblies);
     void setIssue(std::optional<ModelIssue> issue);
     QString describeUnreachable(const SmallVec<ChainFailure, 3>& failures) const;
+    static ModelIssue unreachableIssue(QString text, const SmallVec<ChainFailure, 3>& failures);
 
     Robot m_robot;
     Configuration m_config;

@@ -1,5 +1,7 @@
 #include "robot_scene.h"
 
+#include "panel_util.h"
+
 #include <QCoreApplication>
 #include <QPaintEngine>
 #include <QPainterPath>
@@ -271,6 +273,8 @@ void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const
     const QFontMetricsF labels(font);
     for (double y = std::ceil(a.y() / step) * step; y <= b.y(); y += step) {
         const double sy = px(t, Vec2(0, y)).y();
+        // None in the band of the x labels, where the two would overlap in the corner.
+        if (sy - pad > vp.bottom() - pad - 1.2 * labels.height()) continue;
         const QString text = formatLength(y, step);
         p.drawText(QPointF(vp.right() - pad - labels.horizontalAdvance(text), sy - pad), text);
     }
@@ -278,7 +282,7 @@ void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const
     // Scale bar, bottom right: one grid step with the robot's units.
     const double len = t.toPixels(step);
     const QString text = QStringLiteral("%1 %2").arg(formatLength(step, step),
-                                                     QString::fromStdString(m_model->robot().units()));
+                                                     panel::unitsName(m_model->robot()));
     const QFontMetricsF fm(font);
     const double right = vp.right() - 14.0 * ui;
     const double y = vp.bottom() - 22.0 * ui;
@@ -361,7 +365,7 @@ void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configura
                             const SceneHighlight& h, double ui) const {
     const Robot& robot = m_model->robot();
     const std::optional<ModelIssue>& issue = m_model->issue();
-    const int failing = (style == Main && issue) ? issue->chain : -1;
+    const bool marked = style == Main && issue.has_value();
     const bool main = style == Main;
     const Qt::PenStyle line = main ? Qt::SolidLine : (style == Ghost ? Qt::DashLine : Qt::DashDotLine);
     const QColor ghost = style == Ghost ? kGhost : kMachine;
@@ -393,7 +397,7 @@ void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configura
     }
 
     for (int i = 0; i < 3; ++i) {
-        const bool fail = i == failing;
+        const bool fail = marked && issue->fails(i);
         const QColor crank = fail ? kFail : (main ? kCrank : ghost);
         const QColor link = fail ? kFail.lighter(130) : (main ? kLink : ghost);
         const bool hot = main && (h.hover == static_cast<SceneHandle>(static_cast<int>(SceneHandle::Crank0) + i) ||
@@ -453,24 +457,29 @@ void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configura
 
 void RobotScene::paintFailure(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const {
     const std::optional<ModelIssue>& issue = m_model->issue();
-    if (!issue || issue->chain < 0 || issue->chain > 2 || !h.failedTarget) return;
+    if (!issue || !h.failedTarget) return;
     const Robot& robot = m_model->robot();
-    const int i = issue->chain;
-    const QPointF a = px(t, robot.base(i));
-    const double outer = t.toPixels(robot.crank(i) + robot.link(i));
-    const double inner = t.toPixels(std::abs(robot.crank(i) - robot.link(i)));
-    // The reach annulus of the failing chain against where its joint would have to go.
-    p.setPen(QPen(kFail, 1.2 * ui, Qt::DashLine));
-    p.setBrush(Qt::NoBrush);
-    p.drawEllipse(a, outer, outer);
-    if (inner > 1.0) p.drawEllipse(a, inner, inner);
-    const QPointF target = px(t, robot.platformJoint(*h.failedTarget, i));
-    p.setPen(QPen(kFail, 2.0 * ui));
-    const double k = 7 * ui;
-    p.drawLine(target + QPointF(-k, -k), target + QPointF(k, k));
-    p.drawLine(target + QPointF(-k, k), target + QPointF(k, -k));
-    p.setPen(QPen(kFail, 1.0 * ui, Qt::DotLine));
-    p.drawLine(a, target);
+    bool any = false;
+    for (int i = 0; i < 3; ++i) {
+        if (!issue->fails(i)) continue;
+        any = true;
+        const QPointF a = px(t, robot.base(i));
+        const double outer = t.toPixels(robot.crank(i) + robot.link(i));
+        const double inner = t.toPixels(std::abs(robot.crank(i) - robot.link(i)));
+        // The reach annulus of each failing chain against where its joint would have to go.
+        p.setPen(QPen(kFail, 1.2 * ui, Qt::DashLine));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(a, outer, outer);
+        if (inner > 1.0) p.drawEllipse(a, inner, inner);
+        const QPointF target = px(t, robot.platformJoint(*h.failedTarget, i));
+        p.setPen(QPen(kFail, 2.0 * ui));
+        const double k = 7 * ui;
+        p.drawLine(target + QPointF(-k, -k), target + QPointF(k, k));
+        p.drawLine(target + QPointF(-k, k), target + QPointF(k, -k));
+        p.setPen(QPen(kFail, 1.0 * ui, Qt::DotLine));
+        p.drawLine(a, target);
+    }
+    if (!any) return;
     QPointF tri[3];
     for (int j = 0; j < 3; ++j) tri[j] = px(t, robot.platformJoint(*h.failedTarget, j));
     p.setPen(QPen(kFail, 1.2 * ui, Qt::DashLine, Qt::FlatCap));

@@ -93,19 +93,27 @@ int main(int argc, char** argv) {
     // The command line wins; otherwise the window comes back as it was left.
     const bool restore = !headless && !args.robot && !args.pose && !args.cranks;
     QString source = args.robot.value_or(QStringLiteral("thesis"));
+    // A robot that cannot be used ends a screenshot run with an exit code; the window opens
+    // anyway with the default robot and says why, since its user may never see stderr.
+    std::optional<QString> startupError;
     if (restore) {
         source = rrr::studio::restoreSession(settings, model);
     } else {
         try {
             if (!model.setRobot(rrr::resolveRobot(source.toStdString()))) {
-                printError(model.issue() ? model.issue()->text : QString());
-                return 3;
+                const QString why = model.issue() ? model.issue()->text : QString();
+                printError(why);
+                if (headless) return 3;
+                startupError = why;
             }
         } catch (const std::exception& e) {
-            printError(QCoreApplication::translate("main", "cannot use the robot “%1”: %2")
-                           .arg(source, QString::fromUtf8(e.what())));
-            return 2;
+            const QString why = QCoreApplication::translate("main", "cannot use the robot “%1”: %2")
+                                    .arg(source, QString::fromUtf8(e.what()));
+            printError(why);
+            if (headless) return 2;
+            startupError = why;
         }
+        if (startupError) source = QString::fromStdString(model.robot().name());
     }
     // A refusal below leaves the model as it was, so its issue() says why.
     if (args.mode && !model.setWorkingMode(*args.mode)) {
@@ -167,5 +175,6 @@ int main(int argc, char** argv) {
         window->show();
     };
     open(language);
+    if (startupError && window) window->showStartupError(*startupError);
     return app.exec();
 }

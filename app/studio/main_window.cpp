@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "panel_util.h"
 #include "session_settings.h"
 
 #include "direct_panel.h"
@@ -68,6 +69,7 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     }
 
     m_poseLabel = new QLabel(this);
+    m_poseLabel->setTextFormat(Qt::RichText);  // θ<sub>pot</sub>: an underscore gets clipped
     m_modeLabel = new QLabel(this);
     m_singularLabel = new QLabel(this);
     statusBar()->addWidget(m_poseLabel, 1);
@@ -208,6 +210,16 @@ bool MainWindow::openRobot(const QString& nameOrPath) {
 
 void MainWindow::setRobotSource(const QString& nameOrPath) { m_robotSource = nameOrPath; }
 
+void MainWindow::showStartupError(const QString& text) {
+    const QString shown = tr("%1\n\nThe robot “%2” is shown instead.")
+                              .arg(text, QString::fromStdString(m_model->robot().name()));
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Open robot"), shown, QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("startupError"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    statusBar()->showMessage(tr("The robot asked for could not be opened; see the message."));
+}
+
 void MainWindow::openRobotFile() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open robot"), QString(),
                                                       tr("Robot files (*.json);;All files (*)"));
@@ -251,8 +263,8 @@ void MainWindow::about() {
 
 void MainWindow::updateStatus() {
     const Pose p = m_model->pose();
-    const QString units = QString::fromStdString(m_model->robot().units());
-    m_poseLabel->setText(tr("P = (%1, %2) %3   θ_pot = %4°")
+    const QString units = panel::unitsName(m_model->robot());
+    m_poseLabel->setText(tr("P = (%1, %2) %3 &nbsp; θ<sub>pot</sub> = %4°")
                              .arg(QString::number(p.x, 'f', 2), QString::number(p.y, 'f', 2), units,
                                   QString::number(wrap360(radToDeg(p.phi)), 'f', 2)));
     m_modeLabel->setText(tr("Working mode %1   Assembly %2/%3")

@@ -39,6 +39,9 @@ public:
     bool openRobot(const QString& nameOrPath);
     //! Where the current robot came from (preset name or file), remembered for the next start.
     void setRobotSource(const QString& nameOrPath);
+    //! Tells the user why the robot asked for at start could not be used (message box, not
+    //! modal, and the status bar), the default robot being shown instead.
+    void showStartupError(const QString& text);
     //! Restores the window geometry, dock layout and overlay choices.
     void restoreLayout();
 

@@ -1,241 +1,6 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
-<context>
-    <name>GrblMachine</name>
-    <message>
-        <source>GRBL on %1</source>
-        <translation>GRBL on %1</translation>
-    </message>
-    <message>
-        <source>No serial port given</source>
-        <translation>No serial port given</translation>
-    </message>
-    <message>
-        <source> (add the user to the 'dialout' group)</source>
-        <translation> (add the user to the 'dialout' group)</translation>
-    </message>
-    <message>
-        <source>no such device</source>
-        <translation>no such device</translation>
-    </message>
-    <message>
-        <source>Cannot open %1: %2</source>
-        <translation>Cannot open %1: %2</translation>
-    </message>
-    <message>
-        <source>Cannot set up %1 at %2 baud: %3</source>
-        <translation>Cannot set up %1 at %2 baud: %3</translation>
-    </message>
-    <message>
-        <source>disconnected</source>
-        <translation>disconnected</translation>
-    </message>
-    <message>
-        <source>Machine lost: %1</source>
-        <translation>Machine lost: %1</translation>
-    </message>
-    <message>
-        <source>serial port error</source>
-        <translation>serial port error</translation>
-    </message>
-    <message>
-        <source>no answer for %1 ms</source>
-        <translation>no answer for %1 ms</translation>
-    </message>
-    <message>
-        <source>writes to %1 are not going out</source>
-        <translation>writes to %1 are not going out</translation>
-    </message>
-    <message>
-        <source>write failed: %1</source>
-        <translation>write failed: %1</translation>
-    </message>
-    <message>
-        <source>Command too long for GRBL (%1 characters): %2</source>
-        <translation>Command too long for GRBL (%1 characters): %2</translation>
-    </message>
-    <message>
-        <source>unexpected data without line ends</source>
-        <translation>unexpected data without line ends</translation>
-    </message>
-    <message>
-        <source>Unreadable status report: %1</source>
-        <translation>Unreadable status report: %1</translation>
-    </message>
-    <message>
-        <source>Alarm %1: %2</source>
-        <translation>Alarm %1: %2</translation>
-    </message>
-    <message>
-        <source>controller reset</source>
-        <translation>controller reset</translation>
-    </message>
-    <message>
-        <source>no GRBL banner from %1 (wrong port or baud rate?)</source>
-        <translation>no GRBL banner from %1 (wrong port or baud rate?)</translation>
-    </message>
-    <message>
-        <source>Cannot connect: %1</source>
-        <translation>Cannot connect: %1</translation>
-    </message>
-    <message>
-        <source>GRBL error %1: %2</source>
-        <translation>GRBL error %1: %2</translation>
-    </message>
-    <message>
-        <source>GRBL error %1: %2 (in "%3")</source>
-        <translation>GRBL error %1: %2 (in "%3")</translation>
-    </message>
-    <message>
-        <source>jog cancelled</source>
-        <translation>jog cancelled</translation>
-    </message>
-    <message>
-        <source>jog ended in state %1</source>
-        <translation>jog ended in state %1</translation>
-    </message>
-    <message>
-        <source>Emergency stop: jog cancel and feed hold sent</source>
-        <translation>Emergency stop: jog cancel and feed hold sent</translation>
-    </message>
-    <message>
-        <source>the machine is not connected</source>
-        <translation>the machine is not connected</translation>
-    </message>
-    <message>
-        <source>GRBL takes settings only when idle</source>
-        <translation>GRBL takes settings only when idle</translation>
-    </message>
-</context>
-<context>
-    <name>Machine</name>
-    <message>
-        <source>the machine is not connected</source>
-        <translation>the machine is not connected</translation>
-    </message>
-    <message>
-        <source>the machine is in alarm: unlock or home it first</source>
-        <translation>the machine is in alarm: unlock or home it first</translation>
-    </message>
-    <message>
-        <source>the machine is in feed hold: resume or reset it first</source>
-        <translation>the machine is in feed hold: resume or reset it first</translation>
-    </message>
-    <message>
-        <source>the safety door is open</source>
-        <translation>the safety door is open</translation>
-    </message>
-    <message>
-        <source>the machine is still moving</source>
-        <translation>the machine is still moving</translation>
-    </message>
-    <message>
-        <source>the machine is busy (%1)</source>
-        <translation>the machine is busy (%1)</translation>
-    </message>
-    <message>
-        <source>the speed must be a positive number</source>
-        <translation>the speed must be a positive number</translation>
-    </message>
-    <message>
-        <source>no such motor: %1</source>
-        <translation>no such motor: %1</translation>
-    </message>
-    <message>
-        <source>the jog direction must be +1 or -1</source>
-        <translation>the jog direction must be +1 or -1</translation>
-    </message>
-    <message>
-        <source>M%1 is at its soft limit</source>
-        <translation>M%1 is at its soft limit</translation>
-    </message>
-</context>
-<context>
-    <name>MachineSession</name>
-    <message>
-        <source>M%1: %2</source>
-        <translation>M%1: %2</translation>
-    </message>
-    <message>
-        <source>no parallel port device given</source>
-        <translation>no parallel port device given</translation>
-    </message>
-</context>
-<context>
-    <name>MotorSettings</name>
-    <message>
-        <source>steps/rev must be between 1 and 100000</source>
-        <translation>steps/rev must be between 1 and 100000</translation>
-    </message>
-    <message>
-        <source>microsteps must be between 1 and 256</source>
-        <translation>microsteps must be between 1 and 256</translation>
-    </message>
-    <message>
-        <source>gear ratio must be a positive number</source>
-        <translation>gear ratio must be a positive number</translation>
-    </message>
-    <message>
-        <source>soft limits must be finite with min &lt; max</source>
-        <translation>soft limits must be finite with min &lt; max</translation>
-    </message>
-    <message>
-        <source>max speed must be positive</source>
-        <translation>max speed must be positive</translation>
-    </message>
-    <message>
-        <source>acceleration must be positive</source>
-        <translation>acceleration must be positive</translation>
-    </message>
-</context>
-<context>
-    <name>ParportMachine</name>
-    <message>
-        <source>Parallel port %1</source>
-        <translation>Parallel port %1</translation>
-    </message>
-    <message>
-        <source>Cannot open the parallel port: %1</source>
-        <translation>Cannot open the parallel port: %1</translation>
-    </message>
-    <message>
-        <source>Step generator: %1</source>
-        <translation>Step generator: %1</translation>
-    </message>
-    <message>
-        <source>disconnected</source>
-        <translation>disconnected</translation>
-    </message>
-    <message>
-        <source>the step generator is busy</source>
-        <translation>the step generator is busy</translation>
-    </message>
-    <message>
-        <source>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</source>
-        <translation>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>emergency stop</translation>
-    </message>
-    <message>
-        <source>stopped</source>
-        <translation>stopped</translation>
-    </message>
-    <message>
-        <source>reset</source>
-        <translation>reset</translation>
-    </message>
-    <message>
-        <source>The parallel port drive has no homing switches: use Set zero at a known pose</source>
-        <translation>The parallel port drive has no homing switches: use Set zero at a known pose</translation>
-    </message>
-    <message>
-        <source>Cannot set zero while the motors move</source>
-        <translation>Cannot set zero while the motors move</translation>
-    </message>
-</context>
 <context>
     <name>QObject</name>
     <message>
@@ -292,41 +57,6 @@
     </message>
 </context>
 <context>
-    <name>SimulatedMachine</name>
-    <message>
-        <source>Simulated machine</source>
-        <translation>Simulated machine</translation>
-    </message>
-    <message>
-        <source>Simulated machine ready</source>
-        <translation>Simulated machine ready</translation>
-    </message>
-    <message>
-        <source>disconnected</source>
-        <translation>disconnected</translation>
-    </message>
-    <message>
-        <source>stopped</source>
-        <translation>stopped</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>emergency stop</translation>
-    </message>
-    <message>
-        <source>reset</source>
-        <translation>reset</translation>
-    </message>
-    <message>
-        <source>Cannot home: %1</source>
-        <translation>Cannot home: %1</translation>
-    </message>
-    <message>
-        <source>Cannot set zero while moving</source>
-        <translation>Cannot set zero while moving</translation>
-    </message>
-</context>
-<context>
     <name>main</name>
     <message>
         <source>cannot use the robot “%1”: %2</source>
@@ -379,8 +109,8 @@
         <translation>Home</translation>
     </message>
     <message>
-        <source>The thesis's start cranks: 9°, 115°, 235°</source>
-        <translation>The thesis's start cranks: 9°, 115°, 235°</translation>
+        <source>The thesis&apos;s start cranks: 9°, 115°, 235°</source>
+        <translation>The thesis&apos;s start cranks: 9°, 115°, 235°</translation>
     </message>
     <message>
         <source>Live</source>
@@ -395,18 +125,6 @@
         <translation>Platform and passive links</translation>
     </message>
     <message>
-        <source>X_pot</source>
-        <translation>X_pot</translation>
-    </message>
-    <message>
-        <source>Y_pot</source>
-        <translation>Y_pot</translation>
-    </message>
-    <message>
-        <source>θ_pot</source>
-        <translation>θ_pot</translation>
-    </message>
-    <message>
         <source>θ%1: passive link E%1 of chain %2</source>
         <translation>θ%1: passive link E%1 of chain %2</translation>
     </message>
@@ -419,12 +137,32 @@
         <translation>Every platform pose that closes with these cranks; pick one to draw it</translation>
     </message>
     <message>
-        <source>%1.  X %2  Y %3  θ_pot %4  (%5)</source>
-        <translation>%1.  X %2  Y %3  θ_pot %4  (%5)</translation>
-    </message>
-    <message>
         <source>near a singularity</source>
         <translation>near a singularity</translation>
+    </message>
+    <message>
+        <source>X&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>X&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Y&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>Y&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>θ&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>θ&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Platform and passive links (previous solution kept)</source>
+        <translation>Platform and passive links (previous solution kept)</translation>
+    </message>
+    <message>
+        <source>Assembly modes (of the previous cranks)</source>
+        <translation>Assembly modes (of the previous cranks)</translation>
+    </message>
+    <message>
+        <source>%1.  X %2  Y %3  θpot %4  (%5)</source>
+        <translation>%1.  X %2  Y %3  θpot %4  (%5)</translation>
     </message>
 </context>
 <context>
@@ -512,18 +250,6 @@
         <translation>Platform angle: direction from platform point 3 to P, from +x, counter-clockwise</translation>
     </message>
     <message>
-        <source>X_pot</source>
-        <translation>X_pot</translation>
-    </message>
-    <message>
-        <source>Y_pot</source>
-        <translation>Y_pot</translation>
-    </message>
-    <message>
-        <source>θ_pot</source>
-        <translation>θ_pot</translation>
-    </message>
-    <message>
         <source>Elbow sign of chains 1, 2, 3: + when crank × link points out of the screen</source>
         <translation>Elbow sign of chains 1, 2, 3: + when crank × link points out of the screen</translation>
     </message>
@@ -540,8 +266,8 @@
         <translation>Home</translation>
     </message>
     <message>
-        <source>The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</source>
-        <translation>The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</translation>
+        <source>The thesis&apos;s start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</source>
+        <translation>The thesis&apos;s start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</translation>
     </message>
     <message>
         <source>Live</source>
@@ -570,6 +296,18 @@
     <message>
         <source>θ%1  passive link, chain %2</source>
         <translation>θ%1  passive link, chain %2</translation>
+    </message>
+    <message>
+        <source>X&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>X&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Y&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>Y&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>θ&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>θ&lt;sub&gt;pot&lt;/sub&gt;</translation>
     </message>
 </context>
 <context>
@@ -766,16 +504,8 @@
         <translation>Follow the model</translation>
     </message>
     <message>
-        <source>Set zero: model cranks</source>
-        <translation>Set zero: model cranks</translation>
-    </message>
-    <message>
         <source>Declare the machine to be at the cranks shown by the model now</source>
         <translation>Declare the machine to be at the cranks shown by the model now</translation>
-    </message>
-    <message>
-        <source>Set zero: home (9°, 115°, 235°)</source>
-        <translation>Set zero: home (9°, 115°, 235°)</translation>
     </message>
     <message>
         <source>Hold</source>
@@ -796,14 +526,6 @@
     <message>
         <source>Home</source>
         <translation>Home</translation>
-    </message>
-    <message>
-        <source>Configure controller</source>
-        <translation>Configure controller</translation>
-    </message>
-    <message>
-        <source>Write $100..$132 from the motor settings</source>
-        <translation>Write $100..$132 from the motor settings</translation>
     </message>
     <message>
         <source>Motor settings…</source>
@@ -834,16 +556,12 @@
         <translation>Platform jog refused: %1</translation>
     </message>
     <message>
-        <source>Platform jog refused: the machine's cranks do not assemble the robot (set zero first)</source>
-        <translation>Platform jog refused: the machine's cranks do not assemble the robot (set zero first)</translation>
+        <source>Platform jog refused: the machine&apos;s cranks do not assemble the robot (set zero first)</source>
+        <translation>Platform jog refused: the machine&apos;s cranks do not assemble the robot (set zero first)</translation>
     </message>
     <message>
         <source>Platform jog %1</source>
         <translation>Platform jog %1</translation>
-    </message>
-    <message>
-        <source>Emergency stop</source>
-        <translation>Emergency stop</translation>
     </message>
     <message>
         <source>Follow stopped: %1</source>
@@ -889,6 +607,46 @@
         <source>Pins refused: %1</source>
         <translation>Pins refused: %1</translation>
     </message>
+    <message>
+        <source>Clear E-stop</source>
+        <translation>Clear E-stop</translation>
+    </message>
+    <message>
+        <source>Allow motion again once the machine is safe</source>
+        <translation>Allow motion again once the machine is safe</translation>
+    </message>
+    <message>
+        <source>Declare the machine to be at the thesis home cranks (9°, 115°, 235°)</source>
+        <translation>Declare the machine to be at the thesis home cranks (9°, 115°, 235°)</translation>
+    </message>
+    <message>
+        <source>Configure</source>
+        <translation>Configure</translation>
+    </message>
+    <message>
+        <source>Configure the controller: write $100..$132 from the motor settings</source>
+        <translation>Configure the controller: write $100..$132 from the motor settings</translation>
+    </message>
+    <message>
+        <source>E-stop is active: press Clear E-stop before moving the machine</source>
+        <translation>E-stop is active: press Clear E-stop before moving the machine</translation>
+    </message>
+    <message>
+        <source>Emergency stop: motion stopped. Press Clear E-stop when the machine is safe.</source>
+        <translation>Emergency stop: motion stopped. Press Clear E-stop when the machine is safe.</translation>
+    </message>
+    <message>
+        <source>%1 — E-STOP (drive: %2)</source>
+        <translation>%1 — E-STOP (drive: %2)</translation>
+    </message>
+    <message>
+        <source>Set zero: model</source>
+        <translation>Set zero: model</translation>
+    </message>
+    <message>
+        <source>Set zero: home</source>
+        <translation>Set zero: home</translation>
+    </message>
 </context>
 <context>
     <name>rrr::JogParportDialog</name>
@@ -933,8 +691,8 @@
         <translation>Four pins: coil A ends, coil B ends, e.g. D0 D1 D2 D3</translation>
     </message>
     <message>
-        <source>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); '!' inverts.</source>
-        <translation>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); '!' inverts.</translation>
+        <source>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); &apos;!&apos; inverts.</source>
+        <translation>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); &apos;!&apos; inverts.</translation>
     </message>
     <message>
         <source>Step length</source>
@@ -961,8 +719,8 @@
         <translation>Real-time priority (SCHED_FIFO) when permitted</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a pin (D0–D7 or C0–C3, '!' to invert)</source>
-        <translation>%1: '%2' is not a pin (D0–D7 or C0–C3, '!' to invert)</translation>
+        <source>%1: &apos;%2&apos; is not a pin (D0–D7 or C0–C3, &apos;!&apos; to invert)</source>
+        <translation>%1: &apos;%2&apos; is not a pin (D0–D7 or C0–C3, &apos;!&apos; to invert)</translation>
     </message>
     <message>
         <source>M%1 step</source>
@@ -977,8 +735,8 @@
         <translation>M%1 phases: four pins expected, got %2</translation>
     </message>
     <message>
-        <source>M%1 phases: '%2' is not a pin</source>
-        <translation>M%1 phases: '%2' is not a pin</translation>
+        <source>M%1 phases: &apos;%2&apos; is not a pin</source>
+        <translation>M%1 phases: &apos;%2&apos; is not a pin</translation>
     </message>
 </context>
 <context>
@@ -1104,6 +862,276 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     </message>
 </context>
 <context>
+    <name>rrr::drive::GrblMachine</name>
+    <message>
+        <source>GRBL on %1</source>
+        <translation>GRBL on %1</translation>
+    </message>
+    <message>
+        <source>No serial port given</source>
+        <translation>No serial port given</translation>
+    </message>
+    <message>
+        <source> (add the user to the &apos;dialout&apos; group)</source>
+        <translation> (add the user to the &apos;dialout&apos; group)</translation>
+    </message>
+    <message>
+        <source>no such device</source>
+        <translation>no such device</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>Cannot open %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot set up %1 at %2 baud: %3</source>
+        <translation>Cannot set up %1 at %2 baud: %3</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>disconnected</translation>
+    </message>
+    <message>
+        <source>Machine lost: %1</source>
+        <translation>Machine lost: %1</translation>
+    </message>
+    <message>
+        <source>serial port error</source>
+        <translation>serial port error</translation>
+    </message>
+    <message>
+        <source>no answer for %1 ms</source>
+        <translation>no answer for %1 ms</translation>
+    </message>
+    <message>
+        <source>writes to %1 are not going out</source>
+        <translation>writes to %1 are not going out</translation>
+    </message>
+    <message>
+        <source>write failed: %1</source>
+        <translation>write failed: %1</translation>
+    </message>
+    <message>
+        <source>Command too long for GRBL (%1 characters): %2</source>
+        <translation>Command too long for GRBL (%1 characters): %2</translation>
+    </message>
+    <message>
+        <source>unexpected data without line ends</source>
+        <translation>unexpected data without line ends</translation>
+    </message>
+    <message>
+        <source>Unreadable status report: %1</source>
+        <translation>Unreadable status report: %1</translation>
+    </message>
+    <message>
+        <source>Alarm %1: %2</source>
+        <translation>Alarm %1: %2</translation>
+    </message>
+    <message>
+        <source>controller reset</source>
+        <translation>controller reset</translation>
+    </message>
+    <message>
+        <source>no GRBL banner from %1 (wrong port or baud rate?)</source>
+        <translation>no GRBL banner from %1 (wrong port or baud rate?)</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>Cannot connect: %1</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2</source>
+        <translation>GRBL error %1: %2</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2 (in &quot;%3&quot;)</source>
+        <translation>GRBL error %1: %2 (in &quot;%3&quot;)</translation>
+    </message>
+    <message>
+        <source>jog cancelled</source>
+        <translation>jog cancelled</translation>
+    </message>
+    <message>
+        <source>jog ended in state %1</source>
+        <translation>jog ended in state %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop: jog cancel and feed hold sent</source>
+        <translation>Emergency stop: jog cancel and feed hold sent</translation>
+    </message>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>the machine is not connected</translation>
+    </message>
+    <message>
+        <source>GRBL takes settings only when idle</source>
+        <translation>GRBL takes settings only when idle</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::Machine</name>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>the machine is not connected</translation>
+    </message>
+    <message>
+        <source>the machine is in alarm: unlock or home it first</source>
+        <translation>the machine is in alarm: unlock or home it first</translation>
+    </message>
+    <message>
+        <source>the machine is in feed hold: resume or reset it first</source>
+        <translation>the machine is in feed hold: resume or reset it first</translation>
+    </message>
+    <message>
+        <source>the safety door is open</source>
+        <translation>the safety door is open</translation>
+    </message>
+    <message>
+        <source>the machine is still moving</source>
+        <translation>the machine is still moving</translation>
+    </message>
+    <message>
+        <source>the machine is busy (%1)</source>
+        <translation>the machine is busy (%1)</translation>
+    </message>
+    <message>
+        <source>the speed must be a positive number</source>
+        <translation>the speed must be a positive number</translation>
+    </message>
+    <message>
+        <source>no such motor: %1</source>
+        <translation>no such motor: %1</translation>
+    </message>
+    <message>
+        <source>the jog direction must be +1 or -1</source>
+        <translation>the jog direction must be +1 or -1</translation>
+    </message>
+    <message>
+        <source>M%1 is at its soft limit</source>
+        <translation>M%1 is at its soft limit</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::MachineSession</name>
+    <message>
+        <source>M%1: %2</source>
+        <translation>M%1: %2</translation>
+    </message>
+    <message>
+        <source>no parallel port device given</source>
+        <translation>no parallel port device given</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::MotorSettings</name>
+    <message>
+        <source>steps/rev must be between 1 and 100000</source>
+        <translation>steps/rev must be between 1 and 100000</translation>
+    </message>
+    <message>
+        <source>microsteps must be between 1 and 256</source>
+        <translation>microsteps must be between 1 and 256</translation>
+    </message>
+    <message>
+        <source>gear ratio must be a positive number</source>
+        <translation>gear ratio must be a positive number</translation>
+    </message>
+    <message>
+        <source>soft limits must be finite with min &lt; max</source>
+        <translation>soft limits must be finite with min &lt; max</translation>
+    </message>
+    <message>
+        <source>max speed must be positive</source>
+        <translation>max speed must be positive</translation>
+    </message>
+    <message>
+        <source>acceleration must be positive</source>
+        <translation>acceleration must be positive</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::ParportMachine</name>
+    <message>
+        <source>Parallel port %1</source>
+        <translation>Parallel port %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the parallel port: %1</source>
+        <translation>Cannot open the parallel port: %1</translation>
+    </message>
+    <message>
+        <source>Step generator: %1</source>
+        <translation>Step generator: %1</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>disconnected</translation>
+    </message>
+    <message>
+        <source>the step generator is busy</source>
+        <translation>the step generator is busy</translation>
+    </message>
+    <message>
+        <source>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</source>
+        <translation>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reset</translation>
+    </message>
+    <message>
+        <source>The parallel port drive has no homing switches: use Set zero at a known pose</source>
+        <translation>The parallel port drive has no homing switches: use Set zero at a known pose</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while the motors move</source>
+        <translation>Cannot set zero while the motors move</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::SimulatedMachine</name>
+    <message>
+        <source>Simulated machine</source>
+        <translation>Simulated machine</translation>
+    </message>
+    <message>
+        <source>Simulated machine ready</source>
+        <translation>Simulated machine ready</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>disconnected</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reset</translation>
+    </message>
+    <message>
+        <source>Cannot home: %1</source>
+        <translation>Cannot home: %1</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while moving</source>
+        <translation>Cannot set zero while moving</translation>
+    </message>
+</context>
+<context>
     <name>rrr::drive::grbl</name>
     <message>
         <source>hard limit triggered; position lost, re-home</source>
@@ -1158,8 +1186,8 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <translation>numeric value format is not valid or missing an expected value</translation>
     </message>
     <message>
-        <source>'$' system command was not recognized or supported</source>
-        <translation>'$' system command was not recognized or supported</translation>
+        <source>&apos;$&apos; system command was not recognized or supported</source>
+        <translation>&apos;$&apos; system command was not recognized or supported</translation>
     </message>
     <message>
         <source>negative value received for an expected positive value</source>
@@ -1178,8 +1206,8 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <translation>EEPROM read failed; settings restored to defaults</translation>
     </message>
     <message>
-        <source>'$' command cannot be used unless GRBL is idle</source>
-        <translation>'$' command cannot be used unless GRBL is idle</translation>
+        <source>&apos;$&apos; command cannot be used unless GRBL is idle</source>
+        <translation>&apos;$&apos; command cannot be used unless GRBL is idle</translation>
     </message>
     <message>
         <source>G-code locked out during alarm or jog state</source>
@@ -1194,8 +1222,8 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <translation>maximum line length exceeded</translation>
     </message>
     <message>
-        <source>'$' setting value exceeds the maximum step rate supported</source>
-        <translation>'$' setting value exceeds the maximum step rate supported</translation>
+        <source>&apos;$&apos; setting value exceeds the maximum step rate supported</source>
+        <translation>&apos;$&apos; setting value exceeds the maximum step rate supported</translation>
     </message>
     <message>
         <source>safety door detected as opened and door state initiated</source>
@@ -1210,8 +1238,8 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <translation>jog target exceeds machine travel; command ignored</translation>
     </message>
     <message>
-        <source>jog command with no '=' or containing prohibited G-code</source>
-        <translation>jog command with no '=' or containing prohibited G-code</translation>
+        <source>jog command with no &apos;=&apos; or containing prohibited G-code</source>
+        <translation>jog command with no &apos;=&apos; or containing prohibited G-code</translation>
     </message>
     <message>
         <source>laser mode requires PWM output</source>
@@ -1296,6 +1324,25 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>unknown error</source>
         <translation>unknown error</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::panel</name>
+    <message>
+        <source>program units</source>
+        <translation>program units</translation>
+    </message>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation>%1 to %2%3</translation>
+    </message>
+    <message>
+        <source>Range: %1</source>
+        <translation>Range: %1</translation>
+    </message>
+    <message>
+        <source>%1 (range %2)</source>
+        <translation>%1 (range %2)</translation>
     </message>
 </context>
 <context>
@@ -1495,10 +1542,6 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <translation>&lt;h3&gt;RRR Studio&lt;/h3&gt;&lt;p&gt;Kinematics of the planar 3-RRR parallel robot: inverse and direct position problems, working and assembly modes, singularities and workspace.&lt;/p&gt;&lt;p&gt;After the 2004 UNAM thesis “Análisis cinemático de un robot paralelo planar de tres grados de libertad tipo RRR”.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>P = (%1, %2) %3   θ_pot = %4°</source>
-        <translation>P = (%1, %2) %3   θ_pot = %4°</translation>
-    </message>
-    <message>
         <source>Working mode %1   Assembly %2/%3</source>
         <translation>Working mode %1   Assembly %2/%3</translation>
     </message>
@@ -1513,6 +1556,22 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source> — near a type-II singularity</source>
         <translation> — near a type-II singularity</translation>
+    </message>
+    <message>
+        <source>%1
+
+The robot “%2” is shown instead.</source>
+        <translation>%1
+
+The robot “%2” is shown instead.</translation>
+    </message>
+    <message>
+        <source>The robot asked for could not be opened; see the message.</source>
+        <translation>The robot asked for could not be opened; see the message.</translation>
+    </message>
+    <message>
+        <source>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</source>
+        <translation>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</translation>
     </message>
 </context>
 <context>

@@ -1,241 +1,6 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
-<context>
-    <name>GrblMachine</name>
-    <message>
-        <source>GRBL on %1</source>
-        <translation>GRBL en %1</translation>
-    </message>
-    <message>
-        <source>No serial port given</source>
-        <translation>No se indicó el puerto serie</translation>
-    </message>
-    <message>
-        <source> (add the user to the 'dialout' group)</source>
-        <translation> (agregue el usuario al grupo 'dialout')</translation>
-    </message>
-    <message>
-        <source>no such device</source>
-        <translation>no existe el dispositivo</translation>
-    </message>
-    <message>
-        <source>Cannot open %1: %2</source>
-        <translation>No se puede abrir %1: %2</translation>
-    </message>
-    <message>
-        <source>Cannot set up %1 at %2 baud: %3</source>
-        <translation>No se puede configurar %1 a %2 baudios: %3</translation>
-    </message>
-    <message>
-        <source>disconnected</source>
-        <translation>desconectada</translation>
-    </message>
-    <message>
-        <source>Machine lost: %1</source>
-        <translation>Máquina perdida: %1</translation>
-    </message>
-    <message>
-        <source>serial port error</source>
-        <translation>error del puerto serie</translation>
-    </message>
-    <message>
-        <source>no answer for %1 ms</source>
-        <translation>sin respuesta durante %1 ms</translation>
-    </message>
-    <message>
-        <source>writes to %1 are not going out</source>
-        <translation>las escrituras a %1 no salen</translation>
-    </message>
-    <message>
-        <source>write failed: %1</source>
-        <translation>falló la escritura: %1</translation>
-    </message>
-    <message>
-        <source>Command too long for GRBL (%1 characters): %2</source>
-        <translation>Orden demasiado larga para GRBL (%1 caracteres): %2</translation>
-    </message>
-    <message>
-        <source>unexpected data without line ends</source>
-        <translation>datos inesperados sin fin de línea</translation>
-    </message>
-    <message>
-        <source>Unreadable status report: %1</source>
-        <translation>Informe de estado ilegible: %1</translation>
-    </message>
-    <message>
-        <source>Alarm %1: %2</source>
-        <translation>Alarma %1: %2</translation>
-    </message>
-    <message>
-        <source>controller reset</source>
-        <translation>controlador reiniciado</translation>
-    </message>
-    <message>
-        <source>no GRBL banner from %1 (wrong port or baud rate?)</source>
-        <translation>no llegó el saludo de GRBL desde %1 (¿puerto o velocidad equivocados?)</translation>
-    </message>
-    <message>
-        <source>Cannot connect: %1</source>
-        <translation>No se puede conectar: %1</translation>
-    </message>
-    <message>
-        <source>GRBL error %1: %2</source>
-        <translation>Error de GRBL %1: %2</translation>
-    </message>
-    <message>
-        <source>GRBL error %1: %2 (in "%3")</source>
-        <translation>Error de GRBL %1: %2 (en "%3")</translation>
-    </message>
-    <message>
-        <source>jog cancelled</source>
-        <translation>movimiento cancelado</translation>
-    </message>
-    <message>
-        <source>jog ended in state %1</source>
-        <translation>el movimiento terminó en el estado %1</translation>
-    </message>
-    <message>
-        <source>Emergency stop: jog cancel and feed hold sent</source>
-        <translation>Paro de emergencia: se enviaron cancelación del movimiento y pausa de avance</translation>
-    </message>
-    <message>
-        <source>the machine is not connected</source>
-        <translation>la máquina no está conectada</translation>
-    </message>
-    <message>
-        <source>GRBL takes settings only when idle</source>
-        <translation>GRBL acepta ajustes solo en reposo</translation>
-    </message>
-</context>
-<context>
-    <name>Machine</name>
-    <message>
-        <source>the machine is not connected</source>
-        <translation>la máquina no está conectada</translation>
-    </message>
-    <message>
-        <source>the machine is in alarm: unlock or home it first</source>
-        <translation>la máquina está en alarma: desbloquéela o llévela a origen primero</translation>
-    </message>
-    <message>
-        <source>the machine is in feed hold: resume or reset it first</source>
-        <translation>la máquina está en pausa de avance: reanude o reiníciela primero</translation>
-    </message>
-    <message>
-        <source>the safety door is open</source>
-        <translation>la puerta de seguridad está abierta</translation>
-    </message>
-    <message>
-        <source>the machine is still moving</source>
-        <translation>la máquina aún se mueve</translation>
-    </message>
-    <message>
-        <source>the machine is busy (%1)</source>
-        <translation>la máquina está ocupada (%1)</translation>
-    </message>
-    <message>
-        <source>the speed must be a positive number</source>
-        <translation>la velocidad debe ser un número positivo</translation>
-    </message>
-    <message>
-        <source>no such motor: %1</source>
-        <translation>no existe el motor: %1</translation>
-    </message>
-    <message>
-        <source>the jog direction must be +1 or -1</source>
-        <translation>el sentido del movimiento debe ser +1 o -1</translation>
-    </message>
-    <message>
-        <source>M%1 is at its soft limit</source>
-        <translation>M%1 está en su límite por software</translation>
-    </message>
-</context>
-<context>
-    <name>MachineSession</name>
-    <message>
-        <source>M%1: %2</source>
-        <translation>M%1: %2</translation>
-    </message>
-    <message>
-        <source>no parallel port device given</source>
-        <translation>no se indicó el dispositivo del puerto paralelo</translation>
-    </message>
-</context>
-<context>
-    <name>MotorSettings</name>
-    <message>
-        <source>steps/rev must be between 1 and 100000</source>
-        <translation>los pasos/vuelta deben estar entre 1 y 100000</translation>
-    </message>
-    <message>
-        <source>microsteps must be between 1 and 256</source>
-        <translation>los micropasos deben estar entre 1 y 256</translation>
-    </message>
-    <message>
-        <source>gear ratio must be a positive number</source>
-        <translation>la relación de engranes debe ser un número positivo</translation>
-    </message>
-    <message>
-        <source>soft limits must be finite with min &lt; max</source>
-        <translation>los límites por software deben ser finitos con mín &lt; máx</translation>
-    </message>
-    <message>
-        <source>max speed must be positive</source>
-        <translation>la velocidad máxima debe ser positiva</translation>
-    </message>
-    <message>
-        <source>acceleration must be positive</source>
-        <translation>la aceleración debe ser positiva</translation>
-    </message>
-</context>
-<context>
-    <name>ParportMachine</name>
-    <message>
-        <source>Parallel port %1</source>
-        <translation>Puerto paralelo %1</translation>
-    </message>
-    <message>
-        <source>Cannot open the parallel port: %1</source>
-        <translation>No se puede abrir el puerto paralelo: %1</translation>
-    </message>
-    <message>
-        <source>Step generator: %1</source>
-        <translation>Generador de pasos: %1</translation>
-    </message>
-    <message>
-        <source>disconnected</source>
-        <translation>desconectada</translation>
-    </message>
-    <message>
-        <source>the step generator is busy</source>
-        <translation>el generador de pasos está ocupado</translation>
-    </message>
-    <message>
-        <source>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</source>
-        <translation>Temporización de pasos: %1 flancos, retraso mediano %2 µs, p99 %3 µs</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>paro de emergencia</translation>
-    </message>
-    <message>
-        <source>stopped</source>
-        <translation>detenido</translation>
-    </message>
-    <message>
-        <source>reset</source>
-        <translation>reinicio</translation>
-    </message>
-    <message>
-        <source>The parallel port drive has no homing switches: use Set zero at a known pose</source>
-        <translation>El accionamiento por puerto paralelo no tiene interruptores de origen: use Fijar cero en una posición conocida</translation>
-    </message>
-    <message>
-        <source>Cannot set zero while the motors move</source>
-        <translation>No se puede fijar el cero mientras los motores se mueven</translation>
-    </message>
-</context>
 <context>
     <name>QObject</name>
     <message>
@@ -292,41 +57,6 @@
     </message>
 </context>
 <context>
-    <name>SimulatedMachine</name>
-    <message>
-        <source>Simulated machine</source>
-        <translation>Máquina simulada</translation>
-    </message>
-    <message>
-        <source>Simulated machine ready</source>
-        <translation>Máquina simulada lista</translation>
-    </message>
-    <message>
-        <source>disconnected</source>
-        <translation>desconectada</translation>
-    </message>
-    <message>
-        <source>stopped</source>
-        <translation>detenido</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>paro de emergencia</translation>
-    </message>
-    <message>
-        <source>reset</source>
-        <translation>reinicio</translation>
-    </message>
-    <message>
-        <source>Cannot home: %1</source>
-        <translation>No se puede ir a origen: %1</translation>
-    </message>
-    <message>
-        <source>Cannot set zero while moving</source>
-        <translation>No se puede fijar el cero en movimiento</translation>
-    </message>
-</context>
-<context>
     <name>main</name>
     <message>
         <source>cannot use the robot “%1”: %2</source>
@@ -379,7 +109,7 @@
         <translation>Inicio</translation>
     </message>
     <message>
-        <source>The thesis's start cranks: 9°, 115°, 235°</source>
+        <source>The thesis&apos;s start cranks: 9°, 115°, 235°</source>
         <translation>Manivelas iniciales de la tesis: 9°, 115°, 235°</translation>
     </message>
     <message>
@@ -395,18 +125,6 @@
         <translation>Plataforma y eslabones pasivos</translation>
     </message>
     <message>
-        <source>X_pot</source>
-        <translation>X_pot</translation>
-    </message>
-    <message>
-        <source>Y_pot</source>
-        <translation>Y_pot</translation>
-    </message>
-    <message>
-        <source>θ_pot</source>
-        <translation>θ_pot</translation>
-    </message>
-    <message>
         <source>θ%1: passive link E%1 of chain %2</source>
         <translation>θ%1: eslabón pasivo E%1 de la cadena %2</translation>
     </message>
@@ -419,12 +137,32 @@
         <translation>Todas las posiciones de la plataforma que cierran con estas manivelas; elija una para dibujarla</translation>
     </message>
     <message>
-        <source>%1.  X %2  Y %3  θ_pot %4  (%5)</source>
-        <translation>%1.  X %2  Y %3  θ_pot %4  (%5)</translation>
-    </message>
-    <message>
         <source>near a singularity</source>
         <translation>cerca de una singularidad</translation>
+    </message>
+    <message>
+        <source>X&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>X&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Y&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>Y&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>θ&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>θ&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Platform and passive links (previous solution kept)</source>
+        <translation>Plataforma y eslabones pasivos (se conserva la solución anterior)</translation>
+    </message>
+    <message>
+        <source>Assembly modes (of the previous cranks)</source>
+        <translation>Modos de ensamble (de las manivelas anteriores)</translation>
+    </message>
+    <message>
+        <source>%1.  X %2  Y %3  θpot %4  (%5)</source>
+        <translation>%1.  X %2  Y %3  θpot %4  (%5)</translation>
     </message>
 </context>
 <context>
@@ -512,18 +250,6 @@
         <translation>Ángulo de la plataforma: dirección del punto 3 de la plataforma a P, desde +x, en sentido antihorario</translation>
     </message>
     <message>
-        <source>X_pot</source>
-        <translation>X_pot</translation>
-    </message>
-    <message>
-        <source>Y_pot</source>
-        <translation>Y_pot</translation>
-    </message>
-    <message>
-        <source>θ_pot</source>
-        <translation>θ_pot</translation>
-    </message>
-    <message>
         <source>Elbow sign of chains 1, 2, 3: + when crank × link points out of the screen</source>
         <translation>Signo del codo de las cadenas 1, 2, 3: + cuando manivela × eslabón sale de la pantalla</translation>
     </message>
@@ -540,7 +266,7 @@
         <translation>Inicio</translation>
     </message>
     <message>
-        <source>The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</source>
+        <source>The thesis&apos;s start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)</source>
         <translation>Posición inicial de la tesis: X = 0, Y = 1000, θ = 150° (a la escala del robot)</translation>
     </message>
     <message>
@@ -570,6 +296,18 @@
     <message>
         <source>θ%1  passive link, chain %2</source>
         <translation>θ%1  eslabón pasivo, cadena %2</translation>
+    </message>
+    <message>
+        <source>X&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>X&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>Y&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>Y&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>θ&lt;sub&gt;pot&lt;/sub&gt;</source>
+        <translation>θ&lt;sub&gt;pot&lt;/sub&gt;</translation>
     </message>
 </context>
 <context>
@@ -766,16 +504,8 @@
         <translation>Seguir al modelo</translation>
     </message>
     <message>
-        <source>Set zero: model cranks</source>
-        <translation>Fijar cero: manivelas del modelo</translation>
-    </message>
-    <message>
         <source>Declare the machine to be at the cranks shown by the model now</source>
         <translation>Declarar que la máquina está ahora en las manivelas que muestra el modelo</translation>
-    </message>
-    <message>
-        <source>Set zero: home (9°, 115°, 235°)</source>
-        <translation>Fijar cero: inicio (9°, 115°, 235°)</translation>
     </message>
     <message>
         <source>Hold</source>
@@ -796,14 +526,6 @@
     <message>
         <source>Home</source>
         <translation>Ir a origen</translation>
-    </message>
-    <message>
-        <source>Configure controller</source>
-        <translation>Configurar controlador</translation>
-    </message>
-    <message>
-        <source>Write $100..$132 from the motor settings</source>
-        <translation>Escribir $100..$132 a partir de los ajustes de los motores</translation>
     </message>
     <message>
         <source>Motor settings…</source>
@@ -834,16 +556,12 @@
         <translation>Movimiento de la plataforma rechazado: %1</translation>
     </message>
     <message>
-        <source>Platform jog refused: the machine's cranks do not assemble the robot (set zero first)</source>
+        <source>Platform jog refused: the machine&apos;s cranks do not assemble the robot (set zero first)</source>
         <translation>Movimiento de la plataforma rechazado: las manivelas de la máquina no ensamblan el robot (fije el cero primero)</translation>
     </message>
     <message>
         <source>Platform jog %1</source>
         <translation>Movimiento de la plataforma %1</translation>
-    </message>
-    <message>
-        <source>Emergency stop</source>
-        <translation>Paro de emergencia</translation>
     </message>
     <message>
         <source>Follow stopped: %1</source>
@@ -889,6 +607,46 @@
         <source>Pins refused: %1</source>
         <translation>Pines rechazados: %1</translation>
     </message>
+    <message>
+        <source>Clear E-stop</source>
+        <translation>Liberar paro</translation>
+    </message>
+    <message>
+        <source>Allow motion again once the machine is safe</source>
+        <translation>Permitir de nuevo el movimiento cuando la máquina esté segura</translation>
+    </message>
+    <message>
+        <source>Declare the machine to be at the thesis home cranks (9°, 115°, 235°)</source>
+        <translation>Declarar que la máquina está en las manivelas de inicio de la tesis (9°, 115°, 235°)</translation>
+    </message>
+    <message>
+        <source>Configure</source>
+        <translation>Configurar</translation>
+    </message>
+    <message>
+        <source>Configure the controller: write $100..$132 from the motor settings</source>
+        <translation>Configurar el controlador: escribir $100..$132 a partir de los ajustes de los motores</translation>
+    </message>
+    <message>
+        <source>E-stop is active: press Clear E-stop before moving the machine</source>
+        <translation>El paro de emergencia está activo: pulse Liberar paro antes de mover la máquina</translation>
+    </message>
+    <message>
+        <source>Emergency stop: motion stopped. Press Clear E-stop when the machine is safe.</source>
+        <translation>Paro de emergencia: movimiento detenido. Pulse Liberar paro cuando la máquina esté segura.</translation>
+    </message>
+    <message>
+        <source>%1 — E-STOP (drive: %2)</source>
+        <translation>%1 — PARO DE EMERGENCIA (accionamiento: %2)</translation>
+    </message>
+    <message>
+        <source>Set zero: model</source>
+        <translation>Fijar cero: modelo</translation>
+    </message>
+    <message>
+        <source>Set zero: home</source>
+        <translation>Fijar cero: inicio</translation>
+    </message>
 </context>
 <context>
     <name>rrr::JogParportDialog</name>
@@ -933,8 +691,8 @@
         <translation>Cuatro pines: extremos de la bobina A, extremos de la bobina B, p. ej. D0 D1 D2 D3</translation>
     </message>
     <message>
-        <source>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); '!' inverts.</source>
-        <translation>Pines: D0–D7 (pines 2–9), C0–C3 (pines 1, 14, 16, 17); '!' invierte.</translation>
+        <source>Pins: D0–D7 (pins 2–9), C0–C3 (pins 1, 14, 16, 17); &apos;!&apos; inverts.</source>
+        <translation>Pines: D0–D7 (pines 2–9), C0–C3 (pines 1, 14, 16, 17); &apos;!&apos; invierte.</translation>
     </message>
     <message>
         <source>Step length</source>
@@ -961,8 +719,8 @@
         <translation>Prioridad de tiempo real (SCHED_FIFO) si se permite</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a pin (D0–D7 or C0–C3, '!' to invert)</source>
-        <translation>%1: '%2' no es un pin (D0–D7 o C0–C3, '!' para invertir)</translation>
+        <source>%1: &apos;%2&apos; is not a pin (D0–D7 or C0–C3, &apos;!&apos; to invert)</source>
+        <translation>%1: &apos;%2&apos; no es un pin (D0–D7 o C0–C3, &apos;!&apos; para invertir)</translation>
     </message>
     <message>
         <source>M%1 step</source>
@@ -977,8 +735,8 @@
         <translation>M%1 fases: se esperaban cuatro pines, se recibieron %2</translation>
     </message>
     <message>
-        <source>M%1 phases: '%2' is not a pin</source>
-        <translation>M%1 fases: '%2' no es un pin</translation>
+        <source>M%1 phases: &apos;%2&apos; is not a pin</source>
+        <translation>M%1 fases: &apos;%2&apos; no es un pin</translation>
     </message>
 </context>
 <context>
@@ -1104,6 +862,276 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     </message>
 </context>
 <context>
+    <name>rrr::drive::GrblMachine</name>
+    <message>
+        <source>GRBL on %1</source>
+        <translation>GRBL en %1</translation>
+    </message>
+    <message>
+        <source>No serial port given</source>
+        <translation>No se indicó el puerto serie</translation>
+    </message>
+    <message>
+        <source> (add the user to the &apos;dialout&apos; group)</source>
+        <translation> (agregue el usuario al grupo &apos;dialout&apos;)</translation>
+    </message>
+    <message>
+        <source>no such device</source>
+        <translation>no existe el dispositivo</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>No se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot set up %1 at %2 baud: %3</source>
+        <translation>No se puede configurar %1 a %2 baudios: %3</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>desconectada</translation>
+    </message>
+    <message>
+        <source>Machine lost: %1</source>
+        <translation>Máquina perdida: %1</translation>
+    </message>
+    <message>
+        <source>serial port error</source>
+        <translation>error del puerto serie</translation>
+    </message>
+    <message>
+        <source>no answer for %1 ms</source>
+        <translation>sin respuesta durante %1 ms</translation>
+    </message>
+    <message>
+        <source>writes to %1 are not going out</source>
+        <translation>las escrituras a %1 no salen</translation>
+    </message>
+    <message>
+        <source>write failed: %1</source>
+        <translation>falló la escritura: %1</translation>
+    </message>
+    <message>
+        <source>Command too long for GRBL (%1 characters): %2</source>
+        <translation>Orden demasiado larga para GRBL (%1 caracteres): %2</translation>
+    </message>
+    <message>
+        <source>unexpected data without line ends</source>
+        <translation>datos inesperados sin fin de línea</translation>
+    </message>
+    <message>
+        <source>Unreadable status report: %1</source>
+        <translation>Informe de estado ilegible: %1</translation>
+    </message>
+    <message>
+        <source>Alarm %1: %2</source>
+        <translation>Alarma %1: %2</translation>
+    </message>
+    <message>
+        <source>controller reset</source>
+        <translation>controlador reiniciado</translation>
+    </message>
+    <message>
+        <source>no GRBL banner from %1 (wrong port or baud rate?)</source>
+        <translation>no llegó el saludo de GRBL desde %1 (¿puerto o velocidad equivocados?)</translation>
+    </message>
+    <message>
+        <source>Cannot connect: %1</source>
+        <translation>No se puede conectar: %1</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2</source>
+        <translation>Error de GRBL %1: %2</translation>
+    </message>
+    <message>
+        <source>GRBL error %1: %2 (in &quot;%3&quot;)</source>
+        <translation>Error de GRBL %1: %2 (en &quot;%3&quot;)</translation>
+    </message>
+    <message>
+        <source>jog cancelled</source>
+        <translation>movimiento cancelado</translation>
+    </message>
+    <message>
+        <source>jog ended in state %1</source>
+        <translation>el movimiento terminó en el estado %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop: jog cancel and feed hold sent</source>
+        <translation>Paro de emergencia: se enviaron cancelación del movimiento y pausa de avance</translation>
+    </message>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>la máquina no está conectada</translation>
+    </message>
+    <message>
+        <source>GRBL takes settings only when idle</source>
+        <translation>GRBL acepta ajustes solo en reposo</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::Machine</name>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>la máquina no está conectada</translation>
+    </message>
+    <message>
+        <source>the machine is in alarm: unlock or home it first</source>
+        <translation>la máquina está en alarma: desbloquéela o llévela a origen primero</translation>
+    </message>
+    <message>
+        <source>the machine is in feed hold: resume or reset it first</source>
+        <translation>la máquina está en pausa de avance: reanude o reiníciela primero</translation>
+    </message>
+    <message>
+        <source>the safety door is open</source>
+        <translation>la puerta de seguridad está abierta</translation>
+    </message>
+    <message>
+        <source>the machine is still moving</source>
+        <translation>la máquina aún se mueve</translation>
+    </message>
+    <message>
+        <source>the machine is busy (%1)</source>
+        <translation>la máquina está ocupada (%1)</translation>
+    </message>
+    <message>
+        <source>the speed must be a positive number</source>
+        <translation>la velocidad debe ser un número positivo</translation>
+    </message>
+    <message>
+        <source>no such motor: %1</source>
+        <translation>no existe el motor: %1</translation>
+    </message>
+    <message>
+        <source>the jog direction must be +1 or -1</source>
+        <translation>el sentido del movimiento debe ser +1 o -1</translation>
+    </message>
+    <message>
+        <source>M%1 is at its soft limit</source>
+        <translation>M%1 está en su límite por software</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::MachineSession</name>
+    <message>
+        <source>M%1: %2</source>
+        <translation>M%1: %2</translation>
+    </message>
+    <message>
+        <source>no parallel port device given</source>
+        <translation>no se indicó el dispositivo del puerto paralelo</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::MotorSettings</name>
+    <message>
+        <source>steps/rev must be between 1 and 100000</source>
+        <translation>los pasos/vuelta deben estar entre 1 y 100000</translation>
+    </message>
+    <message>
+        <source>microsteps must be between 1 and 256</source>
+        <translation>los micropasos deben estar entre 1 y 256</translation>
+    </message>
+    <message>
+        <source>gear ratio must be a positive number</source>
+        <translation>la relación de engranes debe ser un número positivo</translation>
+    </message>
+    <message>
+        <source>soft limits must be finite with min &lt; max</source>
+        <translation>los límites por software deben ser finitos con mín &lt; máx</translation>
+    </message>
+    <message>
+        <source>max speed must be positive</source>
+        <translation>la velocidad máxima debe ser positiva</translation>
+    </message>
+    <message>
+        <source>acceleration must be positive</source>
+        <translation>la aceleración debe ser positiva</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::ParportMachine</name>
+    <message>
+        <source>Parallel port %1</source>
+        <translation>Puerto paralelo %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the parallel port: %1</source>
+        <translation>No se puede abrir el puerto paralelo: %1</translation>
+    </message>
+    <message>
+        <source>Step generator: %1</source>
+        <translation>Generador de pasos: %1</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>desconectada</translation>
+    </message>
+    <message>
+        <source>the step generator is busy</source>
+        <translation>el generador de pasos está ocupado</translation>
+    </message>
+    <message>
+        <source>Step timing: %1 edges, lateness median %2 µs, p99 %3 µs</source>
+        <translation>Temporización de pasos: %1 flancos, retraso mediano %2 µs, p99 %3 µs</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>paro de emergencia</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>detenido</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reinicio</translation>
+    </message>
+    <message>
+        <source>The parallel port drive has no homing switches: use Set zero at a known pose</source>
+        <translation>El accionamiento por puerto paralelo no tiene interruptores de origen: use Fijar cero en una posición conocida</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while the motors move</source>
+        <translation>No se puede fijar el cero mientras los motores se mueven</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::SimulatedMachine</name>
+    <message>
+        <source>Simulated machine</source>
+        <translation>Máquina simulada</translation>
+    </message>
+    <message>
+        <source>Simulated machine ready</source>
+        <translation>Máquina simulada lista</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>desconectada</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>detenido</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>paro de emergencia</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>reinicio</translation>
+    </message>
+    <message>
+        <source>Cannot home: %1</source>
+        <translation>No se puede ir a origen: %1</translation>
+    </message>
+    <message>
+        <source>Cannot set zero while moving</source>
+        <translation>No se puede fijar el cero en movimiento</translation>
+    </message>
+</context>
+<context>
     <name>rrr::drive::grbl</name>
     <message>
         <source>hard limit triggered; position lost, re-home</source>
@@ -1158,8 +1186,8 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <translation>el formato numérico no es válido o falta un valor esperado</translation>
     </message>
     <message>
-        <source>'$' system command was not recognized or supported</source>
-        <translation>la orden de sistema '$' no se reconoce o no se admite</translation>
+        <source>&apos;$&apos; system command was not recognized or supported</source>
+        <translation>la orden de sistema &apos;$&apos; no se reconoce o no se admite</translation>
     </message>
     <message>
         <source>negative value received for an expected positive value</source>
@@ -1178,8 +1206,8 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <translation>falló la lectura de la EEPROM; ajustes restablecidos a los valores predeterminados</translation>
     </message>
     <message>
-        <source>'$' command cannot be used unless GRBL is idle</source>
-        <translation>la orden '$' solo puede usarse con GRBL en reposo</translation>
+        <source>&apos;$&apos; command cannot be used unless GRBL is idle</source>
+        <translation>la orden &apos;$&apos; solo puede usarse con GRBL en reposo</translation>
     </message>
     <message>
         <source>G-code locked out during alarm or jog state</source>
@@ -1194,8 +1222,8 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <translation>se excedió la longitud máxima de línea</translation>
     </message>
     <message>
-        <source>'$' setting value exceeds the maximum step rate supported</source>
-        <translation>el valor del ajuste '$' excede la frecuencia de pasos máxima admitida</translation>
+        <source>&apos;$&apos; setting value exceeds the maximum step rate supported</source>
+        <translation>el valor del ajuste &apos;$&apos; excede la frecuencia de pasos máxima admitida</translation>
     </message>
     <message>
         <source>safety door detected as opened and door state initiated</source>
@@ -1210,8 +1238,8 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <translation>el objetivo del movimiento excede el recorrido de la máquina; orden ignorada</translation>
     </message>
     <message>
-        <source>jog command with no '=' or containing prohibited G-code</source>
-        <translation>orden de movimiento sin '=' o con código G prohibido</translation>
+        <source>jog command with no &apos;=&apos; or containing prohibited G-code</source>
+        <translation>orden de movimiento sin &apos;=&apos; o con código G prohibido</translation>
     </message>
     <message>
         <source>laser mode requires PWM output</source>
@@ -1296,6 +1324,25 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>unknown error</source>
         <translation>error desconocido</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::panel</name>
+    <message>
+        <source>program units</source>
+        <translation>unidades del programa</translation>
+    </message>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation>de %1 a %2%3</translation>
+    </message>
+    <message>
+        <source>Range: %1</source>
+        <translation>Intervalo: %1</translation>
+    </message>
+    <message>
+        <source>%1 (range %2)</source>
+        <translation>%1 (intervalo: %2)</translation>
     </message>
 </context>
 <context>
@@ -1495,10 +1542,6 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <translation>&lt;h3&gt;RRR Studio&lt;/h3&gt;&lt;p&gt;Cinemática del robot paralelo planar 3-RRR: problemas de posición inverso y directo, modos de trabajo y de ensamble, singularidades y espacio de trabajo.&lt;/p&gt;&lt;p&gt;Basado en la tesis de la UNAM de 2004 «Análisis cinemático de un robot paralelo planar de tres grados de libertad tipo RRR».&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>P = (%1, %2) %3   θ_pot = %4°</source>
-        <translation>P = (%1, %2) %3   θ_pot = %4°</translation>
-    </message>
-    <message>
         <source>Working mode %1   Assembly %2/%3</source>
         <translation>Modo de trabajo %1   Ensamble %2/%3</translation>
     </message>
@@ -1513,6 +1556,22 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source> — near a type-II singularity</source>
         <translation> — cerca de una singularidad de tipo II</translation>
+    </message>
+    <message>
+        <source>%1
+
+The robot “%2” is shown instead.</source>
+        <translation>%1
+
+En su lugar se muestra el robot “%2”.</translation>
+    </message>
+    <message>
+        <source>The robot asked for could not be opened; see the message.</source>
+        <translation>No se pudo abrir el robot pedido; vea el mensaje.</translation>
+    </message>
+    <message>
+        <source>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</source>
+        <translation>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</translation>
     </message>
 </context>
 <context>
