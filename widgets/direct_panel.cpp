@@ -49,7 +49,7 @@ DirectPanel::DirectPanel(RobotModel* model, QWidget* parent) : QWidget(parent), 
     layout->addWidget(m_message);
 
     auto* output = new QGroupBox(tr("Platform and passive links"), this);
-    m_output = output;
+
     auto* out = new QFormLayout(output);
     m_xOut = panel::valueLabel(output, QStringLiteral("xPot"));
     m_yOut = panel::valueLabel(output, QStringLiteral("yPot"));
@@ -66,7 +66,7 @@ DirectPanel::DirectPanel(RobotModel* model, QWidget* parent) : QWidget(parent), 
     layout->addWidget(output);
 
     auto* modes = new QGroupBox(tr("Assembly modes"), this);
-    m_modes = modes;
+
     auto* modesLayout = new QVBoxLayout(modes);
     m_list = new QListWidget(modes);
     m_list->setObjectName(QStringLiteral("assemblyModes"));
@@ -98,7 +98,8 @@ void DirectPanel::apply() {
     if (m_model->setCranks(cranks)) {
         panel::showMessage(m_message, {});
     } else if (m_model->issue()) {
-        panel::showMessage(m_message, m_model->issue()->text);
+        panel::showMessage(m_message, m_model->issue()->text + QLatin1Char('\n') +
+                                          tr("Greyed below: the previous solution, kept."));
         setKept(true);
     }
 }
@@ -106,10 +107,8 @@ void DirectPanel::apply() {
 void DirectPanel::setKept(bool kept) {
     if (kept == m_kept) return;
     m_kept = kept;
-    // Greyed, and said in the titles: these are not the cranks now typed above.
-    m_output->setTitle(kept ? tr("Platform and passive links (previous solution kept)")
-                            : tr("Platform and passive links"));
-    m_modes->setTitle(kept ? tr("Assembly modes (of the previous cranks)") : tr("Assembly modes"));
+    // Greyed (the message says why): these are not the cranks now typed above. Group titles
+    // would say it too, but a longer title widens the narrow dock.
     for (QWidget* w : std::initializer_list<QWidget*>{m_xOut, m_yOut, m_phiOut, m_links[0], m_links[1], m_links[2], m_list})
         w->setEnabled(!kept);
 }

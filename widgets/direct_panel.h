@@ -10,7 +10,6 @@
 
 class QCheckBox;
 class QDoubleSpinBox;
-class QGroupBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -60,8 +59,6 @@ private:
     std::array<QLabel*, 3> m_links{};
     QListWidget* m_list;
     QLabel* m_message;
-    QGroupBox* m_output;
-    QGroupBox* m_modes;
     bool m_kept = false;
 };
 

@@ -267,7 +267,9 @@ void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const
     const double pad = 4.0 * ui;
     for (double x = std::ceil(a.x() / step) * step; x <= b.x(); x += step) {
         const double sx = px(t, Vec2(x, 0)).x();
-        p.drawText(QPointF(sx + pad, vp.bottom() - pad), formatLength(x, step));
+        const QString text = formatLength(x, step);
+        if (sx + 2 * pad + QFontMetricsF(font).horizontalAdvance(text) > vp.right()) continue;  // would be cut
+        p.drawText(QPointF(sx + pad, vp.bottom() - pad), text);
     }
     // y labels on the right edge, clear of the legend in the top-left corner.
     const QFontMetricsF labels(font);

@@ -24,6 +24,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -39,6 +40,10 @@ QDockWidget* dock(QMainWindow* window, QWidget* content, const QString& title, c
     scroll->setWidget(content);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    // Only vertical scrolling: wide enough for the panel and a vertical scroll bar, so that
+    // a long message wraps instead of widening the panel.
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(content->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
     d->setWidget(scroll);
     return d;
 }
@@ -59,8 +64,10 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
 
     m_inverse = new InversePanel(m_model);
     m_direct = new DirectPanel(m_model);
-    addDockWidget(Qt::RightDockWidgetArea, dock(this, m_inverse, tr("Inverse"), QStringLiteral("inverseDock")));
-    addDockWidget(Qt::RightDockWidgetArea, dock(this, m_direct, tr("Direct"), QStringLiteral("directDock")));
+    QDockWidget* inverseDock = dock(this, m_inverse, tr("Inverse"), QStringLiteral("inverseDock"));
+    QDockWidget* directDock = dock(this, m_direct, tr("Direct"), QStringLiteral("directDock"));
+    addDockWidget(Qt::RightDockWidgetArea, inverseDock);
+    addDockWidget(Qt::RightDockWidgetArea, directDock);
     if (machinePanel) {
         m_machine = machinePanel(nullptr);
         if (m_machine) {
@@ -84,6 +91,15 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     updateStatus();
     updateRobotChooser();
     resize(1400, 900);
+    // The inverse panel needs only its own height; the rest goes to the direct panel, whose
+    // assembly-mode list would otherwise be cut.
+    // (Setting one direction before the window is shown collapses the other: set both.)
+    resizeDocks({inverseDock}, {std::max(inverseDock->sizeHint().width(), directDock->sizeHint().width())},
+                Qt::Horizontal);
+    // The sizes are proportions of the dock area (about the window less its bars).
+    const int inverseHeight = inverseDock->sizeHint().height();
+    resizeDocks({inverseDock, directDock}, {inverseHeight, std::max(inverseHeight, height() - 150 - inverseHeight)},
+                Qt::Vertical);
 }
 
 void MainWindow::buildActions(const QString& language) {

@@ -153,16 +153,12 @@
         <translation>θ&lt;sub&gt;pot&lt;/sub&gt;</translation>
     </message>
     <message>
-        <source>Platform and passive links (previous solution kept)</source>
-        <translation>Platform and passive links (previous solution kept)</translation>
-    </message>
-    <message>
-        <source>Assembly modes (of the previous cranks)</source>
-        <translation>Assembly modes (of the previous cranks)</translation>
-    </message>
-    <message>
         <source>%1.  X %2  Y %3  θpot %4  (%5)</source>
         <translation>%1.  X %2  Y %3  θpot %4  (%5)</translation>
+    </message>
+    <message>
+        <source>Greyed below: the previous solution, kept.</source>
+        <translation>Greyed below: the previous solution, kept.</translation>
     </message>
 </context>
 <context>

@@ -15,6 +15,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -112,10 +114,59 @@ private slots:
         QTest::qWait(200);
         QCOMPARE(f.machine()->position(), p);
         QVERIFY(f.panel.messageLabel()->text().contains("Emergency stop"));
+        // The simulated drive is simply idle again, but the panel stays E-stopped: it says so
+        // and refuses motion until the user clears it.
+        QCOMPARE(f.machine()->state(), drive::MachineState::Idle);
+        QVERIFY(f.panel.estopLatched());
+        QVERIFY2(f.panel.stateLabel()->text().contains("E-STOP"), qPrintable(f.panel.stateLabel()->text()));
+        QVERIFY(f.panel.clearEstopButton()->isVisible());
+        QVERIFY(f.panel.estopButton()->isEnabled());
+        QVERIFY(!f.panel.goToModelButton()->isEnabled());
+        QVERIFY(!f.panel.jogButton(0, +1)->isEnabled());
+        QVERIFY(!f.panel.cartesianButton(0, +1)->isEnabled());
+        f.panel.goToModelPose();
+        QVERIFY(!f.machine()->isMoving());
+        QVERIFY(f.panel.messageLabel()->text().contains("Clear E-stop"));
+        f.panel.setFocus();
+        QTest::keyPress(&f.panel, Qt::Key_W);
+        QVERIFY(!f.machine()->isMoving());
+        QTest::keyRelease(&f.panel, Qt::Key_W);
+        QTest::qWait(100);
+        QCOMPARE(f.machine()->position(), p);
+        QVERIFY(f.panel.stateLabel()->text().contains("E-STOP"));
+        f.panel.clearEstopButton()->click();
+        QVERIFY(!f.panel.estopLatched());
+        QVERIFY(!f.panel.clearEstopButton()->isVisible());
+        QVERIFY(!f.panel.stateLabel()->text().contains("E-STOP"));
+        QVERIFY(f.panel.goToModelButton()->isEnabled());
+        QVERIFY(f.panel.jogButton(0, +1)->isEnabled());
+        // A latch is also ended by disconnecting.
+        f.panel.emergencyStop();
+        QVERIFY(f.panel.estopLatched());
         f.panel.connectButton()->click();
         QCOMPARE(f.machine()->state(), drive::MachineState::Disconnected);
         QVERIFY(!f.panel.estopButton()->isEnabled());
+        QVERIFY(!f.panel.estopLatched());
         QVERIFY(!f.model.machineCranks().has_value());
+    }
+
+    void estopStaysInViewInAShortPanel() {
+        Fixture f;
+        QVERIFY(f.connectSimulated());
+        f.panel.resize(320, 300);  // far shorter than the controls
+        QCoreApplication::processEvents();
+        QPushButton* estop = f.panel.estopButton();
+        for (QWidget* w = estop->parentWidget(); w && w != &f.panel; w = w->parentWidget())
+            QVERIFY2(!qobject_cast<QScrollArea*>(w) && !qobject_cast<QScrollArea*>(w->parentWidget()),
+                     "the E-stop must not be inside the scrolling part");
+        const QRect r(estop->mapTo(&f.panel, QPoint(0, 0)), estop->size());
+        QVERIFY2(f.panel.rect().contains(r), qPrintable(QStringLiteral("%1,%2 %3x%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height())));
+        QVERIFY(estop->isVisible());
+        // The controls below scroll instead.
+        auto* scroll = f.panel.findChild<QScrollArea*>(QStringLiteral("jogScroll"));
+        QVERIFY(scroll);
+        QVERIFY(scroll->verticalScrollBar()->maximum() > 0);
+        QVERIFY(!scroll->horizontalScrollBar()->isVisible());
     }
 
     void cartesianJogRefusedWithAReason() {

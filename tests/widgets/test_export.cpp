@@ -13,6 +13,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 using namespace rrr;
 
 namespace {
@@ -55,6 +57,7 @@ private slots:
     void pngAtDoubleScale();
     void svgIsVectorAndRendersTheRobot();
     void captionStrip();
+    void captionWrapsInANarrowImage();
     void badRequestsAreExplained();
     void machineOutlineWhenItDiffers();
     void dialogReturnsTheChosenOptions();
@@ -140,6 +143,36 @@ void TestExport::captionStrip() {
     // The drawing area shrinks by the strip: the robot is mapped into less height.
     QVERIFY(ImageExport::transformFor(model, with).viewport().height() < 600);
     QCOMPARE(ImageExport::transformFor(model, without).viewport().height(), 600.0);
+}
+
+void TestExport::captionWrapsInANarrowImage() {
+    RobotModel model;
+    ExportOptions o;
+    o.size = QSize(800, 820);
+    const QImage image = ImageExport::renderImage(model, o);
+    // The strip starts where the drawing area ends.
+    const int top = static_cast<int>(std::ceil(ImageExport::transformFor(model, o).viewport().bottom())) + 2;
+    QVERIFY(top < image.height() - 20);
+    const auto inked = [&image](int y) {
+        for (int x = 0; x < image.width(); ++x) {
+            if (qGray(image.pixel(x, y)) < 100) return true;
+        }
+        return false;
+    };
+    int lines = 0;
+    bool previous = false;
+    for (int y = top; y < image.height(); ++y) {
+        const bool now = inked(y);
+        if (now && !previous) ++lines;
+        previous = now;
+    }
+    // The whole caption on two or more lines, with a margin left below the last one.
+    QVERIFY2(lines >= 2, qPrintable(QString::number(lines)));
+    QVERIFY(!inked(image.height() - 1) && !inked(image.height() - 2));
+    // Nothing is cut at the right edge either.
+    for (int y = top; y < image.height(); ++y) {
+        for (int x = image.width() - 8; x < image.width(); ++x) QVERIFY(qGray(image.pixel(x, y)) >= 100);
+    }
 }
 
 void TestExport::badRequestsAreExplained() {

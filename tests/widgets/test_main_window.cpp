@@ -6,8 +6,11 @@
 
 #include "direct_panel.h"
 #include "inverse_panel.h"
+#include "panel_util.h"
 #include "robot_model.h"
 #include "robot_view.h"
+
+#include "io/robot_file.h"
 
 #include <QAction>
 #include <QApplication>
@@ -16,11 +19,16 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTest>
+#include <QTranslator>
 
 using namespace rrr;
 using rrr::studio::MainWindow;
@@ -37,6 +45,9 @@ private slots:
     void sessionIsRestored();
     void machinePanelIsDocked();
     void copyImageToClipboard();
+    void errorsWrapAndStayInView();
+    void startupErrorIsShown();
+    void spanishNamesTheUnitsAndTheMachine();
 };
 
 void TestMainWindow::initTestCase() {
@@ -174,6 +185,100 @@ void TestMainWindow::copyImageToClipboard() {
     const QImage image = QApplication::clipboard()->image();
     QVERIFY(!image.isNull());
     QCOMPARE(image.size(), w.view()->size() * w.view()->devicePixelRatio());
+}
+
+void TestMainWindow::errorsWrapAndStayInView() {
+    RobotModel model;
+    MainWindow w(&model, QStringLiteral("en"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const auto scrollOf = [&w](const char* dock) {
+        return qobject_cast<QScrollArea*>(w.findChild<QDockWidget*>(QLatin1String(dock))->widget());
+    };
+    QScrollArea* inverseScroll = scrollOf("inverseDock");
+    QScrollArea* directScroll = scrollOf("directDock");
+    QVERIFY(inverseScroll && directScroll);
+
+    // All three chains fail: a long message, wrapped inside the dock, never a horizontal scroll.
+    w.inversePanel()->xSpin()->setValue(3000.0);
+    QLabel* message = w.inversePanel()->messageLabel();
+    QTRY_VERIFY(message->isVisible());
+    QVERIFY(message->text().contains(QStringLiteral("chain 3")));
+    QCoreApplication::processEvents();
+    QVERIFY(!inverseScroll->horizontalScrollBar()->isVisible());
+    const QRect inViewport(message->mapTo(inverseScroll->viewport(), QPoint(0, 0)), message->size());
+    QVERIFY2(inViewport.right() <= inverseScroll->viewport()->width(),
+             qPrintable(QStringLiteral("%1 > %2").arg(inViewport.right()).arg(inverseScroll->viewport()->width())));
+    QVERIFY(message->height() > 2 * message->fontMetrics().height());  // wrapped, not one cut line
+
+    // No assembly: the message sits right under the inputs, visible without scrolling, and the
+    // previous solution stays shown but greyed.
+    DirectPanel* direct = w.directPanel();
+    const QString before = direct->xLabel()->text();
+    QVERIFY(!direct->showsKeptSolution());
+    QVERIFY(direct->xLabel()->isEnabled());
+    direct->crankSpin(0)->setValue(270.0);
+    QLabel* directMessage = direct->messageLabel();
+    QTRY_VERIFY(directMessage->isVisible());
+    QCoreApplication::processEvents();
+    QVERIFY(direct->showsKeptSolution());
+    QCOMPARE(direct->xLabel()->text(), before);
+    QVERIFY(!direct->xLabel()->isEnabled());
+    QVERIFY(!direct->assemblyList()->isEnabled());
+    QVERIFY(directMessage->text().contains(QStringLiteral("previous solution")));
+    QVERIFY(directMessage->mapTo(direct, QPoint(0, 0)).y() < direct->xLabel()->mapTo(direct, QPoint(0, 0)).y());
+    const int top = directMessage->mapTo(directScroll->viewport(), QPoint(0, 0)).y();
+    QVERIFY2(top >= 0 && top + directMessage->height() <= directScroll->viewport()->height(),
+             qPrintable(QStringLiteral("message at %1..%2, viewport %3")
+                            .arg(top)
+                            .arg(top + directMessage->height())
+                            .arg(directScroll->viewport()->height())));
+    QVERIFY(!directScroll->horizontalScrollBar()->isVisible());
+    // A good entry brings the outputs back.
+    direct->crankSpin(0)->setValue(9.6);
+    QVERIFY(!direct->showsKeptSolution());
+    QVERIFY(direct->xLabel()->isEnabled());
+    QVERIFY(!directMessage->isVisible());
+
+    // The assembly-mode list shows its rows whole at the default size.
+    QListWidget* list = direct->assemblyList();
+    QVERIFY(list->count() >= 2);
+    for (int row = 0; row < list->count(); ++row) {
+        const QRect r = list->visualItemRect(list->item(row));
+        QVERIFY2(r.bottom() <= list->viewport()->height(), qPrintable(QString::number(row)));
+        QVERIFY(list->fontMetrics().horizontalAdvance(list->item(row)->text()) <= list->viewport()->width());
+    }
+}
+
+void TestMainWindow::startupErrorIsShown() {
+    RobotModel model;
+    MainWindow w(&model, QStringLiteral("en"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const QString why = QStringLiteral("cannot use the robot “/tmp/bad.json”: missing field \"base\"");
+    w.showStartupError(why);
+    auto* box = w.findChild<QMessageBox*>(QStringLiteral("startupError"));
+    QVERIFY(box);
+    QTRY_VERIFY(box->isVisible());
+    QVERIFY(box->text().contains(why));
+    QVERIFY(box->text().contains(QStringLiteral("thesis")));
+    QVERIFY(!w.statusBar()->currentMessage().isEmpty());
+    box->accept();
+}
+
+void TestMainWindow::spanishNamesTheUnitsAndTheMachine() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(":/i18n/rrr_studio_es.qm")));
+    QCoreApplication::installTranslator(&spanish);
+    const QString units = panel::unitsName(Robot::thesis());
+    // The drive's class contexts are qualified at run time; the catalogue must match them.
+    const QString machine = QCoreApplication::translate("rrr::drive::SimulatedMachine", "Simulated machine");
+    const QString mm = panel::unitsName(resolveRobot("prototype"));
+    QCoreApplication::removeTranslator(&spanish);
+    QCOMPARE(units, QStringLiteral("unidades del programa"));
+    QCOMPARE(machine, QStringLiteral("Máquina simulada"));
+    QCOMPARE(mm, QStringLiteral("mm"));
+    QCOMPARE(panel::unitsName(Robot::thesis()), QStringLiteral("program units"));
 }
 
 QTEST_MAIN(TestMainWindow)

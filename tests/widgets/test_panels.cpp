@@ -5,6 +5,8 @@
 #include "inverse_panel.h"
 #include "panel_util.h"
 
+#include "io/robot_file.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -46,6 +48,7 @@ private slots:
     void directAssemblyModeSelection();
     void directNoAssemblyKeepsPose();
     void panelsFollowEachOther();
+    void spinBoxesShowTheirRange();
 
 private:
     RobotModel* m_model = nullptr;
@@ -207,6 +210,25 @@ void TestPanels::panelsFollowEachOther() {
         QCOMPARE(m_direct->crankSpin(chain)->value(), std::round(wrap360(radToDeg(c.theta[chain])) * 100) / 100);
     }
     QCOMPARE(m_direct->xLabel()->text(), panel::length(60.0, QString::fromStdString(m_model->robot().units())));
+}
+
+void TestPanels::spinBoxesShowTheirRange() {
+    // Digits beyond the maximum are refused as they are typed (99999999999 gives 9999): the
+    // tooltip tells the range beforehand.
+    QDoubleSpinBox* x = m_inverse->xSpin();
+    typeInto(x, QStringLiteral("99999999999"));
+    QVERIFY(x->value() <= x->maximum());
+    QVERIFY2(x->toolTip().contains(x->locale().toString(x->maximum(), 'f', x->decimals())), qPrintable(x->toolTip()));
+    QVERIFY(x->toolTip().contains(x->locale().toString(x->minimum(), 'f', x->decimals())));
+    QVERIFY(x->toolTip().contains(QStringLiteral("operation point")));
+    QVERIFY(m_inverse->phiSpin()->toolTip().contains(QStringLiteral("720.00")));
+    QVERIFY(m_direct->crankSpin(0)->toolTip().contains(QStringLiteral("720.00")));
+    QVERIFY(m_direct->crankSpin(0)->toolTip().contains(QStringLiteral("motor M1")));
+    // Another robot, another range.
+    const double before = x->maximum();
+    QVERIFY(m_model->setRobot(resolveRobot("prototype")));
+    QVERIFY(x->maximum() != before);
+    QVERIFY(x->toolTip().contains(x->locale().toString(x->maximum(), 'f', x->decimals())));
 }
 
 QTEST_MAIN(TestPanels)

@@ -8,6 +8,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <optional>
 #include <random>
 
 using namespace rrr;
@@ -25,6 +26,7 @@ private slots:
     void setPoseMatchesInverseSolver();
     void unreachablePoseIsRefusedAndKept();
     void invalidPoseIsRefused();
+    void everyFailingChainIsNamed();
     void workingModeSwitch();
     void setCranksListsAssemblyModes();
     void selectAssemblyMode();
@@ -84,6 +86,38 @@ void TestRobotModel::unreachablePoseIsRefusedAndKept() {
     // The next success clears the refusal.
     QVERIFY(model.setPose(Pose{0.0, 1000.0, degToRad(150.0)}));
     QVERIFY(!model.issue());
+}
+
+void TestRobotModel::everyFailingChainIsNamed() {
+    RobotModel model;
+    // Far to the right: no chain reaches.
+    const Pose far{9999.0, 1000.0, degToRad(150.0)};
+    QVERIFY(!model.setPose(far));
+    const IkModeResult r = solveInverse(model.robot(), far, model.workingMode());
+    QCOMPARE(static_cast<int>(r.unreachable.size()), 3);
+    QVERIFY(model.issue());
+    for (int i = 0; i < 3; ++i) {
+        QVERIFY2(model.issue()->fails(i), qPrintable(QString::number(i)));
+        QVERIFY(model.issue()->text.contains(QStringLiteral("chain %1").arg(i + 1)));
+    }
+    // Where only some chains fail, exactly those the solver names are marked.
+    std::optional<Pose> partial;
+    for (double x = -3000.0; x <= 3000.0 && !partial; x += 250.0) {
+        for (double y = -1500.0; y <= 3500.0 && !partial; y += 250.0) {
+            const Pose p{x, y, degToRad(150.0)};
+            const auto n = solveInverse(model.robot(), p, model.workingMode()).unreachable.size();
+            if (n == 1 || n == 2) partial = p;
+        }
+    }
+    QVERIFY(partial);
+    QVERIFY(!model.setPose(*partial));
+    std::array<bool, 3> expected{};
+    for (const ChainFailure& f : solveInverse(model.robot(), *partial, model.workingMode()).unreachable)
+        expected[f.chain] = true;
+    for (int i = 0; i < 3; ++i) QCOMPARE(model.issue()->fails(i), expected[i]);
+    // A refusal without a chain to blame marks none.
+    QVERIFY(!model.setCranks(Cranks{{degToRad(270.0), degToRad(115.37), degToRad(235.77)}}));
+    for (int i = 0; i < 3; ++i) QVERIFY(!model.issue()->fails(i));
 }
 
 void TestRobotModel::invalidPoseIsRefused() {

@@ -43,11 +43,36 @@ private slots:
     void dragEmptySpacePans();
     void pinchZooms();
     void fitShowsTheWholeRobot();
+    void everyFailingChainIsDrawnRed();
 
 private:
     RobotModel* m_model = nullptr;
     RobotView* m_view = nullptr;
 };
+
+void TestRobotView::everyFailingChainIsDrawnRed() {
+    // Drawn without the inline message, which may cover a crank.
+    m_view->scene().options().message = false;
+    const auto crankColours = [this] {
+        const QImage shot = m_view->grab().toImage();
+        const Configuration& c = m_model->configuration();
+        std::array<QColor, 3> colours;
+        for (int i = 0; i < 3; ++i) {
+            // A point on the crank, clear of the joint circles at both ends.
+            const Vec2 a = m_model->robot().base(i);
+            const Vec2 tip = m_model->robot().crankTip(i, c.angles.crank[i]);
+            colours[i] = shot.pixelColor(screen(*m_view, a + 0.5 * (tip - a)) * shot.devicePixelRatio());
+        }
+        return colours;
+    };
+    const auto red = [](const QColor& c) { return c.red() > 180 && c.green() < 90 && c.blue() < 90; };
+    for (const QColor& c : crankColours()) QVERIFY2(!red(c), qPrintable(c.name()));
+    // All three chains fail far to the right, and all three are marked.
+    QVERIFY(!m_model->setPose(Pose{9999.0, 1000.0, degToRad(150.0)}));
+    QCoreApplication::processEvents();
+    const auto failing = crankColours();
+    for (int i = 0; i < 3; ++i) QVERIFY2(red(failing[i]), qPrintable(QStringLiteral("chain %1: %2").arg(i + 1).arg(failing[i].name())));
+}
 
 void TestRobotView::init() {
     m_model = new RobotModel;
