@@ -260,18 +260,19 @@ QWidget* JogPanel::buildActions() {
     m_configure = new QPushButton(tr("Configure"), box);
     m_configure->setToolTip(tr("Configure the controller: write $100..$132 from the motor settings"));
     m_motors = new QPushButton(tr("Motor settings…"), box);
-    grid->addWidget(m_goTo, 0, 0);
-    grid->addWidget(m_follow, 0, 1);
-    grid->addWidget(m_zeroModel, 1, 0);
-    grid->addWidget(m_zeroHome, 1, 1);
-    grid->addWidget(m_hold, 2, 0);
-    grid->addWidget(m_resume, 2, 1);
-    grid->addWidget(m_reset, 3, 0);
-    grid->addWidget(m_unlock, 3, 1);
-    grid->addWidget(m_home, 4, 0);
-    grid->addWidget(m_configure, 4, 1);
-    grid->addWidget(m_motors, 5, 0, 1, 2);
-    for (QPushButton* b : {m_goTo, m_zeroModel, m_zeroHome, m_hold, m_resume, m_reset, m_unlock, m_home, m_configure})
+    // The longest labels get a row of their own.
+    grid->addWidget(m_goTo, 0, 0, 1, 2);
+    grid->addWidget(m_follow, 1, 0, 1, 2);
+    grid->addWidget(m_zeroModel, 2, 0);
+    grid->addWidget(m_zeroHome, 2, 1);
+    grid->addWidget(m_hold, 3, 0);
+    grid->addWidget(m_resume, 3, 1);
+    grid->addWidget(m_reset, 4, 0);
+    grid->addWidget(m_unlock, 4, 1);
+    grid->addWidget(m_home, 5, 0);
+    grid->addWidget(m_configure, 5, 1);
+    grid->addWidget(m_motors, 6, 0, 1, 2);
+    for (QPushButton* b : {m_zeroModel, m_zeroHome, m_hold, m_resume, m_reset, m_unlock, m_home, m_configure})
         b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);  // share the width; tooltips explain
     connect(m_goTo, &QPushButton::clicked, this, &JogPanel::goToModelPose);
     connect(m_follow, &QCheckBox::toggled, this, [this](bool on) {

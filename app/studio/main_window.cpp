@@ -227,8 +227,10 @@ bool MainWindow::openRobot(const QString& nameOrPath) {
 void MainWindow::setRobotSource(const QString& nameOrPath) { m_robotSource = nameOrPath; }
 
 void MainWindow::showStartupError(const QString& text) {
+    // The reason may come as a clause ("cannot use …"); as a message it starts a sentence.
+    const QString sentence = text.left(1).toUpper() + text.mid(1);
     const QString shown = tr("%1\n\nThe robot “%2” is shown instead.")
-                              .arg(text, QString::fromStdString(m_model->robot().name()));
+                              .arg(sentence, QString::fromStdString(m_model->robot().name()));
     auto* box = new QMessageBox(QMessageBox::Warning, tr("Open robot"), shown, QMessageBox::Ok, this);
     box->setObjectName(QStringLiteral("startupError"));
     box->setAttribute(Qt::WA_DeleteOnClose);

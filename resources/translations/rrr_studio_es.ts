@@ -1559,7 +1559,7 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
 The robot “%2” is shown instead.</source>
         <translation>%1
 
-En su lugar se muestra el robot “%2”.</translation>
+En su lugar se muestra el robot «%2».</translation>
     </message>
     <message>
         <source>The robot asked for could not be opened; see the message.</source>

@@ -260,7 +260,8 @@ void TestMainWindow::startupErrorIsShown() {
     auto* box = w.findChild<QMessageBox*>(QStringLiteral("startupError"));
     QVERIFY(box);
     QTRY_VERIFY(box->isVisible());
-    QVERIFY(box->text().contains(why));
+    QVERIFY(box->text().contains(why.mid(1)));
+    QVERIFY(box->text().startsWith(QStringLiteral("Cannot use")));
     QVERIFY(box->text().contains(QStringLiteral("thesis")));
     QVERIFY(!w.statusBar()->currentMessage().isEmpty());
     box->accept();
