@@ -109,13 +109,18 @@ int candidatesW(const Eliminated& el, double c, double s, Vec2 out[3]) {
 }  // namespace
 
 FkSolution completeForward(const Robot& robot, const Pose& pose, const Cranks& cranks) {
+    return detail::completeForward(robot, pose, detail::crankFrame(robot, cranks));
+}
+
+FkSolution detail::completeForward(const Robot& robot, const Pose& pose, const CrankFrame& frame) {
+    const Cranks& cranks = frame.cranks;
     FkSolution sol;
     sol.pose = pose;
     double s, c;
     fastSinCos(pose.phi, s, c);
     std::array<Vec2, 3> crankVecs, linkVecs, arms;
     for (int i = 0; i < 3; ++i) {
-        crankVecs[i] = robot.crank(i) * unit(cranks.theta[i]);
+        crankVecs[i] = frame.vecs[i];
         arms[i] = rotate(robot.platform(i), c, s);
         linkVecs[i] = Vec2(pose.x, pose.y) + arms[i] - robot.base(i) - crankVecs[i];
         sol.angles.crank[i] = cranks.theta[i];
@@ -133,8 +138,9 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
     if (!finite(cranks)) return result;  // InvalidInput
 
     const double L = robot.size(), invL = 1.0 / L;
+    const detail::CrankFrame frame = detail::crankFrame(robot, cranks);
     Vec2 tips[3];
-    for (int i = 0; i < 3; ++i) tips[i] = robot.crankTip(i, cranks.theta[i]) * invL;
+    for (int i = 0; i < 3; ++i) tips[i] = frame.tips[i] * invL;
     Eliminated el;
     el.l0sq = std::pow(robot.link(0) * invL, 2);
     for (int j = 1; j < 3; ++j) {
@@ -199,8 +205,8 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
             const Vec2 b0 = (tips[0] + ws[q]) * L;
             const Vec2 P = b0 - rotate(robot.platform(0), c, s);
             Pose pose{P.x(), P.y(), phi};
-            detail::newtonPolish(robot, cranks, pose, 50);
-            FkSolution sol = completeForward(robot, pose, cranks);
+            detail::newtonPolish(robot, frame, pose, 50);
+            FkSolution sol = detail::completeForward(robot, pose, frame);
             if (!(sol.residual <= tol)) continue;  // not an assembly: a spurious root
             sol.pose.phi = wrapTwoPi(sol.pose.phi);
             bool duplicate = false;

@@ -8,11 +8,20 @@
 
 namespace rrr::detail {
 
-NewtonOutcome newtonPolish(const Robot& robot, const Cranks& cranks, Pose& pose, int maxIterations,
+CrankFrame crankFrame(const Robot& robot, const Cranks& cranks) {
+    CrankFrame f;
+    f.cranks = cranks;
+    for (int i = 0; i < 3; ++i) {
+        f.vecs[i] = robot.crank(i) * unit(cranks.theta[i]);
+        f.tips[i] = robot.base(i) + f.vecs[i];
+    }
+    return f;
+}
+
+NewtonOutcome newtonPolish(const Robot& robot, const CrankFrame& frame, Pose& pose, int maxIterations,
                            double maxStep) {
     NewtonOutcome out;
-    Vec2 tips[3];
-    for (int i = 0; i < 3; ++i) tips[i] = robot.crankTip(i, cranks.theta[i]);
+    const std::array<Vec2, 3>& tips = frame.tips;
     const double L = robot.size();
     // About ten rounding units of the robot size: as close as doubles get.
     const double tol = 2e-15 * L;

@@ -1,10 +1,20 @@
 #pragma once
 //! Newton's method on the three closure equations |B_i − C_i|² = link_i² in (x, y, φ)
-//! for fixed cranks; shared by the direct and the tracking solvers.
+//! for fixed cranks, and the pieces of a direct solve shared by the direct and the tracking
+//! solvers.
 
+#include "forward.h"
 #include "robot.h"
 
 namespace rrr::detail {
+
+//! Fixed cranks with their vectors c_i and tips C_i, computed once per direct solve.
+struct CrankFrame {
+    Cranks cranks;
+    std::array<Vec2, 3> vecs;  //!< c_i = C_i − A_i
+    std::array<Vec2, 3> tips;  //!< C_i
+};
+CrankFrame crankFrame(const Robot& robot, const Cranks& cranks);
 
 struct NewtonOutcome {
     bool converged = false;
@@ -17,7 +27,10 @@ struct NewtonOutcome {
 
 //! Iterates from `pose` (updated in place). `maxStep` limits the step (relative to the robot
 //! size for x, y; radians for φ) so that a far start cannot jump to another branch.
-NewtonOutcome newtonPolish(const Robot& robot, const Cranks& cranks, Pose& pose, int maxIterations,
+NewtonOutcome newtonPolish(const Robot& robot, const CrankFrame& frame, Pose& pose, int maxIterations,
                            double maxStep = 1e300);
+
+//! completeForward (forward.h) for a crank frame already computed.
+FkSolution completeForward(const Robot& robot, const Pose& pose, const CrankFrame& frame);
 
 }  // namespace rrr::detail

@@ -8,13 +8,13 @@ namespace rrr {
 
 namespace {
 
-// One continuation step: Newton from `pose` to the assembly for `cranks`, refused when the
+// One continuation step: Newton from `pose` to the assembly for the frame's cranks, refused when the
 // result is on the other side of a type-II singularity (det A changed sign).
-bool step(const Robot& robot, double detSign, const Cranks& cranks, Pose& pose, int& iterations) {
+bool step(const Robot& robot, double detSign, const detail::CrankFrame& frame, Pose& pose, int& iterations) {
     Pose trial = pose;
     // A step limit of 0.1 (robot sizes / radians) keeps Newton inside the basin of the
     // branch it starts on; a small crank step never needs more.
-    const detail::NewtonOutcome o = detail::newtonPolish(robot, cranks, trial, 12, 0.1);
+    const detail::NewtonOutcome o = detail::newtonPolish(robot, frame, trial, 12, 0.1);
     iterations += o.iterations;
     if (!o.converged || o.jacobianDet * detSign <= 0.0) return false;
     pose = trial;
@@ -37,8 +37,9 @@ TrackResult trackForward(const Robot& robot, const Configuration& previous, cons
     const double detSign = jacobians(robot, previous).A.determinant() >= 0.0 ? 1.0 : -1.0;
     const Cranks from{previous.angles.crank};
 
+    const detail::CrankFrame target = detail::crankFrame(robot, cranks);
     Pose pose = p;
-    bool ok = step(robot, detSign, cranks, pose, result.iterations);
+    bool ok = step(robot, detSign, target, pose, result.iterations);
     if (!ok) {
         // A large crank change: follow the straight path in crank space in smaller pieces,
         // so the branch is tracked continuously rather than guessed.
@@ -50,19 +51,19 @@ TrackResult trackForward(const Robot& robot, const Configuration& previous, cons
             const double t = double(k) / kPieces;
             for (int i = 0; i < 3; ++i)
                 mid.theta[i] = from.theta[i] + t * wrapPi(cranks.theta[i] - from.theta[i]);
-            ok = step(robot, detSign, mid, pose, result.iterations);
+            ok = step(robot, detSign, detail::crankFrame(robot, mid), pose, result.iterations);
         }
-        if (ok) ok = step(robot, detSign, cranks, pose, result.iterations);
+        if (ok) ok = step(robot, detSign, target, pose, result.iterations);
     }
     if (!ok) {
         // Tell apart "no assembly near here" from "the branch ends in a type-II singularity".
         Pose free = p;
-        const detail::NewtonOutcome o = detail::newtonPolish(robot, cranks, free, 20, 0.1);
+        const detail::NewtonOutcome o = detail::newtonPolish(robot, target, free, 20, 0.1);
         result.status = Status::Unreachable;
         result.reason = o.converged ? TrackResult::Reason::BranchChange : TrackResult::Reason::NoConvergence;
         return result;
     }
-    result.solution = completeForward(robot, pose, cranks);
+    result.solution = detail::completeForward(robot, pose, target);
     if (!(result.solution.residual <= 1e-9 * robot.size())) {
         result.status = Status::Unreachable;
         result.reason = TrackResult::Reason::NoConvergence;
