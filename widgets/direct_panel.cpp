@@ -29,21 +29,13 @@ DirectPanel::DirectPanel(RobotModel* model, QWidget* parent) : QWidget(parent), 
     }
     layout->addWidget(input);
 
-    auto* buttons = new QHBoxLayout;
-    m_apply = new QPushButton(tr("Apply"), this);
-    m_apply->setObjectName(QStringLiteral("apply"));
-    m_home = new QPushButton(tr("Home"), this);
-    m_home->setObjectName(QStringLiteral("home"));
-    m_home->setToolTip(tr("The thesis's start cranks: 9°, 115°, 235°"));
-    m_live = new QCheckBox(tr("Live"), this);
-    m_live->setObjectName(QStringLiteral("live"));
-    m_live->setToolTip(tr("Solve as soon as a value changes"));
-    m_live->setChecked(true);
-    buttons->addWidget(m_apply);
-    buttons->addWidget(m_home);
-    buttons->addStretch();
-    buttons->addWidget(m_live);
-    layout->addLayout(buttons);
+    const panel::ActionRow row = panel::addActionRow(
+        this, layout,
+        {tr("Apply"), tr("Home"), tr("The thesis's start cranks: 9°, 115°, 235°"), tr("Live"),
+         tr("Solve as soon as a value changes")});
+    m_apply = row.apply;
+    m_home = row.home;
+    m_live = row.live;
     // Right under the inputs that caused it, not below the (possibly scrolled-away) list.
     m_message = panel::messageLabel(this, QStringLiteral("message"));
     layout->addWidget(m_message);

@@ -35,22 +35,14 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
     form->addRow(tr("Working mode"), m_mode);
     layout->addWidget(input);
 
-    auto* buttons = new QHBoxLayout;
-    m_apply = new QPushButton(tr("Apply"), this);
-    m_apply->setObjectName(QStringLiteral("apply"));
+    const panel::ActionRow row = panel::addActionRow(
+        this, layout,
+        {tr("Apply"), tr("Home"), tr("The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)"),
+         tr("Live"), tr("Solve as soon as a value changes")});
+    m_apply = row.apply;
     m_apply->setDefault(true);
-    m_home = new QPushButton(tr("Home"), this);
-    m_home->setObjectName(QStringLiteral("home"));
-    m_home->setToolTip(tr("The thesis's start pose: X = 0, Y = 1000, θ = 150° (scaled to the robot)"));
-    m_live = new QCheckBox(tr("Live"), this);
-    m_live->setObjectName(QStringLiteral("live"));
-    m_live->setToolTip(tr("Solve as soon as a value changes"));
-    m_live->setChecked(true);
-    buttons->addWidget(m_apply);
-    buttons->addWidget(m_home);
-    buttons->addStretch();
-    buttons->addWidget(m_live);
-    layout->addLayout(buttons);
+    m_home = row.home;
+    m_live = row.live;
     m_message = panel::messageLabel(this, QStringLiteral("message"));
     layout->addWidget(m_message);
 

@@ -80,4 +80,24 @@ void showMessage(QLabel* label, const QString& text) {
     label->setVisible(!text.isEmpty());
 }
 
+ActionRow addActionRow(QWidget* parent, QBoxLayout* layout, const ActionTexts& texts) {
+    ActionRow row;
+    auto* buttons = new QHBoxLayout;
+    row.apply = new QPushButton(texts.apply, parent);
+    row.apply->setObjectName(QStringLiteral("apply"));
+    row.home = new QPushButton(texts.home, parent);
+    row.home->setObjectName(QStringLiteral("home"));
+    row.home->setToolTip(texts.homeTip);
+    row.live = new QCheckBox(texts.live, parent);
+    row.live->setObjectName(QStringLiteral("live"));
+    row.live->setToolTip(texts.liveTip);
+    row.live->setChecked(true);
+    buttons->addWidget(row.apply);
+    buttons->addWidget(row.home);
+    buttons->addStretch();
+    buttons->addWidget(row.live);
+    layout->addLayout(buttons);
+    return row;
+}
+
 }  // namespace rrr::panel

@@ -4,7 +4,10 @@
 #include "kinematics/robot.h"
 #include "kinematics/types.h"
 
+#include <QBoxLayout>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QPushButton>
 #include <QLabel>
 #include <QString>
 
@@ -37,5 +40,18 @@ QLabel* valueLabel(QWidget* parent, const QString& objectName);
 QLabel* messageLabel(QWidget* parent, const QString& objectName);
 //! Shows `text` in a message label, hiding it when empty.
 void showMessage(QLabel* label, const QString& text);
+
+//! The texts of a panel's action row, translated by the panel.
+struct ActionTexts {
+    QString apply, home, homeTip, live, liveTip;
+};
+//! The widgets of a panel's action row.
+struct ActionRow {
+    QPushButton* apply;
+    QPushButton* home;
+    QCheckBox* live;  //!< checked: solve as values change
+};
+//! Adds the Apply / Home … Live row of the inverse and direct panels to `layout`.
+ActionRow addActionRow(QWidget* parent, QBoxLayout* layout, const ActionTexts& texts);
 
 }  // namespace rrr::panel

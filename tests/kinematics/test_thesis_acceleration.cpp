@@ -30,10 +30,6 @@ constexpr double kAgree = 1e-12;  // thesis vs compact: two exact formulations
 constexpr double kFd = 1e-8;     // vs central differences of the thesis velocity model
 
 
-struct Built {
-    Robot robot;
-    Configuration config;
-};
 
 
 // Fourth-order second difference (−f(2h) + 16 f(h) − 30 f(0) + 16 f(−h) − f(−2h)) / 12h².
@@ -173,20 +169,6 @@ TEST(ThesisAcceleration, AtRestOnlyTheCommandedAccelerationActs) {
         const auto v = rrr::thesisInverseVelocity(s.robot, s.config, acc);
         EXPECT_LT(rateError(a.accels, v.rates), kAgree);
     }
-}
-
-// Robot placed around a chosen configuration (see test_thesis_velocity.cpp).
-Built buildAround(const rrr::Pose& pose, const std::array<double, 3>& crankAngles,
-                  const std::array<double, 3>& linkAngles) {
-    const std::array<Vec2, 3> platform{Vec2(-400, 0), Vec2(292.8, -400), Vec2(292.8, 400)};
-    std::array<Vec2, 3> base;
-    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-    for (int i = 0; i < 3; ++i) {
-        const Vec2 b = Vec2(pose.x, pose.y) + rrr::rotate(platform[i], c, s);
-        base[i] = b - 800.0 * rrr::unit(linkAngles[i]) - 700.0 * rrr::unit(crankAngles[i]);
-    }
-    Robot robot("built", "units", base, {700, 700, 700}, {800, 800, 800}, platform);
-    return {robot, Configuration{pose, rrr::ChainAngles{crankAngles, linkAngles}}};
 }
 
 TEST(ThesisAcceleration, SingularConfigurationsAreUnreachable) {

@@ -111,26 +111,6 @@ TEST(ThesisVelocity, InverseThenDirectReturnsTheTwist) {
     }
 }
 
-// A robot built around a chosen closed configuration: the bases are placed where the
-// chosen crank and link angles put them, so any angles (singular ones included) close.
-struct Built {
-    Robot robot;
-    Configuration config;
-};
-
-Built buildAround(const rrr::Pose& pose, const std::array<double, 3>& crankAngles,
-                  const std::array<double, 3>& linkAngles) {
-    const std::array<Vec2, 3> platform{Vec2(-400, 0), Vec2(292.8, -400), Vec2(292.8, 400)};
-    std::array<Vec2, 3> base;
-    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-    for (int i = 0; i < 3; ++i) {
-        const Vec2 b = Vec2(pose.x, pose.y) + rrr::rotate(platform[i], c, s);
-        base[i] = b - 800.0 * rrr::unit(linkAngles[i]) - 700.0 * rrr::unit(crankAngles[i]);
-    }
-    Robot robot("built", "units", base, {700, 700, 700}, {800, 800, 800}, platform);
-    return {robot, Configuration{pose, rrr::ChainAngles{crankAngles, linkAngles}}};
-}
-
 TEST(ThesisVelocity, StretchedChainMakesInverseUnreachable) {
     // Chain 1 with crank and link aligned: type-I singular, the 12×12 system loses rank.
     const Built b = buildAround({0, 1000, 0.3}, {0.4, 2.0, 4.0}, {0.4, 3.0, 5.2});
