@@ -18,7 +18,9 @@ qt_standard_project_setup()
 
 # Warnings as errors on our own targets only.
 function(rrr_target_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  # -Wno-psabi: the solvers pass 32-byte vectors between their own inline functions; the note
+  # is about calls across libraries built with and without AVX, which never happens here.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wno-psabi)
 endfunction()
 
 add_subdirectory(core/kinematics)

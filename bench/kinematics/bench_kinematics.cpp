@@ -122,20 +122,32 @@ struct Accuracy {
 
 double angleErrDeg(double aDeg, double bRad) { return std::abs(rrr::radToDeg(rrr::wrapPi(rrr::degToRad(aDeg) - bRad))); }
 
-void BM_IK_OneMode(benchmark::State& state) {
+// One working mode per call, with the build solveInverse picks on this CPU (AVX2 where it has
+// it) or with the scalar build every CPU runs.
+void ikOneMode(benchmark::State& state, rrr::detail::InverseKernel kernel) {
     const Robot& robot = thesisRobot();
     const auto& set = poses();
     std::size_t i = 0;
     for (auto _ : state) {
-        auto r = rrr::solveInverse(robot, set[i], kHomeMode);
+        auto r = rrr::detail::solveInverse(kernel, robot, set[i], kHomeMode);
         benchmark::DoNotOptimize(r);
         i = (i + 1) % set.size();
     }
     double worst = 0.0;
-    for (const auto& p : set) worst = std::max(worst, rrr::solveInverse(robot, p, kHomeMode).solution.residual);
+    for (const auto& p : set)
+        worst = std::max(worst, rrr::detail::solveInverse(kernel, robot, p, kHomeMode).solution.residual);
     state.counters["err_units"] = worst;
 }
+
+void BM_IK_OneMode(benchmark::State& state) {
+    const bool avx2 = rrr::detail::kernelAvailable(rrr::detail::InverseKernel::Avx2);
+    state.SetLabel(avx2 ? "AVX2 build" : "scalar build");
+    ikOneMode(state, avx2 ? rrr::detail::InverseKernel::Avx2 : rrr::detail::InverseKernel::Scalar);
+}
 BENCHMARK(BM_IK_OneMode);
+
+void BM_IK_OneMode_Scalar(benchmark::State& state) { ikOneMode(state, rrr::detail::InverseKernel::Scalar); }
+BENCHMARK(BM_IK_OneMode_Scalar);
 
 void BM_IK_AllModes(benchmark::State& state) {
     const Robot& robot = thesisRobot();

@@ -2,6 +2,8 @@
 //! Inlined atan2 and sincos for the position solvers, which otherwise spend most of their time
 //! in the library calls. Both are accurate to a few units in the last place of π.
 
+#include "simd.h"
+
 #include <cmath>
 
 namespace rrr {
@@ -49,25 +51,25 @@ inline void fastSinCos(double x, double& sinOut, double& cosOut) {
     }
 }
 
-//! atan2(y, x). The octant is reduced to |z| ≤ tan(π/8) and atan(z) = z·P(z²), P of degree
-//! 11 from a Chebyshev fit of atan(√w)/√w on [0, tan²(π/8)] (fit error 1.3e-18).
-
-inline double fastAtan2(double y, double x) {
+//! atan2(y, x) for a double or, lane by lane, a simd::D4 (the same expressions either way).
+//! The octant is reduced to |z| ≤ tan(π/8) and atan(z) = z·P(z²), P of degree 11 from a
+//! Chebyshev fit of atan(√w)/√w on [0, tan²(π/8)] (fit error 1.3e-18). atan2(±0, ±0) is 0.
+template <typename T>
+RRR_SIMD_INLINE T fastAtan2T(T y, T x) {
+    using simd::abs;
+    using simd::select;
     constexpr double kPiOver4 = 0.78539816339744830962;
     constexpr double kPiOver2 = 1.57079632679489661923;
     constexpr double kPi = 3.14159265358979323846;
     constexpr double kTanPiOver8 = 0.41421356237309504880;
-    const double ax = std::abs(x), ay = std::abs(y);
-    const bool swap = ay > ax;
-    const double num = swap ? ax : ay, den = swap ? ay : ax;
-    if (den == 0.0) return 0.0;
+    const T ax = abs(x), ay = abs(y);
+    const auto swap = ay > ax;
+    const T num = select(swap, ax, ay), den = select(swap, ay, ax);
     // atan(n/d) = π/4 + atan((n − d)/(n + d)) above tan(π/8): one division either way.
-    const bool upper = num > kTanPiOver8 * den;
-    const double a = upper ? (num - den) / (num + den) : num / den;
-    const double base = upper ? kPiOver4 : 0.0;
-    const double w = a * a;
-    double p = -0.017805397205419446;
-    p = p * w + 0.03796525745386593;
+    const auto upper = num > kTanPiOver8 * den;
+    const T a = select(upper, num - den, num) / select(upper, num + den, den);
+    const T w = a * a;
+    T p = w * -0.017805397205419446 + 0.03796525745386593;
     p = p * w - 0.05035102456601552;
     p = p * w + 0.05846878297330872;
     p = p * w - 0.06662951813629191;
@@ -78,10 +80,14 @@ inline double fastAtan2(double y, double x) {
     p = p * w + 0.19999999999940893;
     p = p * w - 0.3333333333333312;
     p = p * w + 1.0;
-    double r = base + a * p;
-    if (swap) r = kPiOver2 - r;
-    if (x < 0.0) r = kPi - r;
-    return y < 0.0 ? -r : r;
+    const T t = a * p;
+    T r = select(upper, kPiOver4 + t, t);
+    r = select(swap, kPiOver2 - r, r);
+    r = select(x < 0.0, kPi - r, r);
+    r = select(y < 0.0, -r, r);
+    return select(den == 0.0, T{}, r);
 }
+
+inline double fastAtan2(double y, double x) { return fastAtan2T(y, x); }
 
 }  // namespace rrr

@@ -8,107 +8,213 @@ namespace rrr {
 
 namespace {
 
-//! One chain's geometry at a pose, shared by its two elbow solutions.
-struct ChainSetup {
-    Vec2 joint;    // B_i
-    Vec2 arm;      // R(φ)·b_i
-    Vec2 dirUnit;  // (B_i − A_i)/|B_i − A_i|
-    double cosG;   // cosine and sine of the angle between A_i→B_i and the crank
-    double sinG;
+using simd::D4;
+
+// Chain i in the triangle A_i, C_i (crank tip), B_i with e = B_i − A_i, D² = |e|²,
+// r = crank, l = link. With k = (D² + r² − l²)/2 = r·D·cos γ and h = √(r²D² − k²) = r·D·sin γ
+// (γ the angle at A_i between e and the crank), the crank vector is c = (k·e ∓ h·e⊥)/D² and
+// the link vector is L = e − c = ((D² − k)·e ± h·e⊥)/D². Angles are scale-free, so both come
+// from the numerators without a square root of D or a normalisation; c × L = ±h exactly.
+//
+// The code below is written over T: a double holds one chain, a D4 the three (simd.h). A
+// "group" is one T's worth of chains: three groups of one, or one group of three.
+
+template <typename T>
+constexpr int kGroups = 3 / simd::kLanes<T>;
+
+//! The chains' geometry at a pose, shared by the two elbow solutions of each.
+template <typename T>
+struct Chains {
+    T armX, armY;  // R(φ)·b_i
+    T eX, eY;      // B_i − A_i
+    T dX, dY;      // the direction the crank is measured from (e, or +x when B_i is on A_i)
+    T scale;       // D² (1 in the degenerate case): c = (k·d ∓ h·d⊥)/scale, L = e − c
+    T k, h;
 };
 
-struct ChainSolution {
-    double crank, link;  // [rad]
-    double residual;
-    double aRow[3];      // this chain's row of A: [L_x, L_y, e × L]
-    double b;            // this chain's entry of B: c × L
+//! One elbow solution per chain.
+template <typename T>
+struct ChainSolutions {
+    T crank, link;  // [rad]
+    T residual;     // | |L| − l |
+    T aX, aY, aM;   // the chain's row of A times D²: [L_x, L_y, e × L]·D²
+    T b;            // the chain's entry of B: c × L
 };
-
-// Returns false and fills `failure` when the joint is out of the chain's annulus.
-bool setupChain(const Robot& robot, int i, const Vec2& P, double c, double s, ChainSetup& out,
-                ChainFailure& failure) {
-    out.arm = rotate(robot.platform(i), c, s);
-    out.joint = P + out.arm;
-    const Vec2 d = out.joint - robot.base(i);
-    const double dist = d.norm();
-    const double excess = robot.reachExcess(i, dist);
-    if (excess != 0.0) {
-        failure.chain = i;
-        failure.excess = excess;
-        return false;
-    }
-    const double r = robot.crank(i), l = robot.link(i);
-    if (dist <= 1e-12 * robot.size()) {
-        // B_i on the ground joint (only possible when crank = link): any crank angle closes
-        // the chain; take the world x axis.
-        out.dirUnit = Vec2(1.0, 0.0);
-        out.cosG = 1.0;
-        out.sinG = 0.0;
-        return true;
-    }
-    out.dirUnit = d / dist;
-    const double cg = (r * r + dist * dist - l * l) / (2.0 * r * dist);
-    out.cosG = std::clamp(cg, -1.0, 1.0);  // absorbs the rounding slack reachExcess accepts
-    out.sinG = std::sqrt(1.0 - out.cosG * out.cosG);
-    return true;
-}
-
-// sign +1: crank turned clockwise from A→B by the angle G, so that crank × link > 0.
-ChainSolution solveChain(const Robot& robot, int i, const ChainSetup& cs, int sign) {
-    ChainSolution out;
-    const Vec2 u = rotate(cs.dirUnit, cs.cosG, -sign * cs.sinG);
-    const Vec2 crankVec = robot.crank(i) * u;
-    const Vec2 linkVec = cs.joint - (robot.base(i) + crankVec);
-    out.crank = fastAtan2(u.y(), u.x());
-    out.link = fastAtan2(linkVec.y(), linkVec.x());
-    // | |L| − l | without a square root: (|L|² − l²)/(|L| + l) with |L| ≈ l.
-    out.residual = std::abs(linkVec.squaredNorm() - robot.link(i) * robot.link(i)) / (2.0 * robot.link(i));
-    out.aRow[0] = linkVec.x();
-    out.aRow[1] = linkVec.y();
-    out.aRow[2] = cross(cs.arm, linkVec);
-    out.b = cross(crankVec, linkVec);
-    return out;
-}
 
 bool finite(const Pose& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.phi);
 }
 
-IkSolution assemble(const Robot& robot, const WorkingMode& mode, const ChainSolution* chains[3]) {
+// Sets up the group whose first chain is `first`; false (with the failures added) when one of
+// its chains cannot reach.
+template <typename T>
+RRR_SIMD_INLINE bool setupGroup(const Robot& robot, const Pose& pose, double c, double s, int first,
+                                Chains<T>& ch, SmallVec<ChainFailure, 3>& failures) {
+    using simd::chains;
+    const T bx = chains<T>(robot.platform(0).x(), robot.platform(1).x(), robot.platform(2).x(), first);
+    const T by = chains<T>(robot.platform(0).y(), robot.platform(1).y(), robot.platform(2).y(), first);
+    const T ax = chains<T>(robot.base(0).x(), robot.base(1).x(), robot.base(2).x(), first);
+    const T ay = chains<T>(robot.base(0).y(), robot.base(1).y(), robot.base(2).y(), first);
+    const T r = chains<T>(robot.crank(0), robot.crank(1), robot.crank(2), first);
+    const T l = chains<T>(robot.link(0), robot.link(1), robot.link(2), first);
+    ch.armX = c * bx - s * by;
+    ch.armY = s * bx + c * by;
+    ch.eX = pose.x + ch.armX - ax;
+    ch.eY = pose.y + ch.armY - ay;
+    const T d2 = ch.eX * ch.eX + ch.eY * ch.eY;
+    ch.dX = ch.eX;
+    ch.dY = ch.eY;
+    ch.scale = d2;
+    ch.k = 0.5 * (d2 + (r - l) * (r + l));
+    const T disc = r * r * d2 - ch.k * ch.k;
+    const auto inside = (disc > 0.0) & (d2 > 0.0);
+    ch.h = simd::sqrt(simd::select(inside, disc, T{}));
+    if (simd::allChains(inside)) return true;
+    bool reachable = true;
+    for (int k = 0; k < simd::kLanes<T>; ++k) {
+        if (simd::isSet(inside, k)) continue;
+        const int i = first + k;
+        // On or outside a limit of the annulus (or rounding says so): decide with the distance.
+        const double dist = std::sqrt(simd::lane(d2, k));
+        const double excess = robot.reachExcess(i, dist);
+        if (excess != 0.0) {
+            failures.push_back({i, excess});
+            reachable = false;
+            continue;
+        }
+        // A stretched or folded chain within the rounding slack: h = 0.
+        if (dist <= 1e-12 * robot.size()) {
+            // B_i on the ground joint (only possible when crank = link): any crank angle
+            // closes the chain; take the world x axis.
+            simd::lane(ch.dX, k) = 1.0;
+            simd::lane(ch.dY, k) = 0.0;
+            simd::lane(ch.scale, k) = 1.0;
+            simd::lane(ch.k, k) = robot.crank(i);
+        }
+    }
+    return reachable;
+}
+
+// sign +1 in a lane: that chain's crank turned clockwise from A→B by γ, so that
+// crank × link > 0.
+template <typename T>
+RRR_SIMD_INLINE void solveGroup(const Robot& robot, const Chains<T>& ch, T sign, int first,
+                                ChainSolutions<T>& out) {
+    const T sh = sign * ch.h;
+    // Numerators: crank vector · scale and link vector · scale.
+    const T cnX = ch.k * ch.dX + sh * ch.dY, cnY = ch.k * ch.dY - sh * ch.dX;
+    const T lnX = ch.scale * ch.eX - cnX, lnY = ch.scale * ch.eY - cnY;
+    out.crank = fastAtan2T(cnY, cnX);
+    out.link = fastAtan2T(lnY, lnX);
+    // | |L| − l | without a square root: (|L|² − l²)/(|L| + l) with |L| ≈ l.
+    const T l = simd::chains<T>(robot.link(0), robot.link(1), robot.link(2), first);
+    const T inv = 1.0 / ch.scale;
+    out.residual = simd::abs((lnX * lnX + lnY * lnY) * inv * inv - l * l) / (2.0 * l);
+    out.aX = lnX;
+    out.aY = lnY;
+    out.aM = ch.armX * lnY - ch.armY * lnX;
+    out.b = sh;
+}
+
+// The solution whose chain i is taken from *perChain[i].
+template <typename T>
+RRR_SIMD_INLINE IkSolution assemble(const Robot& robot, const WorkingMode& mode,
+                                    const ChainSolutions<T>* const perChain[3]) {
     IkSolution sol;
     sol.mode = mode;
     Jacobians j;
     j.B.setZero();
     for (int i = 0; i < 3; ++i) {
-        sol.angles.crank[i] = chains[i]->crank;
-        sol.angles.link[i] = chains[i]->link;
-        sol.residual = std::max(sol.residual, chains[i]->residual);
-        j.A(i, 0) = chains[i]->aRow[0];
-        j.A(i, 1) = chains[i]->aRow[1];
-        j.A(i, 2) = chains[i]->aRow[2];
-        j.B(i, i) = chains[i]->b;
+        const ChainSolutions<T>& c = *perChain[i];
+        const int k = i % simd::kLanes<T>;
+        sol.angles.crank[i] = simd::lane(c.crank, k);
+        sol.angles.link[i] = simd::lane(c.link, k);
+        sol.residual = std::max(sol.residual, simd::lane(c.residual, k));
+        j.A(i, 0) = simd::lane(c.aX, k);
+        j.A(i, 1) = simd::lane(c.aY, k);
+        j.A(i, 2) = simd::lane(c.aM, k);
+        j.B(i, i) = simd::lane(c.b, k);
     }
-    sol.measure = singularityMeasure(robot, j);
+    sol.measure = singularityMeasure(robot, j);  // A's rows are scaled by D², which it ignores
     sol.singular = classify(sol.measure);
     return sol;
 }
 
-// Sets up the three chains; false (with the failures) when a chain cannot reach.
-template <typename Result>
-bool setupAll(const Robot& robot, const Pose& pose, ChainSetup setups[3], Result& result) {
+// Sets up every chain; false (status and failures filled) when one cannot reach.
+template <typename T, typename Result>
+RRR_SIMD_INLINE bool setupAll(const Robot& robot, const Pose& pose, Chains<T> (&ch)[kGroups<T>], Result& result) {
     if (!finite(pose)) return false;  // status stays InvalidInput
     double s, c;
     fastSinCos(pose.phi, s, c);
-    const Vec2 P(pose.x, pose.y);
-    for (int i = 0; i < 3; ++i) {
-        ChainFailure f;
-        if (!setupChain(robot, i, P, c, s, setups[i], f)) result.unreachable.push_back(f);
+    bool reachable = true;
+    for (int g = 0; g < kGroups<T>; ++g)
+        reachable &= setupGroup(robot, pose, c, s, g * simd::kLanes<T>, ch[g], result.unreachable);
+    if (!reachable) result.status = Status::Unreachable;
+    return reachable;
+}
+
+template <typename T>
+RRR_SIMD_INLINE IkModeResult solveOne(const Robot& robot, const Pose& pose, const WorkingMode& mode) {
+    IkModeResult result;
+    Chains<T> ch[kGroups<T>];
+    if (!setupAll(robot, pose, ch, result)) return result;
+    ChainSolutions<T> sols[kGroups<T>];
+    const ChainSolutions<T>* perChain[3];
+    for (int g = 0; g < kGroups<T>; ++g) {
+        const int first = g * simd::kLanes<T>;
+        const T sign = simd::chains<T>(mode.sign[0], mode.sign[1], mode.sign[2], first);
+        solveGroup(robot, ch[g], sign, first, sols[g]);
     }
-    if (!result.unreachable.empty()) {
-        result.status = Status::Unreachable;
-        return false;
+    for (int i = 0; i < 3; ++i) perChain[i] = &sols[i / simd::kLanes<T>];
+    result.solution = assemble(robot, mode, perChain);
+    result.status = result.solution.singular == SingularityKind::None ? Status::Ok : Status::Degraded;
+    return result;
+}
+
+template <typename T>
+RRR_SIMD_INLINE IkResult solveAll(const Robot& robot, const Pose& pose) {
+    IkResult result;
+    Chains<T> ch[kGroups<T>];
+    if (!setupAll(robot, pose, ch, result)) return result;
+    ChainSolutions<T> sols[2][kGroups<T>];  // [0: '+', 1: '-'][group]
+    for (int g = 0; g < kGroups<T>; ++g) {
+        solveGroup(robot, ch[g], T{} + 1.0, g * simd::kLanes<T>, sols[0][g]);
+        solveGroup(robot, ch[g], T{} - 1.0, g * simd::kLanes<T>, sols[1][g]);
     }
-    return true;
+    bool degraded = false;
+    for (int m = 0; m < 8; ++m) {
+        const ChainSolutions<T>* perChain[3];
+        for (int i = 0; i < 3; ++i) perChain[i] = &sols[(m >> i) & 1][i / simd::kLanes<T>];
+        result.solutions.push_back(assemble(robot, WorkingMode::fromIndex(m), perChain));
+        degraded |= result.solutions[m].singular != SingularityKind::None;
+    }
+    result.status = degraded ? Status::Degraded : Status::Ok;
+    return result;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define RRR_HAVE_AVX2_KERNEL 1
+// The same templates compiled for AVX2 + FMA; called only where the CPU has both.
+[[gnu::target("avx2,fma")]] IkModeResult solveOneAvx2(const Robot& robot, const Pose& pose,
+                                                     const WorkingMode& mode) {
+    return solveOne<D4>(robot, pose, mode);
+}
+[[gnu::target("avx2,fma")]] IkResult solveAllAvx2(const Robot& robot, const Pose& pose) {
+    return solveAll<D4>(robot, pose);
+}
+bool cpuHasAvx2() {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+#endif
+
+bool useAvx2() {
+#ifdef RRR_HAVE_AVX2_KERNEL
+    static const bool has = cpuHasAvx2();
+    return has;
+#else
+    return false;
+#endif
 }
 
 }  // namespace
@@ -120,38 +226,37 @@ WorkingMode workingModeOf(const ChainAngles& angles) {
 }
 
 IkModeResult solveInverse(const Robot& robot, const Pose& pose, const WorkingMode& mode) {
-    IkModeResult result;
-    ChainSetup setups[3];
-    if (!setupAll(robot, pose, setups, result)) return result;
-    ChainSolution chains[3];
-    const ChainSolution* ptrs[3];
-    for (int i = 0; i < 3; ++i) {
-        chains[i] = solveChain(robot, i, setups[i], mode.sign[i]);
-        ptrs[i] = &chains[i];
-    }
-    result.solution = assemble(robot, mode, ptrs);
-    result.status = result.solution.singular == SingularityKind::None ? Status::Ok : Status::Degraded;
-    return result;
+#ifdef RRR_HAVE_AVX2_KERNEL
+    if (useAvx2()) return solveOneAvx2(robot, pose, mode);
+#endif
+    return solveOne<double>(robot, pose, mode);
 }
 
 IkResult solveInverse(const Robot& robot, const Pose& pose) {
-    IkResult result;
-    ChainSetup setups[3];
-    if (!setupAll(robot, pose, setups, result)) return result;
-    ChainSolution chains[3][2];  // [chain][0: '+', 1: '-']
-    for (int i = 0; i < 3; ++i) {
-        chains[i][0] = solveChain(robot, i, setups[i], 1);
-        chains[i][1] = solveChain(robot, i, setups[i], -1);
-    }
-    bool degraded = false;
-    for (int k = 0; k < 8; ++k) {
-        const ChainSolution* ptrs[3];
-        for (int i = 0; i < 3; ++i) ptrs[i] = &chains[i][(k >> i) & 1];
-        result.solutions.push_back(assemble(robot, WorkingMode::fromIndex(k), ptrs));
-        degraded |= result.solutions[k].singular != SingularityKind::None;
-    }
-    result.status = degraded ? Status::Degraded : Status::Ok;
-    return result;
+#ifdef RRR_HAVE_AVX2_KERNEL
+    if (useAvx2()) return solveAllAvx2(robot, pose);
+#endif
+    return solveAll<double>(robot, pose);
 }
+
+namespace detail {
+
+bool kernelAvailable(InverseKernel kernel) { return kernel == InverseKernel::Scalar || useAvx2(); }
+
+IkModeResult solveInverse(InverseKernel kernel, const Robot& robot, const Pose& pose, const WorkingMode& mode) {
+#ifdef RRR_HAVE_AVX2_KERNEL
+    if (kernel == InverseKernel::Avx2 && useAvx2()) return solveOneAvx2(robot, pose, mode);
+#endif
+    return solveOne<double>(robot, pose, mode);
+}
+
+IkResult solveInverse(InverseKernel kernel, const Robot& robot, const Pose& pose) {
+#ifdef RRR_HAVE_AVX2_KERNEL
+    if (kernel == InverseKernel::Avx2 && useAvx2()) return solveAllAvx2(robot, pose);
+#endif
+    return solveAll<double>(robot, pose);
+}
+
+}  // namespace detail
 
 }  // namespace rrr

@@ -43,4 +43,21 @@ IkModeResult solveInverse(const Robot& robot, const Pose& pose, const WorkingMod
 //! Working mode of a closed configuration (sign of crank × link per chain).
 WorkingMode workingModeOf(const ChainAngles& angles);
 
+namespace detail {
+
+//! The two builds of the inverse solver, from one source: plain double code, one chain at a
+//! time, and the three chains in the lanes of one AVX2 vector (x86-64 CPUs with AVX2 and FMA;
+//! the answers differ from the scalar ones by rounding only). solveInverse takes the vector
+//! build where the CPU has it; both are reachable here for tests and benchmarks.
+enum class InverseKernel { Scalar, Avx2 };
+
+//! Whether this build and this CPU can run the kernel.
+bool kernelAvailable(InverseKernel kernel);
+
+//! solveInverse with the given kernel; it must be available.
+IkModeResult solveInverse(InverseKernel kernel, const Robot& robot, const Pose& pose, const WorkingMode& mode);
+IkResult solveInverse(InverseKernel kernel, const Robot& robot, const Pose& pose);
+
+}  // namespace detail
+
 }  // namespace rrr

@@ -45,6 +45,8 @@ struct SingularityMeasure {
 //! Below this closeness a solution is reported as `Degraded` (about 1.1° for type I).
 constexpr double kSingularThreshold = 0.02;
 
+//! Both measures of a configuration. typeII does not change when a row of A is multiplied
+//! by a non-zero number (rows are normalised), so callers may pass rows in any scale.
 SingularityMeasure singularityMeasure(const Robot& robot, const Jacobians& j);
 
 //! The nearer singularity if it is below kSingularThreshold, else None.

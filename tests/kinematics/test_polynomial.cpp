@@ -101,6 +101,23 @@ TEST(FastAtan2, MatchesTheLibraryEverywhere) {
     EXPECT_EQ(fastAtan2(0.0, 0.0), 0.0);
 }
 
+TEST(FastAtan2, VectorLanesMatchTheScalarFunction) {
+    // The same template on four lanes at once: each lane must be what the double version gives.
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < 100000; ++k) {
+        simd::D4 y, x;
+        for (int i = 0; i < 4; ++i) {
+            const double scale = std::pow(10.0, 6 * u(gen));
+            // Some lanes on an axis or at the origin, next to ordinary ones.
+            y[i] = (k + i) % 7 == 0 ? 0.0 : u(gen) * scale;
+            x[i] = (k + i) % 11 == 0 ? 0.0 : u(gen) * scale;
+        }
+        const simd::D4 r = fastAtan2T(y, x);
+        for (int i = 0; i < 4; ++i) ASSERT_EQ(r[i], fastAtan2(y[i], x[i])) << y[i] << " " << x[i];
+    }
+}
+
 }  // namespace
 
 namespace {

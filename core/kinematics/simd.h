@@ -1,0 +1,66 @@
+#pragma once
+//! Lanes for arithmetic done on the three chains at once.
+//!
+//! Solver code written as a template over T runs either on `double` (one chain per call) or on
+//! `simd::D4` (the three chains in lanes 0..2, lane 3 padding). D4 is a GCC/Clang vector type
+//! meant for functions compiled for AVX2 (see inverse.cpp); the helpers below have the same
+//! names for both types, so one template body serves both.
+
+#include <cmath>
+
+namespace rrr::simd {
+
+#define RRR_SIMD_INLINE [[gnu::always_inline]] inline
+
+using D4 = double __attribute__((vector_size(32)));
+//! Lane mask from a comparison of two D4: all bits set where true.
+using M4 = decltype(D4{} < D4{});
+
+//! Number of chains one value holds.
+template <typename T>
+constexpr int kLanes = 3;
+template <>
+constexpr int kLanes<double> = 1;
+
+//! Lane-wise `m ? a : b`, written with bit operations.
+RRR_SIMD_INLINE D4 select(M4 m, D4 a, D4 b) {
+    return reinterpret_cast<D4>((reinterpret_cast<M4>(a) & m) | (reinterpret_cast<M4>(b) & ~m));
+}
+RRR_SIMD_INLINE double select(bool m, double a, double b) { return m ? a : b; }
+
+RRR_SIMD_INLINE D4 abs(D4 v) {
+    constexpr long long kNoSign = 0x7fffffffffffffffLL;
+    return reinterpret_cast<D4>(reinterpret_cast<M4>(v) & kNoSign);
+}
+RRR_SIMD_INLINE double abs(double v) { return std::abs(v); }
+
+RRR_SIMD_INLINE D4 sqrt(D4 v) {
+    return D4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+}
+RRR_SIMD_INLINE double sqrt(double v) { return std::sqrt(v); }
+
+//! Lane k (0 for a double).
+RRR_SIMD_INLINE double& lane(D4& v, int k) { return reinterpret_cast<double*>(&v)[k]; }
+RRR_SIMD_INLINE double lane(const D4& v, int k) { return v[k]; }
+RRR_SIMD_INLINE double& lane(double& v, int) { return v; }
+RRR_SIMD_INLINE double lane(const double& v, int) { return v; }
+
+//! Whether lane k of a mask is set.
+RRR_SIMD_INLINE bool isSet(M4 m, int k) { return m[k] != 0; }
+RRR_SIMD_INLINE bool isSet(bool m, int) { return m; }
+
+//! True when every chain lane of m is set.
+RRR_SIMD_INLINE bool allChains(M4 m) { return m[0] && m[1] && m[2]; }
+RRR_SIMD_INLINE bool allChains(bool m) { return m; }
+
+//! Per-chain values as T: chain `first` alone for a double, chains 0..2 for a D4.
+template <typename T>
+RRR_SIMD_INLINE T chains(double c0, double c1, double c2, int first);
+template <>
+RRR_SIMD_INLINE double chains<double>(double c0, double c1, double c2, int first) {
+    return first == 0 ? c0 : first == 1 ? c1 : c2;
+}
+template <>
+RRR_SIMD_INLINE D4 chains<D4>(double c0, double c1, double c2, int) { return D4{c0, c1, c2, c0}; }
+
+}  // namespace rrr::simd
