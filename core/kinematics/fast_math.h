@@ -68,19 +68,18 @@ RRR_SIMD_INLINE T fastAtan2T(T y, T x) {
     // atan(n/d) = π/4 + atan((n − d)/(n + d)) above tan(π/8): one division either way.
     const auto upper = num > kTanPiOver8 * den;
     const T a = select(upper, num - den, num) / select(upper, num + den, den);
-    const T w = a * a;
-    T p = w * -0.017805397205419446 + 0.03796525745386593;
-    p = p * w - 0.05035102456601552;
-    p = p * w + 0.05846878297330872;
-    p = p * w - 0.06662951813629191;
-    p = p * w + 0.07692045330902225;
-    p = p * w - 0.09090896809064027;
-    p = p * w + 0.11111110744919658;
-    p = p * w - 0.14285714279250245;
-    p = p * w + 0.19999999999940893;
-    p = p * w - 0.3333333333333312;
-    p = p * w + 1.0;
-    const T t = a * p;
+    // atan(a) = a + a·w·Q(w), w = a², Q of degree 10 evaluated by Estrin's scheme (a tree
+    // of independent multiply-adds rather than one long chain of them).
+    const T w = a * a, w2 = w * w, w4 = w2 * w2;
+    const T q0 = -0.3333333333333312 + 0.19999999999940893 * w;
+    const T q1 = -0.14285714279250245 + 0.11111110744919658 * w;
+    const T q2 = -0.09090896809064027 + 0.07692045330902225 * w;
+    const T q3 = -0.06662951813629191 + 0.05846878297330872 * w;
+    const T q4 = -0.05035102456601552 + 0.03796525745386593 * w;
+    const T q5 = -0.017805397205419446 * w2 + q4;
+    const T r0 = q0 + q1 * w2, r1 = q2 + q3 * w2;
+    const T q = r0 + w4 * (r1 + w4 * q5);
+    const T t = a + (a * w) * q;
     T r = select(upper, kPiOver4 + t, t);
     r = select(swap, kPiOver2 - r, r);
     r = select(x < 0.0, kPi - r, r);

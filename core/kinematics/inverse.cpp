@@ -116,28 +116,27 @@ RRR_SIMD_INLINE void solveGroup(const Robot& robot, const Chains<T>& ch, T sign,
     out.b = sh;
 }
 
-// The solution whose chain i is taken from *perChain[i].
+// Fills `sol` with the solution whose chain i is taken from *perChain[i].
 template <typename T>
-RRR_SIMD_INLINE IkSolution assemble(const Robot& robot, const WorkingMode& mode,
-                                    const ChainSolutions<T>* const perChain[3]) {
-    IkSolution sol;
+RRR_SIMD_INLINE void assemble(const Robot& robot, const WorkingMode& mode, const ChainSolutions<T>* const perChain[3],
+                              IkSolution& sol) {
     sol.mode = mode;
-    Jacobians j;
-    j.B.setZero();
+    Eigen::Matrix3d A;
+    Eigen::Vector3d b;
+    sol.residual = 0.0;
     for (int i = 0; i < 3; ++i) {
         const ChainSolutions<T>& c = *perChain[i];
         const int k = i % simd::kLanes<T>;
         sol.angles.crank[i] = simd::lane(c.crank, k);
         sol.angles.link[i] = simd::lane(c.link, k);
         sol.residual = std::max(sol.residual, simd::lane(c.residual, k));
-        j.A(i, 0) = simd::lane(c.aX, k);
-        j.A(i, 1) = simd::lane(c.aY, k);
-        j.A(i, 2) = simd::lane(c.aM, k);
-        j.B(i, i) = simd::lane(c.b, k);
+        A(i, 0) = simd::lane(c.aX, k);
+        A(i, 1) = simd::lane(c.aY, k);
+        A(i, 2) = simd::lane(c.aM, k);
+        b[i] = simd::lane(c.b, k);
     }
-    sol.measure = singularityMeasure(robot, j);  // A's rows are scaled by D², which it ignores
+    sol.measure = singularityMeasure(robot, A, b);  // A's rows are scaled by D², which it ignores
     sol.singular = classify(sol.measure);
-    return sol;
 }
 
 // Sets up every chain; false (status and failures filled) when one cannot reach.
@@ -166,7 +165,7 @@ RRR_SIMD_INLINE IkModeResult solveOne(const Robot& robot, const Pose& pose, cons
         solveGroup(robot, ch[g], sign, first, sols[g]);
     }
     for (int i = 0; i < 3; ++i) perChain[i] = &sols[i / simd::kLanes<T>];
-    result.solution = assemble(robot, mode, perChain);
+    assemble(robot, mode, perChain, result.solution);
     result.status = result.solution.singular == SingularityKind::None ? Status::Ok : Status::Degraded;
     return result;
 }
@@ -185,7 +184,8 @@ RRR_SIMD_INLINE IkResult solveAll(const Robot& robot, const Pose& pose) {
     for (int m = 0; m < 8; ++m) {
         const ChainSolutions<T>* perChain[3];
         for (int i = 0; i < 3; ++i) perChain[i] = &sols[(m >> i) & 1][i / simd::kLanes<T>];
-        result.solutions.push_back(assemble(robot, WorkingMode::fromIndex(m), perChain));
+        result.solutions.push_back({});
+        assemble(robot, WorkingMode::fromIndex(m), perChain, result.solutions[m]);
         degraded |= result.solutions[m].singular != SingularityKind::None;
     }
     result.status = degraded ? Status::Degraded : Status::Ok;

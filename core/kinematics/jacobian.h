@@ -10,6 +10,9 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
+
 namespace rrr {
 
 //! Joint positions of one configuration, the common input of the differential models.
@@ -45,11 +48,46 @@ struct SingularityMeasure {
 //! Below this closeness a solution is reported as `Degraded` (about 1.1° for type I).
 constexpr double kSingularThreshold = 0.02;
 
-//! Both measures of a configuration. typeII does not change when a row of A is multiplied
-//! by a non-zero number (rows are normalised), so callers may pass rows in any scale.
-SingularityMeasure singularityMeasure(const Robot& robot, const Jacobians& j);
+//! Both measures from A and the diagonal of B. typeII does not change when a row of A is
+//! multiplied by a non-zero number (rows are normalised), so callers may pass rows in any
+//! scale. Inline: the inverse solver calls it once per solution.
+inline SingularityMeasure singularityMeasure(const Robot& robot, const Eigen::Matrix3d& A,
+                                             const Eigen::Vector3d& bDiag) {
+    SingularityMeasure m;
+    m.typeI = 2.0;
+    for (int i = 0; i < 3; ++i) {
+        // |c × L| / (|c| |L|) = |sin| of the crank–link angle; |L| = link, |c| = crank.
+        const double v = std::abs(bDiag[i]) / (robot.crank(i) * robot.link(i));
+        if (v < m.typeI) {
+            m.typeI = v;
+            m.typeIChain = i;
+        }
+    }
+    // det of A with the moment column divided by the size and each row scaled to unit
+    // length: det(A)/size divided by the product of the scaled row norms.
+    const double inv = 1.0 / robot.size();
+    double normProduct = 1.0;
+    for (int i = 0; i < 3; ++i) {
+        const double m2 = A(i, 2) * inv;
+        normProduct *= A(i, 0) * A(i, 0) + A(i, 1) * A(i, 1) + m2 * m2;
+    }
+    const double det = (A(0, 0) * (A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1)) -
+                        A(0, 1) * (A(1, 0) * A(2, 2) - A(1, 2) * A(2, 0)) +
+                        A(0, 2) * (A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0))) *
+                       inv;
+    m.typeII = normProduct > 0.0 ? std::min(1.0, std::abs(det) / std::sqrt(normProduct)) : 0.0;
+    return m;
+}
+
+//! Both measures of a configuration.
+inline SingularityMeasure singularityMeasure(const Robot& robot, const Jacobians& j) {
+    return singularityMeasure(robot, j.A, j.B.diagonal());
+}
 
 //! The nearer singularity if it is below kSingularThreshold, else None.
-SingularityKind classify(const SingularityMeasure& m);
+inline SingularityKind classify(const SingularityMeasure& m) {
+    if (m.typeI >= kSingularThreshold && m.typeII >= kSingularThreshold) return SingularityKind::None;
+    return m.typeI <= m.typeII ? SingularityKind::TypeI : SingularityKind::TypeII;
+}
 
 }  // namespace rrr
