@@ -50,13 +50,11 @@ bool finite(const Pose& p) {
 template <typename T>
 RRR_SIMD_INLINE bool setupGroup(const Robot& robot, const Pose& pose, double c, double s, int first,
                                 Chains<T>& ch, SmallVec<ChainFailure, 3>& failures) {
-    using simd::chains;
-    const T bx = chains<T>(robot.platform(0).x(), robot.platform(1).x(), robot.platform(2).x(), first);
-    const T by = chains<T>(robot.platform(0).y(), robot.platform(1).y(), robot.platform(2).y(), first);
-    const T ax = chains<T>(robot.base(0).x(), robot.base(1).x(), robot.base(2).x(), first);
-    const T ay = chains<T>(robot.base(0).y(), robot.base(1).y(), robot.base(2).y(), first);
-    const T r = chains<T>(robot.crank(0), robot.crank(1), robot.crank(2), first);
-    const T l = chains<T>(robot.link(0), robot.link(1), robot.link(2), first);
+    using simd::load;
+    const Robot::ChainTable& t = robot.table();
+    const T bx = load<T>(t.platformX, first), by = load<T>(t.platformY, first);
+    const T ax = load<T>(t.baseX, first), ay = load<T>(t.baseY, first);
+    const T r = load<T>(t.crank, first);
     ch.armX = c * bx - s * by;
     ch.armY = s * bx + c * by;
     ch.eX = pose.x + ch.armX - ax;
@@ -65,7 +63,7 @@ RRR_SIMD_INLINE bool setupGroup(const Robot& robot, const Pose& pose, double c, 
     ch.dX = ch.eX;
     ch.dY = ch.eY;
     ch.scale = d2;
-    ch.k = 0.5 * (d2 + (r - l) * (r + l));
+    ch.k = 0.5 * (d2 + load<T>(t.crankSqMinusLinkSq, first));
     const T disc = r * r * d2 - ch.k * ch.k;
     const auto inside = (disc > 0.0) & (d2 > 0.0);
     ch.h = simd::sqrt(simd::select(inside, disc, T{}));
@@ -107,9 +105,10 @@ RRR_SIMD_INLINE void solveGroup(const Robot& robot, const Chains<T>& ch, T sign,
     out.crank = fastAtan2T(cnY, cnX);
     out.link = fastAtan2T(lnY, lnX);
     // | |L| − l | without a square root: (|L|² − l²)/(|L| + l) with |L| ≈ l.
-    const T l = simd::chains<T>(robot.link(0), robot.link(1), robot.link(2), first);
+    const Robot::ChainTable& t = robot.table();
+    const T l = simd::load<T>(t.link, first);
     const T inv = 1.0 / ch.scale;
-    out.residual = simd::abs((lnX * lnX + lnY * lnY) * inv * inv - l * l) / (2.0 * l);
+    out.residual = simd::abs((lnX * lnX + lnY * lnY) * inv * inv - l * l) * simd::load<T>(t.halfInvLink, first);
     out.aX = lnX;
     out.aY = lnY;
     out.aM = ch.armX * lnY - ch.armY * lnX;

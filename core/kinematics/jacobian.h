@@ -57,7 +57,7 @@ inline SingularityMeasure singularityMeasure(const Robot& robot, const Eigen::Ma
     m.typeI = 2.0;
     for (int i = 0; i < 3; ++i) {
         // |c × L| / (|c| |L|) = |sin| of the crank–link angle; |L| = link, |c| = crank.
-        const double v = std::abs(bDiag[i]) / (robot.crank(i) * robot.link(i));
+        const double v = std::abs(bDiag[i]) * robot.table().invCrankLink[i];
         if (v < m.typeI) {
             m.typeI = v;
             m.typeIChain = i;
@@ -65,7 +65,7 @@ inline SingularityMeasure singularityMeasure(const Robot& robot, const Eigen::Ma
     }
     // det of A with the moment column divided by the size and each row scaled to unit
     // length: det(A)/size divided by the product of the scaled row norms.
-    const double inv = 1.0 / robot.size();
+    const double inv = robot.invSize();
     double normProduct = 1.0;
     for (int i = 0; i < 3; ++i) {
         const double m2 = A(i, 2) * inv;

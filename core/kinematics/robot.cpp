@@ -64,6 +64,20 @@ Robot::Robot(std::string name, std::string units, std::array<Vec2, 3> base,
     const double area2 = cross(m_platform[1] - m_platform[0], m_platform[2] - m_platform[0]);
     if (!(std::abs(area2) > 1e-9 * platformRadius * platformRadius) || platformRadius == 0.0)
         throw RobotError("platform", "joints are collinear or coincide (degenerate platform)");
+
+    m_invSize = 1.0 / m_size;
+    for (int k = 0; k < 4; ++k) {
+        const int i = k % 3;
+        m_table.baseX[k] = m_base[i].x();
+        m_table.baseY[k] = m_base[i].y();
+        m_table.platformX[k] = m_platform[i].x();
+        m_table.platformY[k] = m_platform[i].y();
+        m_table.crank[k] = m_crank[i];
+        m_table.link[k] = m_link[i];
+        m_table.crankSqMinusLinkSq[k] = (m_crank[i] - m_link[i]) * (m_crank[i] + m_link[i]);
+        m_table.halfInvLink[k] = 0.5 / m_link[i];
+        m_table.invCrankLink[k] = 1.0 / (m_crank[i] * m_link[i]);
+    }
 }
 
 Robot Robot::thesis() {

@@ -65,6 +65,19 @@ public:
     //! World position of the crank tip (elbow) of chain i for a crank angle [rad].
     Vec2 crankTip(int i, double theta) const;
 
+    //! The per-chain numbers the solvers use, laid out for their vector code: entry i is
+    //! chain i, entry 3 repeats chain 0 (a padding lane that is computed and ignored).
+    struct ChainTable {
+        double baseX[4], baseY[4], platformX[4], platformY[4];
+        double crank[4], link[4];
+        double crankSqMinusLinkSq[4];  //!< crank² − link²
+        double halfInvLink[4];         //!< 1 / (2·link)
+        double invCrankLink[4];        //!< 1 / (crank·link)
+    };
+    const ChainTable& table() const { return m_table; }
+    //! 1 / size().
+    double invSize() const { return m_invSize; }
+
 private:
     std::string m_name;
     std::string m_units;
@@ -73,6 +86,8 @@ private:
     std::array<double, 3> m_link;
     std::array<Vec2, 3> m_platform;
     double m_size = 1.0;
+    double m_invSize = 1.0;
+    ChainTable m_table{};
 };
 
 }  // namespace rrr

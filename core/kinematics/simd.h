@@ -53,6 +53,19 @@ RRR_SIMD_INLINE bool isSet(bool m, int) { return m; }
 RRR_SIMD_INLINE bool allChains(M4 m) { return m[0] && m[1] && m[2]; }
 RRR_SIMD_INLINE bool allChains(bool m) { return m; }
 
+//! Per-chain values from an array laid out as Robot::ChainTable's (4 entries): chain `first`
+//! alone for a double, chains 0..2 and the padding lane for a D4.
+template <typename T>
+RRR_SIMD_INLINE T load(const double (&v)[4], int first);
+template <>
+RRR_SIMD_INLINE double load<double>(const double (&v)[4], int first) { return v[first]; }
+template <>
+RRR_SIMD_INLINE D4 load<D4>(const double (&v)[4], int) {
+    D4 r;
+    __builtin_memcpy(&r, v, sizeof r);
+    return r;
+}
+
 //! Per-chain values as T: chain `first` alone for a double, chains 0..2 for a D4.
 template <typename T>
 RRR_SIMD_INLINE T chains(double c0, double c1, double c2, int first);

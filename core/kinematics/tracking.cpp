@@ -34,11 +34,23 @@ TrackResult trackForward(const Robot& robot, const Configuration& previous, cons
         result.reason = TrackResult::Reason::InvalidInput;
         return result;
     }
-    const double detSign = jacobians(robot, previous).A.determinant() >= 0.0 ? 1.0 : -1.0;
+    const Jacobians j = jacobians(robot, previous);
+    const double det = j.A.determinant();
+    const double detSign = det >= 0.0 ? 1.0 : -1.0;
     const Cranks from{previous.angles.crank};
 
+    // Newton starts from the first-order prediction A·Δx = B·Δθ of the previous configuration
+    // (one iteration fewer for a small step), or from the previous pose when the prediction
+    // is not a short, finite step.
     const detail::CrankFrame target = detail::crankFrame(robot, cranks);
     Pose pose = p;
+    const Eigen::Vector3d dTheta(wrapPi(cranks.theta[0] - from.theta[0]), wrapPi(cranks.theta[1] - from.theta[1]),
+                                 wrapPi(cranks.theta[2] - from.theta[2]));
+    if (det != 0.0) {
+        const Eigen::Vector3d dx = j.A.inverse() * (j.B * dTheta);
+        const double size = std::max(std::sqrt(dx[0] * dx[0] + dx[1] * dx[1]) / robot.size(), std::abs(dx[2]));
+        if (size <= 0.1) pose = {p.x + dx[0], p.y + dx[1], p.phi + dx[2]};
+    }
     bool ok = step(robot, detSign, target, pose, result.iterations);
     if (!ok) {
         // A large crank change: follow the straight path in crank space in smaller pieces,
@@ -49,8 +61,7 @@ TrackResult trackForward(const Robot& robot, const Configuration& previous, cons
         for (int k = 1; k <= kPieces && ok; ++k) {
             Cranks mid;
             const double t = double(k) / kPieces;
-            for (int i = 0; i < 3; ++i)
-                mid.theta[i] = from.theta[i] + t * wrapPi(cranks.theta[i] - from.theta[i]);
+            for (int i = 0; i < 3; ++i) mid.theta[i] = from.theta[i] + t * dTheta[i];
             ok = step(robot, detSign, detail::crankFrame(robot, mid), pose, result.iterations);
         }
         if (ok) ok = step(robot, detSign, target, pose, result.iterations);

@@ -10,6 +10,7 @@ double wrapTwoPi(double rad) {
 }
 
 double wrapPi(double rad) {
+    if (rad > -kPi && rad <= kPi) return rad;  // already there (the common case), exactly
     double r = wrapTwoPi(rad);
     return r > kPi ? r - 2.0 * kPi : r;
 }
