@@ -26,22 +26,17 @@ inline void fastSinCos(double x, double& sinOut, double& cosOut) {
     constexpr double kRound = 6755399441055744.0;
     const double k = (x * kTwoOverPi + kRound) - kRound;
     const double r = ((x - k * kPio2a) - k * kPio2b) - k * kPio2c;
-    const double w = r * r;
-    double sp = -7.578090160922686e-13;
-    sp = sp * w + 1.6058352428871255e-10;
-    sp = sp * w - 2.5052104779095043e-08;
-    sp = sp * w + 2.7557319213562225e-06;
-    sp = sp * w - 0.00019841269841253478;
-    sp = sp * w + 0.008333333333333321;
-    sp = sp * w - 0.16666666666666666;
+    // Both polynomials by Estrin's scheme: independent multiply-adds, short dependency chains.
+    const double w = r * r, w2 = w * w, w4 = w2 * w2;
+    const double s0 = -0.16666666666666666 + 0.008333333333333321 * w;
+    const double s1 = -0.00019841269841253478 + 2.7557319213562225e-06 * w;
+    const double s2 = -2.5052104779095043e-08 + 1.6058352428871255e-10 * w;
+    const double sp = s0 + w2 * s1 + w4 * (s2 - 7.578090160922686e-13 * w2);
     const double s = r + r * w * sp;
-    double cp = -1.1353379638297575e-11;
-    cp = cp * w + 2.0875582380663952e-09;
-    cp = cp * w - 2.7557313097790086e-07;
-    cp = cp * w + 2.4801587283881152e-05;
-    cp = cp * w - 0.0013888888888861095;
-    cp = cp * w + 0.04166666666666645;
-    cp = cp * w - 0.5;
+    const double c0 = -0.5 + 0.04166666666666645 * w;
+    const double c1 = -0.0013888888888861095 + 2.4801587283881152e-05 * w;
+    const double c2 = -2.7557313097790086e-07 + 2.0875582380663952e-09 * w;
+    const double cp = c0 + w2 * c1 + w4 * (c2 - 1.1353379638297575e-11 * w2);
     const double c = 1.0 + w * cp;
     switch (static_cast<long>(k) & 3) {
     case 0: sinOut = s, cosOut = c; break;

@@ -65,7 +65,9 @@ RRR_SIMD_INLINE bool setupGroup(const Robot& robot, const Pose& pose, double c, 
     ch.scale = d2;
     ch.k = 0.5 * (d2 + load<T>(t.crankSqMinusLinkSq, first));
     const T disc = r * r * d2 - ch.k * ch.k;
-    const auto inside = (disc > 0.0) & (d2 > 0.0);
+    // B_i within 1e-12·size of A_i counts as on it (below).
+    const double tiny = 1e-12 * robot.size();
+    const auto inside = (disc > 0.0) & (d2 > tiny * tiny);
     ch.h = simd::sqrt(simd::select(inside, disc, T{}));
     if (simd::allChains(inside)) return true;
     bool reachable = true;
@@ -81,7 +83,7 @@ RRR_SIMD_INLINE bool setupGroup(const Robot& robot, const Pose& pose, double c, 
             continue;
         }
         // A stretched or folded chain within the rounding slack: h = 0.
-        if (dist <= 1e-12 * robot.size()) {
+        if (dist <= tiny) {
             // B_i on the ground joint (only possible when crank = link): any crank angle
             // closes the chain; take the world x axis.
             simd::lane(ch.dX, k) = 1.0;
