@@ -115,19 +115,19 @@ int main(int argc, char** argv) {
         }
         if (startupError) source = QString::fromStdString(model.robot().name());
     }
-    // A refusal below leaves the model as it was, so its issue() says why.
-    if (args.mode && !model.setWorkingMode(*args.mode)) {
-        printError(model.issue()->text);
-        return 3;
-    }
-    if (args.pose && !model.setPose(*args.pose)) {
-        printError(model.issue()->text);
-        return 3;
-    }
-    if (args.cranks && !model.setCranks(*args.cranks)) {
-        printError(model.issue()->text);
-        return 3;
-    }
+    // A refusal below leaves the model as it was, so its issue() says why. It ends a screenshot
+    // run with exit status 3; the window opens anyway and says why.
+    QStringList refusals;
+    const auto accepted = [&](bool ok) {
+        if (!ok) {
+            printError(model.issue()->text);
+            refusals << model.issue()->text;
+        }
+        return ok || !headless;
+    };
+    if (args.mode && !accepted(model.setWorkingMode(*args.mode))) return 3;
+    if (args.pose && !accepted(model.setPose(*args.pose))) return 3;
+    if (args.cranks && !accepted(model.setCranks(*args.cranks))) return 3;
 
     if (args.screenshot) {
         rrr::ExportOptions options;
@@ -176,5 +176,6 @@ int main(int argc, char** argv) {
     };
     open(language);
     if (startupError && window) window->showStartupError(*startupError);
+    if (!refusals.isEmpty() && window) window->showStartupRefusal(refusals.join(QLatin1Char('\n')));
     return app.exec();
 }

@@ -238,6 +238,17 @@ void MainWindow::showStartupError(const QString& text) {
     statusBar()->showMessage(tr("The robot asked for could not be opened; see the message."));
 }
 
+void MainWindow::showStartupRefusal(const QString& text) {
+    const QString shown = tr("The command line asked for something the robot cannot do:\n%1\n\n"
+                             "The robot is shown as it was instead.")
+                              .arg(text);
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Start-up"), shown, QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("startupRefusal"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    statusBar()->showMessage(tr("A start-up request was refused; see the message."));
+}
+
 void MainWindow::openRobotFile() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open robot"), QString(),
                                                       tr("Robot files (*.json);;All files (*)"));

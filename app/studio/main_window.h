@@ -42,6 +42,9 @@ public:
     //! Tells the user why the robot asked for at start could not be used (message box, not
     //! modal, and the status bar), the default robot being shown instead.
     void showStartupError(const QString& text);
+    //! Tells the user why a pose, cranks or working mode given at start was refused (message
+    //! box, not modal, and the status bar); the robot stays where it was.
+    void showStartupRefusal(const QString& text);
     //! Restores the window geometry, dock layout and overlay choices.
     void restoreLayout();
 

@@ -1569,6 +1569,24 @@ The robot “%2” is shown instead.</translation>
         <source>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</source>
         <translation>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</translation>
     </message>
+    <message>
+        <source>The command line asked for something the robot cannot do:
+%1
+
+The robot is shown as it was instead.</source>
+        <translation>The command line asked for something the robot cannot do:
+%1
+
+The robot is shown as it was instead.</translation>
+    </message>
+    <message>
+        <source>Start-up</source>
+        <translation>Start-up</translation>
+    </message>
+    <message>
+        <source>A start-up request was refused; see the message.</source>
+        <translation>A start-up request was refused; see the message.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>

@@ -1569,6 +1569,24 @@ En su lugar se muestra el robot «%2».</translation>
         <source>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</source>
         <translation>P = (%1, %2) %3 &amp;nbsp; θ&lt;sub&gt;pot&lt;/sub&gt; = %4°</translation>
     </message>
+    <message>
+        <source>The command line asked for something the robot cannot do:
+%1
+
+The robot is shown as it was instead.</source>
+        <translation>La línea de órdenes pidió algo que el robot no puede hacer:
+%1
+
+En su lugar se muestra el robot como estaba.</translation>
+    </message>
+    <message>
+        <source>Start-up</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>A start-up request was refused; see the message.</source>
+        <translation>Se rechazó una petición de inicio; vea el mensaje.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>

@@ -47,6 +47,7 @@ private slots:
     void copyImageToClipboard();
     void errorsWrapAndStayInView();
     void startupErrorIsShown();
+    void startupRefusalIsShown();
     void spanishNamesTheUnitsAndTheMachine();
 };
 
@@ -264,6 +265,24 @@ void TestMainWindow::startupErrorIsShown() {
     QVERIFY(box->text().startsWith(QStringLiteral("Cannot use")));
     QVERIFY(box->text().contains(QStringLiteral("thesis")));
     QVERIFY(!w.statusBar()->currentMessage().isEmpty());
+    box->accept();
+}
+
+void TestMainWindow::startupRefusalIsShown() {
+    RobotModel model;
+    MainWindow w(&model, QStringLiteral("en"));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const Pose before = model.configuration().pose;
+    QVERIFY(!model.setPose({0, -3000, 0}));
+    const QString why = model.issue()->text;
+    w.showStartupRefusal(why);
+    auto* box = w.findChild<QMessageBox*>(QStringLiteral("startupRefusal"));
+    QVERIFY(box);
+    QTRY_VERIFY(box->isVisible());
+    QVERIFY(box->text().contains(why));
+    QVERIFY(!w.statusBar()->currentMessage().isEmpty());
+    QCOMPARE(model.configuration().pose.y, before.y);
     box->accept();
 }
 

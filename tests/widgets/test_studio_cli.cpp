@@ -46,6 +46,7 @@ private slots:
     void prototypeWithMode();
     void layersChooseWhatIsDrawn();
     void unreachablePoseFails();
+    void unreachablePoseStillOpensTheWindow();
     void spanishMessage();
     void helpNeedsNoDisplay();
     void badArguments_data();
@@ -115,6 +116,27 @@ void TestStudioCli::unreachablePoseFails() {
     QVERIFY(r.code != 0);
     QVERIFY2(r.err.contains(QStringLiteral("no solution")) && r.err.contains(QStringLiteral("chain")), qPrintable(r.err));
     QVERIFY(!QFile::exists(out));
+}
+
+void TestStudioCli::unreachablePoseStillOpensTheWindow() {
+    // Without --screenshot the program is interactive: it says why on stderr and keeps running.
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("HOME"), m_home.path());
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), m_home.filePath(QStringLiteral("config-window")));
+    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
+    env.remove(QStringLiteral("LANGUAGE"));
+    env.remove(QStringLiteral("LC_ALL"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(RRR_STUDIO_EXE), {"--pose", "0,-3000,0"});
+    QVERIFY(p.waitForStarted(30000));
+    QString err;
+    QTRY_VERIFY_WITH_TIMEOUT((err += QString::fromUtf8(p.readAllStandardError())).contains(QStringLiteral("chain")), 30000);
+    QTest::qWait(1000);
+    QCOMPARE(p.state(), QProcess::Running);
+    p.kill();
+    p.waitForFinished();
 }
 
 void TestStudioCli::spanishMessage() {
