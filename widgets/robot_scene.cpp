@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rrr {
 
@@ -220,19 +221,32 @@ void RobotScene::paintStatic(QPainter& p, const ViewTransform& t, double ui) con
         m_static = layer(background, nullptr);
         m_staticKey = key;
         m_withWorkspace = QImage();
+        m_lastWorkspacePhi = std::numeric_limits<double>::quiet_NaN();
     }
     if (!m_options.workspace) {
         p.drawImage(vp.topLeft(), m_static);
         return;
     }
-    // The workspace changes with φ only: while P is dragged it is drawn once; while the
-    // platform turns only this layer is redone on top of the cached grid.
+    // The workspace changes with φ only. While the platform turns it is painted straight over
+    // the cached grid, frame by frame; once φ stays put for a second frame (P dragged), grid and
+    // workspace are cached together and later frames only copy that image.
     const double phi = m_model->pose().phi;
-    if (m_withWorkspace.isNull() || phi != m_withWorkspacePhi) {
+    if (!m_withWorkspace.isNull() && phi == m_withWorkspacePhi) {
+        p.drawImage(vp.topLeft(), m_withWorkspace);
+        return;
+    }
+    if (phi == m_lastWorkspacePhi) {
         m_withWorkspace = layer([&](QPainter& q) { paintWorkspace(q, t, ui); }, &m_static);
         m_withWorkspacePhi = phi;
+        p.drawImage(vp.topLeft(), m_withWorkspace);
+        return;
     }
-    p.drawImage(vp.topLeft(), m_withWorkspace);
+    m_lastWorkspacePhi = phi;
+    p.drawImage(vp.topLeft(), m_static);
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    paintWorkspace(p, t, ui);
+    p.restore();
 }
 
 void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const {
@@ -336,9 +350,13 @@ void RobotScene::paintWorkspace(QPainter& p, const ViewTransform& t, double ui) 
         last = path.currentPosition();
     }
     if (open) path.closeSubpath();
-    p.setPen(QPen(kWorkspaceEdge, 1.5 * ui, Qt::SolidLine, Qt::FlatCap));
-    p.setBrush(kWorkspaceFill);
-    p.drawPath(path);
+    // The fill without antialiasing (several times faster over a large area: this runs every
+    // frame while the platform turns); the antialiased edge drawn over it hides the steps.
+    const bool aa = p.testRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::Antialiasing, false);
+    p.fillPath(path, kWorkspaceFill);
+    p.setRenderHint(QPainter::Antialiasing, aa);
+    p.strokePath(path, QPen(kWorkspaceEdge, 1.5 * ui, Qt::SolidLine, Qt::FlatCap));
 }
 
 void RobotScene::paintBase(QPainter& p, const ViewTransform& t, double ui) const {

@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QPainter>
 
+#include <limits>
 #include <optional>
 
 namespace rrr {
@@ -87,6 +88,8 @@ private:
     // m_static plus the workspace of the current φ.
     mutable QImage m_withWorkspace;
     mutable double m_withWorkspacePhi = 0.0;
+    // φ of the last frame that painted the workspace directly (NaN: none since the grid).
+    mutable double m_lastWorkspacePhi = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace rrr
