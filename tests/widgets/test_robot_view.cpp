@@ -1,6 +1,7 @@
 // The live view with real mouse and wheel events: dragging P, the rotation handle and a
 // crank; an unreachable drag; zoom and pan.
 
+#include "robot_scene.h"
 #include "robot_view.h"
 
 #include <QNativeGestureEvent>
@@ -44,11 +45,41 @@ private slots:
     void pinchZooms();
     void fitShowsTheWholeRobot();
     void everyFailingChainIsDrawnRed();
+    void workspaceLayerIsTheSameDirectOrCached();
 
 private:
     RobotModel* m_model = nullptr;
     RobotView* m_view = nullptr;
 };
+
+void TestRobotView::workspaceLayerIsTheSameDirectOrCached() {
+    // The workspace is painted over the cached grid on a frame whose φ is new, and from a cached
+    // grid + workspace image once φ holds; all of these frames must look the same.
+    RobotModel model;
+    RobotScene scene(&model);
+    scene.options().workspace = true;
+    const ViewTransform t(QRectF(0, 0, 640, 480), 0.2, Vec2(0, 1000));
+    const auto frame = [&] {
+        QImage image(640, 480, QImage::Format_RGB32);
+        QPainter p(&image);
+        scene.paint(p, t);
+        return image;
+    };
+    const QImage direct = frame();   // new φ: painted straight over the grid
+    const QImage building = frame(); // same φ again: the cached image is made
+    const QImage cached = frame();   // and then reused
+    QCOMPARE(building, direct);
+    QCOMPARE(cached, direct);
+    const Pose turned{model.pose().x, model.pose().y, model.pose().phi + degToRad(10)};
+    QVERIFY(model.setPose(turned));
+    const QImage other = frame();
+    QVERIFY(other != direct);
+    QCOMPARE(frame(), other);
+    QCOMPARE(frame(), other);
+    // Without the overlay only the grid layer is drawn: the frames differ.
+    scene.options().workspace = false;
+    QVERIFY(frame() != other);
+}
 
 void TestRobotView::everyFailingChainIsDrawnRed() {
     // Drawn without the inline message, which may cover a crank.
