@@ -34,12 +34,13 @@ endif()
 # English and Spanish (the thesis's language); compiled into the library's resources as
 # :/i18n/rrr_studio_<lang>.qm, so the program and the tests both have them.
 # The drive module's messages (states, GRBL alarms and errors) show in the machine panel,
-# so they are translated here too.
+# so they are translated here too, and so are the robot file problems (RRR_TRANSLATE_NOOP).
 file(GLOB _tr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
      ${PROJECT_SOURCE_DIR}/app/studio/*.cpp ${PROJECT_SOURCE_DIR}/app/studio/*.h
-     ${PROJECT_SOURCE_DIR}/core/drive/*.cpp ${PROJECT_SOURCE_DIR}/core/drive/*.h)
+     ${PROJECT_SOURCE_DIR}/core/drive/*.cpp ${PROJECT_SOURCE_DIR}/core/drive/*.h
+     ${PROJECT_SOURCE_DIR}/core/kinematics/robot.cpp ${PROJECT_SOURCE_DIR}/core/io/robot_file.cpp)
 qt_add_translations(rrr_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_en.ts
            ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_es.ts
   SOURCES ${_tr_sources}
-  LUPDATE_OPTIONS -no-obsolete -locations none)
+  LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias QT_TRANSLATE_NOOP+=RRR_TRANSLATE_NOOP)

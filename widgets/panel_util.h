@@ -11,6 +11,8 @@
 #include <QLabel>
 #include <QString>
 
+#include <exception>
+
 namespace rrr::panel {
 
 //! An angle [rad] as degrees in [0, 360) with two decimals and the degree sign.
@@ -22,6 +24,10 @@ inline QString length(double v, const QString& units) { return QString::number(v
 //! The robot's unit name for display: the known names ("program units") translated, any
 //! other (e.g. "mm") as the robot file writes it.
 QString unitsName(const Robot& robot);
+
+//! Why a robot could not be used, in the user's language for a RobotError (its field, the
+//! translated problem and the file it is in), otherwise the exception's own text.
+QString robotErrorText(const std::exception& e);
 //! Tooltip naming the range of a spin box, so that a clamped entry is no surprise.
 void showRange(QDoubleSpinBox* spin, const QString& what);
 

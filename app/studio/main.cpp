@@ -6,6 +6,7 @@
 #include "studio_args.h"
 
 #include "image_export.h"
+#include "panel_util.h"
 #include "robot_model.h"
 
 #include "io/robot_file.h"
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
             }
         } catch (const std::exception& e) {
             const QString why = QCoreApplication::translate("main", "cannot use the robot “%1”: %2")
-                                    .arg(source, QString::fromUtf8(e.what()));
+                                    .arg(source, rrr::panel::robotErrorText(e));
             printError(why);
             if (headless) return 2;
             startupError = why;

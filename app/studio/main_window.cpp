@@ -212,7 +212,7 @@ std::optional<QString> MainWindow::loadRobot(const QString& nameOrPath) {
             error = m_model->issue() ? m_model->issue()->text : tr("The robot cannot be assembled.");
         }
     } catch (const std::exception& e) {
-        error = tr("Cannot open the robot “%1”:\n%2").arg(nameOrPath, QString::fromUtf8(e.what()));
+        error = tr("Cannot open the robot “%1”:\n%2").arg(nameOrPath, panel::robotErrorText(e));
     }
     updateRobotChooser();
     return error;

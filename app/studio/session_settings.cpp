@@ -26,7 +26,7 @@ void saveSession(QSettings& settings, const RobotModel& model, const QString& ro
 QString restoreSession(const QSettings& settings, RobotModel& model) {
     QString source = settings.value(kSource, QStringLiteral("thesis")).toString();
     try {
-        if (!model.setRobot(resolveRobot(source.toStdString()))) throw RobotError("robot", "cannot be assembled");
+        if (!model.setRobot(resolveRobot(source.toStdString()))) throw RobotError("robot", RRR_TRANSLATE_NOOP("rrr::RobotError", "cannot be assembled"));
     } catch (const std::exception&) {
         source = QStringLiteral("thesis");
         model.setRobot(presetRobot("thesis"));

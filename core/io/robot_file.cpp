@@ -17,21 +17,22 @@ namespace {
 using nlohmann::json;
 
 const json& member(const json& doc, const char* key) {
-    if (!doc.contains(key)) throw RobotError(key, "missing");
+    if (!doc.contains(key)) throw RobotError(key, RRR_TRANSLATE_NOOP("rrr::RobotError", "missing"));
     return doc.at(key);
 }
 
 double number(const json& v, const std::string& field) {
-    if (!v.is_number()) throw RobotError(field, "must be a number, got " + std::string(v.type_name()));
+    if (!v.is_number()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a number, got %1"), {v.type_name()});
     const double d = v.get<double>();
-    if (!std::isfinite(d)) throw RobotError(field, "must be finite");
+    if (!std::isfinite(d)) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be finite"));
     return d;
 }
 
 const json& array(const json& v, const std::string& field, std::size_t n) {
-    if (!v.is_array()) throw RobotError(field, "must be an array of " + std::to_string(n));
+    if (!v.is_array()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be an array of %1"), {std::to_string(n)});
     if (v.size() != n)
-        throw RobotError(field, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
+        throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must have %1 entries, has %2"),
+                         {std::to_string(n), std::to_string(v.size())});
     return v;
 }
 
@@ -55,7 +56,7 @@ std::array<Vec2, 3> points(const json& doc, const char* key) {
 
 std::string text(const json& doc, const char* key, const std::string& fallback) {
     if (!doc.contains(key)) return fallback;
-    if (!doc.at(key).is_string()) throw RobotError(key, "must be a string");
+    if (!doc.at(key).is_string()) throw RobotError(key, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a string"));
     return doc.at(key).get<std::string>();
 }
 
@@ -71,19 +72,19 @@ Robot parseRobot(const std::string& jsonText) {
         else if (event == json::parse_event_t::object_end && !keysAtDepth.empty()) keysAtDepth.pop_back();
         else if (event == json::parse_event_t::key && !keysAtDepth.empty()) {
             const std::string key = parsed.get<std::string>();
-            if (!keysAtDepth.back().insert(key).second) throw RobotError(key, "given twice");
+            if (!keysAtDepth.back().insert(key).second) throw RobotError(key, RRR_TRANSLATE_NOOP("rrr::RobotError", "given twice"));
         }
         return true;
     };
     try {
         doc = json::parse(jsonText, noDuplicates);
     } catch (const json::exception& e) {  // syntax errors and out-of-range numbers
-        throw RobotError("file", std::string("not valid JSON (") + e.what() + ")");
+        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"), {e.what()});
     }
-    if (!doc.is_object()) throw RobotError("file", "must hold a JSON object");
+    if (!doc.is_object()) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "must hold a JSON object"));
     static const std::set<std::string> known = {"name", "units", "base", "crank", "link", "platform"};
     for (auto it = doc.begin(); it != doc.end(); ++it)
-        if (!known.count(it.key())) throw RobotError(it.key(), "unknown key");
+        if (!known.count(it.key())) throw RobotError(it.key(), RRR_TRANSLATE_NOOP("rrr::RobotError", "unknown key"));
     return Robot(text(doc, "name", "unnamed"), text(doc, "units", "units"), points(doc, "base"),
                  lengths(doc, "crank"), lengths(doc, "link"), points(doc, "platform"));
 }
@@ -103,16 +104,17 @@ std::string robotToJson(const Robot& robot) {
 
 Robot loadRobotFile(const std::string& path) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw RobotError("file", "'" + path + "' is a directory, not a robot file");
+    if (std::filesystem::is_directory(path, ec))
+        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "'%1' is a directory, not a robot file"), {path});
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw RobotError("file", "cannot open '" + path + "'");
+    if (!in) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "cannot open '%1'"), {path});
     std::ostringstream ss;
     ss << in.rdbuf();
-    if (in.bad()) throw RobotError("file", "cannot read '" + path + "'");
+    if (in.bad()) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "cannot read '%1'"), {path});
     try {
         return parseRobot(ss.str());
     } catch (const RobotError& e) {
-        throw RobotError(e.field(), std::string(e.what()).substr(e.field().size() + 2) + " (in " + path + ")");
+        throw RobotError(e.field(), e.problem(), e.args(), path);
     }
 }
 
@@ -127,7 +129,7 @@ Robot presetRobot(const std::string& name) {
         if (preset == name) return parseRobot(text);
     std::string list;
     for (const auto& n : presetNames()) list += (list.empty() ? "" : ", ") + n;
-    throw RobotError("robot", "unknown preset '" + name + "' (presets: " + list + "; or give a .json file path)");
+    throw RobotError("robot", RRR_TRANSLATE_NOOP("rrr::RobotError", "unknown preset '%1' (presets: %2; or give a .json file path)"), {name, list});
 }
 
 Robot resolveRobot(const std::string& nameOrPath) {

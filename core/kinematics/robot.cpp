@@ -10,12 +10,12 @@ namespace {
 
 void requireFinite(const Vec2& v, const std::string& field) {
     if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
-        throw RobotError(field, "must be finite numbers");
+        throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be finite numbers"));
 }
 
 void requireLength(double v, const std::string& field) {
-    if (!std::isfinite(v)) throw RobotError(field, "must be a finite number");
-    if (!(v > 0.0)) throw RobotError(field, "must be positive");
+    if (!std::isfinite(v)) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a finite number"));
+    if (!(v > 0.0)) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be positive"));
 }
 
 // "name[i]"; built by appending (GCC 12 warns falsely on operator+ chains at -O3).
@@ -26,6 +26,27 @@ std::string indexed(const char* name, int i) {
 }
 
 }  // namespace
+
+std::string RobotError::fill(const char* problem, const std::vector<std::string>& args) {
+    std::string out;
+    for (const char* c = problem; *c; ++c) {
+        if (c[0] == '%' && c[1] >= '1' && c[1] <= '9' && std::size_t(c[1] - '1') < args.size()) {
+            out += args[std::size_t(c[1] - '1')];
+            ++c;
+        } else {
+            out += *c;
+        }
+    }
+    return out;
+}
+
+std::string RobotError::compose(const std::string& field, const char* problem, const std::vector<std::string>& args,
+                                const std::string& file) {
+    std::string out = field;
+    out.append(": ").append(fill(problem, args));
+    if (!file.empty()) out.append(" (in ").append(file).append(")");
+    return out;
+}
 
 Robot::Robot(std::string name, std::string units, std::array<Vec2, 3> base,
              std::array<double, 3> crank, std::array<double, 3> link,
@@ -52,18 +73,21 @@ Robot::Robot(std::string name, std::string units, std::array<Vec2, 3> base,
     // on one ground joint is not a robot this model describes.
     const double tiny = 1e-9 * m_size;
     for (int i = 0; i < 3; ++i) {
-        if (m_crank[i] < tiny) throw RobotError(indexed("crank", i), "too small for a robot of this size");
-        if (m_link[i] < tiny) throw RobotError(indexed("link", i), "too small for a robot of this size");
+        const char* tooSmall = RRR_TRANSLATE_NOOP("rrr::RobotError", "too small for a robot of this size");
+        if (m_crank[i] < tiny) throw RobotError(indexed("crank", i), tooSmall);
+        if (m_link[i] < tiny) throw RobotError(indexed("link", i), tooSmall);
         for (int k = 0; k < i; ++k)
             if ((m_base[i] - m_base[k]).norm() <= tiny)
-                throw RobotError(indexed("base", i), "coincides with " + indexed("base", k));
+                throw RobotError(indexed("base", i), RRR_TRANSLATE_NOOP("rrr::RobotError", "coincides with %1"),
+                                 {indexed("base", k)});
     }
 
     // A platform whose joints are collinear (or coincide) has no orientation stiffness: the
     // model and every solver assume a true triangle.
     const double area2 = cross(m_platform[1] - m_platform[0], m_platform[2] - m_platform[0]);
     if (!(std::abs(area2) > 1e-9 * platformRadius * platformRadius) || platformRadius == 0.0)
-        throw RobotError("platform", "joints are collinear or coincide (degenerate platform)");
+        throw RobotError("platform", RRR_TRANSLATE_NOOP("rrr::RobotError",
+                                                        "joints are collinear or coincide (degenerate platform)"));
 
     m_invSize = 1.0 / m_size;
     for (int k = 0; k < 4; ++k) {

@@ -5,18 +5,41 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rrr {
 
+//! Marks a message template for the GUI's translation catalogue (lupdate reads it as
+//! QT_TRANSLATE_NOOP); the core itself uses the English text as it is.
+#define RRR_TRANSLATE_NOOP(context, text) text
+
 //! Thrown when a robot description is invalid; `field()` names the offending field.
+//!
+//! The problem is an English template with %1, %2… filled from `args()`, so that a GUI can
+//! show it in its own language (context "rrr::RobotError"); what() is the filled-in English
+//! "field: problem", followed by " (in FILE)" when `file()` is set.
 class RobotError : public std::invalid_argument {
 public:
-    RobotError(std::string field, const std::string& message)
-        : std::invalid_argument(field + ": " + message), m_field(std::move(field)) {}
+    RobotError(std::string field, const char* problem, std::vector<std::string> args = {}, std::string file = {})
+        : std::invalid_argument(compose(field, problem, args, file)), m_field(std::move(field)),
+          m_problem(problem), m_args(std::move(args)), m_file(std::move(file)) {}
     const std::string& field() const { return m_field; }
+    //! The template, e.g. "must have %1 entries, has %2".
+    const char* problem() const { return m_problem; }
+    const std::vector<std::string>& args() const { return m_args; }
+    //! The robot file the problem is in, or empty.
+    const std::string& file() const { return m_file; }
+
+    //! The template with %1… replaced by args[0]….
+    static std::string fill(const char* problem, const std::vector<std::string>& args);
 
 private:
+    static std::string compose(const std::string& field, const char* problem, const std::vector<std::string>& args,
+                               const std::string& file);
     std::string m_field;
+    const char* m_problem;
+    std::vector<std::string> m_args;
+    std::string m_file;
 };
 
 //! Geometry of a 3-RRR robot.

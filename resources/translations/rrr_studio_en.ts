@@ -736,6 +736,97 @@
     </message>
 </context>
 <context>
+    <name>rrr::RobotError</name>
+    <message>
+        <source>cannot be assembled</source>
+        <translation>cannot be assembled</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>missing</translation>
+    </message>
+    <message>
+        <source>must be a number, got %1</source>
+        <translation>must be a number, got %1</translation>
+    </message>
+    <message>
+        <source>must be finite</source>
+        <translation>must be finite</translation>
+    </message>
+    <message>
+        <source>must be an array of %1</source>
+        <translation>must be an array of %1</translation>
+    </message>
+    <message>
+        <source>must have %1 entries, has %2</source>
+        <translation>must have %1 entries, has %2</translation>
+    </message>
+    <message>
+        <source>must be a string</source>
+        <translation>must be a string</translation>
+    </message>
+    <message>
+        <source>given twice</source>
+        <translation>given twice</translation>
+    </message>
+    <message>
+        <source>not valid JSON (%1)</source>
+        <translation>not valid JSON (%1)</translation>
+    </message>
+    <message>
+        <source>must hold a JSON object</source>
+        <translation>must hold a JSON object</translation>
+    </message>
+    <message>
+        <source>unknown key</source>
+        <translation>unknown key</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is a directory, not a robot file</source>
+        <translation>&apos;%1&apos; is a directory, not a robot file</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;</source>
+        <translation>cannot open &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>cannot read &apos;%1&apos;</source>
+        <translation>cannot read &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>unknown preset &apos;%1&apos; (presets: %2; or give a .json file path)</source>
+        <translation>unknown preset &apos;%1&apos; (presets: %2; or give a .json file path)</translation>
+    </message>
+    <message>
+        <source>must be finite numbers</source>
+        <translation>must be finite numbers</translation>
+    </message>
+    <message>
+        <source>must be a finite number</source>
+        <translation>must be a finite number</translation>
+    </message>
+    <message>
+        <source>must be positive</source>
+        <translation>must be positive</translation>
+    </message>
+    <message>
+        <source>too small for a robot of this size</source>
+        <translation>too small for a robot of this size</translation>
+    </message>
+    <message>
+        <source>coincides with %1</source>
+        <translation>coincides with %1</translation>
+    </message>
+    <message>
+        <source>joints are collinear or coincide (degenerate platform)</source>
+        <translation>joints are collinear or coincide (degenerate platform)</translation>
+    </message>
+    <message>
+        <source>%1 (in %2)</source>
+        <translation>%1 (in %2)</translation>
+    </message>
+</context>
+<context>
     <name>rrr::RobotModel</name>
     <message>
         <source>The robot “%1” cannot be assembled at its home pose.</source>

@@ -736,6 +736,97 @@
     </message>
 </context>
 <context>
+    <name>rrr::RobotError</name>
+    <message>
+        <source>cannot be assembled</source>
+        <translation>no se puede ensamblar</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>falta</translation>
+    </message>
+    <message>
+        <source>must be a number, got %1</source>
+        <translation>debe ser un número, pero es %1</translation>
+    </message>
+    <message>
+        <source>must be finite</source>
+        <translation>debe ser finito</translation>
+    </message>
+    <message>
+        <source>must be an array of %1</source>
+        <translation>debe ser una lista de %1</translation>
+    </message>
+    <message>
+        <source>must have %1 entries, has %2</source>
+        <translation>debe tener %1 elementos, tiene %2</translation>
+    </message>
+    <message>
+        <source>must be a string</source>
+        <translation>debe ser un texto</translation>
+    </message>
+    <message>
+        <source>given twice</source>
+        <translation>aparece dos veces</translation>
+    </message>
+    <message>
+        <source>not valid JSON (%1)</source>
+        <translation>no es JSON válido (%1)</translation>
+    </message>
+    <message>
+        <source>must hold a JSON object</source>
+        <translation>debe contener un objeto JSON</translation>
+    </message>
+    <message>
+        <source>unknown key</source>
+        <translation>clave desconocida</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is a directory, not a robot file</source>
+        <translation>«%1» es una carpeta, no un archivo de robot</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;</source>
+        <translation>no se puede abrir «%1»</translation>
+    </message>
+    <message>
+        <source>cannot read &apos;%1&apos;</source>
+        <translation>no se puede leer «%1»</translation>
+    </message>
+    <message>
+        <source>unknown preset &apos;%1&apos; (presets: %2; or give a .json file path)</source>
+        <translation>robot predefinido desconocido «%1» (predefinidos: %2; o indique la ruta de un archivo .json)</translation>
+    </message>
+    <message>
+        <source>must be finite numbers</source>
+        <translation>deben ser números finitos</translation>
+    </message>
+    <message>
+        <source>must be a finite number</source>
+        <translation>debe ser un número finito</translation>
+    </message>
+    <message>
+        <source>must be positive</source>
+        <translation>debe ser positivo</translation>
+    </message>
+    <message>
+        <source>too small for a robot of this size</source>
+        <translation>demasiado pequeño para un robot de este tamaño</translation>
+    </message>
+    <message>
+        <source>coincides with %1</source>
+        <translation>coincide con %1</translation>
+    </message>
+    <message>
+        <source>joints are collinear or coincide (degenerate platform)</source>
+        <translation>las articulaciones están alineadas o coinciden (plataforma degenerada)</translation>
+    </message>
+    <message>
+        <source>%1 (in %2)</source>
+        <translation>%1 (en %2)</translation>
+    </message>
+</context>
+<context>
     <name>rrr::RobotModel</name>
     <message>
         <source>The robot “%1” cannot be assembled at its home pose.</source>

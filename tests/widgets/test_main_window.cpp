@@ -13,6 +13,9 @@
 #include "io/robot_file.h"
 
 #include <QAction>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTranslator>
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
@@ -48,6 +51,7 @@ private slots:
     void errorsWrapAndStayInView();
     void startupErrorIsShown();
     void startupRefusalIsShown();
+    void robotFileProblemsAreTranslated();
     void spanishNamesTheUnitsAndTheMachine();
 };
 
@@ -284,6 +288,44 @@ void TestMainWindow::startupRefusalIsShown() {
     QVERIFY(!w.statusBar()->currentMessage().isEmpty());
     QCOMPARE(model.configuration().pose.y, before.y);
     box->accept();
+}
+
+void TestMainWindow::robotFileProblemsAreTranslated() {
+    QTranslator spanish;
+    QVERIFY(spanish.load(QStringLiteral(":/i18n/rrr_studio_es.qm")));
+    const auto inSpanish = [&spanish](const RobotError& e) {
+        QCoreApplication::installTranslator(&spanish);
+        const QString text = panel::robotErrorText(e);
+        QCoreApplication::removeTranslator(&spanish);
+        return text;
+    };
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    // A path with a % in it, which must come out as it is.
+    const QString path = dir.filePath(QStringLiteral("bad %2 robot.json"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"base": [[0, 0], [800, 1385.6], [-800, 1385.6]], "crank": [800, -5, 800], "link": [800, 800, 800],
+               "platform": [[-400, 0], [292.8, -400], [292.8, 400]]})");
+    f.close();
+    try {
+        loadRobotFile(path.toStdString());
+        QFAIL("a negative crank was accepted");
+    } catch (const RobotError& e) {
+        // English: the core's own text.
+        QCOMPARE(panel::robotErrorText(e), QString::fromUtf8(e.what()));
+        QVERIFY(QString::fromUtf8(e.what()).contains(QStringLiteral("crank[1]: must be positive (in ") + path + ")"));
+        QCOMPARE(inSpanish(e), QStringLiteral("crank[1]: debe ser positivo (en ") + path + ")");
+    }
+    // With arguments: the count and the size of a wrong array.
+    try {
+        parseRobot(R"({"base": [[0, 0], [1, 1]], "crank": [1, 1, 1], "link": [1, 1, 1], "platform": [[0, 0], [1, 0], [0, 1]]})");
+        QFAIL("two bases were accepted");
+    } catch (const RobotError& e) {
+        QCOMPARE(inSpanish(e), QStringLiteral("base: debe tener 3 elementos, tiene 2"));
+    }
+    // Anything else keeps its own text.
+    QCOMPARE(panel::robotErrorText(std::runtime_error("disk on fire")), QStringLiteral("disk on fire"));
 }
 
 void TestMainWindow::spanishNamesTheUnitsAndTheMachine() {
