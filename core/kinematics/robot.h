@@ -17,7 +17,8 @@ namespace rrr {
 //!
 //! The problem is an English template with %1, %2… filled from `args()`, so that a GUI can
 //! show it in its own language (context "rrr::RobotError"); what() is the filled-in English
-//! "field: problem", followed by " (in FILE)" when `file()` is set.
+//! "field: problem", followed by " (in FILE)" when `file()` is set. `problem` must be a string
+//! literal (it is kept as a pointer).
 class RobotError : public std::invalid_argument {
 public:
     RobotError(std::string field, const char* problem, std::vector<std::string> args = {}, std::string file = {})
