@@ -8,9 +8,24 @@
 
 namespace rrr::cli {
 
+// The value quoted, shortened when it is long (a pasted file should not fill the terminal).
+std::string quoted(const std::string& text) {
+    constexpr std::size_t kShown = 60;
+    // Built by appending (GCC 12 warns falsely on operator+ chains at -O3).
+    std::string out(1, '\'');
+    if (text.size() <= kShown) return out.append(text).append(1, '\'');
+    return out.append(text, 0, kShown).append("…' (").append(std::to_string(text.size())).append(" characters)");
+}
+
+WorkingMode parseMode(const std::string& text) {
+    const auto m = WorkingMode::parse(text);
+    if (!m) throw UsageError("--mode: expected three signs like +-+ (chains 1, 2, 3), got " + quoted(text));
+    return *m;
+}
+
 namespace {
 
-std::string describe(const std::string& text) { return "'" + text + "'"; }
+std::string describe(const std::string& text) { return quoted(text); }
 
 }  // namespace
 
@@ -58,8 +73,9 @@ double parseNumber(const std::string& raw, const std::string& what) {
     errno = 0;
     const double v = std::strtod(begin, &end);
     if (end == begin || *end != '\0') throw UsageError(what + ": expected a number, got " + describe(raw));
-    if (!std::isfinite(v) || errno == ERANGE)
-        throw UsageError(what + ": expected a finite number, got " + describe(raw));
+    // ERANGE also flags an underflow (1e-400, a denormal): that value is tiny, not wrong.
+    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL))
+        throw UsageError(what + ": number out of range, got " + describe(raw));
     return v;
 }
 
@@ -107,7 +123,10 @@ Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>&
         if (!isIn(known, key)) throw UsageError("unknown option --" + key);
         if (m_values.count(key)) throw UsageError("--" + key + " given twice");
         if (!inlineValue) {
-            if (i + 1 >= argv.size()) throw UsageError("--" + key + " needs a value");
+            // "--robot --json": the next option is not a value (negative numbers start with
+            // a single '-'; write --key=--x for a value that really starts with "--").
+            if (i + 1 >= argv.size() || argv[i + 1].rfind("--", 0) == 0)
+                throw UsageError("--" + key + " needs a value");
             value = argv[++i];
         }
         m_values[key] = value;

@@ -1,6 +1,8 @@
 #pragma once
 //! Command-line parsing shared by the `rrr` subcommands. Every error names the argument.
 
+#include "kinematics/types.h"
+
 #include <array>
 #include <map>
 #include <optional>
@@ -43,6 +45,12 @@ private:
     std::map<std::string, std::string> m_values;
     std::vector<std::string> m_flags;
 };
+
+//! `text` in quotes for a message, shortened when it is long.
+std::string quoted(const std::string& text);
+
+//! A working mode such as "+-+"; throws UsageError naming --mode.
+WorkingMode parseMode(const std::string& text);
 
 //! Parses a finite double; throws UsageError naming `what`.
 double parseNumber(const std::string& text, const std::string& what);

@@ -40,11 +40,31 @@ double angleDeg(double v, const std::string& what) {
     return v;
 }
 
+// Rates and accelerations beyond this would overflow the derivatives near a singularity and
+// print as numbers nobody can read; no mechanism turns at 10⁹ degrees per second.
+constexpr double kMaxRate = 1e9;
+
+// Three rates or accelerations (in the units the command takes), each within kMaxRate.
+std::vector<double> ratesFrom(const Args& a, const std::string& key) {
+    const auto v = a.numbers(key, 3);
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(v[i]) > kMaxRate)
+            throw UsageError("--" + key + " (value " + std::to_string(i + 1) + "): out of range (|value| must be at most 1e9)");
+    return v;
+}
+
 Robot robotFrom(const Args& a) { return resolveRobot(a.optional("robot").value_or("thesis")); }
+
+// Positions beyond this (in robot units, whatever they are) are typing errors.
+constexpr double kMaxPosition = 1e12;
 
 Pose poseFrom(const Args& a) {
     const auto v = a.numbers("pose", 3);
-    return {v[0], v[1], degToRad(angleDeg(v[2], "--pose (value 3, phi)"))};
+    for (int i = 0; i < 2; ++i)
+        if (std::abs(v[i]) > kMaxPosition)
+            throw UsageError("--pose (value " + std::to_string(i + 1) + "): out of range (|value| must be at most 1e12)");
+    // + 0.0 turns a typed -0 into 0, which is how it is printed back.
+    return {v[0] + 0.0, v[1] + 0.0, degToRad(angleDeg(v[2], "--pose (value 3, phi)"))};
 }
 
 Cranks cranksFrom(const Args& a) {
@@ -58,10 +78,7 @@ std::array<double, 3> degreesToRadians(const std::vector<double>& v) {
 }
 
 WorkingMode modeFrom(const Args& a) {
-    const std::string text = a.required("mode");
-    const auto m = WorkingMode::parse(text);
-    if (!m) throw UsageError("--mode: expected three signs like +-+ (chains 1, 2, 3), got '" + text + "'");
-    return *m;
+    return parseMode(a.required("mode"));
 }
 
 double deg360(double rad) { return wrap360(radToDeg(rad)); }
@@ -272,11 +289,11 @@ int runDifferential(const ArgList& args, bool acceleration) {
         if (a.has("rates") || a.has("crank-accels")) throw UsageError("--rates/--crank-accels belong to the direct form (--cranks)");
         const Pose pose = poseFrom(a);
         const WorkingMode mode = modeFrom(a);
-        const auto tw = a.numbers("twist", 3);
+        const auto tw = ratesFrom(a, "twist");
         const Twist twist{tw[0], tw[1], degToRad(tw[2])};
         Twist accel;
         if (acceleration) {
-            const auto ac = a.numbers("accel", 3);
+            const auto ac = ratesFrom(a, "accel");
             accel = {ac[0], ac[1], degToRad(ac[2])};
         }
         json out = {{"robot", robot.name()}, {"pose", poseJson(pose)}, {"mode", mode.toString()}};
@@ -319,9 +336,9 @@ int runDifferential(const ArgList& args, bool acceleration) {
     if (a.has("mode") || a.has("twist") || a.has("accel"))
         throw UsageError("--mode/--twist/--accel belong to the inverse form (--pose)");
     const Cranks cranks = cranksFrom(a);
-    const auto rates = degreesToRadians(a.numbers("rates", 3));
+    const auto rates = degreesToRadians(ratesFrom(a, "rates"));
     std::array<double, 3> crankAccels{};
-    if (acceleration) crankAccels = degreesToRadians(a.numbers("crank-accels", 3));
+    if (acceleration) crankAccels = degreesToRadians(ratesFrom(a, "crank-accels"));
     const FkResult fk = solveForward(robot, cranks);
     json out = {{"robot", robot.name()}, {"cranks", angles3(cranks.theta)}, {"rates", rates3(rates)}};
     if (acceleration) out["crank_accels"] = rates3(crankAccels);

@@ -203,11 +203,9 @@ int runJog(const ArgList& args) {
     } else {
         const auto v = a.numbers("pose", 3);
         const Pose pose{v[0], v[1], degToRad(v[2])};
-        const std::string modeText = a.optional("mode").value_or("+++");
-        const auto mode = WorkingMode::parse(modeText);
-        if (!mode) throw UsageError("--mode: expected three signs like +-+ (chains 1, 2, 3), got '" + modeText + "'");
+        const WorkingMode mode = parseMode(a.optional("mode").value_or("+++"));
         const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
-        const IkModeResult ik = solveInverse(robot, pose, *mode);
+        const IkModeResult ik = solveInverse(robot, pose, mode);
         if (ik.status == Status::InvalidInput) throw UsageError("--pose: not a valid pose");
         if (ik.status == Status::Unreachable) {
             std::string why = "pose unreachable:";

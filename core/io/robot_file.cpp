@@ -79,7 +79,12 @@ Robot parseRobot(const std::string& jsonText) {
     try {
         doc = json::parse(jsonText, noDuplicates);
     } catch (const json::exception& e) {  // syntax errors and out-of-range numbers
-        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"), {e.what()});
+        // nlohmann's text starts with its own tag ("[json.exception.parse_error.101] "); the
+        // rest says where and what.
+        std::string why = e.what();
+        if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
+            why = why.substr(why.find("] ") + 2);
+        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"), {why});
     }
     if (!doc.is_object()) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "must hold a JSON object"));
     static const std::set<std::string> known = {"name", "units", "base", "crank", "link", "platform"};
@@ -106,13 +111,23 @@ Robot loadRobotFile(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "'%1' is a directory, not a robot file"), {path});
+    // Devices and pipes (/dev/zero, a FIFO) would be read forever or block: only files.
+    const auto status = std::filesystem::status(path, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "'%1' is not a regular file"), {path});
     std::ifstream in(path, std::ios::binary);
     if (!in) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "cannot open '%1'"), {path});
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    // A robot file is a few hundred bytes; anything past 1 MiB is not one.
+    constexpr std::size_t kMaxBytes = 1 << 20;
+    std::string text(kMaxBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
     if (in.bad()) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "cannot read '%1'"), {path});
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxBytes)
+        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "'%1' is larger than 1 MiB, too large for a robot file"),
+                         {path});
     try {
-        return parseRobot(ss.str());
+        return parseRobot(text);
     } catch (const RobotError& e) {
         throw RobotError(e.field(), e.problem(), e.args(), path);
     }

@@ -75,7 +75,8 @@ RRR_SIMD_INLINE bool setupGroup(const Robot& robot, const Pose& pose, double c, 
         if (simd::isSet(inside, k)) continue;
         const int i = first + k;
         // On or outside a limit of the annulus (or rounding says so): decide with the distance.
-        const double dist = std::sqrt(simd::lane(d2, k));
+        // hypot, not √d2: d2 overflows for a pose 1e155 away, the distance does not.
+        const double dist = std::hypot(simd::lane(ch.eX, k), simd::lane(ch.eY, k));
         const double excess = robot.reachExcess(i, dist);
         if (excess != 0.0) {
             failures.push_back({i, excess});

@@ -18,7 +18,7 @@ double wrapPi(double rad) {
 double wrap360(double deg) {
     double r = std::fmod(deg, 360.0);
     if (r < 0.0) r += 360.0;
-    return r >= 360.0 ? 0.0 : r;
+    return r >= 360.0 ? 0.0 : r + 0.0;  // + 0.0: -0 (from -0 or -360) becomes 0
 }
 
 WorkingMode WorkingMode::fromIndex(int index) {

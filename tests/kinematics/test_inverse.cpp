@@ -138,6 +138,15 @@ TEST_P(InverseKernels, StretchedChainOnTheLimitIsDegradedTypeOne) {
     EXPECT_NEAR(u.unreachable[0].excess, 1e-3, 1e-9);
 }
 
+TEST_P(InverseKernels, FarAwayPoseHasAFiniteExcess) {
+    // |B − A|² overflows here; the distance itself does not.
+    const Robot robot = Robot::thesis();
+    const IkModeResult r = solve(robot, {1e200, 0, 0}, WorkingMode{});
+    ASSERT_EQ(r.status, Status::Unreachable);
+    ASSERT_EQ(r.unreachable.size(), 3);
+    for (const ChainFailure& f : r.unreachable) EXPECT_NEAR(f.excess / 1e200, 1.0, 1e-12);
+}
+
 TEST_P(InverseKernels, PlatformJointOnItsGroundJointTakesTheXAxis) {
     // Crank = link = 800: B_1 may sit on A_1, where every crank angle closes chain 1.
     const Robot robot = Robot::thesis();
