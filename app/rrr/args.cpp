@@ -23,11 +23,10 @@ WorkingMode parseMode(const std::string& text) {
     return *m;
 }
 
-namespace {
-
-std::string describe(const std::string& text) { return quoted(text); }
-
-}  // namespace
+double checkMagnitude(double v, double limit, const std::string& what, const char* limitText) {
+    if (std::abs(v) > limit) throw UsageError(what + ": out of range (|value| must be at most " + limitText + ")");
+    return v;
+}
 
 namespace {
 
@@ -66,16 +65,16 @@ double parseNumber(const std::string& raw, const std::string& what) {
         return l;
     }();
     if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
-        throw UsageError(what + ": expected a finite number, got " + describe(raw));
-    if (!looksDecimal(text)) throw UsageError(what + ": expected a number, got " + describe(raw));
+        throw UsageError(what + ": expected a finite number, got " + quoted(raw));
+    if (!looksDecimal(text)) throw UsageError(what + ": expected a number, got " + quoted(raw));
     const char* begin = text.c_str();
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(begin, &end);
-    if (end == begin || *end != '\0') throw UsageError(what + ": expected a number, got " + describe(raw));
+    if (end == begin || *end != '\0') throw UsageError(what + ": expected a number, got " + quoted(raw));
     // ERANGE also flags an underflow (1e-400, a denormal): that value is tiny, not wrong.
     if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) == HUGE_VAL))
-        throw UsageError(what + ": number out of range, got " + describe(raw));
+        throw UsageError(what + ": number out of range, got " + quoted(raw));
     return v;
 }
 
@@ -90,7 +89,7 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t n, const s
     }
     if (parts.size() != n)
         throw UsageError(what + ": expected " + std::to_string(n) + " comma-separated numbers, got " +
-                         describe(text));
+                         quoted(text));
     std::vector<double> out;
     for (std::size_t i = 0; i < n; ++i)
         out.push_back(parseNumber(parts[i], what + " (value " + std::to_string(i + 1) + ")"));
@@ -106,7 +105,7 @@ Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>&
     for (std::size_t i = 0; i < argv.size(); ++i) {
         std::string arg = argv[i];
         if (arg.rfind("--", 0) != 0 || arg.size() < 3)
-            throw UsageError("unexpected argument " + describe(arg) + " (options start with --)");
+            throw UsageError("unexpected argument " + quoted(arg) + " (options start with --)");
         std::string key = arg.substr(2), value;
         bool inlineValue = false;
         if (const auto eq = key.find('='); eq != std::string::npos) {
@@ -155,13 +154,27 @@ std::vector<double> Args::numbers(const std::string& key, std::size_t n) const {
 
 double Args::number(const std::string& key) const { return parseNumber(required(key), "--" + key); }
 
+std::vector<double> Args::bounded(const std::string& key, std::size_t n, double limit, const char* limitText) const {
+    const auto v = numbers(key, n);
+    for (std::size_t i = 0; i < n; ++i)
+        checkMagnitude(v[i], limit, "--" + key + " (value " + std::to_string(i + 1) + ")", limitText);
+    return v;
+}
+
+Pose Args::pose() const {
+    // Positions beyond 1e12 (in robot units, whatever they are) are typing errors.
+    auto v = bounded("pose", 3, 1e12, "1e12");
+    checkMagnitude(v[2], kMaxAngleDeg, "--pose (value 3, phi)", "1e6 degrees");
+    return {v[0] + 0.0, v[1] + 0.0, degToRad(v[2])};
+}
+
 long Args::integer(const std::string& key) const {
     const std::string& text = required(key);
     char* end = nullptr;
     errno = 0;
     const long v = std::strtol(text.c_str(), &end, 10);
     if (text.empty() || *end != '\0' || errno == ERANGE || v <= 0)
-        throw UsageError("--" + key + ": expected a positive integer, got " + describe(text));
+        throw UsageError("--" + key + ": expected a positive integer, got " + quoted(text));
     return v;
 }
 

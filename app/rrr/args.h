@@ -38,6 +38,11 @@ public:
     std::vector<double> numbers(const std::string& key, std::size_t n) const;
     //! One finite number.
     double number(const std::string& key) const;
+    //! `numbers(key, n)`, each of magnitude at most `limit` (named `limitText` in the message).
+    std::vector<double> bounded(const std::string& key, std::size_t n, double limit, const char* limitText) const;
+    //! --pose X,Y,PHI [robot units, degrees]: positions within 1e12, φ within 1e6°; a typed -0
+    //! reads as 0 (it is printed back as 0).
+    Pose pose() const;
     //! A positive integer.
     long integer(const std::string& key) const;
 
@@ -51,6 +56,12 @@ std::string quoted(const std::string& text);
 
 //! A working mode such as "+-+"; throws UsageError naming --mode.
 WorkingMode parseMode(const std::string& text);
+
+//! Angles beyond this many degrees lose their fraction of a turn to rounding.
+constexpr double kMaxAngleDeg = 1e6;
+
+//! `v` if its magnitude is at most `limit`; otherwise throws UsageError naming `what`.
+double checkMagnitude(double v, double limit, const std::string& what, const char* limitText);
 
 //! Parses a finite double; throws UsageError naming `what`.
 double parseNumber(const std::string& text, const std::string& what);

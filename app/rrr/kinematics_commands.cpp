@@ -31,45 +31,14 @@ std::vector<std::string> with(std::vector<std::string> extra) {
     return extra;
 }
 
-// Angles beyond this many degrees lose their fraction of a turn to rounding.
-constexpr double kMaxAngleDeg = 1e6;
-
-double angleDeg(double v, const std::string& what) {
-    if (std::abs(v) > kMaxAngleDeg)
-        throw UsageError(what + ": angle out of range (|value| must be at most 1e6 degrees)");
-    return v;
-}
-
 // Rates and accelerations beyond this would overflow the derivatives near a singularity and
 // print as numbers nobody can read; no mechanism turns at 10⁹ degrees per second.
-constexpr double kMaxRate = 1e9;
-
-// Three rates or accelerations (in the units the command takes), each within kMaxRate.
-std::vector<double> ratesFrom(const Args& a, const std::string& key) {
-    const auto v = a.numbers(key, 3);
-    for (int i = 0; i < 3; ++i)
-        if (std::abs(v[i]) > kMaxRate)
-            throw UsageError("--" + key + " (value " + std::to_string(i + 1) + "): out of range (|value| must be at most 1e9)");
-    return v;
-}
+std::vector<double> ratesFrom(const Args& a, const std::string& key) { return a.bounded(key, 3, 1e9, "1e9"); }
 
 Robot robotFrom(const Args& a) { return resolveRobot(a.optional("robot").value_or("thesis")); }
 
-// Positions beyond this (in robot units, whatever they are) are typing errors.
-constexpr double kMaxPosition = 1e12;
-
-Pose poseFrom(const Args& a) {
-    const auto v = a.numbers("pose", 3);
-    for (int i = 0; i < 2; ++i)
-        if (std::abs(v[i]) > kMaxPosition)
-            throw UsageError("--pose (value " + std::to_string(i + 1) + "): out of range (|value| must be at most 1e12)");
-    // + 0.0 turns a typed -0 into 0, which is how it is printed back.
-    return {v[0] + 0.0, v[1] + 0.0, degToRad(angleDeg(v[2], "--pose (value 3, phi)"))};
-}
-
 Cranks cranksFrom(const Args& a) {
-    const auto v = a.numbers("cranks", 3);
-    for (int i = 0; i < 3; ++i) angleDeg(v[i], "--cranks (value " + std::to_string(i + 1) + ")");
+    const auto v = a.bounded("cranks", 3, kMaxAngleDeg, "1e6 degrees");
     return {{degToRad(v[0]), degToRad(v[1]), degToRad(v[2])}};
 }
 
@@ -183,7 +152,7 @@ std::optional<Configuration> inverseConfiguration(const Robot& robot, const Pose
 int runIk(const ArgList& args) {
     const Args a(args, with({"pose", "mode"}), kFlags);
     const Robot robot = robotFrom(a);
-    const Pose pose = poseFrom(a);
+    const Pose pose = a.pose();
     const bool asJson = a.has("json");
     SmallVec<IkSolution, 8> solutions;
     SmallVec<ChainFailure, 3> failures;
@@ -287,7 +256,7 @@ int runDifferential(const ArgList& args, bool acceleration) {
 
     if (inverse) {
         if (a.has("rates") || a.has("crank-accels")) throw UsageError("--rates/--crank-accels belong to the direct form (--cranks)");
-        const Pose pose = poseFrom(a);
+        const Pose pose = a.pose();
         const WorkingMode mode = modeFrom(a);
         const auto tw = ratesFrom(a, "twist");
         const Twist twist{tw[0], tw[1], degToRad(tw[2])};
@@ -412,7 +381,7 @@ int runAcc(const ArgList& args) { return runDifferential(args, true); }
 int runWorkspace(const ArgList& args) {
     const Args a(args, with({"phi"}), kFlags);
     const Robot robot = robotFrom(a);
-    const double phi = degToRad(angleDeg(a.number("phi"), "--phi"));
+    const double phi = degToRad(checkMagnitude(a.number("phi"), kMaxAngleDeg, "--phi", "1e6 degrees"));
     const Workspace ws = constantOrientationWorkspace(robot, phi);
     if (a.has("json")) {
         json out = {{"robot", robot.name()}, {"phi", deg360(phi)}, {"area", ws.area}};

@@ -201,8 +201,7 @@ int runJog(const ArgList& args) {
     if (a.has("move")) {
         move = a.numbers("move", 3);
     } else {
-        const auto v = a.numbers("pose", 3);
-        const Pose pose{v[0], v[1], degToRad(v[2])};
+        const Pose pose = a.pose();
         const WorkingMode mode = parseMode(a.optional("mode").value_or("+++"));
         const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
         const IkModeResult ik = solveInverse(robot, pose, mode);

@@ -228,17 +228,11 @@ WorkingMode workingModeOf(const ChainAngles& angles) {
 }
 
 IkModeResult solveInverse(const Robot& robot, const Pose& pose, const WorkingMode& mode) {
-#ifdef RRR_HAVE_AVX2_KERNEL
-    if (useAvx2()) return solveOneAvx2(robot, pose, mode);
-#endif
-    return solveOne<double>(robot, pose, mode);
+    return detail::solveInverse(detail::InverseKernel::Avx2, robot, pose, mode);  // scalar without AVX2
 }
 
 IkResult solveInverse(const Robot& robot, const Pose& pose) {
-#ifdef RRR_HAVE_AVX2_KERNEL
-    if (useAvx2()) return solveAllAvx2(robot, pose);
-#endif
-    return solveAll<double>(robot, pose);
+    return detail::solveInverse(detail::InverseKernel::Avx2, robot, pose);
 }
 
 namespace detail {

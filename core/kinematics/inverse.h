@@ -54,7 +54,7 @@ enum class InverseKernel { Scalar, Avx2 };
 //! Whether this build and this CPU can run the kernel.
 bool kernelAvailable(InverseKernel kernel);
 
-//! solveInverse with the given kernel; it must be available.
+//! solveInverse with the given kernel; the scalar one where Avx2 is not available.
 IkModeResult solveInverse(InverseKernel kernel, const Robot& robot, const Pose& pose, const WorkingMode& mode);
 IkResult solveInverse(InverseKernel kernel, const Robot& robot, const Pose& pose);
 

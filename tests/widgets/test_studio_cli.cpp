@@ -14,17 +14,22 @@ struct Run {
     QString out;
 };
 
-// Runs rrr-studio with its own empty settings, offscreen.
-Run studio(const QStringList& args, const QTemporaryDir& home) {
-    QProcess p;
+// Offscreen, in English, with the settings kept under `home` in `configDir`.
+QProcessEnvironment studioEnvironment(const QTemporaryDir& home, const QString& configDir) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     env.insert(QStringLiteral("HOME"), home.path());
-    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(configDir));
     env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
     env.remove(QStringLiteral("LANGUAGE"));
     env.remove(QStringLiteral("LC_ALL"));
-    p.setProcessEnvironment(env);
+    return env;
+}
+
+// Runs rrr-studio with its own empty settings, offscreen.
+Run studio(const QStringList& args, const QTemporaryDir& home) {
+    QProcess p;
+    p.setProcessEnvironment(studioEnvironment(home, QStringLiteral("config")));
     p.start(QStringLiteral(RRR_STUDIO_EXE), args);
     if (!p.waitForFinished(30000)) {
         p.kill();
@@ -121,14 +126,7 @@ void TestStudioCli::unreachablePoseFails() {
 void TestStudioCli::unreachablePoseStillOpensTheWindow() {
     // Without --screenshot the program is interactive: it says why on stderr and keeps running.
     QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    env.insert(QStringLiteral("HOME"), m_home.path());
-    env.insert(QStringLiteral("XDG_CONFIG_HOME"), m_home.filePath(QStringLiteral("config-window")));
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
-    env.remove(QStringLiteral("LANGUAGE"));
-    env.remove(QStringLiteral("LC_ALL"));
-    p.setProcessEnvironment(env);
+    p.setProcessEnvironment(studioEnvironment(m_home, QStringLiteral("config-window")));
     p.start(QStringLiteral(RRR_STUDIO_EXE), {"--pose", "0,-3000,0"});
     QVERIFY(p.waitForStarted(30000));
     QString err;
