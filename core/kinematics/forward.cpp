@@ -14,6 +14,11 @@ namespace {
 
 constexpr int kSamples = 8;
 
+// Type II closeness under which an assembly is taken to lie on (or next to) a continuum of
+// assemblies, and the number of angles Newton then starts from.
+constexpr double kContinuumCloseness = 1e-6;
+constexpr int kContinuumStarts = 90;
+
 // cos and sin of 2πm/8.
 constexpr double kC8[kSamples] = {1, std::numbers::sqrt2 / 2, 0, -std::numbers::sqrt2 / 2,
                                   -1, -std::numbers::sqrt2 / 2, 0, std::numbers::sqrt2 / 2};
@@ -204,8 +209,9 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
 
     const double tol = 1e-9 * L;
     bool degraded = false;
-    for (int r = 0; r < nRoots; ++r) {
-        const double phi = phi0 + 2.0 * std::atan(roots[r]);
+    int nearContinuum = 0;  // candidates closing within the tolerance next to a continuum
+    // Polishes the assemblies next to the angle φ and keeps those that close.
+    auto tryAngle = [&](double phi) {
         Vec2 ws[3];
         double s, c;
         fastSinCos(phi, s, c);
@@ -220,6 +226,7 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
             pose.phi = wrapTwoPi(pose.phi);
             FkSolution sol = detail::completeForward(robot, pose, frame);
             if (!(sol.residual <= tol)) continue;  // not an assembly: a spurious root
+            if (sol.measure.typeII < kContinuumCloseness) ++nearContinuum;
             // The same assembly from another candidate: keep the better polished of the two (a
             // candidate far from it, e.g. at a near double root, can end Newton's iterations
             // within the tolerance but short of the precision the other reached).
@@ -237,15 +244,24 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
                 continue;
             }
             // Six already: more candidates pass the tolerance only near a continuum of
-            // assemblies (base and platform nearly similar), where a cluster of them can close
-            // within 1e-11·L; keep the six that close best, so a well-conditioned assembly
-            // (closing to rounding) is not pushed out by that cluster.
+            // assemblies (base and platform nearly similar), where a cluster of them closes to
+            // within rounding, e.g. 1e-11·L or better, all along a curve of poses. Every point
+            // of such a curve is a type II singularity (the platform moves with the cranks
+            // held), so keep the six farthest from it: a well-conditioned assembly beside the
+            // cluster is then never pushed out by it.
             FkSolution* worst = &result.solutions[0];
             for (FkSolution& o : result.solutions)
-                if (o.residual > worst->residual) worst = &o;
-            if (sol.residual < worst->residual) *worst = sol;
+                if (o.measure.typeII < worst->measure.typeII) worst = &o;
+            if (sol.measure.typeII > worst->measure.typeII) *worst = sol;
         }
-    }
+    };
+    for (int r = 0; r < nRoots; ++r) tryAngle(phi0 + 2.0 * std::atan(roots[r]));
+    // Two or more assemblies at a type II singularity: a continuum of assemblies, or nearly
+    // one. There f(φ) is small over a whole range of φ and its roots, found to the rounding of
+    // its coefficients, can miss an isolated assembly beside the continuum; starting Newton
+    // from every few degrees finds it (at a cost paid only in this degenerate case).
+    if (nearContinuum >= 2)
+        for (int k = 0; k < kContinuumStarts; ++k) tryAngle(2.0 * kPi * k / kContinuumStarts);
     for (const FkSolution& sol : result.solutions) degraded |= sol.singular != SingularityKind::None;
     // Insertion sort by φ (at most six entries).
     for (int i = 1; i < result.solutions.size(); ++i)

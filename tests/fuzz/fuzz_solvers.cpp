@@ -148,10 +148,8 @@ void checkIkSolution(const Robot& robot, const Pose& pose, const IkSolution& s, 
 
 //! Base and platform triangles similar, vertex for vertex (|A_i A_j| / |b_i b_j| the same for
 //! every pair), to within 1 %: the architecture singular robots, whose direct problem
-//! degenerates (assemblies can form continua) and has no complete answer, and those near
-//! them. Near them the direct solver is known to miss well-conditioned assemblies still (a
-//! cluster of near-continuum points closing within 1e-11 of the size crowds them out); until
-//! that is fixed, completeness is not asserted there.
+//! degenerates (assemblies can form continua, and the solver then reports InvalidInput),
+//! and those near them.
 bool similarTriangles(const Robot& robot) {
     double ratio[3];
     for (int k = 0; k < 3; ++k) {
@@ -169,7 +167,8 @@ void ikThenFk(const Robot& robot, const Pose& pose, const IkSolution& s, double 
     // them two assemblies can merge within rounding (e.g. closeness 0.003 and 0.009 with a
     // link of 4e-5 sizes), and the pose is found only to that conditioning.
     if (s.singular != SingularityKind::None) return;
-    if (similarTriangles(robot)) return;   // closure is still checked, completeness cannot be
+    // A continuum of assemblies is reported as InvalidInput, without a list of assemblies.
+    if (fk.status == Status::InvalidInput && similarTriangles(robot)) return;
     check(solved(fk.status));
     double best = INFINITY;
     for (const FkSolution& f : fk.solutions)

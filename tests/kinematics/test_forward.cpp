@@ -507,3 +507,64 @@ TEST(Forward, AClusterNearAContinuumDoesNotPushOutAWellConditionedAssembly) {
     for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
     EXPECT_LT(best, 1e-9);
 }
+
+// Found by fuzz_solvers (tests/fuzz/corpus/fuzz_solvers/congruent-cluster): base and platform
+// congruent right triangles (the platform is the base turned by 180°), cranks and links all
+// equal. For one of the inverse solutions of (0, 0, 0) the direct problem has a near-continuum
+// at φ = 90°: five points of it close to rounding, as well as the assembly at φ = 0 (type II
+// closeness 0.4) does. Ranked by their residuals, the cluster pushed that assembly out; ranked
+// by their distance from type II, it stays.
+TEST(Forward, ACongruentClusterClosingToRoundingDoesNotPushOutAnAssembly) {
+    const Robot robot("congruent", "units",
+                      {Vec2(0.0, 2.8248007969329705e-310), Vec2(8.6223614515456089e-308, 2.0546950501119772e-81),
+                       Vec2(2.0546556548948484e-81, 2.0546950501119882e-81)},
+                      {2.0546950500966473e-81, 2.0546950501119882e-81, 2.0546956941850509e-81},
+                      {2.0546950501119882e-81, 2.0546950501119882e-81, 2.0547010824060384e-81},
+                      {Vec2(2.0546950501119882e-81, 2.0546950501119882e-81),
+                       Vec2(2.0546950501119882e-81, -1.1724612805047198e-284),
+                       Vec2(1.7800600791745665e-307, -1.1725433712407388e-284)});
+    const Pose pose{-2.4810402583443351e-265, 8.1194748237550457e-320, 2.4344096567535741e-319};
+    const IkResult ik = solveInverse(robot, pose);
+    ASSERT_EQ(ik.solutions.size(), 8u);
+    int checked = 0;
+    for (const IkSolution& s : ik.solutions) {
+        if (s.singular != SingularityKind::None) continue;
+        const FkResult fk = solveForward(robot, Cranks{s.angles.crank});
+        ASSERT_TRUE(fk.status == Status::Ok || fk.status == Status::Degraded);
+        double best = INFINITY;
+        for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
+        EXPECT_LT(best, 1e-9) << "cranks " << s.angles.crank[0] << " " << s.angles.crank[1] << " " << s.angles.crank[2];
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4);
+}
+
+// Found by fuzz_solvers (tests/fuzz/corpus/fuzz_solvers/congruent-isolated-beside-continuum):
+// the same congruent right triangles, at another size. For the cranks (90°, 0°, 180°) the direct
+// problem has a near-continuum of assemblies around φ = 0.5° and an isolated, well-conditioned
+// assembly at (0, 0, 0) beside it, which f(φ)'s roots, known only to the rounding of nearly
+// vanishing coefficients, did not give at all.
+TEST(Forward, AnIsolatedAssemblyBesideANearContinuumIsFound) {
+    const Robot robot("congruent", "units",
+                      {Vec2(5.0592322134143646e-321, 0), Vec2(6.577001877438674e-320, 2.2525263425757706e-23),
+                       Vec2(2.2525263425757741e-23, 2.2525263425757741e-23)},
+                      {2.2525263425713196e-23, 2.2525263425757741e-23, 2.2525263425758129e-23},
+                      {2.2525263425757741e-23, 2.2525263425757741e-23, 2.2525263425757741e-23},
+                      {Vec2(2.2525263425757741e-23, 2.2525263425757741e-23),
+                       Vec2(2.2525263425757741e-23, 2.0546476441630254e-81),
+                       Vec2(2.0546950501119882e-81, 1.0012491512498406e-312)});
+    const Pose pose{2.0546950501119882e-81, 1.9888063122736397e-81, 2.0546950501117485e-81};
+    const IkResult ik = solveInverse(robot, pose);
+    ASSERT_EQ(ik.solutions.size(), 8u);
+    int checked = 0;
+    for (const IkSolution& s : ik.solutions) {
+        if (s.singular != SingularityKind::None) continue;
+        const FkResult fk = solveForward(robot, Cranks{s.angles.crank});
+        ASSERT_TRUE(fk.status == Status::Ok || fk.status == Status::Degraded);
+        double best = INFINITY;
+        for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
+        EXPECT_LT(best, 1e-9) << "cranks " << s.angles.crank[0] << " " << s.angles.crank[1] << " " << s.angles.crank[2];
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4);
+}
