@@ -1,5 +1,7 @@
 #include "path_file.h"
 
+#include "json_error.h"
+
 #include "motion/gcode.h"
 #include "motion/shapes.h"
 #include "motion/waypoints_csv.h"
@@ -148,6 +150,9 @@ PathResult parsePathJson(const std::string& text, const PathFileOptions& options
         const std::size_t nl = text.rfind('\n', at == 0 ? 0 : at - 1);
         const int column = int(at - (nl == std::string::npos || at == 0 ? 0 : nl + 1)) + 1;
         result.error = {line, column, "not valid JSON"};
+        return result;
+    } catch (const json::exception& e) {  // a number beyond a double, which has no position
+        result.error = {0, 0, "not valid JSON (" + io_detail::jsonErrorText(e) + ")"};
         return result;
     }
     try {

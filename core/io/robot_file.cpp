@@ -1,5 +1,6 @@
 #include "robot_file.h"
 
+#include "json_error.h"
 #include "presets_data.h"
 
 #include <nlohmann/json.hpp>
@@ -83,12 +84,8 @@ Robot parseRobot(const std::string& jsonText) {
     try {
         doc = json::parse(jsonText, noDuplicates);
     } catch (const json::exception& e) {  // syntax errors and out-of-range numbers
-        // nlohmann's text starts with its own tag ("[json.exception.parse_error.101] "); the
-        // rest says where and what.
-        std::string why = e.what();
-        if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
-            why = why.substr(why.find("] ") + 2);
-        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"), {why});
+        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"),
+                         {io_detail::jsonErrorText(e)});
     }
     if (!doc.is_object()) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "must hold a JSON object"));
     static const std::set<std::string> known = {"name", "units", "base", "crank", "link", "platform"};
