@@ -3,9 +3,9 @@
 # libFuzzer runtime. Each fuzzer has its seed corpus in corpus/<name>/; `tests/fuzz/run
 # BUILD_DIR SECONDS` runs every fuzzer listed in BUILD_DIR/tests/fuzz/fuzzers.txt on a copy.
 #
-# To add one (e.g. the G-code reader of core/motion when it lands): write fuzz_gcode.cpp
-# beside these, add `rrr_add_fuzzer(fuzz_gcode rrr::motion)` below and a few seed programs in
-# corpus/fuzz_gcode/. CI picks it up from fuzzers.txt.
+# To add one (e.g. for the session reader): write fuzz_NAME.cpp
+# beside these, add `rrr_add_fuzzer(fuzz_NAME LIBRARIES)` below and a few seed inputs in
+# corpus/fuzz_NAME/. CI picks it up from fuzzers.txt.
 
 add_custom_target(fuzzers)
 set(_fuzzer_list "")
@@ -35,5 +35,6 @@ rrr_add_fuzzer(fuzz_robot_file rrr::io)
 rrr_add_fuzzer(fuzz_solvers rrr::kinematics)
 rrr_add_fuzzer(fuzz_grbl_lines rrr::drive)
 rrr_add_fuzzer(fuzz_machine_memory rrr::drive)
+rrr_add_fuzzer(fuzz_paths rrr::io rrr::motion)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzzers.txt CONTENT "${_fuzzer_list}")
