@@ -162,7 +162,10 @@ Timing timeOptimal(const Robot& robot, const Path& path, const CrankRateLimits& 
     }
 
     // The cranks at every node, on each side of a segment joint.
-    std::vector<IntervalRows> rows(intervals);
+    // Filled in order (node − 1 = rows.size()), not value-initialised first: 3 MB for a
+    // 10 000-interval grid, which cost as much as a tenth of the whole timing.
+    std::vector<IntervalRows> rows;
+    rows.reserve(intervals);
     std::vector<double> xCap(intervals + 1, kInf);
     out.intervals.resize(intervals);
     std::size_t i = 0;
@@ -184,7 +187,7 @@ Timing timeOptimal(const Robot& robot, const Path& path, const CrankRateLimits& 
             xCap[node] = std::min({xCap[node], xCapOf(here, limits), feedCap});
             if (n > 0) {
                 const double delta = at[n] - at[n - 1];
-                rows[node - 1] = rowsOf(left, here, delta, limits);
+                rows.push_back(rowsOf(left, here, delta, limits));
                 TimedInterval& iv = out.intervals[node - 1];
                 iv.segment = int(k);
                 iv.s0 = path.segmentStart(int(k)) + at[n - 1];
