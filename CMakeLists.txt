@@ -33,6 +33,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg SerialPort Charts LinguistTools Test)
 qt_standard_project_setup()
+# Video export of a path's animation (VideoWriter, and VideoCapture to read it back).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 
 # Warnings as errors on our own targets only.
 function(rrr_target_warnings target)

@@ -36,6 +36,11 @@ target_sources(rrr_widgets PRIVATE
 )
 target_link_libraries(rrr_widgets PUBLIC rrr::drive)
 
+# The animation of a path as a video, encoded and read back by OpenCV.
+target_sources(rrr_widgets PRIVATE video_export.cpp video_export_dialog.cpp video_export_job.cpp)
+target_include_directories(rrr_widgets SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(rrr_widgets PRIVATE opencv_core opencv_imgproc opencv_videoio)
+
 # English and Spanish (the thesis's language); compiled into the library's resources as
 # :/i18n/rrr_studio_<lang>.qm, so the program and the tests both have them.
 # The drive module's messages (states, GRBL alarms and errors) show in the machine panel,

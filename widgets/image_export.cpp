@@ -54,6 +54,8 @@ QString ImageExport::defaultCaption(const RobotModel& model) {
              QString::fromStdString(model.workingMode().toString()), angles.join(QStringLiteral(", ")));
 }
 
+double ImageExport::uiScale(const QSize& size) { return rrr::uiScale(size); }
+
 ViewTransform ImageExport::transformFor(const RobotModel& model, const ExportOptions& options) {
     RobotScene scene(&model);
     scene.options() = options.scene;

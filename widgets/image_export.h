@@ -40,6 +40,10 @@ public:
     //! Writes a .png or .svg by the file's suffix; returns the reason when it cannot.
     static std::optional<QString> write(const QString& path, const RobotModel& model, const ExportOptions& options);
 
+    //! How much pens and text grow in an export of this size (1 up to 700 px, at most 6), so
+    //! that a poster-size picture stays readable.
+    static double uiScale(const QSize& size);
+
     //! Sizes that an export accepts, so that a typo cannot ask for gigabytes.
     static constexpr int kMinSide = 16;
     static constexpr int kMaxSide = 16384;

@@ -2,6 +2,8 @@
 
 #include "panel_util.h"
 #include "path_csv.h"
+#include "video_export_dialog.h"
+#include "video_export_job.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -196,6 +198,10 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     m_export->setToolTip(tr("One row per sample: t, s, x, y, φ, θ1…θ6, their rates and accelerations, "
                             "both closenesses"));
     resultForm->addRow(m_export);
+    m_exportVideo = new QPushButton(tr("Export video…"), results);
+    m_exportVideo->setObjectName(QStringLiteral("exportVideo"));
+    m_exportVideo->setToolTip(tr("The animation as MP4 (or AVI), at a chosen size and frame rate"));
+    resultForm->addRow(m_exportVideo);
     layout->addWidget(results);
     m_message = panel::messageLabel(this, QStringLiteral("message"));
     layout->addWidget(m_message);
@@ -210,6 +216,7 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     connect(use, &QPushButton::clicked, this, &PathPanel::useWaypoints);
     connect(import, &QPushButton::clicked, this, [this] { importFile(); });
     connect(m_export, &QPushButton::clicked, this, [this] { exportCsv(); });
+    connect(m_exportVideo, &QPushButton::clicked, this, [this] { exportVideo(); });
     for (QComboBox* box : {m_mode, m_timing}) connect(box, &QComboBox::activated, this, &PathPanel::applyOptions);
     for (QDoubleSpinBox* spin : {m_feed, m_speed, m_accel}) {
         connect(spin, &QDoubleSpinBox::valueChanged, this, &PathPanel::applyOptions);
@@ -375,6 +382,33 @@ std::optional<QString> PathPanel::exportCsv(const QString& file) {
     return std::nullopt;
 }
 
+VideoExportJob* PathPanel::videoJob() const { return m_videoJob.data(); }
+
+std::optional<QString> PathPanel::exportVideo(const QString& file) {
+    std::optional<QString> why = m_videoJob ? std::optional<QString>(tr("A video is being written already."))
+                                            : VideoExport::refusal(*m_path);
+    QString chosen = file;
+    if (!why && chosen.isEmpty()) {
+        VideoExportDialog dialog(m_videoOptions, QStringLiteral("path.mp4"), m_path->duration(), this);
+        if (dialog.exec() != QDialog::Accepted) return tr("No file was chosen.");
+        m_videoOptions = dialog.options();
+        chosen = dialog.file();
+    }
+    if (!why) {
+        auto* job = new VideoExportJob(m_path, m_videoOptions, chosen, window());
+        connect(job, &VideoExportJob::finished, this, [this, job](VideoOutcome outcome, const QString& written, const QString& message) {
+            panel::showMessage(m_message, outcome == VideoOutcome::Written ? QString() : message);
+            if (outcome == VideoOutcome::Written) emit videoExported(written, job->frameCount());
+            job->deleteLater();
+        });
+        why = job->start();
+        if (why) delete job;
+        else m_videoJob = job;
+    }
+    panel::showMessage(m_message, why.value_or(QString()));
+    return why;
+}
+
 void PathPanel::applyOptions() {
     // Each setter recomputes; only what differs is set, so a click costs one recomputation.
     const std::optional<WorkingMode> mode =
@@ -415,6 +449,7 @@ void PathPanel::refresh() {
                            ? tr("%1 at %2 Hz").arg(m_path->samples().size()).arg(m_path->usedRate(), 0, 'g', 6)
                            : QStringLiteral("—"));
     m_export->setEnabled(m_path->hasTrajectory());
+    m_exportVideo->setEnabled(!VideoExport::refusal(*m_path));
     QString status;
     QString style;
     switch (m_path->state()) {

@@ -4,7 +4,9 @@
 //! duration, samples and the check. Layout over PathModel; it holds no path state of its own.
 
 #include "path_model.h"
+#include "video_export.h"
 
+#include <QPointer>
 #include <QWidget>
 
 #include <optional>
@@ -20,6 +22,8 @@ class QStackedWidget;
 class QTableWidget;
 
 namespace rrr {
+
+class VideoExportJob;
 
 class PathPanel : public QWidget {
     Q_OBJECT
@@ -38,6 +42,12 @@ public:
     QLabel* statusLabel() const { return m_status; }
     QLabel* messageLabel() const { return m_message; }
 
+    //! The size, frame rate and layers of the next video (the dialog starts from them).
+    const VideoOptions& videoOptions() const { return m_videoOptions; }
+    void setVideoOptions(const VideoOptions& options) { m_videoOptions = options; }
+    //! The video export under way, if any.
+    VideoExportJob* videoJob() const;
+
     //! The shape the spin boxes describe.
     PathShape shapeFromInputs() const;
 
@@ -53,10 +63,15 @@ public slots:
     //! Writes the samples as CSV (asks for a file when `file` is empty); the reason when it
     //! could not, shown in the panel too.
     std::optional<QString> exportCsv(const QString& file = QString());
+    //! Writes the animation as a video in steps, with a progress dialog (asks for the file,
+    //! size, frame rate and layers when `file` is empty); the reason when it did not start.
+    std::optional<QString> exportVideo(const QString& file = QString());
 
 signals:
     //! A CSV export wrote and read back `rows` rows.
     void exported(const QString& file, int rows);
+    //! A video export wrote and read back `frames` frames.
+    void videoExported(const QString& file, int frames);
 
 private:
     void refresh();
@@ -87,6 +102,9 @@ private:
     QLabel* m_status;
     QLabel* m_message;
     QPushButton* m_export;
+    QPushButton* m_exportVideo;
+    VideoOptions m_videoOptions;
+    QPointer<VideoExportJob> m_videoJob;
 };
 
 }  // namespace rrr

@@ -9,6 +9,7 @@
 #include "path_model.h"
 #include "path_player.h"
 #include "robot_model.h"
+#include "video_export.h"
 
 #include "drive/machine_controller.h"
 #include "drive/machine_memory.h"
@@ -56,13 +57,13 @@ QString systemLanguage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-    // A screenshot, the help text and a bad argument never need a display: fall back to the
+    // A screenshot, a video, the help text and a bad argument never need a display: fall back to the
     // offscreen platform by themselves. (The arguments are parsed again below, translated.)
     QStringList raw;
     for (int i = 1; i < argc; ++i) raw << QString::fromLocal8Bit(argv[i]);
     QString early;
     const std::optional<StudioArgs> pre = rrr::studio::parseStudioArgs(raw, early);
-    const bool headless = !pre || pre->help || pre->screenshot;
+    const bool headless = !pre || pre->help || pre->screenshot || pre->video;
     if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
 
     QApplication app(argc, argv);
@@ -123,20 +124,61 @@ int main(int argc, char** argv) {
     if (args.pose && !accepted(model.setPose(*args.pose))) return 3;
     if (args.cranks && !accepted(model.setCranks(*args.cranks))) return 3;
 
+    // The layers named by --layers on, the others off; `scene` keeps the rest.
+    const auto chosenLayers = [&args](rrr::SceneOptions scene) {
+        if (!args.layers) return scene;
+        const QStringList& l = *args.layers;
+        scene.grid = l.contains(QLatin1String("grid"));
+        scene.legend = l.contains(QLatin1String("legend"));
+        scene.ghosts = l.contains(QLatin1String("ghosts"));
+        scene.workspace = l.contains(QLatin1String("workspace"));
+        scene.trace = l.contains(QLatin1String("trace"));
+        scene.path = l.contains(QLatin1String("path"));
+        return scene;
+    };
     if (args.screenshot) {
         rrr::ExportOptions options;
         options.size = args.size;
-        if (args.layers) {
-            const QStringList& l = *args.layers;
-            options.scene.grid = l.contains(QLatin1String("grid"));
-            options.scene.legend = l.contains(QLatin1String("legend"));
-            options.scene.ghosts = l.contains(QLatin1String("ghosts"));
-            options.scene.workspace = l.contains(QLatin1String("workspace"));
-            options.scene.trace = l.contains(QLatin1String("trace"));
-        }
+        options.scene = chosenLayers(options.scene);
         if (const auto failure = rrr::ImageExport::write(*args.screenshot, model, options)) {
             printError(*failure);
             return 1;
+        }
+        return 0;
+    }
+    if (args.video) {
+        // The path within the motor settings' defaults, as `rrr path` times it.
+        rrr::PathModel path(&model);
+        path.setFile(*args.path);
+        if (path.state() == rrr::PathState::Invalid && !path.path()) {
+            printError(QCoreApplication::translate("main", "--path: %1").arg(path.error()));
+            return 2;
+        }
+        if (const std::optional<QString> refusal = rrr::VideoExport::refusal(path)) {
+            printError(*refusal);
+            return 3;
+        }
+        rrr::VideoOptions options;
+        options.size = args.size;
+        options.fps = args.fps.value_or(options.fps);
+        options.scene = chosenLayers(options.scene);
+        QString written;
+        if (const auto failure = rrr::VideoExport::write(path, options, *args.video, &written)) {
+            printError(*failure);
+            return 1;
+        }
+        const int frames = rrr::VideoExport::frameCountFor(path.duration(), options.fps);
+        std::fprintf(stdout, "%s\n",
+                     qPrintable(QCoreApplication::translate("main", "Wrote %1: %2 frames, %3×%4 at %5 fps (%6 s of path), read back.")
+                                    .arg(written)
+                                    .arg(frames)
+                                    .arg(options.size.width())
+                                    .arg(options.size.height())
+                                    .arg(options.fps)
+                                    .arg(QString::number(path.duration(), 'f', 3))));
+        if (written != *args.video) {
+            printError(QCoreApplication::translate("main", "no MP4 writer opened “%1”; wrote Motion JPEG in “%2” instead.")
+                           .arg(*args.video, written));
         }
         return 0;
     }

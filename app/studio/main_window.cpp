@@ -96,6 +96,9 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         connect(m_pathPanel, &PathPanel::exported, this, [this](const QString& file, int rows) {
             statusBar()->showMessage(tr("Saved %1 samples to %2 (read back)").arg(rows).arg(QFileInfo(file).fileName()), 6000);
         });
+        connect(m_pathPanel, &PathPanel::videoExported, this, [this](const QString& file, int frames) {
+            statusBar()->showMessage(tr("Saved a video of %1 frames to %2 (read back)").arg(frames).arg(QFileInfo(file).fileName()), 6000);
+        });
         // The timeline over its plots, along the bottom.
         auto* bottom = new QWidget;
         auto* column = new QVBoxLayout(bottom);

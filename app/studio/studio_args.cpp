@@ -1,5 +1,7 @@
 #include "studio_args.h"
 
+#include "video_export.h"
+
 #include <QCoreApplication>
 
 #include <cmath>
@@ -26,13 +28,17 @@ std::optional<std::array<double, 3>> triple(const QString& text) {
 QString studioUsage() {
     return StudioArgs::tr("Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]\n"
               "                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]\n"
+              "                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]\n"
               "  --robot R       preset (thesis, prototype) or robot file (.json)\n"
               "  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees\n"
               "  --cranks T1,T3,T5  crank angles in degrees (direct solve)\n"
               "  --mode M        working mode for --pose, e.g. +-+\n"
               "  --screenshot F  render the robot view to F without showing a window, then exit\n"
-              "  --size WxH      size of the screenshot in pixels (default 1600x1000)\n"
-              "  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace\n"
+              "  --size WxH      size of the screenshot in pixels (default 1600x1000; a video's 1280x720)\n"
+              "  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path\n"
+              "  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video\n"
+              "  --video F       render the path's animation to F (.mp4, or .avi: Motion JPEG), then exit\n"
+              "  --fps N         frames per second of the video, 1…240 (default 30)\n"
               "  --lang L        language of the interface: en or es\n");
 }
 
@@ -46,7 +52,7 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         }
         // Qt's own options (-platform, -style, …) are consumed by QApplication before us.
         static const QStringList withValue{"--robot", "--pose", "--cranks", "--mode", "--screenshot", "--size",
-                                           "--lang", "--layers"};
+                                           "--lang", "--layers", "--path", "--video", "--fps"};
         QString name = arg, value;
         const int eq = arg.indexOf(QChar('='));
         if (arg.startsWith(QLatin1String("--")) && eq > 0) {
@@ -107,8 +113,9 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
                 return std::nullopt;
             }
             out.size = QSize(w, h);
+            out.sizeGiven = true;
         } else if (name == QLatin1String("--layers")) {
-            static const QStringList known{"grid", "legend", "ghosts", "workspace", "trace"};
+            static const QStringList known{"grid", "legend", "ghosts", "workspace", "trace", "path"};
             QStringList layers = value.split(QChar(','), Qt::SkipEmptyParts);
             for (QString& layer : layers) {
                 layer = layer.trimmed();
@@ -118,6 +125,30 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
                 }
             }
             out.layers = layers;
+        } else if (name == QLatin1String("--path")) {
+            if (value.trimmed().isEmpty()) {
+                error = StudioArgs::tr("--path needs a path file.");
+                return std::nullopt;
+            }
+            out.path = value;
+        } else if (name == QLatin1String("--video")) {
+            const QString suffix = value.section(QChar('.'), -1).toLower();
+            if (value.isEmpty() || !value.contains(QChar('.')) ||
+                (suffix != QLatin1String("mp4") && suffix != QLatin1String("avi"))) {
+                error = StudioArgs::tr("--video “%1”: the file must end in .mp4 or .avi.").arg(value);
+                return std::nullopt;
+            }
+            out.video = value;
+        } else if (name == QLatin1String("--fps")) {
+            bool ok = false;
+            const int fps = value.trimmed().toInt(&ok);
+            if (!ok || fps < 1 || fps > VideoExport::kMaxFps) {
+                error = StudioArgs::tr("--fps “%1”: expected a whole number of frames per second, 1…%2.")
+                            .arg(value)
+                            .arg(VideoExport::kMaxFps);
+                return std::nullopt;
+            }
+            out.fps = fps;
         } else if (name == QLatin1String("--lang")) {
             if (value != QLatin1String("en") && value != QLatin1String("es")) {
                 error = StudioArgs::tr("--lang “%1”: expected en or es.").arg(value);
@@ -132,6 +163,36 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
     }
     if (out.mode && out.cranks) {
         error = StudioArgs::tr("--mode applies to --pose; the cranks fix the working mode themselves.");
+        return std::nullopt;
+    }
+    if (out.video && out.screenshot) {
+        error = StudioArgs::tr("Give either --screenshot or --video, not both.");
+        return std::nullopt;
+    }
+    if (out.video && !out.path) {
+        error = StudioArgs::tr("--video needs --path FILE, the path to animate.");
+        return std::nullopt;
+    }
+    if (out.path && !out.video) {
+        error = StudioArgs::tr("--path goes with --video (in the window, import a path in the Path dock).");
+        return std::nullopt;
+    }
+    if (out.fps && !out.video) {
+        error = StudioArgs::tr("--fps applies to --video.");
+        return std::nullopt;
+    }
+    if (out.video && out.sizeGiven && (out.size.width() % 2 != 0 || out.size.height() % 2 != 0)) {
+        error = StudioArgs::tr("--size %1x%2: a video needs an even width and height.")
+                    .arg(out.size.width())
+                    .arg(out.size.height());
+        return std::nullopt;
+    }
+    if (out.video && !out.sizeGiven) out.size = QSize(1280, 720);
+    if (out.video && (out.size.width() > VideoExport::kMaxSide || out.size.height() > VideoExport::kMaxSide)) {
+        error = StudioArgs::tr("--size %1x%2: a video is at most %3 pixels on each side.")
+                    .arg(out.size.width())
+                    .arg(out.size.height())
+                    .arg(VideoExport::kMaxSide);
         return std::nullopt;
     }
     return out;

@@ -21,10 +21,15 @@ public:
     std::optional<Cranks> cranks;        //!< --cranks T1,T3,T5 (degrees there, radians here)
     std::optional<WorkingMode> mode;     //!< --mode +-+
     std::optional<QString> screenshot;   //!< --screenshot FILE.png|.svg: render and exit
-    QSize size{1600, 1000};              //!< --size WxH of the screenshot
+    QSize size{1600, 1000};              //!< --size WxH of the screenshot or the video
+    bool sizeGiven = false;              //!< --size was given (a video's default is 1280x720)
+    std::optional<QString> path;         //!< --path FILE: the path animated by --video
+    std::optional<QString> video;        //!< --video FILE.mp4|.avi: render the path's animation and exit
+    std::optional<int> fps;              //!< --fps N of the video
     std::optional<QString> language;     //!< --lang en|es
-    //! --layers grid,legend,ghosts,workspace,trace: the layers of the screenshot (all named
-    //! ones on, the others off); unset: the view's defaults.
+    //! --layers grid,legend,ghosts,workspace,trace,path: the layers of the screenshot or the
+    //! video (all named ones on, the others off); unset: the view's defaults (a video's:
+    //! grid, legend, trace, path).
     std::optional<QStringList> layers;
     bool help = false;
 };

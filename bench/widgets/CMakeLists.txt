@@ -1,4 +1,4 @@
-# Frame cost of the live view: solve + paint at 1920×1080, offscreen.
+# Frame cost of the live view: solve + paint at 1920×1080, offscreen; video export at 1280×720.
 add_executable(bench_widgets bench_widgets.cpp)
 target_link_libraries(bench_widgets PRIVATE rrr::widgets benchmark::benchmark)
 rrr_target_warnings(bench_widgets)

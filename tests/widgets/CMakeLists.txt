@@ -29,9 +29,15 @@ rrr_widget_test(test_panels)
 rrr_widget_test(test_path_dock)
 rrr_widget_test(test_robot_view)
 rrr_widget_test(test_export)
+# The video export, read back with OpenCV's VideoCapture.
+rrr_widget_test(test_video_export)
+target_include_directories(test_video_export SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(test_video_export PRIVATE opencv_core opencv_videoio)
 # The headless command line runs the real program.
 rrr_widget_test(test_studio_cli)
 target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
+target_include_directories(test_studio_cli SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(test_studio_cli PRIVATE opencv_core opencv_videoio)
 add_dependencies(test_studio_cli rrr-studio)
 # The main window is built from the program's own sources.
 rrr_widget_test(test_main_window ${PROJECT_SOURCE_DIR}/app/studio/main_window.cpp

@@ -1,10 +1,19 @@
 // The headless command line of the real rrr-studio program.
 
+#include "path_model.h"
+#include "robot_model.h"
+
+#include <QFile>
 #include <QImage>
 #include <QProcess>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
 
 namespace {
 
@@ -40,6 +49,17 @@ Run studio(const QStringList& args, const QTemporaryDir& home) {
             QString::fromUtf8(p.readAllStandardOutput())};
 }
 
+// A text file in `dir`.
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
+    const QString file = dir.filePath(name);
+    QFile f(file);
+    if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size()) return QString();
+    return file;
+}
+
+// A square around the thesis's home pose, at φ = 150°.
+const QByteArray kSquare = "G0 X-100 Y950 A150\nG1 X100 Y950\nG1 X100 Y1050\nG1 X-100 Y1050\nG1 X-100 Y950\nM2\n";
+
 }  // namespace
 
 class TestStudioCli : public QObject {
@@ -57,6 +77,10 @@ private slots:
     void helpNeedsNoDisplay();
     void badArguments_data();
     void badArguments();
+    void videoOfAPath();
+    void videoOfAFailingPath();
+    void videoBadArguments_data();
+    void videoBadArguments();
 
 private:
     QTemporaryDir m_home;
@@ -206,6 +230,85 @@ void TestStudioCli::badArguments() {
     QCOMPARE(r.code, 2);
     QVERIFY2(r.err.contains(mentions), qPrintable(r.err));
     QVERIFY(!QFile::exists(m_home.filePath(QStringLiteral("bad.png"))));
+}
+
+void TestStudioCli::videoOfAPath() {
+    const QString path = writeFile(m_home, QStringLiteral("square.gcode"), kSquare);
+    const QString out = m_home.filePath(QStringLiteral("square.mp4"));
+    const Run r = studio({"--robot", "thesis", "--path", path, "--video", out, "--size", "320x240", "--fps", "15",
+                          "--layers", "grid,trace,path"},
+                         m_home);
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    // The duration as the studio's path model times the same file for the same robot.
+    rrr::RobotModel robot;
+    rrr::PathModel timed(&robot);
+    timed.setFile(path);
+    QCOMPARE(timed.state(), rrr::PathState::Ok);
+    const int frames = static_cast<int>(std::ceil(timed.duration() * 15 - 1e-9)) + 1;
+    QVERIFY(frames > 15);
+    cv::VideoCapture capture(QFile::encodeName(out).toStdString());
+    QVERIFY(capture.isOpened());
+    QCOMPARE(capture.get(cv::CAP_PROP_FPS), 15.0);
+    int decoded = 0;
+    cv::Mat frame;
+    while (capture.read(frame)) {
+        QCOMPARE(frame.cols, 320);
+        QCOMPARE(frame.rows, 240);
+        ++decoded;
+    }
+    QCOMPARE(decoded, frames);
+    QVERIFY2(r.out.contains(QStringLiteral("%1 frames").arg(frames)), qPrintable(r.out));
+
+    // The default size and rate: 1280×720 at 30 fps, as .avi when asked for.
+    const QString avi = m_home.filePath(QStringLiteral("square.avi"));
+    const Run d = studio({"--path", path, "--video", avi}, m_home);
+    QVERIFY2(d.code == 0, qPrintable(d.err));
+    cv::VideoCapture back(QFile::encodeName(avi).toStdString());
+    QCOMPARE(back.get(cv::CAP_PROP_FRAME_WIDTH), 1280.0);
+    QCOMPARE(back.get(cv::CAP_PROP_FRAME_HEIGHT), 720.0);
+    QCOMPARE(static_cast<int>(back.get(cv::CAP_PROP_FRAME_COUNT)), static_cast<int>(std::ceil(timed.duration() * 30 - 1e-9)) + 1);
+}
+
+void TestStudioCli::videoOfAFailingPath() {
+    // The second move leaves every chain's reach.
+    const QString path =
+        writeFile(m_home, QStringLiteral("far.gcode"), "G0 X0 Y1000 A150\nG1 X0 Y5000\nM2\n");
+    const QString out = m_home.filePath(QStringLiteral("far.mp4"));
+    const Run r = studio({"--path", path, "--video", out, "--size", "320x240"}, m_home);
+    QCOMPARE(r.code, 3);
+    QVERIFY2(r.err.contains(QStringLiteral("Fails at")) && r.err.contains(QStringLiteral("line 2")), qPrintable(r.err));
+    QVERIFY(!QFile::exists(out));
+}
+
+void TestStudioCli::videoBadArguments_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("mentions");
+    const QString path = writeFile(m_home, QStringLiteral("ok.gcode"), kSquare);
+    const QString bad = writeFile(m_home, QStringLiteral("bad.gcode"), "G0 X0 Y1000\nG5 X1 Y2\n");
+    const QString mp4 = m_home.filePath(QStringLiteral("bad.mp4"));
+    QTest::newRow("suffix") << QStringList{"--path", path, "--video", m_home.filePath("bad.mov")} << "--video";
+    QTest::newRow("no path") << QStringList{"--video", mp4} << "--path";
+    QTest::newRow("no video") << QStringList{"--path", path} << "--video";
+    QTest::newRow("fps zero") << QStringList{"--path", path, "--video", mp4, "--fps", "0"} << "--fps";
+    QTest::newRow("fps text") << QStringList{"--path", path, "--video", mp4, "--fps", "fast"} << "--fps";
+    QTest::newRow("fps alone") << QStringList{"--fps", "30", "--screenshot", m_home.filePath("bad.png")} << "--fps";
+    QTest::newRow("odd size") << QStringList{"--path", path, "--video", mp4, "--size", "321x240"} << "--size";
+    QTest::newRow("huge size") << QStringList{"--path", path, "--video", mp4, "--size", "8192x720"} << "--size";
+    QTest::newRow("both outputs") << QStringList{"--path", path, "--video", mp4, "--screenshot", m_home.filePath("bad.png")}
+                                  << "--screenshot";
+    QTest::newRow("layers") << QStringList{"--path", path, "--video", mp4, "--layers", "path,bogus"} << "bogus";
+    QTest::newRow("missing file") << QStringList{"--path", m_home.filePath("none.gcode"), "--video", mp4} << "--path";
+    QTest::newRow("bad gcode") << QStringList{"--path", bad, "--video", mp4} << "line 2";
+}
+
+void TestStudioCli::videoBadArguments() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, mentions);
+    const Run r = studio(args, m_home);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(mentions), qPrintable(r.err));
+    QVERIFY(!QFile::exists(m_home.filePath(QStringLiteral("bad.mp4"))));
+    QVERIFY(!QFile::exists(m_home.filePath(QStringLiteral("bad.avi"))));
 }
 
 QTEST_GUILESS_MAIN(TestStudioCli)
