@@ -54,8 +54,10 @@ void VideoExportJob::step() {
     while (!m_export->allWritten() && slice.elapsed() < kSlice_ms) {
         if (std::optional<QString> why = m_export->writeNextFrame()) return end(VideoOutcome::Failed, *why);
     }
+    // A modal progress dialog handles events inside setValue(): Cancel may be clicked, or the
+    // path changed, right there.
     m_progress->setValue(m_export->framesWritten());
-    if (!m_export->allWritten()) return;
+    if (!m_running || !m_export->allWritten()) return;
     m_timer.stop();
     m_progress->setLabelText(tr("Reading %1 back…").arg(QFileInfo(m_export->file()).fileName()));
     if (std::optional<QString> why = m_export->finish()) return end(VideoOutcome::Failed, *why);

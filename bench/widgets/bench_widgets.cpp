@@ -93,15 +93,16 @@ void video(benchmark::State& state, bool encode) {
                           : std::string("frames/s, painted only, 1280x720"));
 }
 
-//! The target: rendered, converted and encoded frames per second (≥ 30).
+//! The target: rendered, converted and encoded frames per second (≥ 30), by the wall clock
+//! (the encoder may use threads of its own).
 void BM_Video_Export720p(benchmark::State& state) { video(state, true); }
 //! The painting alone, to tell the encoder's share.
 void BM_Video_Render720p(benchmark::State& state) { video(state, false); }
 
 }  // namespace
 
-BENCHMARK(BM_Video_Export720p)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_Video_Render720p)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Video_Export720p)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_Video_Render720p)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Frame_Default)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Frame_AllOverlays)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Frame_AllOverlaysTurning)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
