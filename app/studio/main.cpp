@@ -17,6 +17,8 @@
 #include "machine_panel.h"
 
 #include <QApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QPointer>
@@ -147,6 +149,10 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (args.video) {
+        if (!QFileInfo(*args.video).absoluteDir().exists()) {
+            printError(QCoreApplication::translate("main", "--video “%1”: its folder does not exist.").arg(*args.video));
+            return 2;
+        }
         // The path within the motor settings' defaults, as `rrr path` times it.
         rrr::PathModel path(&model);
         path.setFile(*args.path);

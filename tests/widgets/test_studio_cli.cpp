@@ -259,13 +259,16 @@ void TestStudioCli::videoOfAPath() {
     QCOMPARE(decoded, frames);
     QVERIFY2(r.out.contains(QStringLiteral("%1 frames").arg(frames)), qPrintable(r.out));
 
-    // The default size and rate: 1280×720 at 30 fps, as .avi when asked for.
-    const QString avi = m_home.filePath(QStringLiteral("square.avi"));
-    const Run d = studio({"--path", path, "--video", avi}, m_home);
+    // The default size and rate: 1280×720 at 30 fps, as .avi when asked for; a short line.
+    const QString line = writeFile(m_home, QStringLiteral("line.gcode"), "G0 X0 Y1000 A150\nG1 X30 Y1000\n");
+    const QString avi = m_home.filePath(QStringLiteral("line.avi"));
+    const Run d = studio({"--path", line, "--video", avi}, m_home);
     QVERIFY2(d.code == 0, qPrintable(d.err));
     cv::VideoCapture back(QFile::encodeName(avi).toStdString());
     QCOMPARE(back.get(cv::CAP_PROP_FRAME_WIDTH), 1280.0);
     QCOMPARE(back.get(cv::CAP_PROP_FRAME_HEIGHT), 720.0);
+    timed.setFile(line);
+    QCOMPARE(timed.state(), rrr::PathState::Ok);
     QCOMPARE(static_cast<int>(back.get(cv::CAP_PROP_FRAME_COUNT)), static_cast<int>(std::ceil(timed.duration() * 30 - 1e-9)) + 1);
 }
 
@@ -297,6 +300,7 @@ void TestStudioCli::videoBadArguments_data() {
     QTest::newRow("both outputs") << QStringList{"--path", path, "--video", mp4, "--screenshot", m_home.filePath("bad.png")}
                                   << "--screenshot";
     QTest::newRow("layers") << QStringList{"--path", path, "--video", mp4, "--layers", "path,bogus"} << "bogus";
+    QTest::newRow("no folder") << QStringList{"--path", path, "--video", m_home.filePath("no/such/bad.mp4")} << "folder";
     QTest::newRow("missing file") << QStringList{"--path", m_home.filePath("none.gcode"), "--video", mp4} << "--path";
     QTest::newRow("bad gcode") << QStringList{"--path", bad, "--video", mp4} << "line 2";
 }
