@@ -364,8 +364,7 @@ void MachineController::onMotionFinished(const MotionOutcome& outcome) {
 Refused MachineController::runPath(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
                                    const RunOptions& options) {
     using R = Refusal::Reason;
-    if (m_run || m_request != Request::None) return Refusal{R::Busy, tr("the machine is still moving")};
-    if (auto why = mayMove(true)) return why;
+    if (auto why = mayRunPath()) return why;
     if (samples.size() < 2) return Refusal{R::BadRequest, tr("the trajectory has fewer than two samples")};
     if (!(options.segment_s > 0.0) || options.segment_s > 10.0)
         return Refusal{R::BadRequest, tr("the segment length must be above 0 and at most 10 s")};
@@ -404,9 +403,18 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
     // Assembly modes lie far apart; half a step of crank rounding moves the pose little.
     constexpr double kSameAssembly = 0.05;
     const RunKnot& knot0 = plan.run.knots.front();
+    // Follow would chase the model while the run moves the machine: a run ends it.
+    const auto endFollow = [this] {
+        if (!m_follow) return;
+        m_follow = false;
+        m_followTarget.reset();
+        m_followTimer.stop();
+        emit followChanged(false, tr("a path run started"));
+    };
     if (knot0.steps == machine()->position()) {
         if (poseDistance(present->pose, startPose, robot.size()) > kSameAssembly)
             return Refusal{R::PathRefused, tr("the machine is at the path's first cranks but in another assembly mode")};
+        endFollow();
         m_run = std::move(plan);
         startRunNow();
         return std::nullopt;
@@ -423,12 +431,18 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
         speed = m_session->motors()[0].maxSpeed_deg_s;
         for (const MotorSettings& m : m_session->motors()) speed = std::min(speed, m.maxSpeed_deg_s);
     }
+    endFollow();
     if (auto why = startMove(knot0.deg, speed, true)) return why;
     m_request = Request::RunApproach;
     m_run = std::move(plan);
     m_run->last = progressAt(0, RunProgress::Phase::Approach);
     emit runProgress(m_run->last);
     return std::nullopt;
+}
+
+Refused MachineController::mayRunPath() const {
+    if (m_run || m_request != Request::None) return Refusal{Refusal::Reason::Busy, tr("the machine is still moving")};
+    return mayMove(true);
 }
 
 void MachineController::startRunNow() {

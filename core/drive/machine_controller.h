@@ -121,6 +121,9 @@ public:
     //! commanded angles are the last sample's cranks.
     [[nodiscard]] Refused runPath(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
                                   const RunOptions& options = {});
+    //! Why runPath() would be refused now whatever the path (E-stop, not connected, not
+    //! zeroed, busy, in alarm or hold), or nullopt when a checked path may run.
+    [[nodiscard]] Refused mayRunPath() const;
     //! Stops a run short: during the trajectory the machine decelerates and drops the rest
     //! (it ends Cancelled once stopped); during the move to the start, that move completes
     //! and the trajectory does not start. Hold and resume pause a run as they do a move.

@@ -395,6 +395,34 @@ TEST(ControllerRun, SimulatedPathRunEndsAtTheLastCranks) {
     EXPECT_EQ(b.ends[0].first.end, MotionEnd::Done) << b.ends[0].first.detail.toStdString();
 }
 
+TEST(ControllerRun, ARunEndsFollowAndMayRunPathSaysWhyNot) {
+    SimBench b;
+    const TimedPath tp(kSquare, b.session.motors());
+    EXPECT_FALSE(b.controller.mayRunPath());
+    std::vector<QString> followEnds;
+    QObject::connect(&b.controller, &MachineController::followChanged, [&](bool on, const QString& why) {
+        if (!on) followEnds.push_back(why);
+    });
+    b.controller.setFollow(true);
+    ASSERT_FALSE(b.controller.runPath(tp.robot, *tp.path, tp.samples));
+    EXPECT_FALSE(b.controller.following());
+    ASSERT_EQ(followEnds.size(), 1u);
+    EXPECT_EQ(followEnds[0], QStringLiteral("a path run started"));
+    // While it runs, mayRunPath() gives runPath()'s own refusal.
+    const auto busy = b.controller.mayRunPath();
+    ASSERT_TRUE(busy);
+    EXPECT_EQ(busy->reason, Refusal::Reason::Busy);
+    ASSERT_TRUE(b.ended());
+    EXPECT_FALSE(b.controller.mayRunPath());
+    b.controller.emergencyStop();
+    const auto latched = b.controller.mayRunPath();
+    ASSERT_TRUE(latched);
+    EXPECT_EQ(latched->reason, Refusal::Reason::Estop);
+    const auto refused = b.controller.runPath(tp.robot, *tp.path, tp.samples);
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->text, latched->text);
+}
+
 TEST(ControllerRun, EstopRefusesAndStopsARun) {
     SimBench b;
     const TimedPath tp(kSquare, b.session.motors());
