@@ -28,11 +28,13 @@ list(TRANSFORM _icons PREPEND ${PROJECT_SOURCE_DIR}/resources/icons/)
 list(TRANSFORM _icons APPEND .svg)
 qt_add_resources(rrr_widgets icons PREFIX /icons BASE ${PROJECT_SOURCE_DIR}/resources/icons FILES ${_icons})
 
-# The machine panel and its dialogs, layout over the drive module's MachineController.
+# The machine panel, its dialogs and the path's Run on machine, layout over the drive
+# module's MachineController.
 target_sources(rrr_widgets PRIVATE
   machine_panel.cpp
   machine_motor_dialog.cpp
   machine_parport_dialog.cpp
+  path_run_panel.cpp
 )
 target_link_libraries(rrr_widgets PUBLIC rrr::drive)
 

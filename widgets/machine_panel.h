@@ -87,6 +87,8 @@ public:
     QPushButton* clearEstopButton() const { return m_clearEstop; }
     //! Refusals, errors and controller messages.
     QLabel* messageLabel() const { return m_message; }
+    //! The controller the panel lays out (shared with the path's Run on machine).
+    drive::MachineController* controller() const { return m_controller; }
 
 public slots:
     void toggleConnection();

@@ -11,6 +11,7 @@
 #include "path_panel.h"
 #include "path_player.h"
 #include "path_plots.h"
+#include "path_run_panel.h"
 #include "path_timeline.h"
 #include "robot_model.h"
 #include "robot_view.h"
@@ -88,7 +89,18 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     if (paths.path && paths.player) {
         m_view->setPathModel(paths.path);
         m_pathPanel = new PathPanel(paths.path);
-        QDockWidget* pathDock = dock(this, m_pathPanel, tr("Path"), QStringLiteral("pathDock"));
+        QWidget* pathContent = m_pathPanel;
+        if (auto* machine = qobject_cast<MachinePanel*>(m_machine)) {
+            // Run on machine under the path, over the Machine dock's controller.
+            pathContent = new QWidget;
+            auto* column = new QVBoxLayout(pathContent);
+            column->setContentsMargins(0, 0, 0, 0);
+            column->addWidget(m_pathPanel);
+            m_pathRun = new PathRunPanel(paths.path, machine->controller(), paths.player, pathContent);
+            column->addWidget(m_pathRun);
+            column->addStretch();
+        }
+        QDockWidget* pathDock = dock(this, pathContent, tr("Path"), QStringLiteral("pathDock"));
         addDockWidget(Qt::LeftDockWidgetArea, pathDock);
         if (machineDock) tabifyDockWidget(machineDock, pathDock);
         // The machine panel in front: its E-stop and state are what must be seen first.

@@ -16,6 +16,7 @@ class PathModel;
 class PathPanel;
 class PathPlayer;
 class PathPlots;
+class PathRunPanel;
 class PathTimeline;
 class RobotModel;
 class RobotView;
@@ -46,6 +47,8 @@ public:
     PathPanel* pathPanel() const { return m_pathPanel; }
     PathTimeline* pathTimeline() const { return m_timeline; }
     PathPlots* pathPlots() const { return m_plots; }
+    //! Run on machine in the Path dock; null without a machine panel or a path document.
+    PathRunPanel* pathRunPanel() const { return m_pathRun; }
 
     //! Loads a preset or robot file into the model (which keeps where it came from); the
     //! reason when it cannot.
@@ -86,6 +89,7 @@ private:
     PathPanel* m_pathPanel = nullptr;
     PathTimeline* m_timeline = nullptr;
     PathPlots* m_plots = nullptr;
+    PathRunPanel* m_pathRun = nullptr;
     QComboBox* m_robotChooser = nullptr;
     QLabel* m_poseLabel;
     QLabel* m_modeLabel;

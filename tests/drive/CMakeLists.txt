@@ -24,6 +24,13 @@ if(TARGET rrr_widgets)
   rrr_target_warnings(test_machine_panel)
   add_test(NAME machine_panel COMMAND test_machine_panel)
   set_tests_properties(machine_panel PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180)
+  # Run on machine from the Path dock, on the simulated machine and the emulator.
+  add_executable(test_path_run_panel test_path_run_panel.cpp)
+  target_link_libraries(test_path_run_panel PRIVATE rrr_drive_testkit rrr::widgets Qt6::Test)
+  set_target_properties(test_path_run_panel PROPERTIES AUTOMOC ON)
+  rrr_target_warnings(test_path_run_panel)
+  add_test(NAME path_run_panel COMMAND test_path_run_panel)
+  set_tests_properties(path_run_panel PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180)
 endif()
 
 # `rrr machine` / `rrr jog` in process against the emulator (the CLI's own sources).

@@ -1,0 +1,287 @@
+// Run on machine (the Path dock's) offscreen, over a MachineController on the simulated
+// machine and on the GRBL emulator: runs to the path's last steps, cancel, an alarm
+// mid-run, the E-stop, and the button's guard (not zeroed, failing path).
+#include "grbl_emulator.h"
+
+#include "machine_panel.h"
+#include "path_model.h"
+#include "path_player.h"
+#include "path_run_panel.h"
+#include "robot_model.h"
+
+#include "drive/machine_controller.h"
+#include "drive/machine_session.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFile>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace rrr;
+using drive::MachineState;
+
+namespace {
+
+// The thesis home pose, then lines 2 to 5: a square of 40 units.
+const char* kSquare = "G0 X0 Y1000 A150\nG1 X40 F6000\nG1 Y1040\nG1 X0\nG1 Y1000\n";
+
+drive::GrblOptions quickOptions() {
+    drive::GrblOptions o;
+    o.bannerWait_ms = 150;
+    o.answerTimeout_ms = 1000;
+    return o;
+}
+
+}  // namespace
+
+class TestPathRunPanel : public QObject {
+    Q_OBJECT
+
+private:
+    struct Fixture {
+        RobotModel model;
+        PathModel path{&model};
+        PathPlayer player{&path};
+        drive::MachineSession session{nullptr, false};
+        drive::MachineController controller{&session, std::nullopt};
+        MachinePanel machinePanel{&model, &controller};
+        PathRunPanel panel{&path, &controller, &player};
+        QTemporaryDir dir;
+        explicit Fixture(double speed_deg_s = 60.0) {
+            drive::MotorSet motors = session.motors();
+            for (auto& m : motors) {
+                m.maxSpeed_deg_s = speed_deg_s;
+                m.accel_deg_s2 = 10.0 * speed_deg_s;
+            }
+            (void)session.setMotors(motors);
+            // The path is timed within the motors' limits, as the studio does.
+            CrankRateLimits rates;
+            for (int i = 0; i < 3; ++i) {
+                rates.speed[i] = degToRad(motors[i].maxSpeed_deg_s);
+                rates.accel[i] = degToRad(motors[i].accel_deg_s2);
+            }
+            path.setRateLimits(rates);
+            machinePanel.show();
+            panel.show();
+        }
+        drive::Machine* machine() const { return session.machine(); }
+        bool loadGcode(const char* text) {
+            const QString file = dir.filePath(QStringLiteral("square.gcode"));
+            QFile f(file);
+            if (!f.open(QIODevice::WriteOnly)) return false;
+            f.write(text);
+            f.close();
+            path.setFile(file);
+            return path.state() == PathState::Ok;
+        }
+        bool connectSimulated() {
+            session.useSimulated();
+            machine()->connectMachine();
+            return machine()->state() == MachineState::Idle;
+        }
+        bool connectGrbl(const std::string& port) {
+            session.useGrbl(QString::fromStdString(port), quickOptions());
+            machine()->connectMachine();
+            return QTest::qWaitFor([&] { return machine()->state() == MachineState::Idle; }, 4000);
+        }
+        bool zeroAtHome() {
+            if (controller.setZero(drive::MachineController::homeCranks())) return false;
+            return QTest::qWaitFor([&] { return controller.commanded() == drive::MachineController::homeCranks(); }, 3000);
+        }
+        QString message() const { return panel.messageLabel()->isVisible() ? panel.messageLabel()->text() : QString(); }
+        bool ended(int timeout_ms) {
+            return QTest::qWaitFor([&] { return !controller.running() && !message().isEmpty(); }, timeout_ms);
+        }
+        //! The steps of the path's last cranks on the turns the machine took.
+        void expectAtTheLastPoint() const {
+            const auto& last = path.samples().back().angles.crank;
+            for (int i = 0; i < 3; ++i) {
+                const double turns = (controller.commanded()[i] - radToDeg(last[i])) / 360.0;
+                QVERIFY2(std::abs(turns - std::round(turns)) < 1e-9, qPrintable(QString::number(turns)));
+            }
+            QCOMPARE(machine()->position(), controller.commandedSteps());
+            QCOMPARE(machine()->state(), MachineState::Idle);
+        }
+    };
+
+private slots:
+    void initTestCase() { qRegisterMetaType<drive::MotionOutcome>(); }
+
+    void runsOnTheSimulatedMachine() {
+        Fixture f;
+        QVERIFY(f.loadGcode(kSquare));
+        QVERIFY(!f.panel.runButton()->isEnabled());
+        QVERIFY2(f.panel.readinessLabel()->text().contains("not connected"), qPrintable(f.panel.readinessLabel()->text()));
+        QVERIFY(f.connectSimulated());
+        QVERIFY(f.zeroAtHome());
+        QVERIFY2(f.panel.runButton()->isEnabled(), qPrintable(f.panel.readinessLabel()->text()));
+        QVERIFY(f.panel.readinessLabel()->text().startsWith("Ready"));
+        QVERIFY(!f.panel.holdButton()->isEnabled());
+        QVERIFY(!f.panel.cancelButton()->isEnabled());
+        QSignalSpy machinePoses(&f.model, &RobotModel::machineCranksChanged);
+        QSignalSpy timeline(&f.player, &PathPlayer::timeChanged);
+        f.panel.runButton()->click();
+        QVERIFY(f.controller.running());
+        QVERIFY(!f.panel.runButton()->isEnabled());
+        QVERIFY(f.panel.cancelButton()->isEnabled());
+        QVERIFY(f.panel.holdButton()->isEnabled());
+        // The move to the start comes first (home cranks are not the path's first cranks).
+        QVERIFY2(f.panel.progressLabel()->text().contains("start"), qPrintable(f.panel.progressLabel()->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.progressLabel()->text().contains("line"), 5000);
+        QVERIFY2(f.panel.progressLabel()->text().contains("Segment"), qPrintable(f.panel.progressLabel()->text()));
+        QVERIFY(f.ended(20000));
+        QVERIFY2(f.message().startsWith("Run done"), qPrintable(f.message()));
+        f.expectAtTheLastPoint();
+        QCOMPARE(f.panel.progressBar()->value(), f.panel.progressBar()->maximum());
+        // The machine's reported pose reached the model along the run, and the timeline
+        // followed it to the end.
+        QVERIFY2(machinePoses.count() > 20, qPrintable(QString::number(machinePoses.count())));
+        QVERIFY(f.model.machineCranks().has_value());
+        QCOMPARE(f.model.machineCranks()->theta, f.session.reportedCranks()->theta);
+        QVERIFY2(timeline.count() > 10, qPrintable(QString::number(timeline.count())));
+        QCOMPARE(f.player.time(), f.path.duration());
+        const Pose end = f.path.samples().back().pose;
+        QVERIFY(std::abs(f.model.pose().x - end.x) < 1e-9 && std::abs(f.model.pose().y - end.y) < 1e-9);
+        QVERIFY(f.panel.runButton()->isEnabled());
+    }
+
+    void holdPausesAndCancelStopsShort() {
+        Fixture f(30.0);
+        QVERIFY(f.loadGcode(kSquare));
+        QVERIFY(f.connectSimulated());
+        QVERIFY(f.zeroAtHome());
+        f.panel.runButton()->click();
+        QVERIFY(f.controller.running());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.progressBar()->value() > 150, 10000);
+        f.panel.holdButton()->click();
+        QTRY_COMPARE_WITH_TIMEOUT(f.machine()->state(), MachineState::Hold, 2000);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.resumeButton()->isEnabled(), 1000);
+        QVERIFY(!f.panel.holdButton()->isEnabled());
+        const drive::Steps held = f.machine()->position();
+        QTest::qWait(300);
+        QCOMPARE(f.machine()->position(), held);
+        f.panel.resumeButton()->click();
+        QTRY_COMPARE_WITH_TIMEOUT(f.machine()->state(), MachineState::Run, 2000);
+        QTRY_VERIFY_WITH_TIMEOUT(f.machine()->position() != held, 2000);
+        const int before = f.panel.progressBar()->value();
+        QVERIFY(before < 900);
+        f.panel.cancelButton()->click();
+        QVERIFY(f.ended(5000));
+        QVERIFY2(f.message().startsWith("Run cancelled"), qPrintable(f.message()));
+        QCOMPARE(f.machine()->state(), MachineState::Idle);
+        // Stopped short of the end, and the controller knows where.
+        QVERIFY(f.machine()->position() != drive::stepsFor(f.session.motors(), f.controller.nearestTurn(Cranks{f.path.samples().back().angles.crank})));
+        QCOMPARE(f.controller.commandedSteps(), f.machine()->position());
+        QVERIFY(f.panel.progressBar()->value() < f.panel.progressBar()->maximum());
+        QVERIFY(f.panel.runButton()->isEnabled());
+        QVERIFY(!f.panel.cancelButton()->isEnabled());
+    }
+
+    void toolbarEstopStopsTheRun() {
+        Fixture f(30.0);
+        QVERIFY(f.loadGcode(kSquare));
+        QVERIFY(f.connectSimulated());
+        QVERIFY(f.zeroAtHome());
+        f.panel.runButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.progressBar()->value() > 100, 10000);
+        // The action the main window's toolbar button shows.
+        f.machinePanel.estopAction()->trigger();
+        QVERIFY(f.ended(5000));
+        QVERIFY2(f.message().startsWith("Run stopped"), qPrintable(f.message()));
+        QVERIFY(f.controller.estopLatched());
+        QVERIFY(!f.panel.runButton()->isEnabled());
+        QVERIFY2(f.panel.readinessLabel()->text().contains("E-stop"), qPrintable(f.panel.readinessLabel()->text()));
+        // A click anyway is refused with the same words, and nothing moves.
+        f.panel.run();
+        QVERIFY2(f.message().contains("Run refused") && f.message().contains("E-stop"), qPrintable(f.message()));
+        QVERIFY(!f.controller.running());
+        QVERIFY(!f.machine()->isMoving());
+    }
+
+    void failingPathCannotRun() {
+        Fixture f;
+        QVERIFY(f.connectSimulated());
+        QVERIFY(f.zeroAtHome());
+        // Far out of reach.
+        f.path.setWaypoints({Pose{0.0, 1000.0, degToRad(150.0)}, Pose{5000.0, 1000.0, degToRad(150.0)}});
+        QCOMPARE(f.path.state(), PathState::Fails);
+        QVERIFY(!f.panel.runButton()->isEnabled());
+        QVERIFY2(f.panel.readinessLabel()->text().contains("fails its check"), qPrintable(f.panel.readinessLabel()->text()));
+        f.panel.run();
+        QVERIFY2(f.message().startsWith("Run refused"), qPrintable(f.message()));
+        QVERIFY(!f.machine()->isMoving());
+    }
+
+    void runsOnGrblAfterSetZero() {
+        test::GrblEmulator::Options eo;
+        eo.bannerOnStart = true;
+        test::GrblEmulator emu(eo);
+        Fixture f;
+        QVERIFY(f.loadGcode(kSquare));
+        QVERIFY(f.connectGrbl(emu.slavePath()));
+        // A freshly booted controller: its position is unknown, so no run.
+        QTRY_VERIFY_WITH_TIMEOUT(!f.controller.zeroed(), 2000);
+        QVERIFY(!f.panel.runButton()->isEnabled());
+        QVERIFY2(f.panel.readinessLabel()->text().contains("set zero or home"), qPrintable(f.panel.readinessLabel()->text()));
+        f.panel.run();
+        QVERIFY2(f.message().contains("Run refused"), qPrintable(f.message()));
+        QCOMPARE(emu.motionLineCount(), 0);
+        QVERIFY(f.zeroAtHome());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.runButton()->isEnabled(), 2000);
+        // Set zero is a work offset: the emulator's machine position differs by it.
+        QTRY_COMPARE_WITH_TIMEOUT(f.machine()->position(), f.controller.commandedSteps(), 2000);
+        drive::Steps offset{};
+        for (int i = 0; i < 3; ++i) offset[i] = emu.positionSteps()[i] - f.machine()->position()[i];
+        f.panel.runButton()->click();
+        QVERIFY(f.controller.running());
+        QVERIFY(f.ended(30000));
+        QVERIFY2(f.message().startsWith("Run done"), qPrintable(f.message()));
+        f.expectAtTheLastPoint();
+        drive::Steps expected = f.controller.commandedSteps();
+        for (int i = 0; i < 3; ++i) expected[i] += offset[i];
+        QCOMPARE(emu.positionSteps(), expected);
+        QCOMPARE(QString::fromStdString(emu.stateName()), QStringLiteral("Idle"));
+        QVERIFY(emu.motionLineCount() > 10);
+        QCOMPARE(emu.plannerStarvations(), 0);
+        QVERIFY(!emu.rxOverrun());
+    }
+
+    void grblAlarmMidRunIsShownWithItsLine() {
+        test::GrblEmulator::Options eo;
+        eo.bannerOnStart = true;
+        test::GrblEmulator emu(eo);
+        Fixture f(30.0);
+        QVERIFY(f.loadGcode(kSquare));
+        QVERIFY(f.connectGrbl(emu.slavePath()));
+        QVERIFY(f.zeroAtHome());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.runButton()->isEnabled(), 2000);
+        f.panel.runButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.progressBar()->value() > 200, 15000);
+        emu.raiseAlarm(1);
+        QVERIFY(f.ended(8000));
+        const QString m = f.message();
+        qInfo().noquote() << "shown:" << m;
+        QVERIFY2(m.startsWith("Run aborted") || m.startsWith("Run lost"), qPrintable(m));
+        QVERIFY2(m.contains("Alarm 1") && m.contains("line "), qPrintable(m));
+        QVERIFY(!f.panel.runButton()->isEnabled());
+        QVERIFY2(f.panel.readinessLabel()->text().contains("alarm") || f.panel.readinessLabel()->text().contains("not known"),
+                 qPrintable(f.panel.readinessLabel()->text()));
+    }
+};
+
+int main(int argc, char** argv) {
+    QTemporaryDir home;
+    qputenv("XDG_CONFIG_HOME", (home.path() + "/config").toLocal8Bit());
+    qputenv("XDG_STATE_HOME", (home.path() + "/state").toLocal8Bit());
+    QApplication app(argc, argv);
+    TestPathRunPanel tests;
+    return QTest::qExec(&tests, argc, argv);
+}
+#include "test_path_run_panel.moc"

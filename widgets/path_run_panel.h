@@ -1,0 +1,77 @@
+#pragma once
+//! Run on machine, in the Path dock: sends the path model's checked trajectory to the
+//! machine through the MachineController (the Machine dock's), which moves the machine to
+//! the path's start along a checked crank path first and then streams the run — the same
+//! call `rrr run` makes. Shows whether a run may start and why not, the progress (segment,
+//! time, source line), Hold / Resume / Cancel, and how the run ended. Layout and wiring
+//! only: every rule is the controller's, every call returns at once.
+
+#include "path_model.h"
+
+#include "drive/machine_controller.h"
+
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace rrr {
+
+class PathPlayer;
+
+class PathRunPanel : public QWidget {
+    Q_OBJECT
+public:
+    //! `player` (optional) follows the run: its time is the run's, so the robot, the
+    //! timeline cursor and the trace go along with the machine. Owns none of them.
+    PathRunPanel(PathModel* path, drive::MachineController* controller, PathPlayer* player = nullptr,
+                 QWidget* parent = nullptr);
+
+    //! Enabled only when the machine may take a run (connected, zeroed, idle, no E-stop)
+    //! and the path passes its check.
+    QPushButton* runButton() const { return m_run; }
+    QPushButton* holdButton() const { return m_hold; }
+    QPushButton* resumeButton() const { return m_resume; }
+    QPushButton* cancelButton() const { return m_cancel; }
+    QProgressBar* progressBar() const { return m_bar; }
+    //! "Segment 12 of 150 · 0.24 s of 3.10 s · line 4", or the move to the start.
+    QLabel* progressLabel() const { return m_progress; }
+    //! Why a run cannot start now, or that it can.
+    QLabel* readinessLabel() const { return m_readiness; }
+    //! The last refusal or the end of the last run.
+    QLabel* messageLabel() const { return m_message; }
+
+    //! Why a run cannot start now (translated), or nullopt.
+    std::optional<QString> whyNotReady() const;
+
+public slots:
+    //! Starts the run; a refusal is shown in the message label.
+    void run();
+    void hold();
+    void resume();
+    void cancel();
+
+private:
+    void updateState();
+    void onProgress(const drive::RunProgress& p);
+    void onFinished(const drive::MotionOutcome& outcome, const drive::RunProgress& at);
+    void showMessage(const QString& text, bool isError);
+
+    PathModel* m_path;
+    drive::MachineController* m_controller;
+    PathPlayer* m_player;
+    QPushButton* m_run;
+    QPushButton* m_hold;
+    QPushButton* m_resume;
+    QPushButton* m_cancel;
+    QProgressBar* m_bar;
+    QLabel* m_progress;
+    QLabel* m_readiness;
+    QLabel* m_message;
+    //! The run in progress was started from the path model's present trajectory (a path
+    //! changed meanwhile is no longer the one the machine follows).
+    bool m_followsPath = false;
+};
+
+}  // namespace rrr
