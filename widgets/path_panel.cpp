@@ -215,6 +215,7 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
         connect(spin, &QDoubleSpinBox::valueChanged, this, &PathPanel::applyOptions);
     }
     connect(m_path, &PathModel::changed, this, &PathPanel::refresh);
+    connect(m_path, &PathModel::waypointMoved, this, &PathPanel::showMovedWaypoint);
     connect(m_path->robotModel(), &RobotModel::robotChanged, this, &PathPanel::configureForRobot);
 
     m_shapeKind->setCurrentIndex(static_cast<int>(PathShape::Kind::Circle));
@@ -334,6 +335,29 @@ void PathPanel::useWaypoints() {
     }
     applyOptions();
     m_path->setWaypoints(points);
+}
+
+void PathPanel::showMovedWaypoint(int index) {
+    const std::vector<Pose>& points = m_path->waypoints();
+    const auto text = [](double v) { return QString::number(v, 'f', 2); };
+    const auto set = [this](int row, int column, const QString& value) {
+        if (QTableWidgetItem* item = m_table->item(row, column)) item->setText(value);
+        else m_table->setItem(row, column, new QTableWidgetItem(value));
+    };
+    if (m_table->rowCount() != static_cast<int>(points.size())) {
+        // The table no longer lists the path's waypoints: it lists them again.
+        m_table->setRowCount(static_cast<int>(points.size()));
+        for (int r = 0; r < m_table->rowCount(); ++r) {
+            const Pose& p = points[static_cast<std::size_t>(r)];
+            set(r, 0, text(p.x));
+            set(r, 1, text(p.y));
+            set(r, 2, text(wrap360(radToDeg(p.phi))));
+        }
+        return;
+    }
+    if (index < 0 || index >= m_table->rowCount()) return;
+    set(index, 0, text(points[static_cast<std::size_t>(index)].x));
+    set(index, 1, text(points[static_cast<std::size_t>(index)].y));
 }
 
 void PathPanel::importFile(const QString& file) {

@@ -60,6 +60,8 @@ signals:
 
 private:
     void refresh();
+    //! The table follows a waypoint moved in the view.
+    void showMovedWaypoint(int index);
     void showShapeRows();
     void applyOptions();
     void configureForRobot();

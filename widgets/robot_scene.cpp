@@ -133,6 +133,22 @@ SceneHandle RobotScene::hitTest(const QPointF& at, const ViewTransform& t) const
     return SceneHandle::None;
 }
 
+int RobotScene::waypointAt(const QPointF& at, const ViewTransform& t) const {
+    if (!m_options.path || !m_path || m_path->sourceKind() != PathSourceKind::Waypoints) return -1;
+    int best = -1;
+    double bestDistance = kGrabRadius;
+    const std::vector<Pose>& points = m_path->waypoints();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const QPointF d = px(t, Vec2(points[k].x, points[k].y)) - at;
+        const double distance = std::hypot(d.x(), d.y());
+        if (distance <= bestDistance) {
+            bestDistance = distance;
+            best = static_cast<int>(k);
+        }
+    }
+    return best;
+}
+
 void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const {
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
@@ -164,6 +180,7 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
     // The path and the trace over the robot: they run under the platform (a pen in its hole),
     // which would hide them.
     if (m_options.path && m_path) paintPath(p, t, ui);
+    if (m_options.path && m_path && h.waypointHandles) paintWaypoints(p, t, h, ui);
     if (m_options.trace && m_model->trace().size() > 1) {
         // Separate segments take the raster engine's fast line path; a polyline is stroked as
         // one path, which costs several milliseconds per frame on a long trace.
@@ -542,6 +559,20 @@ void RobotScene::paintPath(QPainter& p, const ViewTransform& t, double ui) const
         p.setPen(QPen(kFail, 2.5 * ui));
         p.drawLine(c + QPointF(-k, -k), c + QPointF(k, k));
         p.drawLine(c + QPointF(-k, k), c + QPointF(k, -k));
+    }
+}
+
+void RobotScene::paintWaypoints(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const {
+    if (m_path->sourceKind() != PathSourceKind::Waypoints) return;
+    const std::vector<Pose>& points = m_path->waypoints();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        if (!isFinite(points[k])) continue;
+        const QPointF c = px(t, Vec2(points[k].x, points[k].y));
+        const bool hot = static_cast<int>(k) == h.waypointHover || static_cast<int>(k) == h.waypointActive;
+        const double r = (hot ? 6.0 : 4.5) * ui;
+        p.setPen(QPen(kPath, 2.0 * ui));
+        p.setBrush(hot ? kHover : QColor(Qt::white));
+        p.drawRect(QRectF(c - QPointF(r, r), c + QPointF(r, r)));
     }
 }
 

@@ -38,6 +38,10 @@ struct SceneHighlight {
     SceneHandle active = SceneHandle::None;
     //! Pose the user asked for and the model refused; drawn dashed with the failing chain.
     std::optional<Pose> failedTarget;
+    //! Draw the path's waypoints as handles (the live view; not exports).
+    bool waypointHandles = false;
+    int waypointHover = -1;   //!< the waypoint under the mouse, -1 for none
+    int waypointActive = -1;  //!< the waypoint being dragged, -1 for none
 };
 
 class RobotScene {
@@ -65,6 +69,9 @@ public:
     SceneHandle hitTest(const QPointF& px, const ViewTransform& t) const;
     //! Pixel position of the rotation handle.
     QPointF rotationHandle(const ViewTransform& t) const;
+    //! The waypoint handle under a pixel position (the nearest within kGrabRadius), or -1;
+    //! only for a path of waypoints shown in the path layer.
+    int waypointAt(const QPointF& px, const ViewTransform& t) const;
 
     //! Pixel radius within which a handle is grabbed.
     static constexpr double kGrabRadius = 12.0;
@@ -78,6 +85,7 @@ private:
                     const SceneHighlight& h, double ui) const;
     void paintFailure(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const;
     void paintPath(QPainter& p, const ViewTransform& t, double ui) const;
+    void paintWaypoints(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const;
     void paintLegend(QPainter& p, const ViewTransform& t, double ui) const;
     void paintMessage(QPainter& p, const ViewTransform& t, double ui) const;
     double axisLengthPx(const ViewTransform& t) const;

@@ -22,8 +22,9 @@ RobotView::RobotView(RobotModel* model, QWidget* parent) : QWidget(parent), m_mo
     setAttribute(Qt::WA_OpaquePaintEvent);
     setAttribute(Qt::WA_AcceptTouchEvents);
     grabGesture(Qt::PinchGesture);
+    m_highlight.waypointHandles = true;
     setToolTip(tr("Drag P to move the platform, the arrow tip to turn it, a crank tip to turn "
-                  "that crank.\nWheel: zoom · Shift+wheel: turn the platform · drag empty space: pan"));
+                  "that crank, a waypoint square to move it.\nWheel: zoom · Shift+wheel: turn the platform · drag empty space: pan"));
 
     connect(m_model, &RobotModel::changed, this, [this] {
         if (!m_model->issue()) m_highlight.failedTarget.reset();
@@ -76,9 +77,14 @@ void RobotView::setShowGrid(bool on) {
 }
 
 void RobotView::setPathModel(PathModel* path) {
-    if (m_scene.pathModel()) disconnect(m_scene.pathModel(), nullptr, this, nullptr);
+    if (m_path) disconnect(m_path, nullptr, this, nullptr);
+    m_path = path;
+    m_highlight.waypointHover = m_highlight.waypointActive = -1;
     m_scene.setPathModel(path);
-    if (path) connect(path, &PathModel::changed, this, qOverload<>(&RobotView::update));
+    if (path) {
+        connect(path, &PathModel::changed, this, qOverload<>(&RobotView::update));
+        connect(path, &PathModel::waypointMoved, this, qOverload<>(&RobotView::update));
+    }
     update();
 }
 
@@ -116,6 +122,17 @@ void RobotView::mousePressEvent(QMouseEvent* event) {
         return;
     }
     if (event->button() != Qt::LeftButton) return;
+    // A waypoint handle first: the first waypoint often lies under P (a new row starts at
+    // the robot's pose), and P can still be moved by its crank tips, the rotation handle
+    // or the Inverse dock.
+    if (const int waypoint = m_path ? m_scene.waypointAt(event->position(), m_transform) : -1; waypoint >= 0) {
+        const Pose& w = m_path->waypoints()[static_cast<std::size_t>(waypoint)];
+        m_highlight.waypointActive = waypoint;
+        m_grabOffset = Vec2(w.x, w.y) - m_transform.toWorld(event->position());
+        updateCursor();
+        update();
+        return;
+    }
     const SceneHandle handle = m_scene.hitTest(event->position(), m_transform);
     m_highlight.active = handle;
     if (handle == SceneHandle::None) {
@@ -138,23 +155,36 @@ void RobotView::mouseMoveEvent(QMouseEvent* event) {
         return;
     }
     m_lastMouse = at;
+    if (m_highlight.waypointActive >= 0) {
+        dragWaypointTo(at);
+        return;
+    }
     if (m_highlight.active != SceneHandle::None) {
         dragTo(at);
         return;
     }
-    const SceneHandle hover = m_scene.hitTest(at, m_transform);
-    if (hover != m_highlight.hover) {
+    const int waypoint = m_path ? m_scene.waypointAt(at, m_transform) : -1;
+    const SceneHandle hover = waypoint >= 0 ? SceneHandle::None : m_scene.hitTest(at, m_transform);
+    if (hover != m_highlight.hover || waypoint != m_highlight.waypointHover) {
         m_highlight.hover = hover;
+        m_highlight.waypointHover = waypoint;
         updateCursor();
         update();
     }
 }
 
 void RobotView::mouseReleaseEvent(QMouseEvent* event) {
+    if (m_highlight.waypointActive >= 0 && event->button() == Qt::LeftButton) {
+        dragWaypointTo(event->position());
+        m_highlight.waypointActive = -1;
+        // The path as it ends, not as the last throttled recomputation left it.
+        if (m_path) m_path->finishEdit();
+    }
     if (m_highlight.active != SceneHandle::None && event->button() == Qt::LeftButton) dragTo(event->position());
     m_panning = false;
     m_highlight.active = SceneHandle::None;
-    m_highlight.hover = m_scene.hitTest(event->position(), m_transform);
+    m_highlight.waypointHover = m_path ? m_scene.waypointAt(event->position(), m_transform) : -1;
+    m_highlight.hover = m_highlight.waypointHover >= 0 ? SceneHandle::None : m_scene.hitTest(event->position(), m_transform);
     updateCursor();
     update();
 }
@@ -193,6 +223,12 @@ void RobotView::dragTo(const QPointF& at) {
     }
 }
 
+void RobotView::dragWaypointTo(const QPointF& at) {
+    if (!m_path) return;
+    const Vec2 p = m_transform.toWorld(at) + m_grabOffset;
+    m_path->moveWaypoint(m_highlight.waypointActive, p.x(), p.y());
+}
+
 void RobotView::setPoseFromView(const Pose& pose) {
     if (m_model->setPose(pose)) return;
     // The model kept its pose and says why; remember where the user wanted to go so that
@@ -217,8 +253,9 @@ void RobotView::wheelEvent(QWheelEvent* event) {
 
 void RobotView::leaveEvent(QEvent* event) {
     QWidget::leaveEvent(event);
-    if (m_highlight.hover != SceneHandle::None) {
+    if (m_highlight.hover != SceneHandle::None || m_highlight.waypointHover >= 0) {
         m_highlight.hover = SceneHandle::None;
+        m_highlight.waypointHover = -1;
         update();
     }
 }
@@ -250,6 +287,10 @@ bool RobotView::event(QEvent* event) {
 void RobotView::updateCursor() {
     if (m_panning) {
         setCursor(Qt::ClosedHandCursor);
+        return;
+    }
+    if (m_highlight.waypointActive >= 0 || m_highlight.waypointHover >= 0) {
+        setCursor(Qt::SizeAllCursor);
         return;
     }
     const SceneHandle h = m_highlight.active != SceneHandle::None ? m_highlight.active : m_highlight.hover;

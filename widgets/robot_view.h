@@ -14,7 +14,8 @@ public:
     explicit RobotView(RobotModel* model, QWidget* parent = nullptr);
 
     RobotScene& scene() { return m_scene; }
-    //! Draws `path` (not owned) in the `path` layer and repaints when it changes.
+    //! Draws `path` (not owned) in the `path` layer and repaints when it changes; the
+    //! waypoints of a waypoint path are handles that drag them (x, y).
     void setPathModel(PathModel* path);
     const ViewTransform& transform() const { return m_transform; }
     //! The pose a drag asked for that the model refused, if the refusal still stands.
@@ -50,10 +51,12 @@ protected:
 
 private:
     void dragTo(const QPointF& at);
+    void dragWaypointTo(const QPointF& at);
     void setPoseFromView(const Pose& pose);
     void updateCursor();
 
     RobotModel* m_model;
+    PathModel* m_path = nullptr;
     RobotScene m_scene;
     ViewTransform m_transform;
     SceneHighlight m_highlight;

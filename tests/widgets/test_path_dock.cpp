@@ -34,6 +34,7 @@ private slots:
     void createCircle();
     void shapeRowsFollowTheKind();
     void waypointTable();
+    void waypointDragMovesThePath();
     void importGcodeFromTempDir();
     void importBadFileShowsLineAndColumn();
     void modeAndTimingSwitch();
@@ -147,6 +148,78 @@ void TestPathDock::waypointTable() {
     table->item(0, 0)->setText(QStringLiteral("abc"));
     click("useWaypoints");
     QCOMPARE(m_panel->messageLabel()->text(), QStringLiteral("Waypoint row 1, column 1: not a number."));
+}
+
+void TestPathDock::waypointDragMovesThePath() {
+    m_panel->sourceBox()->setCurrentIndex(1);
+    QTableWidget* table = m_panel->waypointTable();
+    for (int k = 0; k < 3; ++k) click("addWaypoint");
+    const double rows[3][2] = {{-100.0, 1000.0}, {0.0, 1060.0}, {100.0, 1000.0}};
+    for (int r = 0; r < 3; ++r) {
+        table->item(r, 0)->setText(QString::number(rows[r][0]));
+        table->item(r, 1)->setText(QString::number(rows[r][1]));
+    }
+    click("useWaypoints");
+    QVERIFY2(m_path->state() == PathState::Ok, qPrintable(m_path->error() + m_path->failureText()));
+    const double lengthBefore = m_path->path()->length();
+    const double durationBefore = m_path->duration();
+    const double phi = m_path->waypoints()[1].phi;
+    const Pose pose = m_robot->pose();
+
+    RobotView view(m_robot);
+    view.setPathModel(m_path);
+    view.resize(800, 600);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.fitToRobot();
+    const QPoint from = view.transform().toScreen(Vec2(0.0, 1060.0)).toPoint();
+    QCOMPARE(view.scene().waypointAt(from, view.transform()), 1);
+    const QPoint to = from + QPoint(30, -40);
+    QSignalSpy changed(m_path, &PathModel::changed);
+    QTest::mousePress(&view, Qt::LeftButton, {}, from);
+    for (int k = 1; k <= 6; ++k) QTest::mouseMove(&view, from + (to - from) * k / 6);
+    // The waypoint and the table follow the mouse at once; the path at most every interval.
+    const Vec2 target = view.transform().toWorld(to) + (Vec2(0.0, 1060.0) - view.transform().toWorld(from));
+    QVERIFY(std::abs(m_path->waypoints()[1].x - target.x()) < 1e-6);
+    QCOMPARE(table->item(1, 0)->text(), QString::number(m_path->waypoints()[1].x, 'f', 2));
+    QCOMPARE(table->item(1, 1)->text(), QString::number(m_path->waypoints()[1].y, 'f', 2));
+    QTest::mouseRelease(&view, Qt::LeftButton, {}, to);
+    QVERIFY(!m_path->editPending());
+    QVERIFY(changed.count() >= 1);
+    const Pose& moved = m_path->waypoints()[1];
+    QVERIFY2(std::abs(moved.x - target.x()) < 1e-6 && std::abs(moved.y - target.y()) < 1e-6,
+             qPrintable(QStringLiteral("%1, %2").arg(moved.x).arg(moved.y)));
+    QVERIFY(moved.x > 0.0 && moved.y > 1060.0);
+    QCOMPARE(moved.phi, phi);
+    // Re-timed and re-checked: the path passes through the moved waypoint.
+    QVERIFY2(m_path->state() == PathState::Ok, qPrintable(m_path->error() + m_path->failureText()));
+    QVERIFY(m_path->path()->length() > lengthBefore);
+    QVERIFY(m_path->duration() != durationBefore);
+    const Pose corner = m_path->path()->at(m_path->path()->segments()[0].length).pose;
+    QVERIFY(std::abs(corner.x - moved.x) < 1e-9 && std::abs(corner.y - moved.y) < 1e-9);
+    QVERIFY(std::abs(m_path->samples().back().pose.x - 100.0) < 1e-9);
+    QCOMPARE(table->item(1, 0)->text(), QString::number(moved.x, 'f', 2));
+    QCOMPARE(table->item(1, 1)->text(), QString::number(moved.y, 'f', 2));
+    // The robot itself did not move: the drag took the waypoint, not P.
+    QCOMPARE(m_robot->pose().x, pose.x);
+    QCOMPARE(m_robot->pose().y, pose.y);
+
+    // Outside a drag a move waits for the interval, then the path follows.
+    changed.clear();
+    QVERIFY(m_path->moveWaypoint(2, 120.0, 1000.0));
+    QVERIFY(m_path->editPending());
+    QVERIFY(std::abs(m_path->samples().back().pose.x - 100.0) < 1e-9);
+    QTRY_VERIFY_WITH_TIMEOUT(!m_path->editPending(), 1000);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(std::abs(m_path->samples().back().pose.x - 120.0) < 1e-9);
+    // Refused: not a waypoint, not a number, not a path of waypoints.
+    QVERIFY(!m_path->moveWaypoint(3, 0.0, 1000.0));
+    QVERIFY(!m_path->moveWaypoint(0, std::nan(""), 1000.0));
+    m_panel->sourceBox()->setCurrentIndex(0);
+    click("createShape");
+    QCOMPARE(m_path->sourceKind(), PathSourceKind::Shape);
+    QVERIFY(!m_path->moveWaypoint(0, 0.0, 1000.0));
+    QCOMPARE(view.scene().waypointAt(from, view.transform()), -1);
 }
 
 void TestPathDock::importGcodeFromTempDir() {

@@ -46,6 +46,26 @@ PathModel::PathModel(RobotModel* robot, QObject* parent) : QObject(parent), m_ro
         m_crankLimits.max[i] = degToRad(kDefaultCrankMax_deg);
     }
     connect(m_robot, &RobotModel::robotChanged, this, &PathModel::recompute);
+    // Throttled, not debounced: a steady drag still sees its path every interval.
+    m_editTimer.setSingleShot(true);
+    m_editTimer.setInterval(kEditInterval_ms);
+    connect(&m_editTimer, &QTimer::timeout, this, &PathModel::recompute);
+}
+
+bool PathModel::moveWaypoint(int index, double x, double y) {
+    if (m_source != PathSourceKind::Waypoints || index < 0 || index >= static_cast<int>(m_waypoints.size())) return false;
+    if (!std::isfinite(x) || !std::isfinite(y)) return false;
+    Pose& p = m_waypoints[static_cast<std::size_t>(index)];
+    if (p.x == x && p.y == y) return true;
+    p.x = x;
+    p.y = y;
+    emit waypointMoved(index);
+    if (!m_editTimer.isActive()) m_editTimer.start();
+    return true;
+}
+
+void PathModel::finishEdit() {
+    if (m_editTimer.isActive()) recompute();
 }
 
 void PathModel::setShape(const PathShape& shape) {
@@ -209,6 +229,8 @@ std::optional<Path> PathModel::buildPath() {
 }
 
 void PathModel::recompute() {
+    // Whatever asked for it, this recomputation takes any waypoint move still waiting.
+    m_editTimer.stop();
     m_state = PathState::Empty;
     m_error.clear();
     m_path.reset();

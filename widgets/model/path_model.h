@@ -13,6 +13,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
 
 #include <optional>
 #include <vector>
@@ -64,6 +65,17 @@ public:
     void setShape(const PathShape& shape);
     //! Waypoints joined by lines (at least two distinct ones).
     void setWaypoints(const std::vector<Pose>& waypoints);
+    //! Moves waypoint `index` to (x, y), its φ kept, as a drag does: waypointMoved at once,
+    //! the path re-timed and re-checked at most every kEditInterval_ms meanwhile (a drag
+    //! outpaces the timing), and at once by finishEdit(). False (nothing changes) unless
+    //! the path is made of waypoints, `index` is one of them and x, y are finite.
+    bool moveWaypoint(int index, double x, double y);
+    //! Recomputes now if a waypoint move is still waiting (a drag ended).
+    void finishEdit();
+    //! A waypoint move has not been recomputed yet: path() and the rest still show the
+    //! waypoints before it.
+    bool editPending() const { return m_editTimer.isActive(); }
+    static constexpr int kEditInterval_ms = 30;
     //! Reads a path file (.gcode/.nc/.ngc, .csv, .json) through core/io; the file is read
     //! again on every recomputation. G-code moves without A start at the robot's present φ.
     void setFile(const QString& file);
@@ -125,6 +137,8 @@ public:
 signals:
     //! The path, its trajectory or its check changed.
     void changed();
+    //! moveWaypoint() moved waypoint `index` (the path follows with changed()).
+    void waypointMoved(int index);
 
 private:
     void recompute();
@@ -143,6 +157,7 @@ private:
     CrankRateLimits m_rateLimits;
     CrankLimits m_crankLimits;
     double m_rate_hz = 1000.0;
+    QTimer m_editTimer;  // a waypoint move waiting for its recomputation
 
     PathState m_state = PathState::Empty;
     QString m_error;
