@@ -12,6 +12,7 @@
 #include "path_panel.h"
 #include "path_player.h"
 #include "path_plots.h"
+#include "path_run_panel.h"
 #include "path_timeline.h"
 #include "robot_model.h"
 #include "robot_view.h"
@@ -31,6 +32,7 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -55,6 +57,7 @@ private slots:
     void sessionIsRestored();
     void robotFileIsRestored();
     void machinePanelIsDocked();
+    void runOnMachineSitsInThePathDock();
     void estopStaysInViewBehindThePathDock();
     void pathDocksAnimateWithTrace();
     void copyImageToClipboard();
@@ -285,6 +288,38 @@ void TestMainWindow::estopStaysInViewBehindThePathDock() {
     stop->click();
     QVERIFY(controller.estopLatched());
     QVERIFY(!session.machine()->isMoving());
+}
+
+void TestMainWindow::runOnMachineSitsInThePathDock() {
+    RobotModel model;
+    drive::MachineSession session(nullptr, false);
+    drive::MachineController controller(&session, std::nullopt);
+    PathModel path(&model);
+    PathPlayer player(&path);
+    {
+        MainWindow bare(&model, QStringLiteral("en"), {}, {&path, &player});
+        QVERIFY(!bare.pathRunPanel());  // no machine, nothing to run on
+    }
+    MainWindow w(&model, QStringLiteral("en"),
+                 [&](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); }, {&path, &player});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    PathRunPanel* run = w.pathRunPanel();
+    QVERIFY(run);
+    QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("pathDock"))->isAncestorOf(run));
+    const Pose home = RobotModel::homePose(model.robot());
+    path.setWaypoints({home, Pose{home.x + 30.0, home.y, home.phi}});
+    QCOMPARE(path.state(), PathState::Ok);
+    QVERIFY(!run->runButton()->isEnabled());
+    // The Machine dock's controller: connected and zeroed there, the run may start here.
+    session.machine()->connectMachine();
+    QVERIFY(!controller.setZero(drive::MachineController::homeCranks()));
+    QTRY_VERIFY(run->runButton()->isEnabled());
+    run->runButton()->click();
+    QVERIFY(controller.running());
+    QTRY_VERIFY_WITH_TIMEOUT(!controller.running(), 20000);
+    QVERIFY2(run->messageLabel()->text().startsWith(QStringLiteral("Run done")), qPrintable(run->messageLabel()->text()));
+    QCOMPARE(session.machine()->position(), controller.commandedSteps());
 }
 
 void TestMainWindow::copyImageToClipboard() {
