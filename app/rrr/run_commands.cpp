@@ -5,6 +5,8 @@
 #include "machine_link.h"
 #include "path_timing.h"
 
+#include "drive/path_limits.h"
+
 #include "io/robot_file.h"
 
 #include <QElapsedTimer>
@@ -75,13 +77,12 @@ int runRun(const ArgList& args) {
     // The limits are the machine's: its motors' speeds and accelerations (scaled: a uniform
     // slow-down) and its soft limits, with the cranks on the turns the machine stands on.
     const drive::MotorSet& motors = link.session.motors();
+    const CrankRateLimits rates = drive::rateLimitsOf(motors, scale);
     for (int i = 0; i < 3; ++i) {
-        request.speed_deg_s[i] = motors[i].maxSpeed_deg_s * scale;
-        request.accel_deg_s2[i] = motors[i].accel_deg_s2 * scale * scale;
-        const double inf = std::numeric_limits<double>::infinity();
-        request.crankLimits.min[i] = motors[i].softLimits ? degToRad(motors[i].minDeg) : -inf;
-        request.crankLimits.max[i] = motors[i].softLimits ? degToRad(motors[i].maxDeg) : inf;
+        request.speed_deg_s[i] = radToDeg(rates.speed[i]);
+        request.accel_deg_s2[i] = radToDeg(rates.accel[i]);
     }
+    request.crankLimits = drive::crankLimitsOf(motors);
     Cranks present;
     for (int i = 0; i < 3; ++i) present.theta[i] = degToRad(c.commanded()[i]);
     request.startCranks = present;

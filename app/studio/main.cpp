@@ -13,6 +13,7 @@
 #include "drive/machine_controller.h"
 #include "drive/machine_memory.h"
 #include "drive/machine_session.h"
+#include "drive/path_limits.h"
 #include "machine_panel.h"
 
 #include <QApplication>
@@ -154,16 +155,8 @@ int main(int argc, char** argv) {
     rrr::PathModel path(&model);
     rrr::PathPlayer player(&path);
     const auto motorLimits = [&path, &session] {
-        rrr::CrankRateLimits rates;
-        rrr::CrankLimits cranks;
-        for (int i = 0; i < 3; ++i) {
-            const rrr::drive::MotorSettings& m = session.motors()[i];
-            rates.speed[i] = rrr::degToRad(m.maxSpeed_deg_s);
-            rates.accel[i] = rrr::degToRad(m.accel_deg_s2);
-            if (m.softLimits) cranks.min[i] = rrr::degToRad(m.minDeg), cranks.max[i] = rrr::degToRad(m.maxDeg);
-        }
-        path.setRateLimits(rates);
-        path.setCrankLimits(cranks);
+        path.setRateLimits(rrr::drive::rateLimitsOf(session.motors()));
+        path.setCrankLimits(rrr::drive::crankLimitsOf(session.motors()));
     };
     motorLimits();
     QObject::connect(&session, &rrr::drive::MachineSession::motorsChanged, &path, motorLimits);

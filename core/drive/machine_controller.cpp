@@ -1,5 +1,7 @@
 #include "drive/machine_controller.h"
 
+#include "drive/path_limits.h"
+
 #include "kinematics/forward.h"
 #include "motion/crank_move.h"
 #include "motion/pose_move.h"
@@ -532,14 +534,8 @@ void MachineController::followTick() {
 }
 
 std::array<std::array<double, 3>, 2> MachineController::crankLimits() const {
-    std::array<std::array<double, 3>, 2> l{};
-    for (int i = 0; i < 3; ++i) {
-        const MotorSettings& m = m_session->motors()[i];
-        const double inf = std::numeric_limits<double>::infinity();
-        l[0][i] = m.softLimits ? m.minDeg * M_PI / 180.0 : -inf;
-        l[1][i] = m.softLimits ? m.maxDeg * M_PI / 180.0 : inf;
-    }
-    return l;
+    const CrankLimits limits = crankLimitsOf(m_session->motors());
+    return {limits.min, limits.max};
 }
 
 std::optional<Configuration> MachineController::presentConfiguration(const Robot& robot, const Pose& hint,

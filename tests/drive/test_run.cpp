@@ -9,6 +9,7 @@
 #include "drive/machine_controller.h"
 #include "drive/machine_session.h"
 #include "drive/parport_machine.h"
+#include "drive/path_limits.h"
 
 #include "io/robot_file.h"
 #include "motion/gcode.h"
@@ -393,6 +394,27 @@ TEST(ControllerRun, SimulatedPathRunEndsAtTheLastCranks) {
     ASSERT_FALSE(b.controller.runPath(tp.robot, *tp.path, tp.samples));
     ASSERT_TRUE(b.ended());
     EXPECT_EQ(b.ends[0].first.end, MotionEnd::Done) << b.ends[0].first.detail.toStdString();
+}
+
+TEST(PathLimits, TheMotorsSettingsAsPathLimits) {
+    MotorSet motors;
+    motors[0].maxSpeed_deg_s = 30.0;
+    motors[0].accel_deg_s2 = 90.0;
+    motors[1].maxSpeed_deg_s = 60.0;
+    motors[1].accel_deg_s2 = 600.0;
+    motors[2].softLimits = false;
+    motors[0].minDeg = -90.0;
+    motors[0].maxDeg = 180.0;
+    const rrr::CrankRateLimits rates = rateLimitsOf(motors, 0.5);
+    EXPECT_NEAR(rates.speed[0], rrr::degToRad(15.0), 1e-15);
+    EXPECT_NEAR(rates.accel[0], rrr::degToRad(22.5), 1e-15);  // × 0.5²: the same path, twice as long
+    EXPECT_NEAR(rates.speed[1], rrr::degToRad(30.0), 1e-15);
+    EXPECT_NEAR(rates.accel[1], rrr::degToRad(150.0), 1e-15);
+    const rrr::CrankLimits cranks = crankLimitsOf(motors);
+    EXPECT_NEAR(cranks.min[0], rrr::degToRad(-90.0), 1e-15);
+    EXPECT_NEAR(cranks.max[0], rrr::degToRad(180.0), 1e-15);
+    EXPECT_TRUE(std::isinf(cranks.min[2]) && cranks.min[2] < 0.0);
+    EXPECT_TRUE(std::isinf(cranks.max[2]) && cranks.max[2] > 0.0);
 }
 
 TEST(ControllerRun, ARunEndsFollowAndMayRunPathSaysWhyNot) {
