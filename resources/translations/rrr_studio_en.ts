@@ -1229,6 +1229,109 @@
     </message>
 </context>
 <context>
+    <name>rrr::PathRunPanel</name>
+    <message>
+        <source>Run on machine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moves the machine to the path&apos;s start along a checked crank path, then runs the timed path (the Machine dock&apos;s connection, limits and E-stop)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation type="unfinished">Hold</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation type="unfinished">Resume</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decelerates and drops the rest of the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A run is in progress.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no path to run.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The path has no trajectory: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The path fails its check, so it is not run: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The path has no trajectory.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run refused: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moving to the path&apos;s start…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segment %1 of %2 · %3 s of %4 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> · path segment %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, line %1</source>
+        <translation type="unfinished">, line %1</translation>
+    </message>
+    <message>
+        <source>Run done: the machine is idle at the path&apos;s last point (%1 s, %2 segments).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run aborted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no reason given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Held: Resume goes on, Cancel drops the rest.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready: %1 s on %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>rrr::PathTimeline</name>
     <message>
         <source>Play</source>
@@ -1483,10 +1586,9 @@
 <context>
     <name>rrr::RobotView</name>
     <message>
-        <source>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank.
+        <source>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank, a waypoint square to move it.
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
-        <translation>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank.
-Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translation>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1725,6 +1827,22 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <source>a set zero is already waiting for the controller</source>
         <translation>a set zero is already waiting for the controller</translation>
     </message>
+    <message>
+        <source> (feed hold and soft reset sent, but GRBL did not restart)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>GRBL refused run segment %1 of %2 (&quot;%3&quot;): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run segment %1 does not fit a GRBL line: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rrr::drive::Machine</name>
@@ -1771,6 +1889,26 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>the machine did not finish the move within %1 s</source>
         <translation>the machine did not finish the move within %1 s</translation>
+    </message>
+    <message>
+        <source>this machine cannot run a trajectory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the trajectory has no segment to run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the machine is not at the trajectory&apos;s first point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s times must increase (knot %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at %1 s of the trajectory: %2</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1882,6 +2020,70 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>the E-stop is latched: clear it before homing</source>
         <translation>the E-stop is latched: clear it before homing</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run cancelled before the path started</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the machine reported the run done but is not idle at its last point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the trajectory has fewer than two samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the segment length must be above 0 and at most 10 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the trajectory is not solved at %1 s (check the path first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s samples are not finite or not in time order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the path moves no motor by a step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at %1 s of the path: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a path run started</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the machine is at the path&apos;s first cranks but in another assembly mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start is refused: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>path segment %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, line %1</source>
+        <translation type="unfinished">, line %1</translation>
+    </message>
+    <message>
+        <source>%1 (at %2, %3 s into the run)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2089,6 +2291,10 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>cannot set zero while moving</source>
         <translation>cannot set zero while moving</translation>
+    </message>
+    <message>
+        <source>run cancelled</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

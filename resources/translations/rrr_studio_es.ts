@@ -1229,6 +1229,109 @@
     </message>
 </context>
 <context>
+    <name>rrr::PathRunPanel</name>
+    <message>
+        <source>Run on machine</source>
+        <translation>Ejecutar en la máquina</translation>
+    </message>
+    <message>
+        <source>Moves the machine to the path&apos;s start along a checked crank path, then runs the timed path (the Machine dock&apos;s connection, limits and E-stop)</source>
+        <translation>Lleva la máquina al inicio de la trayectoria por un recorrido de manivelas verificado y luego ejecuta la trayectoria temporizada (con la conexión, los límites y el paro de emergencia del panel Máquina)</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Decelerates and drops the rest of the run</source>
+        <translation>Frena y descarta el resto de la ejecución</translation>
+    </message>
+    <message>
+        <source>A run is in progress.</source>
+        <translation>Hay una ejecución en curso.</translation>
+    </message>
+    <message>
+        <source>There is no path to run.</source>
+        <translation>No hay trayectoria que ejecutar.</translation>
+    </message>
+    <message>
+        <source>The path has no trajectory: %1</source>
+        <translation>La trayectoria no está temporizada: %1</translation>
+    </message>
+    <message>
+        <source>The path fails its check, so it is not run: %1</source>
+        <translation>La trayectoria no pasa su verificación, así que no se ejecuta: %1</translation>
+    </message>
+    <message>
+        <source>The path has no trajectory.</source>
+        <translation>La trayectoria no está temporizada.</translation>
+    </message>
+    <message>
+        <source>Run refused: %1</source>
+        <translation>Ejecución rechazada: %1</translation>
+    </message>
+    <message>
+        <source>Moving to the path&apos;s start…</source>
+        <translation>Yendo al inicio de la trayectoria…</translation>
+    </message>
+    <message>
+        <source>Segment %1 of %2 · %3 s of %4 s</source>
+        <translation>Segmento %1 de %2 · %3 s de %4 s</translation>
+    </message>
+    <message>
+        <source> · path segment %1</source>
+        <translation> · segmento %1 de la trayectoria</translation>
+    </message>
+    <message>
+        <source>, line %1</source>
+        <translation>, línea %1</translation>
+    </message>
+    <message>
+        <source>Run done: the machine is idle at the path&apos;s last point (%1 s, %2 segments).</source>
+        <translation>Ejecución terminada: la máquina está en reposo en el último punto de la trayectoria (%1 s, %2 segmentos).</translation>
+    </message>
+    <message>
+        <source>Run cancelled</source>
+        <translation>Ejecución cancelada</translation>
+    </message>
+    <message>
+        <source>Run stopped</source>
+        <translation>Ejecución detenida</translation>
+    </message>
+    <message>
+        <source>Run aborted</source>
+        <translation>Ejecución abortada</translation>
+    </message>
+    <message>
+        <source>Run lost</source>
+        <translation>Ejecución perdida</translation>
+    </message>
+    <message>
+        <source>no reason given</source>
+        <translation>sin motivo indicado</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Held: Resume goes on, Cancel drops the rest.</source>
+        <translation>En pausa: Reanudar continúa, Cancelar descarta el resto.</translation>
+    </message>
+    <message>
+        <source>Ready: %1 s on %2.</source>
+        <translation>Lista: %1 s en %2.</translation>
+    </message>
+</context>
+<context>
     <name>rrr::PathTimeline</name>
     <message>
         <source>Play</source>
@@ -1483,9 +1586,9 @@
 <context>
     <name>rrr::RobotView</name>
     <message>
-        <source>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank.
+        <source>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank, a waypoint square to move it.
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
-        <translation>Arrastre P para mover la plataforma, la punta de la flecha para girarla, la punta de una manivela para girar esa manivela.
+        <translation>Arrastre P para mover la plataforma, la punta de la flecha para girarla, la punta de una manivela para girar esa manivela, el cuadrado de un punto de paso para moverlo.
 Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplazar</translation>
     </message>
 </context>
@@ -1725,6 +1828,22 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <source>a set zero is already waiting for the controller</source>
         <translation>ya hay una orden de fijar cero esperando al controlador</translation>
     </message>
+    <message>
+        <source> (feed hold and soft reset sent, but GRBL did not restart)</source>
+        <translation> (se enviaron pausa de avance y reinicio por software, pero GRBL no se reinició)</translation>
+    </message>
+    <message>
+        <source>GRBL refused run segment %1 of %2 (&quot;%3&quot;): %4</source>
+        <translation>GRBL rechazó el segmento %1 de %2 de la ejecución («%3»): %4</translation>
+    </message>
+    <message>
+        <source>run segment %1 does not fit a GRBL line: %2</source>
+        <translation>el segmento %1 de la ejecución no cabe en una línea de GRBL: %2</translation>
+    </message>
+    <message>
+        <source>run cancelled</source>
+        <translation>ejecución cancelada</translation>
+    </message>
 </context>
 <context>
     <name>rrr::drive::Machine</name>
@@ -1771,6 +1890,26 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>the machine did not finish the move within %1 s</source>
         <translation>la máquina no terminó el movimiento en %1 s</translation>
+    </message>
+    <message>
+        <source>this machine cannot run a trajectory</source>
+        <translation>esta máquina no puede ejecutar una trayectoria</translation>
+    </message>
+    <message>
+        <source>the trajectory has no segment to run</source>
+        <translation>la trayectoria no tiene ningún segmento que ejecutar</translation>
+    </message>
+    <message>
+        <source>the machine is not at the trajectory&apos;s first point</source>
+        <translation>la máquina no está en el primer punto de la trayectoria</translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s times must increase (knot %1)</source>
+        <translation>los tiempos de la trayectoria deben crecer (nodo %1)</translation>
+    </message>
+    <message>
+        <source>at %1 s of the trajectory: %2</source>
+        <translation>a %1 s de la trayectoria: %2</translation>
     </message>
 </context>
 <context>
@@ -1882,6 +2021,70 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>the E-stop is latched: clear it before homing</source>
         <translation>el paro de emergencia está activo: libérelo antes de ir a origen</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start: %1</source>
+        <translation>el movimiento al inicio de la trayectoria: %1</translation>
+    </message>
+    <message>
+        <source>run cancelled before the path started</source>
+        <translation>ejecución cancelada antes de empezar la trayectoria</translation>
+    </message>
+    <message>
+        <source>the machine reported the run done but is not idle at its last point</source>
+        <translation>la máquina dio la ejecución por terminada pero no está en reposo en su último punto</translation>
+    </message>
+    <message>
+        <source>the trajectory has fewer than two samples</source>
+        <translation>la trayectoria tiene menos de dos muestras</translation>
+    </message>
+    <message>
+        <source>the segment length must be above 0 and at most 10 s</source>
+        <translation>la duración de los segmentos debe ser mayor que 0 y de 10 s como máximo</translation>
+    </message>
+    <message>
+        <source>the trajectory is not solved at %1 s (check the path first)</source>
+        <translation>la trayectoria no tiene solución a %1 s (verifique primero la trayectoria)</translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s samples are not finite or not in time order</source>
+        <translation>las muestras de la trayectoria no son finitas o no están en orden temporal</translation>
+    </message>
+    <message>
+        <source>the path moves no motor by a step</source>
+        <translation>la trayectoria no mueve ningún motor ni un paso</translation>
+    </message>
+    <message>
+        <source>at %1 s of the path: %2</source>
+        <translation>a %1 s de la trayectoria: %2</translation>
+    </message>
+    <message>
+        <source>a path run started</source>
+        <translation>empezó la ejecución de una trayectoria</translation>
+    </message>
+    <message>
+        <source>the machine is at the path&apos;s first cranks but in another assembly mode</source>
+        <translation>la máquina está en las primeras manivelas de la trayectoria pero en otro modo de ensamble</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start is refused: %1</source>
+        <translation>se rechaza el movimiento al inicio de la trayectoria: %1</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</source>
+        <translation>el movimiento al inicio de la trayectoria llegaría a otro modo de ensamble, no a la primera posición de la trayectoria</translation>
+    </message>
+    <message>
+        <source>path segment %1</source>
+        <translation>segmento %1 de la trayectoria</translation>
+    </message>
+    <message>
+        <source>, line %1</source>
+        <translation>, línea %1</translation>
+    </message>
+    <message>
+        <source>%1 (at %2, %3 s into the run)</source>
+        <translation>%1 (en el %2, a %3 s de la ejecución)</translation>
     </message>
 </context>
 <context>
@@ -2089,6 +2292,10 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>cannot set zero while moving</source>
         <translation>no se puede fijar el cero en movimiento</translation>
+    </message>
+    <message>
+        <source>run cancelled</source>
+        <translation>ejecución cancelada</translation>
     </message>
 </context>
 <context>
