@@ -239,6 +239,7 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(f.machine()->position(), f.controller.commandedSteps(), 2000);
         drive::Steps offset{};
         for (int i = 0; i < 3; ++i) offset[i] = emu.positionSteps()[i] - f.machine()->position()[i];
+        QSignalSpy machinePoses(&f.model, &RobotModel::machineCranksChanged);
         f.panel.runButton()->click();
         QVERIFY(f.controller.running());
         QVERIFY(f.ended(30000));
@@ -249,6 +250,12 @@ private slots:
         QCOMPARE(emu.positionSteps(), expected);
         QCOMPARE(QString::fromStdString(emu.stateName()), QStringLiteral("Idle"));
         QVERIFY(emu.motionLineCount() > 10);
+        // GRBL's status reports (5 a second) reached the model's machine layer along the run.
+        QVERIFY2(machinePoses.count() >= std::floor(f.path.duration() * 5.0) - 1,
+                 qPrintable(QStringLiteral("%1 in %2 s").arg(machinePoses.count()).arg(f.path.duration())));
+        QVERIFY(machinePoses.count() >= 3);
+        qInfo("%.2f s path, %d motion lines, %d machine poses shown", f.path.duration(), emu.motionLineCount(),
+              static_cast<int>(machinePoses.count()));
         QCOMPARE(emu.plannerStarvations(), 0);
         QVERIFY(!emu.rxOverrun());
     }
