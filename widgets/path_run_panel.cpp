@@ -121,6 +121,7 @@ void PathRunPanel::run() {
     m_path->robotModel()->clearTrace();
     showMessage(QString(), false);
     updateState();
+    emit runStarted();
 }
 
 void PathRunPanel::hold() { m_controller->hold(); }

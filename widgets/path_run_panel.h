@@ -52,6 +52,10 @@ public slots:
     void resume();
     void cancel();
 
+signals:
+    //! A run was accepted by the controller (the machine moves to the start or runs).
+    void runStarted();
+
 private:
     void updateState();
     void onProgress(const drive::RunProgress& p);

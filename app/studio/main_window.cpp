@@ -139,6 +139,12 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
             if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
         });
     }
+    if (m_pathRun) {
+        // So does a run on the machine, the machine's reported pose beside it.
+        connect(m_pathRun, &PathRunPanel::runStarted, this, [this] {
+            if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
+        });
+    }
     connect(m_model, &RobotModel::changed, this, &MainWindow::updateStatus);
     connect(m_model, &RobotModel::issueChanged, this, &MainWindow::updateStatus);
     connect(m_model, &RobotModel::robotChanged, this, &MainWindow::updateRobotChooser);

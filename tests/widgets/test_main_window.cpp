@@ -315,8 +315,11 @@ void TestMainWindow::runOnMachineSitsInThePathDock() {
     session.machine()->connectMachine();
     QVERIFY(!controller.setZero(drive::MachineController::homeCranks()));
     QTRY_VERIFY(run->runButton()->isEnabled());
+    auto* trace = w.findChild<QAction*>(QStringLiteral("showTrace"));
+    trace->setChecked(false);
     run->runButton()->click();
     QVERIFY(controller.running());
+    QVERIFY(trace->isChecked());  // the robot's trace is drawn along the run
     QTRY_VERIFY_WITH_TIMEOUT(!controller.running(), 20000);
     QVERIFY2(run->messageLabel()->text().startsWith(QStringLiteral("Run done")), qPrintable(run->messageLabel()->text()));
     QCOMPARE(session.machine()->position(), controller.commandedSteps());
