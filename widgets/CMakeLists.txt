@@ -5,6 +5,7 @@ add_subdirectory(model)
 add_library(rrr_widgets STATIC
   view_transform.cpp
   robot_scene.cpp
+  workspace_path.cpp
   robot_view.cpp
   panel_util.cpp
   inverse_panel.cpp

@@ -1,6 +1,7 @@
 #include "robot_scene.h"
 
 #include "panel_util.h"
+#include "workspace_path.h"
 
 #include <QCoreApplication>
 #include <QPaintEngine>
@@ -184,7 +185,7 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
         p.drawLines(segments.constData(), static_cast<int>(segments.size()));
     }
     if (m_options.legend) paintLegend(p, t, ui);
-    if (m_options.message) paintMessage(p, t, ui);
+    if (m_options.message && !h.hideMessage) paintMessage(p, t, ui);
     p.restore();
 }
 
@@ -315,7 +316,9 @@ void RobotScene::paintGrid(QPainter& p, const ViewTransform& t, double ui) const
     p.drawLine(QPointF(right - len, y - 4 * ui), QPointF(right - len, y + 4 * ui));
     p.drawLine(QPointF(right, y - 4 * ui), QPointF(right, y + 4 * ui));
     p.setPen(kInk);
-    p.drawText(QRectF(right - len - 40 * ui, y - fm.height() - 5 * ui, len + 40 * ui, fm.height()),
+    // As wide as the text (the box above is): a long units name is not cut on the left.
+    const double textWidth = std::max(len, fm.horizontalAdvance(text)) + 2 * ui;
+    p.drawText(QRectF(right - textWidth, y - fm.height() - 5 * ui, textWidth, fm.height()),
                Qt::AlignRight | Qt::AlignBottom, text);
 }
 
@@ -331,28 +334,7 @@ const Workspace& RobotScene::workspace() const {
 void RobotScene::paintWorkspace(QPainter& p, const ViewTransform& t, double ui) const {
     const Workspace& ws = workspace();
     if (ws.boundary.empty()) return;
-    QPainterPath path;
-    path.setFillRule(Qt::WindingFill);
-    QPointF last;
-    bool open = false;
-    for (const Arc& arc : ws.boundary) {
-        const Vec2 startWorld = arc.center + arc.radius * Vec2(std::cos(arc.start), std::sin(arc.start));
-        const QPointF start = px(t, startWorld);
-        const QPointF gap = start - last;
-        // Arcs of one loop meet end to start; a jump means the next loop begins.
-        if (!open || std::hypot(gap.x(), gap.y()) > 0.5) {
-            if (open) path.closeSubpath();
-            path.moveTo(start);
-            open = true;
-        }
-        const double r = t.toPixels(arc.radius);
-        const QPointF c = px(t, arc.center);
-        // World y is up, so a counter-clockwise world sweep is counter-clockwise on screen,
-        // which is what QPainterPath's positive angles mean.
-        path.arcTo(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), radToDeg(arc.start), radToDeg(arc.sweep));
-        last = path.currentPosition();
-    }
-    if (open) path.closeSubpath();
+    const QPainterPath path = workspacePath(ws, t);
     // The fill without antialiasing (several times faster over a large area: this runs every
     // frame while the platform turns); the antialiased edge drawn over it hides the steps.
     const bool aa = p.testRenderHint(QPainter::Antialiasing);
@@ -620,7 +602,9 @@ void RobotScene::paintMessage(QPainter& p, const ViewTransform& t, double ui) co
     font.setPixelSize(std::max(1, static_cast<int>(std::lround(13 * ui))));
     p.setFont(font);
     const QRectF vp = t.viewport();
-    const double maxWidth = std::max(80.0, vp.width() - 60 * ui);
+    // At most 60 % of the width, centred: the corners (legend, scale bar, axis labels) stay
+    // in view while the message is up.
+    const double maxWidth = std::max(80.0, std::min(0.6 * vp.width(), 560.0 * ui) - 28 * ui);
     const QFontMetricsF fm(font);
     QRectF text = fm.boundingRect(QRectF(0, 0, maxWidth, vp.height()), Qt::TextWordWrap | Qt::AlignCenter,
                                   issue->text);

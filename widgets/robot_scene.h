@@ -38,6 +38,9 @@ struct SceneHighlight {
     SceneHandle active = SceneHandle::None;
     //! Pose the user asked for and the model refused; drawn dashed with the failing chain.
     std::optional<Pose> failedTarget;
+    //! The model's refusal is not drawn inline (the view hides it once the drag that caused
+    //! it has ended; the panels and the status bar still say it).
+    bool hideMessage = false;
 };
 
 class RobotScene {

@@ -31,6 +31,8 @@ RobotView::RobotView(RobotModel* model, QWidget* parent) : QWidget(parent), m_mo
     });
     connect(m_model, &RobotModel::issueChanged, this, [this] {
         if (!m_model->issue()) m_highlight.failedTarget.reset();
+        // A new refusal (from a panel too) is shown until the next success or drag's end.
+        m_highlight.hideMessage = false;
         update();
     });
     connect(m_model, &RobotModel::machineCranksChanged, this, qOverload<>(&RobotView::update));
@@ -116,6 +118,7 @@ void RobotView::mousePressEvent(QMouseEvent* event) {
         return;
     }
     if (event->button() != Qt::LeftButton) return;
+    m_highlight.hideMessage = false;
     const SceneHandle handle = m_scene.hitTest(event->position(), m_transform);
     m_highlight.active = handle;
     if (handle == SceneHandle::None) {
@@ -151,7 +154,13 @@ void RobotView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void RobotView::mouseReleaseEvent(QMouseEvent* event) {
-    if (m_highlight.active != SceneHandle::None && event->button() == Qt::LeftButton) dragTo(event->position());
+    if (m_highlight.active != SceneHandle::None && event->button() == Qt::LeftButton) {
+        dragTo(event->position());
+        // The drag is over: the robot stays at its last valid pose, and what refused the
+        // target no longer needs to cover the view.
+        m_highlight.failedTarget.reset();
+        m_highlight.hideMessage = true;
+    }
     m_panning = false;
     m_highlight.active = SceneHandle::None;
     m_highlight.hover = m_scene.hitTest(event->position(), m_transform);

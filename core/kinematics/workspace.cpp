@@ -23,7 +23,44 @@ double arcArea(const Arc& a) {
                               a.center.y() * (std::cos(e) - std::cos(a.start))));
 }
 
+Vec2 arcPoint(const Arc& a, double angle) { return a.center + a.radius * Vec2(std::cos(angle), std::sin(angle)); }
+
 }  // namespace
+
+std::vector<std::vector<Arc>> boundaryLoops(const Workspace& workspace) {
+    const std::vector<Arc>& arcs = workspace.boundary;
+    const int n = int(arcs.size());
+    // Ends of neighbouring arcs are the same intersection point computed on two circles: equal
+    // to rounding, far below this tolerance, while distinct intersection points of circles of
+    // this size are much further apart.
+    double largest = 0.0;
+    for (const Arc& a : arcs) largest = std::max(largest, a.radius + a.center.norm());
+    const double tol = 1e-7 * largest;
+    std::vector<bool> used(n, false);
+    std::vector<std::vector<Arc>> loops;
+    for (int first = 0; first < n; ++first) {
+        if (used[first]) continue;
+        std::vector<Arc> loop{arcs[first]};
+        used[first] = true;
+        const Vec2 loopStart = arcPoint(arcs[first], arcs[first].start);
+        Vec2 end = arcPoint(arcs[first], arcs[first].start + arcs[first].sweep);
+        while ((end - loopStart).norm() > tol) {
+            int next = -1;
+            double best = tol;
+            for (int k = 0; k < n; ++k) {
+                if (used[k]) continue;
+                const double d = (arcPoint(arcs[k], arcs[k].start) - end).norm();
+                if (d <= best) best = d, next = k;
+            }
+            if (next < 0) break;  // an open chain (degenerate tangencies): filled as it is
+            used[next] = true;
+            loop.push_back(arcs[next]);
+            end = arcPoint(arcs[next], arcs[next].start + arcs[next].sweep);
+        }
+        loops.push_back(std::move(loop));
+    }
+    return loops;
+}
 
 bool inWorkspace(const Robot& robot, const Pose& pose) {
     for (int i = 0; i < 3; ++i)

@@ -29,6 +29,12 @@ struct Workspace {
 
 Workspace constantOrientationWorkspace(const Robot& robot, double phi);
 
+//! The boundary's arcs chained into closed loops, each arc starting where the one before it
+//! ends (the boundary lists them circle by circle). With the workspace on the left of every
+//! arc, outer loops run counter-clockwise and holes clockwise, so a non-zero winding fill of
+//! the loops is the workspace.
+std::vector<std::vector<Arc>> boundaryLoops(const Workspace& workspace);
+
 //! True when every chain can reach its joint at this pose (boundary included).
 bool inWorkspace(const Robot& robot, const Pose& pose);
 

@@ -140,3 +140,37 @@ TEST(Workspace, AreaDoesNotDependOnWhereThePointPIs) {
 }
 
 }  // namespace
+
+TEST(Workspace, BoundaryLoopsAreClosedAndHoldEveryArc) {
+    // The robot whose overlay was filled wrongly (inner limits: crank 700, link 900), and
+    // random ones.
+    const Robot thesis = Robot::thesis();
+    std::vector<std::pair<Robot, double>> cases{
+        {Robot("trial", "units", {Vec2(0, 0), Vec2(900, 1558.85), Vec2(-900, 1558.85)}, {700, 700, 700},
+               {900, 900, 900}, {thesis.platform(0), thesis.platform(1), thesis.platform(2)}),
+         degToRad(150)}};
+    test::RandomRobots rnd(31);
+    for (int k = 0; k < 30; ++k) {
+        Robot r = rnd.robot();
+        cases.emplace_back(r, rnd.uniform(-kPi, kPi));
+    }
+    int withInner = 0;
+    for (const auto& [robot, phi] : cases) {
+        const Workspace ws = constantOrientationWorkspace(robot, phi);
+        const std::vector<std::vector<Arc>> loops = boundaryLoops(ws);
+        std::size_t arcs = 0;
+        for (const std::vector<Arc>& loop : loops) {
+            arcs += loop.size();
+            for (std::size_t i = 0; i < loop.size(); ++i) {
+                const Arc& a = loop[i];
+                const Arc& b = loop[(i + 1) % loop.size()];
+                const Vec2 end = a.center + a.radius * unit(a.start + a.sweep);
+                const Vec2 next = b.center + b.radius * unit(b.start);
+                EXPECT_LT((end - next).norm(), 1e-6 * robot.size()) << robot.name();
+            }
+        }
+        EXPECT_EQ(arcs, ws.boundary.size());
+        withInner += std::any_of(ws.boundary.begin(), ws.boundary.end(), [](const Arc& a) { return !a.outer; });
+    }
+    EXPECT_GT(withInner, 3);
+}

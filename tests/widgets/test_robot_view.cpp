@@ -151,17 +151,49 @@ void TestRobotView::dragToUnreachableKeepsPose() {
     QCOMPARE(m_model->pose().x, lastGood.x);
     QCOMPARE(m_model->pose().y, lastGood.y);
     QVERIFY(m_view->failedTarget());
+    // While the button is held, the message is drawn inline in the view, in its dark red
+    // text, in the lower third, clear of the corners (legend, scale bar).
+    const auto messagePixels = [this] {
+        const QImage shot = m_view->grab().toImage();
+        int count = 0;
+        for (int y = shot.height() * 2 / 3; y < shot.height(); ++y) {
+            for (int x = 0; x < shot.width(); ++x) {
+                const QColor c = shot.pixelColor(x, y);
+                if (std::abs(c.red() - 0x99) < 30 && c.green() < 60 && c.blue() < 60) ++count;
+            }
+        }
+        return count;
+    };
+    const int textPixels = messagePixels();
+    {
+        // Where the message is: the scene with it against the scene without it.
+        SceneHighlight h;
+        h.failedTarget = m_view->failedTarget();
+        const auto render = [&](bool hidden) {
+            QImage image(m_view->size(), QImage::Format_RGB32);
+            QPainter p(&image);
+            h.hideMessage = hidden;
+            m_view->scene().paint(p, m_view->transform(), h);
+            return image;
+        };
+        const QImage with = render(false), without = render(true);
+        QRect box;
+        for (int y = 0; y < with.height(); ++y)
+            for (int x = 0; x < with.width(); ++x)
+                if (with.pixel(x, y) != without.pixel(x, y)) box |= QRect(x, y, 1, 1);
+        QVERIFY(!box.isEmpty());
+        QVERIFY2(box.left() >= m_view->width() / 5 - 1 && box.right() <= m_view->width() * 4 / 5 + 1 &&
+                     box.top() > m_view->height() / 2,
+                 qPrintable(QStringLiteral("message box %1,%2 %3×%4 in a %5×%6 view")
+                                .arg(box.left()).arg(box.top()).arg(box.width()).arg(box.height())
+                                .arg(m_view->width()).arg(m_view->height())));
+    }
     QTest::mouseRelease(m_view, Qt::LeftButton, {}, far);
     QCOMPARE(m_model->pose().y, lastGood.y);
-    // The message is drawn inline in the view, in its dark red text, in the lower third.
-    const QImage shot = m_view->grab().toImage();
-    int textPixels = 0;
-    for (int y = shot.height() * 2 / 3; y < shot.height(); ++y) {
-        for (int x = 0; x < shot.width(); ++x) {
-            const QColor c = shot.pixelColor(x, y);
-            if (std::abs(c.red() - 0x99) < 30 && c.green() < 60 && c.blue() < 60) ++textPixels;
-        }
-    }
+    // Released: the robot stays at its last valid pose, the message and the dashed target go.
+    QVERIFY(!m_view->failedTarget());
+    QVERIFY2(messagePixels() < 10, "the message is still drawn");
+    QVERIFY(m_model->issue());  // the panels still say why
     QVERIFY2(textPixels > 50, qPrintable(QString::number(textPixels)));
     // Moving back into reach clears it.
     drag(m_view, screen(*m_view, Vec2(lastGood.x, lastGood.y)), screen(*m_view, Vec2(start.x, start.y)));
