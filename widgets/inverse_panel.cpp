@@ -86,11 +86,16 @@ void InversePanel::apply() {
 }
 
 void InversePanel::home() {
+    // The model's home brings back the home working mode too; the fields follow the model.
     const Pose pose = RobotModel::homePose(m_model->robot());
     panel::setQuietly(m_x, pose.x);
     panel::setQuietly(m_y, pose.y);
     panel::setQuietly(m_phi, radToDeg(pose.phi));
-    apply();
+    if (m_model->goHome()) {
+        panel::showMessage(m_message, {});
+    } else if (m_model->issue()) {
+        panel::showMessage(m_message, m_model->issue()->text);
+    }
 }
 
 void InversePanel::chooseMode(int index) {

@@ -43,6 +43,7 @@ private slots:
     void inverseRejectsText();
     void inverseUnreachableNamesTheChain();
     void inverseHome();
+    void inverseHomeBringsBackTheHomeMode();
     void inverseWorkingModeChooser();
     void directTypingShowsCorePose();
     void directAssemblyModeSelection();
@@ -128,6 +129,18 @@ void TestPanels::inverseHome() {
     QCOMPARE(m_model->pose().x, 0.0);
     QCOMPARE(m_model->pose().y, 1000.0);
     QCOMPARE(m_inverse->phiSpin()->value(), 150.0);
+}
+
+void TestPanels::inverseHomeBringsBackTheHomeMode() {
+    // From another working mode and pose, Home is the thesis home: +++ at (0, 1000, 150°).
+    QVERIFY(m_model->setWorkingMode(*WorkingMode::parse("-++")));
+    QVERIFY(m_model->setPose(Pose{100.0, 800.0, 0.5}));
+    QCOMPARE(m_model->workingMode().toString(), std::string("-++"));
+    QTest::mouseClick(m_inverse->homeButton(), Qt::LeftButton);
+    QCOMPARE(m_model->workingMode().toString(), std::string("+++"));
+    QCOMPARE(m_inverse->modeBox()->currentText(), QStringLiteral("+++"));
+    const IkModeResult r = solveInverse(m_model->robot(), RobotModel::homePose(m_model->robot()), WorkingMode{});
+    for (int i = 0; i < 3; ++i) QCOMPARE(m_model->cranks().theta[i], r.solution.angles.crank[i]);
 }
 
 void TestPanels::inverseWorkingModeChooser() {

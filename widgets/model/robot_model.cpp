@@ -160,6 +160,18 @@ bool RobotModel::setPose(const Pose& pose) {
     return true;
 }
 
+bool RobotModel::goHome() {
+    const Pose home = homePose(m_robot);
+    const WorkingMode thesisMode;  // +++
+    const IkModeResult r = solveInverse(m_robot, home, thesisMode);
+    if (r.status != Status::Ok && r.status != Status::Degraded) return setPose(home);
+    m_mode = thesisMode;
+    adopt(Configuration{home, r.solution.angles}, true);
+    setIssue(std::nullopt);
+    emit changed();
+    return true;
+}
+
 bool RobotModel::setWorkingMode(const WorkingMode& mode) {
     const IkModeResult r = solveInverse(m_robot, m_config.pose, mode);
     if (r.status != Status::Ok && r.status != Status::Degraded) {

@@ -75,6 +75,9 @@ public:
 
     //! Inverse solve in the current working mode; on failure keeps the pose and sets issue().
     bool setPose(const Pose& pose);
+    //! The thesis home: homePose() in the home working mode +++, whatever mode is current
+    //! (in the current mode when +++ cannot reach it); false, as setPose(), when unreachable.
+    bool goHome();
     //! Re-solves the current pose in another working mode; refused when unreachable there.
     bool setWorkingMode(const WorkingMode& mode);
     //! Direct solve; picks the assembly mode nearest the current pose (continuity).
