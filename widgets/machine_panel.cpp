@@ -284,6 +284,17 @@ QWidget* MachinePanel::buildCartesianJog() {
     m_cartLength->setDecimals(2);
     m_cartLength->setRange(0.01, 1e6);
     m_cartLength->setValue(std::max(0.01, std::round(m_model->robot().size() / 100.0)));
+    m_cartSize = m_model->robot().size();
+    // The step is a length in the robot's units: a robot of another size (a preset at ¼ scale,
+    // a robot file in metres) gets the same step relative to its size.
+    connect(m_model, &RobotModel::robotChanged, this, [this] {
+        const double size = m_model->robot().size();
+        const double scaled = m_cartLength->value() * size / m_cartSize;
+        // Two decimals are shown: keep three significant digits of the scaled step.
+        const double digits = std::pow(10.0, std::floor(std::log10(scaled)) - 2);
+        m_cartLength->setValue(std::round(scaled / digits) * digits);
+        m_cartSize = size;
+    });
     m_cartAngle = new QDoubleSpinBox(box);
     m_cartAngle->setObjectName(QStringLiteral("machineCartAngle"));
     m_cartAngle->setRange(0.01, 90.0);
@@ -338,8 +349,9 @@ QWidget* MachinePanel::buildActions() {
     grid->addWidget(m_home, 5, 0);
     grid->addWidget(m_configure, 5, 1);
     grid->addWidget(m_motors, 6, 0, 1, 2);
-    for (QPushButton* b : {m_zeroModel, m_zeroHome, m_hold, m_resume, m_reset, m_unlock, m_home, m_configure})
-        b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);  // share the width; tooltips explain
+    // Two equal columns, each at least as wide as its longest label (the dock widens for them).
+    grid->setColumnStretch(0, 1);
+    grid->setColumnStretch(1, 1);
     connect(m_goTo, &QPushButton::clicked, this, &MachinePanel::goToModelPose);
     connect(m_follow, &QCheckBox::toggled, this, [this](bool on) {
         m_controller->setFollow(on);

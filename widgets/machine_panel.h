@@ -153,6 +153,7 @@ private:
     std::array<std::array<QPushButton*, 2>, 3> m_cart{};
     QDoubleSpinBox* m_cartLength = nullptr;
     QDoubleSpinBox* m_cartAngle = nullptr;
+    double m_cartSize = 1.0;  //!< robot size the length step was chosen for
     QPushButton* m_goTo = nullptr;
     QCheckBox* m_follow = nullptr;
     QPushButton* m_zeroModel = nullptr;

@@ -416,6 +416,22 @@ private slots:
         }
     }
 
+    // The platform jog's length step follows the robot's size.
+    void cartesianStepScalesWithTheRobot() {
+        Fixture f;
+        const double thesisStep = f.panel.cartesianLengthSpin()->value();
+        QCOMPARE(thesisStep, std::round(f.model.robot().size() / 100.0));
+        const double thesisSize = f.model.robot().size();
+        QVERIFY(!f.model.loadRobot(QStringLiteral("prototype")));
+        const double ratio = f.model.robot().size() / thesisSize;
+        QVERIFY(ratio < 0.5);
+        QCOMPARE(f.panel.cartesianLengthSpin()->value(), thesisStep * ratio);
+        // A step the user chose keeps its share of the size.
+        f.panel.cartesianLengthSpin()->setValue(2.5);
+        QVERIFY(!f.model.loadRobot(QStringLiteral("thesis")));
+        QCOMPARE(f.panel.cartesianLengthSpin()->value(), 2.5 / ratio);
+    }
+
     // Platform jogs go through the controller's check along the crank path.
     void cartesianJogRefusedWithAReason() {
         Fixture f;
