@@ -174,12 +174,16 @@ int main(int argc, char** argv) {
     // The window is rebuilt when the language changes, so that every tr() runs again.
     QPointer<rrr::studio::MainWindow> window;
     std::function<void(const QString&)> open = [&](const QString& lang) {
-        if (window) window->deleteLater();
+        const QPointer<rrr::studio::MainWindow> previous = window;
+        if (previous) previous->deleteLater();
         translations.install(lang);
         settings.setValue(QStringLiteral("language"), lang);
         window = new rrr::studio::MainWindow(&model, lang, machinePanel, {&path, &player});
         window->setAttribute(Qt::WA_DeleteOnClose);
         window->restoreLayout();
+        // In the old window's place, not the saved frame's (a window manager would put it a
+        // title bar lower at each switch).
+        if (previous) rrr::studio::placeLike(*window, *previous);
         QObject::connect(window, &rrr::studio::MainWindow::languageRequested, window, [&open](const QString& l) { open(l); });
         window->show();
     };

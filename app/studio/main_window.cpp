@@ -41,6 +41,27 @@ namespace rrr::studio {
 
 namespace {
 
+// Keeps a scroll area as wide as its content's minimum: the content's minimum grows when
+// widgets are shown or their texts change (another backend, connected, another language).
+class MinimumWidthTracker : public QObject {
+public:
+    MinimumWidthTracker(QScrollArea* scroll, QWidget* content) : QObject(scroll), m_scroll(scroll), m_content(content) {
+        content->installEventFilter(this);
+        update();
+    }
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (watched == m_content && event->type() == QEvent::LayoutRequest) update();
+        return false;
+    }
+
+private:
+    void update() {
+        m_scroll->setMinimumWidth(m_content->minimumSizeHint().width() + m_scroll->verticalScrollBar()->sizeHint().width());
+    }
+    QScrollArea* m_scroll;
+    QWidget* m_content;
+};
+
 QDockWidget* dock(QMainWindow* window, QWidget* content, const QString& title, const QString& name) {
     auto* d = new QDockWidget(title, window);
     d->setObjectName(name);
@@ -51,7 +72,7 @@ QDockWidget* dock(QMainWindow* window, QWidget* content, const QString& title, c
     // Only vertical scrolling: wide enough for the panel and a vertical scroll bar, so that
     // a long message wraps instead of widening the panel.
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(content->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
+    new MinimumWidthTracker(scroll, content);
     d->setWidget(scroll);
     return d;
 }
@@ -231,10 +252,14 @@ void MainWindow::buildActions(const QString& language) {
     bar->addWidget(new QLabel(tr(" Robot: "), bar));
     m_robotChooser = new QComboBox(bar);
     m_robotChooser->setObjectName(QStringLiteral("robotChooser"));
-    m_robotChooser->setToolTip(tr("Robot preset"));
+    m_robotChooser->setToolTip(tr("Robot preset or file"));
+    m_robotChooser->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     for (const std::string& name : presetNames()) m_robotChooser->addItem(QString::fromStdString(name));
-    connect(m_robotChooser, &QComboBox::activated, this,
-            [this](int index) { openRobot(m_robotChooser->itemText(index)); });
+    // Presets by their name; the robot file's entry (see updateRobotChooser) by its path.
+    connect(m_robotChooser, &QComboBox::activated, this, [this](int index) {
+        const QString path = m_robotChooser->itemData(index).toString();
+        openRobot(path.isEmpty() ? m_robotChooser->itemText(index) : path);
+    });
     bar->addWidget(m_robotChooser);
     bar->addAction(open);
     bar->addSeparator();
@@ -363,17 +388,30 @@ void MainWindow::updateStatus() {
 }
 
 void MainWindow::updateRobotChooser() {
+    const QString name = QString::fromStdString(m_model->robot().name());
+    setWindowTitle(tr("%1 — RRR Studio").arg(name));
     if (!m_robotChooser) return;
-    // A preset by its name; a robot file is none of them, whatever name it gives its robot.
+    // A preset by its name; a robot file is none of them, whatever name it gives its robot:
+    // it has an entry of its own after the presets, "name (file)", that reopens the file.
     const RobotSource& source = m_model->source();
-    const int index = source.kind == RobotSource::Kind::Preset ? m_robotChooser->findText(source.nameOrPath) : -1;
     const QSignalBlocker block(m_robotChooser);
-    m_robotChooser->setCurrentIndex(index);
+    const int presets = static_cast<int>(presetNames().size());
+    while (m_robotChooser->count() > presets) m_robotChooser->removeItem(presets);
+    if (source.kind == RobotSource::Kind::Preset) {
+        m_robotChooser->setCurrentIndex(m_robotChooser->findText(source.nameOrPath));
+        return;
+    }
+    m_robotChooser->addItem(tr("%1 (%2)").arg(name, QFileInfo(source.nameOrPath).fileName()), source.nameOrPath);
+    m_robotChooser->setItemData(presets, source.nameOrPath, Qt::ToolTipRole);
+    m_robotChooser->setCurrentIndex(presets);
 }
 
 void MainWindow::restoreLayout() {
     QSettings s;
     restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    // Saved on a larger screen, or with another screen arrangement: the status bar could be
+    // off screen.
+    keepOnScreen(*this);
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
     for (const char* name : {"showGhosts", "showTrace", "showWorkspace", "showGrid", "showLegend", "showPath"}) {
         const QString key = QStringLiteral("view/%1").arg(QLatin1String(name));

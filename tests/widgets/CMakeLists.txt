@@ -29,6 +29,7 @@ rrr_widget_test(test_panels)
 rrr_widget_test(test_path_dock)
 rrr_widget_test(test_robot_view)
 rrr_widget_test(test_export)
+rrr_widget_test(test_workspace_overlay)
 # The headless command line runs the real program.
 rrr_widget_test(test_studio_cli)
 target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
@@ -37,3 +38,10 @@ add_dependencies(test_studio_cli rrr-studio)
 rrr_widget_test(test_main_window ${PROJECT_SOURCE_DIR}/app/studio/main_window.cpp
   ${PROJECT_SOURCE_DIR}/app/studio/session_settings.cpp)
 target_include_directories(test_main_window PRIVATE ${PROJECT_SOURCE_DIR}/app/studio)
+# The window's fit in every language, its place on screen, its title.
+rrr_widget_test(test_window_fit ${PROJECT_SOURCE_DIR}/app/studio/main_window.cpp
+  ${PROJECT_SOURCE_DIR}/app/studio/session_settings.cpp)
+target_include_directories(test_window_fit PRIVATE ${PROJECT_SOURCE_DIR}/app/studio)
+# On a desktop-sized screen (the offscreen default is 800×800, smaller than the window).
+set_tests_properties(widgets.test_window_fit PROPERTIES ENVIRONMENT
+  "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/offscreen_1920x1080.json")

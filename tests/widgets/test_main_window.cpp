@@ -193,18 +193,33 @@ void TestMainWindow::robotFileIsRestored() {
         QCOMPARE(model.source(), RobotSource::file(path));
         auto* chooser = w.findChild<QComboBox*>(QStringLiteral("robotChooser"));
         QVERIFY(chooser);
-        QCOMPARE(chooser->currentIndex(), -1);
+        // Its own entry, naming the robot and the file, after the presets.
+        const int presets = static_cast<int>(presetNames().size());
+        QCOMPARE(chooser->currentIndex(), presets);
+        QCOMPARE(chooser->currentText(), QStringLiteral("prototype (copy.json)"));
+        QVERIFY(w.windowTitle().contains(QStringLiteral("prototype")));
         // A refused robot leaves the file in place, in the model and in the chooser.
         QVERIFY(w.loadRobot(QStringLiteral("/nonexistent/robot.json")));
         QCOMPARE(model.source(), RobotSource::file(path));
-        QCOMPARE(chooser->currentIndex(), -1);
+        QCOMPARE(chooser->currentIndex(), presets);
+        // Choosing a preset drops the file's entry; choosing the entry reopens the file.
+        QVERIFY(!w.loadRobot(QStringLiteral("thesis")));
+        QCOMPARE(chooser->count(), presets);
+        QCOMPARE(chooser->currentText(), QStringLiteral("thesis"));
+        QVERIFY(w.windowTitle().contains(QStringLiteral("thesis")));
+        QVERIFY(!w.loadRobot(path));
+        const int generation = model.robotGeneration();
+        emit chooser->activated(presets);
+        QCOMPARE(model.robotGeneration(), generation + 1);
+        QCOMPARE(model.source(), RobotSource::file(path));
     }
     QVERIFY(model.setPose(Pose{5.0, 245.0, degToRad(150.0)}));
     {
         // A window built later (as after a language switch) saves the robot loaded through the
         // first one: the source is the model's, not the window's.
         MainWindow later(&model, QStringLiteral("es"));
-        QCOMPARE(later.findChild<QComboBox*>(QStringLiteral("robotChooser"))->currentIndex(), -1);
+        QCOMPARE(later.findChild<QComboBox*>(QStringLiteral("robotChooser"))->currentText(),
+                 QStringLiteral("prototype (copy.json)"));
         later.close();
     }
     QSettings settings;
