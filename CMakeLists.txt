@@ -42,6 +42,7 @@ function(rrr_target_warnings target)
 endfunction()
 
 add_subdirectory(core/kinematics)
+add_subdirectory(core/analysis)
 add_subdirectory(core/motion)
 add_subdirectory(core/io)
 add_subdirectory(core/drive)

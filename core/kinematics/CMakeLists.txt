@@ -5,6 +5,7 @@ add_library(rrr_kinematics STATIC
   geometry.cpp
   jacobian.cpp
   inverse.cpp
+  inverse_batch.cpp
   polynomial.cpp
   newton.cpp
   forward.cpp

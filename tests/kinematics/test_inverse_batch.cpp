@@ -1,0 +1,142 @@
+#include "kinematics/inverse_batch.h"
+
+#include "kinematics/inverse.h"
+#include "kinematics/jacobian.h"
+#include "random_robots.h"
+
+#include <Eigen/SVD>
+#include <gtest/gtest.h>
+
+#include <limits>
+
+using namespace rrr;
+
+namespace {
+
+struct Batch {
+    std::vector<double> x, y, phi;
+    std::vector<double> crank[3], link[3], typeI, typeII, signedII, dexterity;
+    std::vector<unsigned char> reachable;
+
+    void solve(const Robot& robot, const WorkingMode& mode, bool scalar, bool fixedPhi) {
+        const std::size_t n = x.size();
+        for (int i = 0; i < 3; ++i) crank[i].assign(n, 0), link[i].assign(n, 0);
+        typeI.assign(n, 0), typeII.assign(n, 0), signedII.assign(n, 0), dexterity.assign(n, 0), reachable.assign(n, 9);
+        PoseArrays poses;
+        poses.x = x.data(), poses.y = y.data(), poses.count = n;
+        if (fixedPhi) poses.fixedPhi = phi[0];
+        else poses.phi = phi.data();
+        IkBatchOutput out;
+        for (int i = 0; i < 3; ++i) out.crank[i] = crank[i].data(), out.link[i] = link[i].data();
+        out.typeI = typeI.data(), out.typeII = typeII.data(), out.typeIISigned = signedII.data();
+        out.dexterity = dexterity.data(), out.reachable = reachable.data();
+        if (scalar) detail::solveInverseBatchScalar(robot, poses, mode, out);
+        else solveInverseBatch(robot, poses, mode, out);
+    }
+};
+
+// 1/κ₂ of the Jacobian with the moment column in units of the size, by an SVD.
+double svdDexterity(const Robot& robot, const Configuration& config) {
+    const Jacobians j = jacobians(robot, config);
+    Eigen::Matrix3d a = j.A;
+    a.col(2) /= robot.size();
+    const Eigen::Matrix3d m = j.B.diagonal().asDiagonal().inverse() * a;
+    const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::Matrix3d>(m).singularValues();
+    return s[2] / s[0];
+}
+
+}  // namespace
+
+TEST(InverseBatch, MatchesThePoseByPoseSolverOnRandomRobots) {
+    test::RandomRobots rnd(2024);
+    int reachableSeen = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        const Robot robot = rnd.robot();
+        const Vec2 centre = (robot.base(0) + robot.base(1) + robot.base(2)) / 3.0;
+        Batch b;
+        for (int k = 0; k < 203; ++k) {  // not a multiple of 4: the tail goes through the scalar path
+            b.x.push_back(centre.x() + rnd.uniform(-700, 700));
+            b.y.push_back(centre.y() + rnd.uniform(-700, 700));
+            b.phi.push_back(rnd.uniform(-kPi, kPi));
+        }
+        const WorkingMode mode = WorkingMode::fromIndex(trial % 8);
+        for (bool scalar : {false, true}) {
+            b.solve(robot, mode, scalar, false);
+            for (std::size_t k = 0; k < b.x.size(); ++k) {
+                const Pose pose{b.x[k], b.y[k], b.phi[k]};
+                const IkModeResult r = solveInverse(robot, pose, mode);
+                const bool reach = r.status == Status::Ok || r.status == Status::Degraded;
+                ASSERT_EQ(bool(b.reachable[k]), reach) << "trial " << trial << " pose " << k;
+                if (!reach) {
+                    EXPECT_TRUE(std::isnan(b.typeI[k]) && std::isnan(b.crank[0][k]) && std::isnan(b.dexterity[k]));
+                    continue;
+                }
+                reachableSeen += !scalar;
+                for (int i = 0; i < 3; ++i) {
+                    EXPECT_NEAR(wrapPi(b.crank[i][k] - r.solution.angles.crank[i]), 0.0, 1e-10);
+                    EXPECT_NEAR(wrapPi(b.link[i][k] - r.solution.angles.link[i]), 0.0, 1e-10);
+                }
+                EXPECT_NEAR(b.typeI[k], r.solution.measure.typeI, 1e-10);
+                EXPECT_NEAR(b.typeII[k], r.solution.measure.typeII, 1e-10);
+                EXPECT_NEAR(std::abs(b.signedII[k]), b.typeII[k], 0.0);
+                const double svd = svdDexterity(robot, {pose, r.solution.angles});
+                EXPECT_NEAR(b.dexterity[k], svd, 1e-7 + 1e-6 * svd) << "trial " << trial << " pose " << k;
+            }
+        }
+    }
+    EXPECT_GT(reachableSeen, 500);
+}
+
+TEST(InverseBatch, FixedAngleEqualsThePerPoseAngle) {
+    const Robot robot = Robot::thesis();
+    Batch a, b;
+    for (int k = 0; k < 64; ++k) {
+        a.x.push_back(-300 + 10.0 * k), a.y.push_back(900 + 3.0 * k), a.phi.push_back(degToRad(150));
+    }
+    b = a;
+    a.solve(robot, WorkingMode{}, false, false);
+    b.solve(robot, WorkingMode{}, false, true);
+    for (std::size_t k = 0; k < a.x.size(); ++k) {
+        EXPECT_EQ(a.reachable[k], b.reachable[k]);
+        EXPECT_NEAR(a.crank[1][k], b.crank[1][k], 1e-12);
+        EXPECT_NEAR(a.dexterity[k], b.dexterity[k], 1e-12);
+    }
+}
+
+TEST(InverseBatch, SignedTypeTwoChangesSignAcrossTheSingularity) {
+    // Along a line through the thesis workspace at φ = 150°, the type II curve is crossed
+    // where det A changes sign; there the measure goes to 0 and the dexterity with it.
+    const Robot robot = Robot::thesis();
+    Batch b;
+    for (int k = 0; k <= 400; ++k) b.x.push_back(-600 + 3.0 * k), b.y.push_back(1000), b.phi.push_back(degToRad(150));
+    b.solve(robot, WorkingMode{}, false, true);
+    int changes = 0;
+    for (std::size_t k = 1; k < b.x.size(); ++k) {
+        if (!b.reachable[k] || !b.reachable[k - 1]) continue;
+        if ((b.signedII[k] > 0) != (b.signedII[k - 1] > 0)) {
+            ++changes;
+            EXPECT_LT(std::min(b.typeII[k], b.typeII[k - 1]), 0.05);
+            EXPECT_LT(std::min(b.dexterity[k], b.dexterity[k - 1]), 0.05);
+        }
+    }
+    EXPECT_GE(changes, 1);
+}
+
+TEST(InverseBatch, NonFinitePosesAreUnreachable) {
+    const Robot robot = Robot::thesis();
+    Batch b;
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    b.x = {0, nan, 0, inf, 0}, b.y = {1000, 1000, nan, 1000, 1000}, b.phi = {2.6, 2.6, 2.6, 2.6, nan};
+    b.solve(robot, WorkingMode{}, false, false);
+    EXPECT_EQ(b.reachable, (std::vector<unsigned char>{1, 0, 0, 0, 0}));
+}
+
+TEST(InverseBatch, ConditionNumberOfKnownMatrices) {
+    // G = diag(4, 1, 1/4): 1/κ of M = diag(2, 1, 1/2) is 1/4.
+    EXPECT_NEAR(inverseConditionNumber(4, 0, 0, 1, 0, 0.25, 1.0), 0.25, 1e-12);
+    // Isotropic: the two smaller eigenvalues are a double root, found to √ε.
+    EXPECT_NEAR(inverseConditionNumber(1, 0, 0, 1, 0, 1, 1.0), 1.0, 1e-7);
+    EXPECT_EQ(inverseConditionNumber(1, 0, 0, 1, 0, 0, 0.0), 0.0);
+    // A tiny smallest singular value keeps its digits: M = diag(1, 1, 1e-9).
+    EXPECT_NEAR(inverseConditionNumber(1, 0, 0, 1, 0, 1e-18, 1e-9), 1e-9, 1e-15);
+}
