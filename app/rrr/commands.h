@@ -14,6 +14,8 @@ int runFk(const ArgList& args);
 int runVel(const ArgList& args);
 int runAcc(const ArgList& args);
 int runWorkspace(const ArgList& args);
+//! `rrr map`: singularity, dexterity, orientation and working-mode maps (core/analysis).
+int runMap(const ArgList& args);
 //! `rrr path`: a path file timed, sampled and checked (core/motion).
 int runPath(const ArgList& args);
 

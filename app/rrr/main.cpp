@@ -24,6 +24,9 @@ Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototy
   acc        --pose .. --mode .. --twist .. --accel AX,AY,ALPHA       inverse acceleration
              --cranks .. --rates .. --crank-accels A1,A3,A5          direct acceleration
   workspace  --phi PHI                                constant-orientation workspace
+  map        --kind singularity|dexterity|orientation|modes [--phi PHI (0)] [--mode M (+++)]
+             [--resolution N (256)] [--bounds X0,Y0,X1,Y1] [--phi-step D (1, orientation)]
+             [--csv OUT] [--png OUT]       a map over the task plane on all cores
   path       --file F.gcode|.nc|.ngc|.csv|.json [--mode M] [--timing optimal|feed]
              [--feed UNITS_PER_MIN] [--rate HZ (1000)] [--csv OUT]
              [--max-speed DEG_S[,..] (30)] [--max-accel DEG_S2[,..] (90)]
@@ -55,7 +58,7 @@ int main(int argc, char** argv) {
     using namespace rrr::cli;
     const std::map<std::string, std::function<int(const ArgList&)>> commands = {
         {"ik", runIk},         {"fk", runFk},           {"vel", runVel}, {"acc", runAcc},
-        {"workspace", runWorkspace}, {"path", runPath}, {"machine", runMachine}, {"jog", runJog}, {"run", runRun},
+        {"workspace", runWorkspace}, {"map", runMap}, {"path", runPath}, {"machine", runMachine}, {"jog", runJog}, {"run", runRun},
     };
     if (argc < 2) {
         std::cerr << kUsage;
