@@ -42,6 +42,9 @@ struct SceneHighlight {
     bool waypointHandles = false;
     int waypointHover = -1;   //!< the waypoint under the mouse, -1 for none
     int waypointActive = -1;  //!< the waypoint being dragged, -1 for none
+    //! The model's refusal is not drawn inline (the view hides it once the drag that caused
+    //! it has ended; the panels and the status bar still say it).
+    bool hideMessage = false;
 };
 
 class RobotScene {

@@ -32,6 +32,8 @@ RobotView::RobotView(RobotModel* model, QWidget* parent) : QWidget(parent), m_mo
     });
     connect(m_model, &RobotModel::issueChanged, this, [this] {
         if (!m_model->issue()) m_highlight.failedTarget.reset();
+        // A new refusal (from a panel too) is shown until the next success or drag's end.
+        m_highlight.hideMessage = false;
         update();
     });
     connect(m_model, &RobotModel::machineCranksChanged, this, qOverload<>(&RobotView::update));
@@ -122,6 +124,7 @@ void RobotView::mousePressEvent(QMouseEvent* event) {
         return;
     }
     if (event->button() != Qt::LeftButton) return;
+    m_highlight.hideMessage = false;
     // A waypoint handle first: the first waypoint often lies under P (a new row starts at
     // the robot's pose), and P can still be moved by its crank tips, the rotation handle
     // or the Inverse dock.
@@ -180,7 +183,13 @@ void RobotView::mouseReleaseEvent(QMouseEvent* event) {
         // The path as it ends, not as the last throttled recomputation left it.
         if (m_path) m_path->finishEdit();
     }
-    if (m_highlight.active != SceneHandle::None && event->button() == Qt::LeftButton) dragTo(event->position());
+    if (m_highlight.active != SceneHandle::None && event->button() == Qt::LeftButton) {
+        dragTo(event->position());
+        // The drag is over: the robot stays at its last valid pose, and what refused the
+        // target no longer needs to cover the view.
+        m_highlight.failedTarget.reset();
+        m_highlight.hideMessage = true;
+    }
     m_panning = false;
     m_highlight.active = SceneHandle::None;
     m_highlight.waypointHover = m_path ? m_scene.waypointAt(event->position(), m_transform) : -1;
