@@ -35,5 +35,6 @@ rrr_add_fuzzer(fuzz_robot_file rrr::io)
 rrr_add_fuzzer(fuzz_solvers rrr::kinematics)
 rrr_add_fuzzer(fuzz_grbl_lines rrr::drive)
 rrr_add_fuzzer(fuzz_machine_memory rrr::drive)
+rrr_add_fuzzer(fuzz_session_file rrr::io)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzzers.txt CONTENT "${_fuzzer_list}")
