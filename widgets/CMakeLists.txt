@@ -1,5 +1,7 @@
 # The document (robot model) on QtCore alone, in its own library.
 add_subdirectory(model)
+# Undo and redo over the document (QtGui, no widgets).
+add_subdirectory(history)
 
 # The studio's robot view, panels and image export over the model (Qt Widgets, no main()).
 add_library(rrr_widgets STATIC
@@ -14,10 +16,15 @@ add_library(rrr_widgets STATIC
   path_panel.cpp
   path_timeline.cpp
   path_plots.cpp
+  geometry_panel.cpp
+  base_joint_drag.cpp
+  named_poses_panel.cpp
+  help_window.cpp
+  view_hint.cpp
 )
 add_library(rrr::widgets ALIAS rrr_widgets)
 target_include_directories(rrr_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(rrr_widgets PUBLIC rrr::document rrr::kinematics rrr::io Qt6::Widgets Qt6::Svg Qt6::Charts)
+target_link_libraries(rrr_widgets PUBLIC rrr::document rrr::history rrr::kinematics rrr::io Qt6::Widgets Qt6::Svg Qt6::Charts)
 target_compile_features(rrr_widgets PUBLIC cxx_std_20)
 set_target_properties(rrr_widgets PROPERTIES AUTOMOC ON)
 rrr_target_warnings(rrr_widgets)
@@ -27,6 +34,9 @@ set(_icons rrr-studio open export home fit ghosts trace workspace)
 list(TRANSFORM _icons PREPEND ${PROJECT_SOURCE_DIR}/resources/icons/)
 list(TRANSFORM _icons APPEND .svg)
 qt_add_resources(rrr_widgets icons PREFIX /icons BASE ${PROJECT_SOURCE_DIR}/resources/icons FILES ${_icons})
+# The user manual, :/manual/manual_<lang>.html.
+qt_add_resources(rrr_widgets manual PREFIX /manual BASE ${PROJECT_SOURCE_DIR}/resources/manual
+  FILES ${PROJECT_SOURCE_DIR}/resources/manual/manual_en.html ${PROJECT_SOURCE_DIR}/resources/manual/manual_es.html)
 
 # The machine panel and its dialogs, layout over the drive module's MachineController.
 target_sources(rrr_widgets PRIVATE
@@ -42,9 +52,11 @@ target_link_libraries(rrr_widgets PUBLIC rrr::drive)
 # so they are translated here too, and so are the robot file problems (RRR_TRANSLATE_NOOP).
 file(GLOB _tr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
      ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/model/*.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/history/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/history/*.h
      ${PROJECT_SOURCE_DIR}/app/studio/*.cpp ${PROJECT_SOURCE_DIR}/app/studio/*.h
      ${PROJECT_SOURCE_DIR}/core/drive/*.cpp ${PROJECT_SOURCE_DIR}/core/drive/*.h
-     ${PROJECT_SOURCE_DIR}/core/kinematics/robot.cpp ${PROJECT_SOURCE_DIR}/core/io/robot_file.cpp)
+     ${PROJECT_SOURCE_DIR}/core/kinematics/robot.cpp ${PROJECT_SOURCE_DIR}/core/io/robot_file.cpp
+     ${PROJECT_SOURCE_DIR}/core/io/session_file.cpp ${PROJECT_SOURCE_DIR}/core/io/text_file.cpp)
 qt_add_translations(rrr_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_en.ts
            ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_es.ts

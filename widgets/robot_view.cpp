@@ -7,6 +7,7 @@
 #include <QPinchGesture>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rrr {
@@ -40,6 +41,13 @@ RobotView::RobotView(RobotModel* model, QWidget* parent) : QWidget(parent), m_mo
 void RobotView::fitToRobot() {
     m_transform = ViewTransform::fit(m_scene.robotBounds(), QRectF(rect()), kFitMarginPx);
     m_userView = false;
+    update();
+}
+
+void RobotView::setView(const Vec2& center, double scale) {
+    if (!isFinite(center.x()) || !isFinite(center.y()) || !isFinite(scale)) return;
+    m_transform = ViewTransform(QRectF(rect()), std::clamp(scale, ViewTransform::kMinScale, ViewTransform::kMaxScale), center);
+    m_userView = true;
     update();
 }
 

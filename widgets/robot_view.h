@@ -26,6 +26,10 @@ public:
     QSize sizeHint() const override { return {900, 700}; }
     QSize minimumSizeHint() const override { return {200, 160}; }
 
+    //! Shows the world point `center` in the middle at `scale` pixels per robot unit (clamped
+    //! to the transform's limits), kept on resize like a user's zoom (a session's view).
+    void setView(const Vec2& center, double scale);
+
 public slots:
     void fitToRobot();
     void zoomIn();

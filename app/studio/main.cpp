@@ -5,10 +5,16 @@
 #include "session_settings.h"
 #include "studio_args.h"
 
+#include "document_history.h"
 #include "image_export.h"
+#include "named_poses.h"
 #include "path_model.h"
 #include "path_player.h"
 #include "robot_model.h"
+#include "robot_text.h"
+#include "session_document.h"
+
+#include "io/session_file.h"
 
 #include "drive/machine_controller.h"
 #include "drive/machine_memory.h"
@@ -68,7 +74,7 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("RRR Studio"));
     QApplication::setApplicationName(QStringLiteral("rrr-studio"));
-    QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    QApplication::setApplicationVersion(QStringLiteral(RRR_VERSION));
 
     QString error;
     const std::optional<StudioArgs> parsed = rrr::studio::parseStudioArgs(app.arguments().mid(1), error);
@@ -91,7 +97,7 @@ int main(int argc, char** argv) {
 
     rrr::RobotModel model;
     // The command line wins; otherwise the window comes back as it was left.
-    const bool restore = !headless && !args.robot && !args.pose && !args.cranks;
+    const bool restore = !headless && !args.robot && !args.pose && !args.cranks && !args.session;
     // A robot that cannot be used ends a screenshot run with an exit code; the window opens
     // anyway with the default robot and says why, since its user may never see stderr.
     std::optional<QString> startupError;
@@ -107,6 +113,23 @@ int main(int argc, char** argv) {
             printError(why);
             if (headless) return invalid ? 2 : 3;
             startupError = why;
+        }
+    }
+    // A session given on the command line: read whole, refused whole (a bad file ends a
+    // screenshot run with status 2, an unreachable pose with 3; the window says why).
+    // (The window opens its session itself, below, so that it knows the file.)
+    std::optional<rrr::Session> startSession;
+    if (args.session && headless) {
+        try {
+            startSession = rrr::loadSessionFile(args.session->toStdString());
+            if (const std::optional<QString> refusal = rrr::applySession(*startSession, model, nullptr, nullptr)) {
+                printError(QCoreApplication::translate("main", "cannot open the session “%1”: %2").arg(*args.session, *refusal));
+                return 3;
+            }
+        } catch (const std::exception& e) {
+            printError(QCoreApplication::translate("main", "cannot open the session “%1”: %2")
+                           .arg(*args.session, rrr::robotErrorText(e)));
+            return 2;
         }
     }
     // A refusal below leaves the model as it was, so its issue() says why. It ends a screenshot
@@ -126,6 +149,15 @@ int main(int argc, char** argv) {
     if (args.screenshot) {
         rrr::ExportOptions options;
         options.size = args.size;
+        if (startSession && !args.layers) {
+            for (const auto& [layer, on] : startSession->overlays) {
+                if (layer == "grid") options.scene.grid = on;
+                if (layer == "legend") options.scene.legend = on;
+                if (layer == "ghosts") options.scene.ghosts = on;
+                if (layer == "workspace") options.scene.workspace = on;
+                if (layer == "trace") options.scene.trace = on;
+            }
+        }
         if (args.layers) {
             const QStringList& l = *args.layers;
             options.scene.grid = l.contains(QLatin1String("grid"));
@@ -167,6 +199,13 @@ int main(int argc, char** argv) {
     };
     motorLimits();
     QObject::connect(&session, &rrr::drive::MachineSession::motorsChanged, &path, motorLimits);
+    // The named poses and the undo history live beside the model too. The history ends a
+    // gesture on every click, focus change and Return, and records nothing while a path plays.
+    rrr::NamedPoseList poses;
+    rrr::DocumentHistory history(&model, &path);
+    app.installEventFilter(&history);
+    QObject::connect(&player, &rrr::PathPlayer::phaseChanged, &history,
+                     [&history](rrr::PathPlayer::Phase phase) { history.setRecording(phase != rrr::PathPlayer::Phase::Playing); });
     const rrr::studio::MainWindow::PanelFactory machinePanel = [&model, &controller](QWidget* parent) -> QWidget* {
         return new rrr::MachinePanel(&model, &controller, parent);
     };
@@ -177,7 +216,7 @@ int main(int argc, char** argv) {
         if (window) window->deleteLater();
         translations.install(lang);
         settings.setValue(QStringLiteral("language"), lang);
-        window = new rrr::studio::MainWindow(&model, lang, machinePanel, {&path, &player});
+        window = new rrr::studio::MainWindow(&model, lang, machinePanel, {&path, &player}, {&history, &poses});
         window->setAttribute(Qt::WA_DeleteOnClose);
         window->restoreLayout();
         QObject::connect(window, &rrr::studio::MainWindow::languageRequested, window, [&open](const QString& l) { open(l); });
@@ -185,6 +224,17 @@ int main(int argc, char** argv) {
     };
     open(language);
     if (startupError && window) window->showStartupError(*startupError);
+    if (args.session && window) {
+        if (const std::optional<QString> error = window->openSessionFile(*args.session)) {
+            printError(*error);
+            window->showStartupError(*error);
+        } else {
+            // As in a screenshot run, the command line's pose wins over the session's.
+            if (args.mode) static_cast<void>(model.setWorkingMode(*args.mode));
+            if (args.pose) static_cast<void>(model.setPose(*args.pose));
+            if (args.cranks) static_cast<void>(model.setCranks(*args.cranks));
+        }
+    }
     if (!refusals.isEmpty() && window) window->showStartupRefusal(refusals.join(QLatin1Char('\n')));
     return app.exec();
 }

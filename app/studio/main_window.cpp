@@ -4,8 +4,14 @@
 #include "panel_util.h"
 #include "session_settings.h"
 
+#include "base_joint_drag.h"
 #include "direct_panel.h"
+#include "document_history.h"
 #include "export_dialog.h"
+#include "geometry_panel.h"
+#include "help_window.h"
+#include "named_poses_panel.h"
+#include "view_hint.h"
 #include "image_export.h"
 #include "inverse_panel.h"
 #include "path_panel.h"
@@ -35,6 +41,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoView>
 #include <QVBoxLayout>
 
 namespace rrr::studio {
@@ -61,8 +68,8 @@ QIcon icon(const char* name) { return QIcon(QStringLiteral(":/icons/%1.svg").arg
 }  // namespace
 
 MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory machinePanel, PathDocument paths,
-                       QWidget* parent)
-    : QMainWindow(parent), m_model(model) {
+                       DesignDocument design, QWidget* parent)
+    : QMainWindow(parent), m_model(model), m_design(design), m_language(language) {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowTitle(tr("RRR Studio"));
     setWindowIcon(icon("rrr-studio"));
@@ -86,6 +93,7 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         }
     }
     if (paths.path && paths.player) {
+        m_pathModel = paths.path;
         m_view->setPathModel(paths.path);
         m_pathPanel = new PathPanel(paths.path);
         QDockWidget* pathDock = dock(this, m_pathPanel, tr("Path"), QStringLiteral("pathDock"));
@@ -110,6 +118,36 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         timelineDock->setWidget(bottom);
         addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
     }
+
+    // The designer's docks: geometry (with the base joints' drag mode), named poses, history.
+    m_geometry = new GeometryPanel(m_model);
+    QDockWidget* geometryDock = dock(this, m_geometry, tr("Geometry"), QStringLiteral("geometryDock"));
+    addDockWidget(Qt::RightDockWidgetArea, geometryDock);
+    tabifyDockWidget(directDock, geometryDock);
+    directDock->raise();
+    m_baseDrag = new BaseJointDrag(m_view, m_model, this);
+    connect(m_geometry, &GeometryPanel::dragBaseToggled, m_baseDrag, &BaseJointDrag::setEnabled);
+    connect(m_baseDrag, &BaseJointDrag::refused, this, [this](const QString& text) {
+        panel::showMessage(m_geometry->messageLabel(), text);
+    });
+    if (m_design.poses) {
+        m_posesPanel = new NamedPosesPanel(m_design.poses, m_model);
+        QDockWidget* posesDock = dock(this, m_posesPanel, tr("Poses"), QStringLiteral("posesDock"));
+        addDockWidget(Qt::RightDockWidgetArea, posesDock);
+        tabifyDockWidget(geometryDock, posesDock);
+        directDock->raise();
+    }
+    if (m_design.history) {
+        auto* historyDock = new QDockWidget(tr("History"), this);
+        historyDock->setObjectName(QStringLiteral("historyDock"));
+        auto* undoView = new QUndoView(m_design.history->stack(), historyDock);
+        undoView->setObjectName(QStringLiteral("historyView"));
+        undoView->setEmptyLabel(tr("<opened>"));
+        historyDock->setWidget(undoView);
+        addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+        historyDock->hide();
+    }
+    new ViewHint(m_view);
 
     m_poseLabel = new QLabel(this);
     m_poseLabel->setTextFormat(Qt::RichText);  // θ<sub>pot</sub>: an underscore gets clipped
@@ -153,6 +191,7 @@ void MainWindow::buildActions(const QString& language) {
         const QString n = QString::fromStdString(name);
         presets->addAction(n, this, [this, n] { openRobot(n); });
     }
+    buildDocumentActions(file, nullptr);
     file->addSeparator();
     QAction* exportAction = file->addAction(icon("export"), tr("&Export image…"), this, &MainWindow::exportImage);
     exportAction->setShortcut(QKeySequence(tr("Ctrl+E")));
@@ -161,6 +200,7 @@ void MainWindow::buildActions(const QString& language) {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    buildDocumentActions(nullptr, edit);
     QAction* copy = edit->addAction(tr("&Copy image"), this, &MainWindow::copyImage);
     copy->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
 
@@ -223,6 +263,12 @@ void MainWindow::buildActions(const QString& language) {
     }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* manual = help->addAction(tr("User &manual"), this, &MainWindow::showManual);
+    manual->setObjectName(QStringLiteral("showManual"));
+    manual->setShortcut(QKeySequence::HelpContents);
+    QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts);
+    keys->setObjectName(QStringLiteral("showShortcuts"));
+    help->addSeparator();
     help->addAction(tr("&About RRR Studio"), this, &MainWindow::about);
 
     QToolBar* bar = addToolBar(tr("Main"));
@@ -338,7 +384,10 @@ void MainWindow::about() {
                        tr("<h3>RRR Studio</h3><p>Kinematics of the planar 3-RRR parallel robot: inverse and "
                           "direct position problems, working and assembly modes, singularities and "
                           "workspace.</p><p>After the 2004 UNAM thesis “Análisis cinemático de un robot "
-                          "paralelo planar de tres grados de libertad tipo RRR”.</p>"));
+                          "paralelo planar de tres grados de libertad tipo RRR”.</p>") +
+                           tr("<p>Version %1</p>").arg(QApplication::applicationVersion().isEmpty()
+                                                           ? QStringLiteral(RRR_VERSION)
+                                                           : QApplication::applicationVersion()));
 }
 
 void MainWindow::updateStatus() {

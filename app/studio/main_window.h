@@ -10,8 +10,15 @@
 class QActionGroup;
 class QComboBox;
 class QLabel;
+class QMenu;
 
 namespace rrr {
+class BaseJointDrag;
+class DocumentHistory;
+class GeometryPanel;
+class NamedPoseList;
+class NamedPosesPanel;
+struct Session;
 class PathModel;
 class PathPanel;
 class PathPlayer;
@@ -31,13 +38,40 @@ struct PathDocument {
     PathPlayer* player = nullptr;
 };
 
+//! The undo history and the named poses (each may be null), owned by the caller like the model,
+//! so that they outlive a window rebuilt in another language.
+struct DesignDocument {
+    DocumentHistory* history = nullptr;
+    NamedPoseList* poses = nullptr;
+};
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
     //! Builds a machine panel for a parent widget (the MachinePanel), or none.
     using PanelFactory = std::function<QWidget*(QWidget* parent)>;
     MainWindow(RobotModel* model, const QString& language, PanelFactory machinePanel = {},
-               PathDocument paths = {}, QWidget* parent = nullptr);
+               PathDocument paths = {}, DesignDocument design = {}, QWidget* parent = nullptr);
+
+    GeometryPanel* geometryPanel() const { return m_geometry; }
+    BaseJointDrag* baseJointDrag() const { return m_baseDrag; }
+    //! The Poses dock's panel; null without named poses.
+    NamedPosesPanel* namedPosesPanel() const { return m_posesPanel; }
+
+    //! Opens a session file into the documents, then its layers and view; the reason (naming the
+    //! field and the file) when it is refused, in which case nothing changed.
+    std::optional<QString> openSessionFile(const QString& path);
+    //! Writes the session to `path` and reads it back; the reason when it cannot.
+    std::optional<QString> saveSessionFile(const QString& path);
+    //! Writes the model's robot as a robot file and reads it back; the robot's source becomes
+    //! that file. The reason when it cannot.
+    std::optional<QString> saveRobotFile(const QString& path);
+    //! The session file last opened or saved, or empty.
+    const QString& sessionPath() const { return m_sessionPath; }
+    //! The session of the documents, the layers and the view as they are now.
+    Session currentSession() const;
+    //! Takes a session's layers and framing (the documents are applySession()'s).
+    void applySessionView(const Session& session);
 
     RobotView* view() const { return m_view; }
     InversePanel* inversePanel() const { return m_inverse; }
@@ -60,6 +94,9 @@ public:
     void showStartupRefusal(const QString& text);
     //! Restores the window geometry, dock layout and overlay choices.
     void restoreLayout();
+    //! Shows the user manual in the window's language.
+    void showManual();
+    void showShortcuts();
 
 signals:
     //! The user picked another interface language ("en", "es").
@@ -70,6 +107,11 @@ protected:
 
 private:
     void buildActions(const QString& language);
+    void buildDocumentActions(QMenu* file, QMenu* edit);
+    void rebuildRecentMenu();
+    void openSessionDialog();
+    void saveSessionDialog(bool askPath);
+    void saveRobotDialog();
     void openRobotFile();
     void exportImage();
     void copyImage();
@@ -90,6 +132,14 @@ private:
     QLabel* m_poseLabel;
     QLabel* m_modeLabel;
     QLabel* m_singularLabel;
+    DesignDocument m_design;
+    PathModel* m_pathModel = nullptr;
+    QString m_language;
+    GeometryPanel* m_geometry = nullptr;
+    BaseJointDrag* m_baseDrag = nullptr;
+    NamedPosesPanel* m_posesPanel = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QString m_sessionPath;
 };
 
 }  // namespace rrr::studio

@@ -33,7 +33,8 @@ QString studioUsage() {
               "  --screenshot F  render the robot view to F without showing a window, then exit\n"
               "  --size WxH      size of the screenshot in pixels (default 1600x1000)\n"
               "  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace\n"
-              "  --lang L        language of the interface: en or es\n");
+              "  --lang L        language of the interface: en or es\n") +
+           StudioArgs::tr("  FILE.rrr        a saved session to open: its robot, pose, path, layers and view\n");
 }
 
 std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& error) {
@@ -47,6 +48,15 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         // Qt's own options (-platform, -style, …) are consumed by QApplication before us.
         static const QStringList withValue{"--robot", "--pose", "--cranks", "--mode", "--screenshot", "--size",
                                            "--lang", "--layers"};
+        // A session file: the one positional argument.
+        if (!arg.startsWith(QLatin1Char('-')) && arg.endsWith(QLatin1String(".rrr"), Qt::CaseInsensitive)) {
+            if (out.session) {
+                error = StudioArgs::tr("Give one session file, not “%1” and “%2”.").arg(*out.session, arg);
+                return std::nullopt;
+            }
+            out.session = arg;
+            continue;
+        }
         QString name = arg, value;
         const int eq = arg.indexOf(QChar('='));
         if (arg.startsWith(QLatin1String("--")) && eq > 0) {
@@ -125,6 +135,10 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
             }
             out.language = value;
         }
+    }
+    if (out.session && out.robot) {
+        error = StudioArgs::tr("A session holds its robot: give either a session file or --robot, not both.");
+        return std::nullopt;
     }
     if (out.pose && out.cranks) {
         error = StudioArgs::tr("Give either --pose or --cranks, not both.");

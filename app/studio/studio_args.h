@@ -17,6 +17,7 @@ struct StudioArgs {
 
 public:
     std::optional<QString> robot;        //!< preset name or robot file
+    std::optional<QString> session;      //!< FILE.rrr: a session to open (robot, pose, path, view…)
     std::optional<Pose> pose;            //!< --pose X,Y,PHI (PHI in degrees at the boundary, radians here)
     std::optional<Cranks> cranks;        //!< --cranks T1,T3,T5 (degrees there, radians here)
     std::optional<WorkingMode> mode;     //!< --mode +-+

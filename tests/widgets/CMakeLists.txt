@@ -34,6 +34,29 @@ rrr_widget_test(test_studio_cli)
 target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
 add_dependencies(test_studio_cli rrr-studio)
 # The main window is built from the program's own sources.
-rrr_widget_test(test_main_window ${PROJECT_SOURCE_DIR}/app/studio/main_window.cpp
+set(RRR_MAIN_WINDOW_SOURCES ${PROJECT_SOURCE_DIR}/app/studio/main_window.cpp
+  ${PROJECT_SOURCE_DIR}/app/studio/main_window_documents.cpp ${PROJECT_SOURCE_DIR}/app/studio/recent_files.cpp
   ${PROJECT_SOURCE_DIR}/app/studio/session_settings.cpp)
+rrr_widget_test(test_main_window ${RRR_MAIN_WINDOW_SOURCES})
 target_include_directories(test_main_window PRIVATE ${PROJECT_SOURCE_DIR}/app/studio)
+target_compile_definitions(test_main_window PRIVATE RRR_VERSION="${PROJECT_VERSION}")
+# The designer: geometry, base joint drags, named poses, sessions, undo, help, in the window.
+rrr_widget_test(test_designer ${RRR_MAIN_WINDOW_SOURCES})
+target_include_directories(test_designer PRIVATE ${PROJECT_SOURCE_DIR}/app/studio)
+target_compile_definitions(test_designer PRIVATE RRR_VERSION="${PROJECT_VERSION}")
+
+# Undo and redo: QtGui only (no widgets), offscreen.
+add_executable(test_history test_history.cpp)
+target_link_libraries(test_history PRIVATE rrr::history Qt6::Test)
+set_target_properties(test_history PROPERTIES AUTOMOC ON)
+rrr_target_warnings(test_history)
+add_test(NAME widgets.test_history COMMAND test_history)
+set_tests_properties(widgets.test_history PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120 LABELS widgets)
+
+# Sessions and named poses against the models: QtCore only.
+add_executable(test_session test_session.cpp)
+target_link_libraries(test_session PRIVATE rrr::document Qt6::Test)
+set_target_properties(test_session PROPERTIES AUTOMOC ON)
+rrr_target_warnings(test_session)
+add_test(NAME widgets.test_session COMMAND test_session)
+set_tests_properties(widgets.test_session PROPERTIES TIMEOUT 120 LABELS widgets)

@@ -8,6 +8,9 @@ add_library(rrr_document STATIC
   path_model.cpp
   path_player.cpp
   path_csv.cpp
+  document_state.cpp
+  named_poses.cpp
+  session_document.cpp
 )
 add_library(rrr::document ALIAS rrr_document)
 target_include_directories(rrr_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

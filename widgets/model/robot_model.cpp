@@ -104,12 +104,33 @@ bool RobotModel::setRobot(const Robot& robot, RobotSource source) {
     const Vec2 centre = (robot.base(0) + robot.base(1) + robot.base(2)) / 3.0;
     if (!start) start = anyMode(Pose{centre.x(), centre.y(), home.phi});
     if (!start) start = anyMode(Pose{centre.x(), centre.y(), 0.0});
+    return replaceRobot(robot, std::move(source), start);
+}
+
+bool RobotModel::editRobot(const Robot& robot, RobotSource source) {
+    const IkModeResult r = solveInverse(robot, m_config.pose, m_mode);
+    if (r.status == Status::Ok || r.status == Status::Degraded) {
+        return replaceRobot(robot, std::move(source), Configuration{m_config.pose, r.solution.angles});
+    }
+    setIssue(unreachableIssue(tr("The edited robot cannot reach the present pose in working mode %1.")
+                                  .arg(QString::fromStdString(m_mode.toString())),
+                              r.unreachable));
+    return false;
+}
+
+bool RobotModel::setRobotAt(const Robot& robot, RobotSource source, const Configuration& start) {
+    if (!isFinite(start)) return false;
+    return replaceRobot(robot, std::move(source), start);
+}
+
+bool RobotModel::replaceRobot(const Robot& robot, RobotSource source, std::optional<Configuration> start) {
     if (!start) {
         setIssue(ModelIssue{tr("The robot “%1” cannot be assembled at its home pose.")
                                 .arg(QString::fromStdString(robot.name())),
                             -1});
         return false;
     }
+    m_lastEdit = ModelEdit::Robot;
     m_robot = robot;
     m_source = std::move(source);
     ++m_robotGeneration;
@@ -156,6 +177,7 @@ bool RobotModel::setPose(const Pose& pose) {
     }
     adopt(Configuration{pose, r.solution.angles}, true);
     setIssue(std::nullopt);
+    m_lastEdit = ModelEdit::Pose;
     emit changed();
     return true;
 }
@@ -171,6 +193,7 @@ bool RobotModel::setWorkingMode(const WorkingMode& mode) {
     m_mode = mode;
     adopt(Configuration{m_config.pose, r.solution.angles}, true);
     setIssue(std::nullopt);
+    m_lastEdit = ModelEdit::WorkingMode;
     emit changed();
     return true;
 }
@@ -191,6 +214,7 @@ bool RobotModel::setCranks(const Cranks& cranks) {
     }
     adopt(Configuration{r.solutions[best].pose, r.solutions[best].angles}, true);
     setIssue(std::nullopt);
+    m_lastEdit = ModelEdit::Cranks;
     emit changed();
     return true;
 }
@@ -224,6 +248,7 @@ bool RobotModel::dragCrank(int chain, double theta) {
     const bool moved = current.angles.crank != m_config.angles.crank;
     if (moved) adopt(current, true);
     setIssue(failure);
+    if (moved) m_lastEdit = ModelEdit::Cranks;
     if (moved) emit changed();
     return !failure;
 }
@@ -232,6 +257,7 @@ bool RobotModel::setConfiguration(const Configuration& config) {
     if (!isFinite(config)) return false;
     adopt(config, true);
     setIssue(std::nullopt);
+    m_lastEdit = ModelEdit::Configuration;
     emit changed();
     return true;
 }
@@ -246,6 +272,7 @@ bool RobotModel::selectAssemblyMode(int index) {
     adopt(Configuration{s.pose, s.angles}, false);
     m_assemblyIndex = index;
     setIssue(std::nullopt);
+    m_lastEdit = ModelEdit::Assembly;
     emit changed();
     return true;
 }

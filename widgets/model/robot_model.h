@@ -40,6 +40,9 @@ struct RobotRefusal {
     QString text;
 };
 
+//! What the last change of the model was (its undo history names and merges steps by it).
+enum class ModelEdit { Robot, Pose, WorkingMode, Cranks, Assembly, Configuration };
+
 class RobotModel : public QObject {
     Q_OBJECT
 public:
@@ -67,6 +70,13 @@ public:
     //! (robot, configuration and source unchanged; issue() says why) when the robot cannot be
     //! assembled at any start pose.
     [[nodiscard]] bool setRobot(const Robot& robot, RobotSource source);
+    //! A geometry edit: replaces the robot keeping the present pose and working mode. Refused
+    //! (false, nothing changes, issue() says why) when the new robot does not reach them;
+    //! setRobot() takes such a robot to its home pose instead.
+    [[nodiscard]] bool editRobot(const Robot& robot, RobotSource source);
+    //! Replaces the robot and adopts `start`, a configuration solved on it (undo, sessions).
+    //! Refused (false, nothing changes) when `start` is not finite.
+    [[nodiscard]] bool setRobotAt(const Robot& robot, RobotSource source, const Configuration& start);
     //! Reads a preset (a name) or a robot file (a path: it has a '/' or ends in ".json")
     //! through core/io and sets it as setRobot() does, with its source. A refused robot
     //! leaves robot, configuration and source as they were; only one that cannot be assembled
@@ -105,6 +115,9 @@ public:
     const std::vector<Vec2>& trace() const { return m_trace; }
     void clearTrace();
 
+    //! The kind of the last change that emitted changed().
+    ModelEdit lastEdit() const { return m_lastEdit; }
+
     //! Counts robot replacements, so that caches of robot-dependent drawing know when to renew.
     int robotGeneration() const { return m_robotGeneration; }
 
@@ -122,6 +135,7 @@ signals:
     void issueChanged();
 
 private:
+    bool replaceRobot(const Robot& robot, RobotSource source, std::optional<Configuration> start);
     void adopt(const Configuration& config, bool recomputeAssemblies);
     void refreshDerived(bool recomputeAssemblies);
     void setIssue(std::optional<ModelIssue> issue);
@@ -141,6 +155,7 @@ private:
     std::optional<Cranks> m_machine;
     std::vector<Vec2> m_trace;
     int m_robotGeneration = 0;
+    ModelEdit m_lastEdit = ModelEdit::Robot;
 };
 
 }  // namespace rrr

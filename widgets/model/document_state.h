@@ -1,0 +1,47 @@
+#pragma once
+//! A snapshot of the studio's document (the robot, its configuration and the path's inputs),
+//! what changed between two snapshots, and putting one back: the ground of undo and redo and
+//! of sessions. QtCore only.
+
+#include "path_model.h"
+#include "robot_model.h"
+
+#include "io/session_file.h"
+
+#include <optional>
+
+namespace rrr {
+
+//! What the user edits, as the undo history names its steps.
+enum class DocumentEdit { None, Geometry, Pose, WorkingMode, Cranks, Assembly, Path };
+
+struct DocumentState {
+    Robot robot = Robot::thesis();
+    RobotSource source;
+    Configuration config;
+    //! The path's inputs; nullopt when there is no path model.
+    std::optional<SessionPath> path;
+};
+
+//! The document as it is now; `path` may be null.
+DocumentState captureState(const RobotModel& model, const PathModel* path);
+
+//! Puts a snapshot back: the robot (when it differs), then the exact configuration, then the
+//! path's inputs. False when the model refused (a configuration that is not finite).
+bool restoreState(const DocumentState& state, RobotModel& model, PathModel* path);
+
+//! What changed from `before` to `after`; `last` is the model's own account of its last
+//! change, which tells a pose edit from a crank edit (both move the platform and the cranks).
+DocumentEdit classifyEdit(const DocumentState& before, const DocumentState& after, ModelEdit last);
+
+//! Bit-for-bit equal geometry, name and units.
+bool sameRobot(const Robot& a, const Robot& b);
+bool samePath(const SessionPath& a, const SessionPath& b);
+
+//! The path model's inputs as a session stores them, and back.
+SessionPath pathInputs(const PathModel& path);
+void applyPathInputs(const SessionPath& inputs, PathModel& path);
+SessionShape toSessionShape(const PathShape& shape);
+PathShape fromSessionShape(const SessionShape& shape);
+
+}  // namespace rrr
