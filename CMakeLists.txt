@@ -50,6 +50,8 @@ add_subdirectory(app)
 # The legacy VB6 search: baseline of the benchmarks, and tested like the rest.
 add_subdirectory(bench/legacy)
 
+include(cmake/install.cmake)
+
 if(RRR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
