@@ -60,3 +60,8 @@ set_target_properties(test_session PROPERTIES AUTOMOC ON)
 rrr_target_warnings(test_session)
 add_test(NAME widgets.test_session COMMAND test_session)
 set_tests_properties(widgets.test_session PROPERTIES TIMEOUT 120 LABELS widgets)
+
+# rrr-studio FILE.rrr, run as a program.
+rrr_widget_test(test_studio_session_cli)
+target_compile_definitions(test_studio_session_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
+add_dependencies(test_studio_session_cli rrr-studio)
