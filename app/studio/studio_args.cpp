@@ -39,7 +39,8 @@ QString studioUsage() {
               "  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video\n"
               "  --video F       render the path's animation to F (.mp4, or .avi: Motion JPEG), then exit\n"
               "  --fps N         frames per second of the video, 1…240 (default 30)\n"
-              "  --lang L        language of the interface: en or es\n");
+              "  --lang L        language of the interface: en or es\n") +
+           StudioArgs::tr("  FILE.rrr        a saved session to open: its robot, pose, path, layers and view\n");
 }
 
 std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& error) {
@@ -53,6 +54,15 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         // Qt's own options (-platform, -style, …) are consumed by QApplication before us.
         static const QStringList withValue{"--robot", "--pose", "--cranks", "--mode", "--screenshot", "--size",
                                            "--lang", "--layers", "--path", "--video", "--fps"};
+        // A session file: the one positional argument.
+        if (!arg.startsWith(QLatin1Char('-')) && arg.endsWith(QLatin1String(".rrr"), Qt::CaseInsensitive)) {
+            if (out.session) {
+                error = StudioArgs::tr("Give one session file, not “%1” and “%2”.").arg(*out.session, arg);
+                return std::nullopt;
+            }
+            out.session = arg;
+            continue;
+        }
         QString name = arg, value;
         const int eq = arg.indexOf(QChar('='));
         if (arg.startsWith(QLatin1String("--")) && eq > 0) {
@@ -156,6 +166,10 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
             }
             out.language = value;
         }
+    }
+    if (out.session && out.robot) {
+        error = StudioArgs::tr("A session holds its robot: give either a session file or --robot, not both.");
+        return std::nullopt;
     }
     if (out.pose && out.cranks) {
         error = StudioArgs::tr("Give either --pose or --cranks, not both.");

@@ -36,5 +36,6 @@ rrr_add_fuzzer(fuzz_solvers rrr::kinematics)
 rrr_add_fuzzer(fuzz_grbl_lines rrr::drive)
 rrr_add_fuzzer(fuzz_machine_memory rrr::drive)
 rrr_add_fuzzer(fuzz_paths rrr::io rrr::motion)
+rrr_add_fuzzer(fuzz_session_file rrr::io)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzzers.txt CONTENT "${_fuzzer_list}")
