@@ -45,6 +45,7 @@ add_subdirectory(core/kinematics)
 add_subdirectory(core/motion)
 add_subdirectory(core/io)
 add_subdirectory(core/drive)
+add_subdirectory(core/vision)
 add_subdirectory(widgets)
 add_subdirectory(app)
 # The legacy VB6 search: baseline of the benchmarks, and tested like the rest.

@@ -1,0 +1,244 @@
+#include "camera_setup.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <tuple>
+
+namespace rrr::vision {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr double kPi = std::numbers::pi;
+// Positions and sizes beyond this are typing mistakes, not a robot under a camera.
+constexpr double kMaxCoordinate = 1e9;
+
+std::string keyField(const std::string& key) { return key.empty() ? "\"\"" : key; }
+
+std::string at(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
+
+const json& member(const json& obj, const std::string& parent, const char* key) {
+    const std::string field = parent.empty() ? key : parent + "." + key;
+    if (!obj.contains(key)) throw SetupError(field, "missing");
+    return obj.at(key);
+}
+
+std::string fieldOf(const std::string& parent, const char* key) { return parent.empty() ? key : parent + "." + key; }
+
+void onlyKeys(const json& obj, const std::string& field, const std::set<std::string>& known) {
+    if (!obj.is_object()) throw SetupError(field.empty() ? "file" : field, "must be a JSON object");
+    for (auto it = obj.begin(); it != obj.end(); ++it)
+        if (!known.count(it.key()))
+            throw SetupError(field.empty() ? keyField(it.key()) : field + "." + keyField(it.key()), "unknown key");
+}
+
+double number(const json& v, const std::string& field, double limit = kMaxCoordinate) {
+    if (!v.is_number()) throw SetupError(field, std::string("must be a number, got ") + v.type_name());
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) throw SetupError(field, "must be finite");
+    if (std::abs(d) > limit) throw SetupError(field, "must be at most " + json(limit).dump() + " in size");
+    return d;
+}
+
+double positive(const json& v, const std::string& field) {
+    const double d = number(v, field);
+    if (!(d > 0)) throw SetupError(field, "must be positive");
+    return d;
+}
+
+int integer(const json& v, const std::string& field, int lo, int hi) {
+    if (!v.is_number_integer() && !v.is_number_unsigned())
+        throw SetupError(field, std::string("must be an integer, got ") + v.type_name());
+    const auto i = v.get<long long>();
+    if (i < lo || i > hi) throw SetupError(field, "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+    return static_cast<int>(i);
+}
+
+const json& array(const json& v, const std::string& field, std::size_t n) {
+    if (!v.is_array()) throw SetupError(field, "must be an array of " + std::to_string(n));
+    if (v.size() != n)
+        throw SetupError(field, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
+    return v;
+}
+
+Eigen::Vector2d point(const json& v, const std::string& field) {
+    const json& a = array(v, field, 2);
+    return {number(a[0], at(field, 0)), number(a[1], at(field, 1))};
+}
+
+CameraModel camera(const json& obj, const std::string& field) {
+    onlyKeys(obj, field, {"matrix", "distortion", "size"});
+    CameraModel cam;
+    const std::string mf = fieldOf(field, "matrix");
+    const json& m = array(member(obj, field, "matrix"), mf, 3);
+    for (std::size_t r = 0; r < 3; ++r) {
+        const json& row = array(m[r], at(mf, r), 3);
+        for (std::size_t c = 0; c < 3; ++c) cam.matrix(r, c) = number(row[c], at(at(mf, r), c));
+    }
+    if (!(cam.matrix(0, 0) > 0)) throw SetupError(at(at(mf, 0), 0), "fx must be positive");
+    if (!(cam.matrix(1, 1) > 0)) throw SetupError(at(at(mf, 1), 1), "fy must be positive");
+    static constexpr std::array<std::tuple<int, int, double>, 4> kFixed{{{1, 0, 0.0}, {2, 0, 0.0}, {2, 1, 0.0}, {2, 2, 1.0}}};
+    for (const auto& [r, c, want] : kFixed)
+        if (cam.matrix(r, c) != want)
+            throw SetupError(at(at(mf, r), c), "must be " + std::to_string(static_cast<int>(want)));
+    const std::string df = fieldOf(field, "distortion");
+    const json& d = array(member(obj, field, "distortion"), df, 5);
+    for (std::size_t i = 0; i < 5; ++i) cam.distortion[i] = number(d[i], at(df, i), 1e6);
+    const std::string sf = fieldOf(field, "size");
+    const json& s = array(member(obj, field, "size"), sf, 2);
+    cam.width = integer(s[0], at(sf, 0), 1, 100000);
+    cam.height = integer(s[1], at(sf, 1), 1, 100000);
+    return cam;
+}
+
+json parseStrict(const std::string& text) {
+    // A key given twice is kept once by the parser, silently; in a setup file it is a mistake.
+    std::vector<std::set<std::string>> keys;
+    const json::parser_callback_t noDuplicates = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) keys.emplace_back();
+        else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+        else if (event == json::parse_event_t::key && !keys.empty()) {
+            const std::string key = parsed.get<std::string>();
+            if (!keys.back().insert(key).second) throw SetupError(keyField(key), "given twice");
+        }
+        return true;
+    };
+    try {
+        return json::parse(text, noDuplicates);
+    } catch (const json::exception& e) {
+        std::string why = e.what();
+        if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
+            why = why.substr(why.find("] ") + 2);
+        throw SetupError("file", "not valid JSON (" + why + ")");
+    }
+}
+
+json cameraJson(const CameraModel& cam) {
+    json m = json::array();
+    for (int r = 0; r < 3; ++r) m.push_back({cam.matrix(r, 0), cam.matrix(r, 1), cam.matrix(r, 2)});
+    return {{"matrix", m}, {"distortion", cam.distortion}, {"size", {cam.width, cam.height}}};
+}
+
+}  // namespace
+
+CameraSetup parseSetup(const std::string& jsonText) {
+    const json doc = parseStrict(jsonText);
+    onlyKeys(doc, "", {"camera", "dictionary", "base_markers", "platform_markers"});
+    CameraSetup setup;
+    setup.camera = camera(member(doc, "", "camera"), "camera");
+    if (doc.contains("dictionary")) {
+        const json& d = doc.at("dictionary");
+        if (!d.is_string() || d.get<std::string>() != "4X4_50")
+            throw SetupError("dictionary", "must be \"4X4_50\" (the only dictionary supported)");
+    }
+    std::set<int> ids;
+    auto checkId = [&ids](const json& v, const std::string& field) {
+        const int id = integer(v, field, 0, kDictionaryMarkers - 1);
+        if (!ids.insert(id).second) throw SetupError(field, "marker " + std::to_string(id) + " is used twice");
+        return id;
+    };
+    const json& base = member(doc, "", "base_markers");
+    if (!base.is_array()) throw SetupError("base_markers", "must be an array");
+    if (base.size() < 3) throw SetupError("base_markers", "needs at least 3 markers, has " + std::to_string(base.size()));
+    for (std::size_t i = 0; i < base.size(); ++i) {
+        const std::string f = at("base_markers", i);
+        onlyKeys(base[i], f, {"id", "center", "size"});
+        BaseMarker m;
+        m.id = checkId(member(base[i], f, "id"), f + ".id");
+        m.center = point(member(base[i], f, "center"), f + ".center");
+        m.size = positive(member(base[i], f, "size"), f + ".size");
+        setup.baseMarkers.push_back(m);
+    }
+    const json& plat = member(doc, "", "platform_markers");
+    if (!plat.is_array()) throw SetupError("platform_markers", "must be an array");
+    if (plat.empty()) throw SetupError("platform_markers", "needs at least 1 marker");
+    for (std::size_t i = 0; i < plat.size(); ++i) {
+        const std::string f = at("platform_markers", i);
+        onlyKeys(plat[i], f, {"id", "center", "angle", "size", "height"});
+        PlatformMarker m;
+        m.id = checkId(member(plat[i], f, "id"), f + ".id");
+        m.center = point(member(plat[i], f, "center"), f + ".center");
+        if (plat[i].contains("angle")) m.angle = number(plat[i].at("angle"), f + ".angle", 1e6) * kPi / 180.0;
+        m.size = positive(member(plat[i], f, "size"), f + ".size");
+        if (plat[i].contains("height")) m.height = number(plat[i].at("height"), f + ".height");
+        setup.platformMarkers.push_back(m);
+    }
+    return setup;
+}
+
+CameraModel parseCameraSection(const std::string& jsonText) {
+    const json doc = parseStrict(jsonText);
+    if (!doc.is_object()) throw SetupError("file", "must be a JSON object");
+    // Either a camera file (camera plus the calibration's report) or a whole setup file.
+    return camera(member(doc, "", "camera"), "camera");
+}
+
+std::string setupToJson(const CameraSetup& setup) {
+    json doc;
+    doc["camera"] = cameraJson(setup.camera);
+    doc["dictionary"] = setup.dictionary;
+    doc["base_markers"] = json::array();
+    for (const BaseMarker& m : setup.baseMarkers)
+        doc["base_markers"].push_back({{"id", m.id}, {"center", {m.center.x(), m.center.y()}}, {"size", m.size}});
+    doc["platform_markers"] = json::array();
+    for (const PlatformMarker& m : setup.platformMarkers)
+        doc["platform_markers"].push_back({{"id", m.id},
+                                           {"center", {m.center.x(), m.center.y()}},
+                                           {"angle", m.angle * 180.0 / kPi},
+                                           {"size", m.size},
+                                           {"height", m.height}});
+    return doc.dump(2) + "\n";
+}
+
+std::string cameraToJson(const CameraModel& camera, const std::string& extraJsonObject) {
+    json doc;
+    doc["camera"] = cameraJson(camera);
+    if (!extraJsonObject.empty()) {
+        const json extra = json::parse(extraJsonObject);
+        for (auto it = extra.begin(); it != extra.end(); ++it) doc[it.key()] = it.value();
+    }
+    return doc.dump(2) + "\n";
+}
+
+std::string readSmallFile(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw SetupError("file", "'" + path + "' is a directory");
+    const auto status = std::filesystem::status(path, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        throw SetupError("file", "'" + path + "' is not a regular file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SetupError("file", "cannot open '" + path + "'");
+    constexpr std::size_t kMaxBytes = 1 << 20;
+    std::string text(kMaxBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (in.bad()) throw SetupError("file", "cannot read '" + path + "'");
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxBytes) throw SetupError("file", "'" + path + "' is larger than 1 MiB");
+    return text;
+}
+
+CameraSetup loadSetupFile(const std::string& path) {
+    const std::string text = readSmallFile(path);
+    try {
+        return parseSetup(text);
+    } catch (const SetupError& e) {
+        throw SetupError(e.field(), e.problem(), path);
+    }
+}
+
+CameraModel loadCameraFile(const std::string& path) {
+    const std::string text = readSmallFile(path);
+    try {
+        return parseCameraSection(text);
+    } catch (const SetupError& e) {
+        throw SetupError(e.field(), e.problem(), path);
+    }
+}
+
+}  // namespace rrr::vision
