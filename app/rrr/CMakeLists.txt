@@ -7,6 +7,7 @@ add_executable(rrr
   machine_link.cpp
   machine_commands.cpp
   run_commands.cpp
+  camera_commands.cpp
 )
-target_link_libraries(rrr PRIVATE rrr::kinematics rrr::io rrr::motion rrr::drive nlohmann_json::nlohmann_json Qt6::Core)
+target_link_libraries(rrr PRIVATE rrr::kinematics rrr::io rrr::motion rrr::drive rrr::vision nlohmann_json::nlohmann_json Qt6::Core)
 rrr_target_warnings(rrr)

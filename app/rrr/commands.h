@@ -22,5 +22,7 @@ int runMachine(const ArgList& args);
 int runJog(const ArgList& args);
 //! `rrr run`: a path file timed within the motors' limits and run on the machine.
 int runRun(const ArgList& args);
+//! `rrr camera measure|sheet|calibrate` (core/vision).
+int runCamera(const ArgList& args);
 
 }  // namespace rrr::cli

@@ -44,6 +44,13 @@ Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototy
              [--speed-scale 0.01..1 (1)] [--segment-ms 5..1000 (20)] [--json]
              times the path within the motors' limits, checks it, moves (checked) to
              its start and runs it; done only when Idle at the last point's steps
+  camera measure   --image F --setup S.json [--json]
+                   the platform's pose from a picture (exit 3: markers not found)
+  camera sheet     --setup S.json --out F.pdf|F.png [--dpi N (300)] [--unit-mm MM (1)]
+                   --board COLSxROWS --square MM --marker MM --out F.pdf|F.png
+                   the setup's markers or a ChArUco board at true scale
+  camera calibrate --images DIR --board COLSxROWS --square L --marker M --out camera.json
+                   camera intrinsics from ChArUco pictures, reprojection error
 
 Exit status: 0 solved / done, 2 bad input, 3 no solution / refused / failed check / move or run aborted,
 4 machine or position lost, 1 internal error.
@@ -56,6 +63,7 @@ int main(int argc, char** argv) {
     const std::map<std::string, std::function<int(const ArgList&)>> commands = {
         {"ik", runIk},         {"fk", runFk},           {"vel", runVel}, {"acc", runAcc},
         {"workspace", runWorkspace}, {"path", runPath}, {"machine", runMachine}, {"jog", runJog}, {"run", runRun},
+        {"camera", runCamera},
     };
     if (argc < 2) {
         std::cerr << kUsage;

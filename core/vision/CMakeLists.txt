@@ -9,6 +9,8 @@ add_library(rrr_vision STATIC
   platform_pose.cpp
   measure.cpp
   synthetic.cpp
+  sheet.cpp
+  camera_calibration.cpp
 )
 add_library(rrr::vision ALIAS rrr_vision)
 target_include_directories(rrr_vision PUBLIC ${PROJECT_SOURCE_DIR}/core)

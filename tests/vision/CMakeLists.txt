@@ -5,3 +5,12 @@ target_link_libraries(test_vision PRIVATE rrr::vision rrr::io GTest::gtest_main)
 set_target_properties(test_vision PROPERTIES AUTOMOC OFF)
 rrr_target_warnings(test_vision)
 gtest_discover_tests(test_vision DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# `rrr camera` from outside, on pictures rendered by make_fixtures.
+add_executable(make_camera_fixtures make_fixtures.cpp)
+target_link_libraries(make_camera_fixtures PRIVATE rrr::vision)
+set_target_properties(make_camera_fixtures PROPERTIES AUTOMOC OFF)
+rrr_target_warnings(make_camera_fixtures)
+add_test(NAME rrr_camera_cli COMMAND ${CMAKE_COMMAND} -DRRR=$<TARGET_FILE:rrr> -DFIXTURES=$<TARGET_FILE:make_camera_fixtures>
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/camera_cli -P ${CMAKE_CURRENT_SOURCE_DIR}/camera_cli_test.cmake)
+set_tests_properties(rrr_camera_cli PROPERTIES TIMEOUT 300)

@@ -1,0 +1,79 @@
+#include "camera_calibration.h"
+
+#include "markers.h"
+
+#include <opencv2/aruco/charuco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+namespace rrr::vision {
+
+CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, cv::Mat>>& images, const CharucoBoardSpec& spec) {
+    CameraCalibration out;
+    const auto board = cv::aruco::CharucoBoard::create(spec.cols, spec.rows, static_cast<float>(spec.square),
+                                                       static_cast<float>(spec.marker), markerDictionary());
+    std::vector<cv::Mat> allCorners, allIds;
+    std::vector<std::size_t> used;
+    cv::Size size;
+    auto params = cv::aruco::DetectorParameters::create();
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        const auto& [name, image] = images[i];
+        ImageCorners info;
+        info.name = name;
+        cv::Mat grey;
+        if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+        else grey = image;
+        if (size.empty()) size = grey.size();
+        if (grey.size() != size) {
+            out.message = "'" + name + "' is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                          ", the first picture " + std::to_string(size.width) + "x" + std::to_string(size.height);
+            return out;
+        }
+        std::vector<std::vector<cv::Point2f>> markerCorners;
+        std::vector<int> ids;
+        cv::aruco::detectMarkers(grey, markerDictionary(), markerCorners, ids, params);
+        if (!ids.empty()) {
+            cv::Mat corners, cornerIds;
+            cv::aruco::interpolateCornersCharuco(markerCorners, ids, grey, board, corners, cornerIds);
+            info.corners = corners.rows;
+            if (corners.rows >= kMinCharucoCorners) {
+                allCorners.push_back(corners);
+                allIds.push_back(cornerIds);
+                used.push_back(i);
+            }
+        }
+        out.images.push_back(info);
+    }
+    out.imagesUsed = static_cast<int>(used.size());
+    if (used.size() < 3) {
+        out.message = "only " + std::to_string(used.size()) + " of " + std::to_string(images.size()) +
+                      " pictures show at least " + std::to_string(kMinCharucoCorners) +
+                      " board corners; at least 3 are needed (check --board, --square and --marker)";
+        return out;
+    }
+    cv::Mat k, dist;
+    std::vector<cv::Mat> rvecs, tvecs;
+    cv::Mat stdIn, stdEx, perView;
+    out.rmsPx = cv::aruco::calibrateCameraCharuco(allCorners, allIds, board, size, k, dist, rvecs, tvecs, stdIn, stdEx, perView);
+    for (std::size_t j = 0; j < used.size(); ++j) out.images[used[j]].rmsPx = perView.at<double>(static_cast<int>(j));
+    cv::cv2eigen(k, out.camera.matrix);
+    for (int i = 0; i < 5; ++i) out.camera.distortion[static_cast<std::size_t>(i)] = static_cast<std::size_t>(i) < dist.total() ? dist.at<double>(i) : 0.0;
+    out.camera.width = size.width;
+    out.camera.height = size.height;
+    out.ok = std::isfinite(out.rmsPx) && out.camera.matrix.allFinite();
+    if (!out.ok) out.message = "the calibration did not converge";
+    else if (out.rmsPx > kMaxCalibrationRmsPx) {
+        out.ok = false;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.2f", out.rmsPx);
+        out.message = std::string("reprojection error ") + buf +
+                      " px: the pictures do not match the board (check --board, --square and --marker)";
+    }
+    return out;
+}
+
+}  // namespace rrr::vision
