@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 add_library(rrr_drive STATIC
   motor_settings.cpp
   profile.cpp
+  run_clock.cpp
   crank_run.cpp
   machine.cpp
   simulated_machine.cpp

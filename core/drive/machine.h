@@ -80,6 +80,10 @@ public:
     //! The controller had just booted when it was connected (its position is not the one it
     //! had before): absolute moves need Set zero or homing first.
     virtual bool startedFresh() const { return false; }
+    //! An open-loop machine (the parallel port) keeps no position across connections: the
+    //! controller hands it the remembered one right after connecting. False (nothing
+    //! changed) for machines that report their own position, or while moving.
+    virtual bool restorePosition(const Steps& /*steps*/) { return false; }
     //! Asks for a fresh position report now (GRBL '?'); positionChanged follows.
     virtual void refresh() {}
     virtual void hold() = 0;

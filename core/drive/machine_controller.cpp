@@ -113,8 +113,8 @@ void MachineController::onStateChanged(MachineState state) {
 }
 
 void MachineController::onConnected() {
-    const Machine* m = machine();
-    const Steps reported = m->position();
+    Machine* m = machine();
+    Steps reported = m->position();
     CrankDegrees commanded = degreesOf(m_session->motors(), reported);
     bool zeroed = true;
     bool estop = m_estop;
@@ -122,6 +122,11 @@ void MachineController::onConnected() {
     if (m_memory && !key.isEmpty()) {
         QString problem;
         if (auto saved = m_memory->load(key, &problem)) {
+            // An open-loop machine starts from the steps it had counted when it was saved.
+            if (saved->reported != reported && m->restorePosition(saved->reported)) {
+                reported = m->position();
+                commanded = degreesOf(m_session->motors(), reported);
+            }
             // The commanded angles hold only while the machine still stands where they
             // were saved; the latch and the zero state hold until cleared.
             if (saved->reported == reported && stepsFor(m_session->motors(), saved->commanded) == reported)

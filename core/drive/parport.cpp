@@ -111,6 +111,18 @@ void PpdevOutput::writeControl(std::uint8_t value) {
     ::ioctl(m_fd, PPWCONTROL, &v);
 }
 
-std::unique_ptr<ParportOutput> makePpdevOutput() { return std::make_unique<PpdevOutput>(); }
+namespace {
+std::function<std::unique_ptr<ParportOutput>()>& outputFactory() {
+    static std::function<std::unique_ptr<ParportOutput>()> factory;
+    return factory;
+}
+}  // namespace
+
+std::unique_ptr<ParportOutput> makePpdevOutput() {
+    if (const auto& f = outputFactory()) return f();
+    return std::make_unique<PpdevOutput>();
+}
+
+void setParportOutputFactory(std::function<std::unique_ptr<ParportOutput>()> factory) { outputFactory() = std::move(factory); }
 
 }  // namespace rrr::drive

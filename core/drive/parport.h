@@ -3,6 +3,7 @@
 //! implementation. No Qt here: the step generator thread writes through it.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -54,6 +55,11 @@ private:
 //! Words for an errno from opening or claiming a parallel port.
 std::string explainParportError(const std::string& device, int err, const char* step);
 
+//! The port a ParportMachine opens when it is given none: ppdev, unless a factory was set.
 std::unique_ptr<ParportOutput> makePpdevOutput();
+//! Replaces the ppdev port for every ParportMachine made afterwards (tests and tools that
+//! record or simulate the port, e.g. `rrr run --parport` against a recording port);
+//! an empty factory restores ppdev.
+void setParportOutputFactory(std::function<std::unique_ptr<ParportOutput>()> factory);
 
 }  // namespace rrr::drive

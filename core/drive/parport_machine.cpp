@@ -37,6 +37,8 @@ void ParportMachine::disconnectMachine() {
     m_poll.stop();
     m_generator.stop();
     m_holding = false;
+    m_running = false;
+    m_runHeld = false;
     finishMotion(MotionEnd::Lost, tr("disconnected"));
     setState(MachineState::Disconnected);
 }
@@ -58,11 +60,68 @@ std::optional<QString> ParportMachine::startJog(const Steps& target, double spee
     return begin(target, speed_deg_s, MachineState::Jog);
 }
 
+std::optional<QString> ParportMachine::startRun(const CrankRun& run) {
+    std::vector<StepKnot> knots;
+    knots.reserve(run.knots.size());
+    for (const RunKnot& k : run.knots) knots.push_back(StepKnot{k.t_s, k.steps});
+    m_stopRequested = false;
+    m_runHeld = false;
+    if (!m_generator.runTrajectory(std::move(knots), motors())) return tr("the step generator is busy");
+    m_running = true;
+    setState(MachineState::Run);
+    return std::nullopt;
+}
+
+void ParportMachine::cancelRun() {
+    if (!m_running) return;
+    m_stopRequested = true;
+    m_generator.cancel();
+}
+
+void ParportMachine::motionOverdue(const QString& why) {
+    // Stop the motors along their path; the generator's end is then seen by poll().
+    m_generator.cancel();
+    m_running = false;
+    m_runHeld = false;
+    finishMotion(MotionEnd::Aborted, why);
+}
+
+bool ParportMachine::restorePosition(const Steps& steps) {
+    if (!m_generator.setPosition(steps)) return false;
+    setPosition(steps);
+    return true;
+}
+
 void ParportMachine::poll() {
     setPosition(m_generator.position());
     const std::uint64_t finished = m_generator.finishedMoves();
+    if (m_running && finished == m_finishedSeen) {
+        reachKnot(m_generator.runKnot());
+        // Hold stays shown while the run slows down, as GRBL reports Hold during a feed hold.
+        if (!m_runHeld && state() == MachineState::Hold) setState(MachineState::Run);
+        return;
+    }
     if (finished == m_finishedSeen) return;
     m_finishedSeen = finished;
+    if (m_running) {
+        m_running = false;
+        m_runHeld = false;
+        reachKnot(m_generator.runKnot());
+        setState(MachineState::Idle);
+        if (m_generator.lastMoveHalted())
+            finishMotion(MotionEnd::Stopped, tr("emergency stop"));
+        else if (m_stopRequested)
+            finishMotion(MotionEnd::Cancelled, tr("run cancelled"));
+        else if (m_generator.position() == target())
+            finishMotion(MotionEnd::Done);
+        else
+            finishMotion(MotionEnd::Aborted, tr("the step generator stopped short of the run's end"));
+        if (m_estopPending) {
+            m_estopPending = false;
+            emit emergencyStopFinished(true, tr("step outputs idle"));
+        }
+        return;
+    }
     if (m_holding && m_generator.position() != m_heldTarget && !m_generator.lastMoveHalted()) {
         setState(MachineState::Hold);
         return;
@@ -113,6 +172,13 @@ void ParportMachine::emergencyStop() {
 
 void ParportMachine::hold() {
     if (!m_generator.busy()) return;
+    if (m_running) {
+        if (m_runHeld || m_stopRequested) return;
+        m_runHeld = true;
+        m_generator.holdRun();
+        setState(MachineState::Hold);
+        return;
+    }
     if (state() == MachineState::Jog) {
         cancelJog();
         return;
@@ -122,6 +188,13 @@ void ParportMachine::hold() {
 }
 
 void ParportMachine::resume() {
+    if (m_running) {
+        if (!m_runHeld) return;
+        m_runHeld = false;
+        m_generator.resumeRun();
+        setState(MachineState::Run);
+        return;
+    }
     if (!m_holding || state() != MachineState::Hold) return;
     m_holding = false;
     begin(m_heldTarget, m_heldSpeed, MachineState::Run);

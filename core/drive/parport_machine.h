@@ -30,6 +30,11 @@ public:
     void home() override;
     void unlock() override;
     void setZero(const Steps& position) override;
+    //! Slows the run to a stop along its path; it ends Cancelled where the motors stopped.
+    void cancelRun() override;
+    //! The port counts steps, it does not read them back: on connect the position is the
+    //! one remembered from the last session, which the controller hands over here.
+    bool restorePosition(const Steps& steps) override;
 
     //! Timing of the step edges so far.
     JitterStats jitter() const { return m_generator.jitter(); }
@@ -39,6 +44,10 @@ protected:
     QString stateKey() const override;
     std::optional<QString> startMove(const Steps& target, double speed_deg_s) override;
     std::optional<QString> startJog(const Steps& target, double speed_deg_s, bool continuous) override;
+    //! Hands the knots to the step generator, which makes each segment's steps in its time;
+    //! hold and resume slow the run to a stop along its path and start it again there.
+    std::optional<QString> startRun(const CrankRun& run) override;
+    void motionOverdue(const QString& why) override;
 
 private:
     void poll();
@@ -51,6 +60,8 @@ private:
     bool m_stopRequested = false;
     bool m_holding = false;
     bool m_estopPending = false;
+    bool m_running = false;   //!< a trajectory run is in progress
+    bool m_runHeld = false;   //!< the run was asked to hold
     Steps m_heldTarget{};
     double m_heldSpeed = 0.0;
 };

@@ -1,6 +1,7 @@
 #include "drive/step_generator.h"
 
 #include "drive/profile.h"
+#include "drive/run_clock.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,6 +10,7 @@
 #include <ctime>
 #include <pthread.h>
 #include <sched.h>
+#include <limits>
 #include <set>
 #include <sys/prctl.h>
 
@@ -121,10 +123,28 @@ bool StepGenerator::move(const Steps& target, double leadSpeed_steps_s, const Mo
     m_cancel = false;
     m_halt = false;
     m_busy = true;
-    m_request = Request{target, leadSpeed_steps_s, motors};
+    m_request = Request{target, leadSpeed_steps_s, motors, {}};
     m_wake.notify_all();
     return true;
 }
+
+bool StepGenerator::runTrajectory(std::vector<StepKnot> knots, const MotorSet& motors) {
+    std::lock_guard lock(m_mutex);
+    if (!isRunning() || m_busy.load() || m_request || knots.size() < 2) return false;
+    m_cancel = false;
+    m_halt = false;
+    m_holdRun = false;
+    m_runHeld = false;
+    m_runKnot = 0;
+    m_busy = true;
+    m_request = Request{knots.back().steps, 0.0, motors, std::move(knots)};
+    m_wake.notify_all();
+    return true;
+}
+
+void StepGenerator::holdRun() { m_holdRun = true; }
+
+void StepGenerator::resumeRun() { m_holdRun = false; }
 
 void StepGenerator::cancel() { m_cancel = true; }
 
@@ -195,7 +215,10 @@ void StepGenerator::run() {
             m_request.reset();
         }
         m_samples.clear();
-        execute(req);
+        if (req.knots.empty())
+            execute(req);
+        else
+            executeRun(req);
         {
             std::lock_guard lock(m_mutex);
             m_published.insert(m_published.end(), m_samples.begin(), m_samples.end());
@@ -365,6 +388,156 @@ void StepGenerator::execute(const Request& req) {
             schedule(i);
         }
     }
+}
+
+}  // namespace rrr::drive
+
+namespace rrr::drive {
+
+std::int64_t StepGenerator::pulse(const std::array<bool, 3>& fire, const std::array<int, 3>& sign) {
+    const bool stepDir = m_config.mode == DriveMode::StepDir;
+    if (stepDir) {
+        bool turn = false;
+        for (int i = 0; i < 3; ++i) turn = turn || (fire[i] && (sign[i] > 0 ? 1 : 0) != m_dirLevel[i]);
+        if (turn) {
+            // Direction hold after the last pulse, then setup before this one.
+            sleepUntil(m_lastStepFall + m_config.dirHold_ns);
+            for (int i = 0; i < 3; ++i) {
+                if (!fire[i]) continue;
+                m_dirLevel[i] = sign[i] > 0 ? 1 : 0;
+                setPin(m_config.dir[i], m_dirLevel[i] == 1);
+            }
+            flush();
+            sleepUntil(monotonicNs() + m_config.dirSetup_ns);
+        }
+    }
+    const std::int64_t rise = monotonicNs();
+    for (int i = 0; i < 3; ++i) {
+        if (!fire[i]) continue;
+        if (stepDir) {
+            setPin(m_config.step[i], true);
+        } else {
+            m_phaseIndex[i] += sign[i];
+            writePhase(i);
+        }
+    }
+    flush();
+    if (stepDir) {
+        sleepUntil(monotonicNs() + m_config.stepLength_ns);
+        for (int i = 0; i < 3; ++i)
+            if (fire[i]) setPin(m_config.step[i], false);
+        flush();
+        m_lastStepFall = monotonicNs();
+    }
+    for (int i = 0; i < 3; ++i)
+        if (fire[i]) m_pos[i].fetch_add(sign[i]);
+    return rise;
+}
+
+void StepGenerator::executeRun(const Request& req) {
+    const std::vector<StepKnot>& knots = req.knots;
+    const int segments = static_cast<int>(knots.size()) - 1;
+    double ramp_s = 0.0;
+    for (const MotorSettings& m : req.motors)
+        if (m.maxSpeed_deg_s > 0.0 && m.accel_deg_s2 > 0.0) ramp_s = std::max(ramp_s, m.maxSpeed_deg_s / m.accel_deg_s2);
+    RunClock clock(ramp_s);
+    const Steps from = position();
+    const double t0_s = knots.front().t_s;
+    constexpr double kNever = std::numeric_limits<double>::infinity();
+
+    // Each motor's next step: segment, index j (1-based) among its n steps there, and the
+    // trajectory time it is due at.
+    struct Cursor {
+        int seg = 1;
+        std::int64_t j = 1;
+        int sign = 1;
+        double tau = kNever;
+    };
+    auto place = [&](Cursor& c, int i) {
+        for (; c.seg <= segments; ++c.seg, c.j = 1) {
+            const std::int64_t a = c.seg == 1 ? from[i] : knots[static_cast<std::size_t>(c.seg - 1)].steps[i];
+            const std::int64_t d = knots[static_cast<std::size_t>(c.seg)].steps[i] - a;
+            const std::int64_t n = std::llabs(d);
+            if (c.j > n) continue;
+            c.sign = d >= 0 ? 1 : -1;
+            const double ta = knots[static_cast<std::size_t>(c.seg - 1)].t_s - t0_s;
+            const double tb = knots[static_cast<std::size_t>(c.seg)].t_s - t0_s;
+            c.tau = ta + (static_cast<double>(c.j) - 0.5) / static_cast<double>(n) * (tb - ta);
+            return;
+        }
+        c.tau = kNever;
+    };
+    std::array<Cursor, 3> cur{};
+    for (int i = 0; i < 3; ++i) place(cur[i], i);
+
+    const std::int64_t start_ns = monotonicNs();
+    auto secs = [&](std::int64_t ns) { return static_cast<double>(ns - start_ns) * 1e-9; };
+    auto dueNs = [&](double tau) -> std::int64_t {
+        if (tau == kNever) return INT64_MAX;
+        const auto w = clock.wallTime(tau);
+        return w ? start_ns + static_cast<std::int64_t>(std::llround(*w * 1e9)) : INT64_MAX;
+    };
+    // Knots reached: every motor has made its steps up to the knot and its time has come.
+    auto reached = [&](double tau) {
+        int done = segments;
+        for (const Cursor& c : cur) done = std::min(done, c.seg - 1);
+        int byTime = 0;
+        while (byTime < segments && knots[static_cast<std::size_t>(byTime + 1)].t_s - t0_s <= tau + 1e-9) ++byTime;
+        return std::min(done, byTime);
+    };
+
+    bool holding = false;
+    bool stopping = false;
+    m_lastHalted = false;
+    for (;;) {
+        if (m_halt.load()) {
+            idleOutputs();
+            flush();
+            m_lastHalted = true;
+            m_runHeld = false;
+            return;
+        }
+        const std::int64_t now = monotonicNs();
+        if (m_cancel.load() && !stopping) {
+            stopping = true;
+            clock.rampTo(secs(now), 0.0);
+        } else if (!stopping && m_holdRun.load() != holding) {
+            holding = !holding;
+            clock.rampTo(secs(now), holding ? 0.0 : 1.0);
+        }
+        const bool atRest = clock.stopped(secs(now));
+        m_runHeld = holding && !stopping && atRest;
+        m_runKnot = reached(clock.tau(secs(now)));
+        if (stopping && atRest) break;
+        double nextTau = kNever;
+        for (const Cursor& c : cur) nextTau = std::min(nextTau, c.tau);
+        if (nextTau == kNever) break;
+        const std::int64_t next = dueNs(nextTau);
+        std::int64_t when = next;
+        if (m_config.mode == DriveMode::StepDir && when != INT64_MAX) when = std::max(when, m_lastStepFall + m_config.stepSpace_ns);
+        if (when - now > kMaxSleep_ns) {
+            // Asleep in slices: a hold, a stop or a halt is seen within a millisecond.
+            sleepUntil(now + kMaxSleep_ns);
+            continue;
+        }
+        sleepUntil(when);
+        const std::int64_t at = monotonicNs();
+        std::array<bool, 3> fire{};
+        std::array<int, 3> sign{};
+        for (int i = 0; i < 3; ++i) {
+            fire[i] = dueNs(cur[i].tau) <= at + kCoincide_ns;
+            sign[i] = cur[i].sign;
+        }
+        const std::int64_t rise = pulse(fire, sign);
+        m_samples.push_back(static_cast<std::int32_t>(std::clamp<std::int64_t>(rise - next, 0, INT32_MAX)));
+        for (int i = 0; i < 3; ++i) {
+            if (!fire[i]) continue;
+            ++cur[i].j;
+            place(cur[i], i);
+        }
+    }
+    m_runHeld = false;
+    m_runKnot = reached(kNever);
 }
 
 }  // namespace rrr::drive

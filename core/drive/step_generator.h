@@ -60,6 +60,12 @@ struct JitterStats {
     double max_us = 0.0;
 };
 
+//! One knot of a trajectory run: its time from the start [s] and absolute motor steps.
+struct StepKnot {
+    double t_s = 0.0;
+    Steps steps{};
+};
+
 //! Owns the pulse thread; every public call is thread-safe and returns at once.
 class StepGenerator {
 public:
@@ -79,7 +85,21 @@ public:
 
     //! Starts a move to absolute `target`; false when still busy with the last one.
     bool move(const Steps& target, double leadSpeed_steps_s, const MotorSet& motors);
-    //! Decelerating stop of the current move.
+    //! Starts a trajectory run: between consecutive knots each motor makes its steps evenly
+    //! in the segment's time, step j of n at (j − ½)/n of it, so the three motors stay
+    //! coordinated and every knot is reached at its time. knots[0] is the start (the
+    //! present position); false when busy or there are fewer than two knots. `motors`
+    //! give the hold and stop ramp (drive/run_clock.h).
+    bool runTrajectory(std::vector<StepKnot> knots, const MotorSet& motors);
+    //! Slows a run to a stop along its path and waits there (runHeld() once stopped).
+    void holdRun();
+    //! Speeds a held run up again from where it stopped.
+    void resumeRun();
+    //! A held run has come to rest.
+    bool runHeld() const { return m_runHeld.load(); }
+    //! Knots of the run in progress (or the last run) reached so far.
+    int runKnot() const { return m_runKnot.load(); }
+    //! Decelerating stop of the current move; a run slows to a stop along its path and ends.
     void cancel();
     //! Stop now: the step outputs are cleared at once, the move dropped.
     void halt();
@@ -100,9 +120,14 @@ private:
         Steps target{};
         double speed = 0.0;
         MotorSet motors{};
+        std::vector<StepKnot> knots;  //!< a trajectory run when not empty
     };
     void run();
     void execute(const Request& request);
+    void executeRun(const Request& request);
+    //! Pulses the step pins (or phases) of the motors in `fire` in directions `sign`,
+    //! direction setup and hold included; returns the rising edge's time.
+    std::int64_t pulse(const std::array<bool, 3>& fire, const std::array<int, 3>& sign);
     void sleepUntil(std::int64_t t_ns);
     bool waitUntil(std::int64_t t_ns, bool watchCancel);
     void setPin(const Pin& pin, bool level);
@@ -122,6 +147,9 @@ private:
     std::atomic<bool> m_halt{false};
     std::atomic<bool> m_realtime{false};
     std::atomic<bool> m_lastHalted{false};
+    std::atomic<bool> m_holdRun{false};
+    std::atomic<bool> m_runHeld{false};
+    std::atomic<int> m_runKnot{0};
     std::atomic<std::uint64_t> m_finished{0};
     std::array<std::atomic<std::int64_t>, 3> m_pos{};
     std::string m_realtimeNote;

@@ -80,6 +80,7 @@ Decoded decodeStepDir(const std::vector<PortWrite>& writes, const drive::Parport
                 rise[i] = w.t_ns;
                 d.steps[i] += dir[i] ? 1 : -1;
                 d.stepTimes[i].push_back(w.t_ns);
+                d.stepSigns[i].push_back(dir[i] ? 1 : -1);
             } else if (!s && step[i]) {
                 if (w.t_ns - rise[i] < config.stepLength_ns)
                     d.violations.push_back(m + " step length " + std::to_string(w.t_ns - rise[i]) + " ns");
@@ -134,10 +135,13 @@ Decoded decodePhases(const std::vector<PortWrite>& writes, const drive::ParportC
             const int fwd = (idx - last[i] + n) % n;
             if (fwd == 1) {
                 ++d.steps[i];
+                d.stepSigns[i].push_back(1);
             } else if (fwd == n - 1) {
                 --d.steps[i];
+                d.stepSigns[i].push_back(-1);
             } else {
                 d.violations.push_back(m + " skipped from phase " + std::to_string(last[i]) + " to " + std::to_string(idx));
+                d.stepSigns[i].push_back(0);
             }
             d.stepTimes[i].push_back(w.t_ns);
             last[i] = idx;

@@ -51,6 +51,8 @@ struct Decoded {
     std::vector<std::string> violations;
     //! Times [ns] of each motor's steps.
     std::array<std::vector<std::int64_t>, 3> stepTimes;
+    //! Direction (+1 or −1) of each of those steps.
+    std::array<std::vector<int>, 3> stepSigns;
 };
 
 //! Step/direction: counts rising step edges by the direction level, checks step length,

@@ -1,5 +1,6 @@
 // `rrr machine` and `rrr jog` against the GRBL emulator, in process (same code as the CLI).
 #include "grbl_emulator.h"
+#include "recording_output.h"
 
 #include "args.h"
 #include "commands.h"
@@ -595,6 +596,39 @@ TEST_F(CliRun, SlowLinkStillRunsToTheEnd) {
     for (int i = 0; i < 3; ++i) EXPECT_EQ(j["target_steps"][i], j["motors"][i]["steps"]) << i;
     EXPECT_EQ(emu.stateName(), "Idle");
     EXPECT_FALSE(emu.rxOverrun());
+}
+
+TEST_F(CliRun, ParportRunsThePathAndEndsAtItsLastCranks) {
+    // A recording port stands in for ppdev; the steps it counts are remembered for the
+    // port between the two commands, as on real hardware.
+    auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
+    rrr::drive::setParportOutputFactory([log] { return std::make_unique<rrr::test::RecordingOutput>(log); });
+    struct Restore {
+        ~Restore() { rrr::drive::setParportOutputFactory({}); }
+    } restore;
+    const std::string dev = "/dev/rrr-test-parport";
+    Captured c = run(rrr::cli::runMachine, {"--parport", dev, "--set-zero", "home"});
+    ASSERT_EQ(c.rc, 0) << c.err;
+    const std::string file = writeFile(m_state, "square.gcode", kSquare);
+    c = run(rrr::cli::runRun, {"--parport", dev, "--file", file, "--json"});
+    ASSERT_EQ(c.rc, 0) << c.err;
+    EXPECT_EQ(log->openedDevice, dev);
+    const auto j = nlohmann::json::parse(c.out);
+    EXPECT_EQ(j["ok"], true);
+    EXPECT_EQ(j["backend"], "parport");
+    EXPECT_EQ(j["outcome"], "done");
+    EXPECT_EQ(j["state"], "Idle");
+    EXPECT_EQ(j["reached_segment"], j["run_segments"]);
+    EXPECT_NE(c.err.find("moving to the path's start"), std::string::npos) << c.err;
+    // The pulses on the port, counted from home, end at the steps reported and targeted.
+    rrr::drive::ParportConfig cfg;  // the default pins (the test's configuration is empty)
+    const rrr::test::Decoded d = rrr::test::decodeStepDir(log->snapshot(), cfg);
+    EXPECT_TRUE(d.violations.empty()) << d.violations.front();
+    const rrr::drive::Steps home = rrr::drive::stepsFor(rrr::drive::MotorSet{}, {9.0, 115.0, 235.0});
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(j["target_steps"][i], j["motors"][i]["steps"]) << i;
+        EXPECT_EQ(j["target_steps"][i].get<std::int64_t>(), home[i] + d.steps[i]) << i;
+    }
 }
 
 int main(int argc, char** argv) {

@@ -211,3 +211,41 @@ TEST(MachineController, ChoosesTheNearestTurnInsideTheLimits) {
     ASSERT_TRUE(why);
     EXPECT_TRUE(why->startsWith("M3"));
 }
+
+#include "drive/run_clock.h"
+
+TEST(RunClock, HoldRampsToRestAndResumeRampsBack) {
+    rrr::drive::RunClock clock(0.2);
+    EXPECT_DOUBLE_EQ(clock.tau(0.5), 0.5);
+    EXPECT_DOUBLE_EQ(*clock.wallTime(0.7), 0.7);
+    clock.rampTo(1.0, 0.0);
+    // Linear rate ramp 1 → 0 over 0.2 s: τ gains half of that.
+    EXPECT_NEAR(clock.rate(1.1), 0.5, 1e-12);
+    EXPECT_NEAR(clock.tau(1.1), 1.0 + 0.1 - 0.5 * 0.1 * 0.1 / 0.2, 1e-12);
+    EXPECT_NEAR(clock.tau(5.0), 1.1, 1e-12);
+    EXPECT_FALSE(clock.stopped(1.19));
+    EXPECT_TRUE(clock.stopped(1.2));
+    EXPECT_NEAR(*clock.wallTime(1.075), 1.1, 1e-9);
+    EXPECT_FALSE(clock.wallTime(1.2));  // never reached while held
+    clock.rampTo(3.0, 1.0);
+    EXPECT_NEAR(clock.tau(3.2), 1.2, 1e-12);
+    EXPECT_NEAR(*clock.wallTime(1.2), 3.2, 1e-9);
+    EXPECT_NEAR(*clock.wallTime(2.0), 4.0, 1e-9);
+    // Inverse and forward agree along a ramp.
+    for (double t = 3.0; t < 3.25; t += 0.01) EXPECT_NEAR(*clock.wallTime(clock.tau(t)), t, 1e-9) << t;
+}
+
+TEST(RunClock, PauseFreezesTheTrajectoryTime) {
+    rrr::drive::RunClock clock(0.1);
+    clock.pause(0.5, 0.25);
+    EXPECT_DOUBLE_EQ(clock.tau(0.6), 0.5);
+    EXPECT_DOUBLE_EQ(clock.tau(0.75), 0.5);
+    EXPECT_NEAR(clock.tau(1.0), 0.75, 1e-12);
+    EXPECT_NEAR(*clock.wallTime(0.6), 0.85, 1e-12);
+    EXPECT_FALSE(clock.stopped(0.6));
+    // No ramp time: a hold is immediate.
+    rrr::drive::RunClock instant(0.0);
+    instant.rampTo(1.0, 0.0);
+    EXPECT_TRUE(instant.stopped(1.0));
+    EXPECT_DOUBLE_EQ(instant.tau(2.0), 1.0);
+}

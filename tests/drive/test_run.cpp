@@ -470,23 +470,264 @@ TEST(ControllerRun, AStartInAnotherWorkingModeIsRefused) {
     EXPECT_FALSE(b.session.machine()->isMoving());
 }
 
-TEST(ParportRun, NotYetSupportedIsARefusalThatSendsNothing) {
-    // The step generator runs one trapezoidal move at a time; trajectory segments are not
-    // queued to it yet, so a run is refused with the reason rather than run badly.
+namespace {
+
+//! 1 kHz samples of cranks swinging back and forth (every motor reverses), resampled.
+CrankRun swingRun(const MotorSet& motors, double duration_s) {
+    std::vector<double> t;
+    std::vector<CrankDegrees> deg;
+    const int n = static_cast<int>(std::lround(duration_s * 1000.0));
+    for (int k = 0; k <= n; ++k) {
+        const double s = k / 1000.0;
+        const double w = 2.0 * M_PI * s / duration_s;
+        deg.push_back({20.0 * std::sin(w), -12.0 * std::sin(2.0 * w), 8.0 * (1.0 - std::cos(w))});
+        t.push_back(s);
+    }
+    return resampleRun(t, deg, motors);
+}
+
+//! Where each step of motor `i` is due [s from the start] and its direction, by the rule
+//! of StepGenerator::runTrajectory: step j of n in a segment at (j − ½)/n of it.
+std::vector<std::pair<double, int>> expectedSteps(const CrankRun& run, int i) {
+    std::vector<std::pair<double, int>> out;
+    for (int k = 1; k <= run.segments(); ++k) {
+        const std::int64_t d = run.knots[k].steps[i] - run.knots[k - 1].steps[i];
+        const std::int64_t n = std::llabs(d);
+        const double ta = run.knots[k - 1].t_s, tb = run.knots[k].t_s;
+        for (std::int64_t j = 1; j <= n; ++j)
+            out.emplace_back(ta + (static_cast<double>(j) - 0.5) / static_cast<double>(n) * (tb - ta), d > 0 ? 1 : -1);
+    }
+    return out;
+}
+
+struct ParportRig {
+    std::shared_ptr<rrr::test::RecordingOutput::Log> log = std::make_shared<rrr::test::RecordingOutput::Log>();
+    ParportConfig cfg;
+    std::unique_ptr<ParportMachine> machine;
+    std::vector<MotionOutcome> outcomes;
+    std::vector<int> progress;
+    std::vector<MachineState> states;
+    explicit ParportRig(const MotorSet& motors = unlimitedMotors()) {
+        cfg.realtime = false;
+        machine = std::make_unique<ParportMachine>(cfg, motors, std::make_unique<rrr::test::RecordingOutput>(log));
+        QObject::connect(machine.get(), &Machine::motionFinished, [this](const MotionOutcome& o) { outcomes.push_back(o); });
+        QObject::connect(machine.get(), &Machine::runProgress, [this](int k) { progress.push_back(k); });
+        QObject::connect(machine.get(), &Machine::stateChanged, [this](MachineState s) { states.push_back(s); });
+        machine->connectMachine();
+    }
+    bool ended(int timeout_ms) {
+        return QTest::qWaitFor([&] { return !outcomes.empty(); }, timeout_ms);
+    }
+    rrr::test::Decoded decoded() { return rrr::test::decodeStepDir(log->snapshot(), cfg); }
+};
+
+}  // namespace
+
+TEST(ParportRun, EverySegmentStepsInItsTimeAndTheRunEndsAtTheLastKnot) {
+    ParportRig rig;
+    ASSERT_EQ(rig.machine->state(), MachineState::Idle);
+    const CrankRun run = swingRun(rig.machine->motors(), 1.5);
+    ASSERT_GT(run.segments(), 50);
+    const std::int64_t called = monotonicNs();
+    ASSERT_FALSE(rig.machine->runTrajectory(run));
+    EXPECT_EQ(rig.machine->state(), MachineState::Run);
+    ASSERT_TRUE(rig.ended(10000));
+    ASSERT_EQ(rig.outcomes.size(), 1u);
+    EXPECT_EQ(rig.outcomes[0].end, MotionEnd::Done) << rig.outcomes[0].detail.toStdString();
+    EXPECT_EQ(rig.outcomes[0].runKnot, run.segments());
+    EXPECT_EQ(rig.machine->position(), run.knots.back().steps);
+    EXPECT_EQ(rig.machine->state(), MachineState::Idle);
+    ASSERT_FALSE(rig.progress.empty());
+    EXPECT_TRUE(std::is_sorted(rig.progress.begin(), rig.progress.end()));
+    EXPECT_EQ(rig.progress.back(), run.segments());
+
+    const rrr::test::Decoded d = rig.decoded();
+    EXPECT_EQ(d.steps, run.knots.back().steps);
+    EXPECT_TRUE(d.violations.empty()) << d.violations.front();
+    // Each motor made exactly its steps, in order and direction; each came at its time in
+    // its segment. The start is the median offset (the thread wakes up after the call).
+    std::vector<double> offsets;
+    for (int i = 0; i < 3; ++i) {
+        const auto want = expectedSteps(run, i);
+        ASSERT_EQ(d.stepTimes[i].size(), want.size()) << "M" << i + 1;
+        for (std::size_t k = 0; k < want.size(); ++k) {
+            ASSERT_EQ(d.stepSigns[i][k], want[k].second) << "M" << i + 1 << " step " << k;
+            offsets.push_back(static_cast<double>(d.stepTimes[i][k] - called) * 1e-9 - want[k].first);
+        }
+    }
+    std::vector<double> sorted = offsets;
+    std::sort(sorted.begin(), sorted.end());
+    const double start = sorted[sorted.size() / 2];
+    EXPECT_GE(start, 0.0);
+    EXPECT_LT(start, 0.05);
+    std::vector<double> err;
+    for (double o : offsets) err.push_back(std::abs(o - start));
+    std::sort(err.begin(), err.end());
+    // Without real-time priority on a shared machine a few edges come late; most are on time.
+    EXPECT_LT(err[err.size() / 2], 0.0005) << "median step lateness";
+    EXPECT_LT(err[err.size() * 9 / 10], 0.003) << "90th percentile";
+    // The steps of a segment fall inside it (a late edge on a loaded machine may not).
+    std::size_t outside = 0;
+    for (int i = 0; i < 3; ++i) {
+        const auto want = expectedSteps(run, i);
+        std::size_t k = 0;
+        for (int s = 1; s <= run.segments(); ++s) {
+            const std::int64_t n = std::llabs(run.knots[s].steps[i] - run.knots[s - 1].steps[i]);
+            for (std::int64_t j = 0; j < n; ++j, ++k) {
+                const double at = static_cast<double>(d.stepTimes[i][k] - called) * 1e-9 - start;
+                if (at < run.knots[s - 1].t_s - 1e-4 || at > run.knots[s].t_s + 1e-4) ++outside;
+            }
+        }
+    }
+    EXPECT_LE(outside, offsets.size() / 100 + 2) << "of " << offsets.size();
+}
+
+TEST(ParportRun, HoldStopsAlongThePathAndResumeFinishes) {
+    ParportRig rig;
+    const CrankRun run = rampRun(rig.machine->motors(), {40.0, -30.0, 20.0}, 2.0);
+    ASSERT_FALSE(rig.machine->runTrajectory(run));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !rig.progress.empty() && rig.progress.back() >= 10; }, 5000));
+    rig.machine->hold();
+    EXPECT_EQ(rig.machine->state(), MachineState::Hold);
+    // It slows down (ramp v/a = 0.1 s) and then stays.
+    QTest::qWait(300);
+    const Steps at = rig.machine->position();
+    QTest::qWait(300);
+    EXPECT_EQ(rig.machine->position(), at);
+    EXPECT_TRUE(rig.outcomes.empty());
+    EXPECT_NE(at, run.knots.back().steps);
+    // On the path: the three motors stopped at the same fraction of their ramps.
+    const double f0 = static_cast<double>(at[0]) / static_cast<double>(run.knots.back().steps[0]);
+    for (int i = 1; i < 3; ++i)
+        EXPECT_NEAR(static_cast<double>(at[i]) / static_cast<double>(run.knots.back().steps[i]), f0, 0.03) << i;
+    rig.machine->resume();
+    EXPECT_EQ(rig.machine->state(), MachineState::Run);
+    ASSERT_TRUE(rig.ended(10000));
+    EXPECT_EQ(rig.outcomes[0].end, MotionEnd::Done) << rig.outcomes[0].detail.toStdString();
+    EXPECT_EQ(rig.machine->position(), run.knots.back().steps);
+    const rrr::test::Decoded d = rig.decoded();
+    EXPECT_EQ(d.steps, run.knots.back().steps);
+    EXPECT_TRUE(d.violations.empty()) << d.violations.front();
+    // Slowing down and starting again, not a dead stop: the intervals around the hold grow.
+    const auto& t = d.stepTimes[0];
+    std::int64_t widest = 0;
+    for (std::size_t k = 1; k < t.size(); ++k) widest = std::max(widest, t[k] - t[k - 1]);
+    EXPECT_GT(widest, 500000000);  // the hold itself
+}
+
+TEST(ParportRun, CancelSlowsToAStopAndEndsThere) {
+    ParportRig rig;
+    const CrankRun run = rampRun(rig.machine->motors(), {40.0, -30.0, 20.0}, 2.0);
+    ASSERT_FALSE(rig.machine->runTrajectory(run));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !rig.progress.empty() && rig.progress.back() >= 10; }, 5000));
+    rig.machine->cancelRun();
+    ASSERT_TRUE(rig.ended(3000));
+    EXPECT_EQ(rig.outcomes[0].end, MotionEnd::Cancelled);
+    EXPECT_EQ(rig.outcomes[0].detail, "run cancelled");
+    EXPECT_GE(rig.outcomes[0].runKnot, 10);
+    EXPECT_LT(rig.outcomes[0].runKnot, run.segments());
+    const Steps at = rig.machine->position();
+    EXPECT_NE(at, run.knots.back().steps);
+    const rrr::test::Decoded d = rig.decoded();
+    EXPECT_EQ(d.steps, at);
+    EXPECT_TRUE(d.violations.empty()) << d.violations.front();
+    // A ramp down, not a dead stop: the stop takes ½·v/a of trajectory time (five steps of
+    // M1 here), and the last steps come at a falling rate (at most 0.64 of the cruise one
+    // by then, so the interval is at least 1.55 times as long).
+    const auto& t = d.stepTimes[0];
+    ASSERT_GT(t.size(), 10u);
+    const auto n = t.size();
+    EXPECT_GT(static_cast<double>(t[n - 1] - t[n - 2]), 1.4 * static_cast<double>(t[n / 2 + 1] - t[n / 2]));
+    QTest::qWait(200);
+    EXPECT_EQ(rig.machine->position(), at);
+    // The machine takes the next motion.
+    ASSERT_FALSE(rig.machine->moveTo(Steps{0, 0, 0}, 90.0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return rig.outcomes.size() == 2; }, 5000));
+    EXPECT_TRUE(rig.outcomes[1].done());
+}
+
+TEST(ParportRun, EstopStopsThePulsesAtOnce) {
+    ParportRig rig;
+    QSignalSpy confirmed(rig.machine.get(), &Machine::emergencyStopFinished);
+    const CrankRun run = rampRun(rig.machine->motors(), {40.0, -30.0, 20.0}, 2.0);
+    ASSERT_FALSE(rig.machine->runTrajectory(run));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !rig.progress.empty() && rig.progress.back() >= 10; }, 5000));
+    const std::int64_t stopAt = monotonicNs();
+    rig.machine->emergencyStop();
+    ASSERT_TRUE(rig.ended(2000));
+    EXPECT_EQ(rig.outcomes[0].end, MotionEnd::Stopped);
+    EXPECT_EQ(rig.outcomes[0].detail, "emergency stop");
+    ASSERT_TRUE(confirmed.count() == 1 || confirmed.wait(1000));
+    const auto writes = rig.log->snapshot();
+    // Nothing after the halt but the outputs going idle (within the thread's 1 ms check;
+    // the bound allows for a loaded machine without real-time priority).
+    EXPECT_LT(writes.back().t_ns - stopAt, 20000000);
+    EXPECT_EQ(writes.back().value & 0b010101, 0);
+    const Steps at = rig.machine->position();
+    EXPECT_EQ(rig.decoded().steps, at);
+    QTest::qWait(200);
+    EXPECT_EQ(rig.log->snapshot().size(), writes.size());
+    EXPECT_NE(at, run.knots.back().steps);
+}
+
+TEST(ParportRun, HoldThenEstopStops) {
+    ParportRig rig;
+    const CrankRun run = rampRun(rig.machine->motors(), {40.0, -30.0, 20.0}, 2.0);
+    ASSERT_FALSE(rig.machine->runTrajectory(run));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !rig.progress.empty() && rig.progress.back() >= 5; }, 5000));
+    rig.machine->hold();
+    QTest::qWait(250);
+    rig.machine->emergencyStop();
+    ASSERT_TRUE(rig.ended(2000));
+    EXPECT_EQ(rig.outcomes[0].end, MotionEnd::Stopped);
+    EXPECT_EQ(rig.machine->state(), MachineState::Idle);
+    rig.machine->resume();
+    QTest::qWait(150);
+    EXPECT_EQ(rig.decoded().steps, rig.machine->position());
+}
+
+TEST(ParportRun, RefusedWhenNotAtTheStartAndSendsNothing) {
+    ParportRig rig;
+    const std::size_t writes = rig.log->snapshot().size();
+    const auto why = rig.machine->runTrajectory(rampRun(rig.machine->motors(), {30.0, 0.0, 0.0}, 0.5, Steps{10, 0, 0}));
+    ASSERT_TRUE(why);
+    EXPECT_EQ(why->reason, Refusal::Reason::BadRequest);
+    EXPECT_FALSE(rig.machine->isMoving());
+    QTest::qWait(50);
+    EXPECT_EQ(rig.log->snapshot().size(), writes);
+}
+
+TEST(ControllerRun, ParportPathRunEndsAtTheLastCranksInSteps) {
+    MachineSession session{nullptr, false};
+    MotorSet motors = session.motors();
+    for (auto& m : motors) m.maxSpeed_deg_s = 60, m.accel_deg_s2 = 600;
+    ASSERT_FALSE(session.setMotors(motors));
     auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
     ParportConfig cfg;
     cfg.realtime = false;
-    ParportMachine machine(cfg, unlimitedMotors(), std::make_unique<rrr::test::RecordingOutput>(log));
-    machine.connectMachine();
-    ASSERT_EQ(machine.state(), MachineState::Idle);
-    const std::size_t writes = log->snapshot().size();
-    const auto why = machine.runTrajectory(rampRun(machine.motors(), {30.0, 0.0, 0.0}, 0.5));
-    ASSERT_TRUE(why);
-    EXPECT_EQ(why->reason, Refusal::Reason::Controller);
-    EXPECT_NE(why->text.indexOf("cannot run a trajectory"), -1) << why->text.toStdString();
-    EXPECT_FALSE(machine.isMoving());
-    QTest::qWait(50);
-    EXPECT_EQ(log->snapshot().size(), writes);
-    EXPECT_EQ(machine.position(), (Steps{0, 0, 0}));
-    machine.disconnectMachine();
+    session.useMachine(std::make_unique<ParportMachine>(cfg, motors, std::make_unique<rrr::test::RecordingOutput>(log)),
+                       Backend::Parport);
+    MachineController controller{&session, std::nullopt};
+    std::vector<std::pair<MotionOutcome, RunProgress>> ends;
+    QObject::connect(&controller, &MachineController::runFinished,
+                     [&](const MotionOutcome& o, const RunProgress& at) { ends.emplace_back(o, at); });
+    session.machine()->connectMachine();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return session.machine()->state() == MachineState::Idle; }, 2000));
+    ASSERT_FALSE(controller.setZero(MachineController::homeCranks()));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return session.machine()->position() == controller.commandedSteps(); }, 2000));
+    const Steps home = session.machine()->position();
+    const TimedPath tp(kSquare, motors);
+    ASSERT_FALSE(controller.runPath(tp.robot, *tp.path, tp.samples));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !ends.empty(); }, 15000));
+    EXPECT_EQ(ends[0].first.end, MotionEnd::Done) << ends[0].first.detail.toStdString();
+    const auto& last = tp.samples.back().angles.crank;
+    Steps want{};
+    for (int i = 0; i < 3; ++i) want[i] = motors[i].stepsForDegrees(rrr::radToDeg(last[i]));
+    EXPECT_EQ(controller.commandedSteps(), want);
+    EXPECT_EQ(session.machine()->position(), want);
+    EXPECT_EQ(session.machine()->state(), MachineState::Idle);
+    // The pulses on the port add up to the same steps, from home.
+    const rrr::test::Decoded d = rrr::test::decodeStepDir(log->snapshot(), cfg);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(d.steps[i], want[i] - home[i]) << i;
+    EXPECT_TRUE(d.violations.empty()) << d.violations.front();
 }
