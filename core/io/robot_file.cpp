@@ -63,6 +63,18 @@ std::string text(const json& doc, const char* key, const std::string& fallback) 
     return doc.at(key).get<std::string>();
 }
 
+// "tools": {"pen": [x, y], ...}, in the platform frame relative to P.
+std::vector<ToolPoint> tools(const json& v) {
+    if (!v.is_object()) throw RobotError("tools", RRR_TRANSLATE_NOOP("rrr::RobotError", "must be an object of named [x, y] points"));
+    std::vector<ToolPoint> out;
+    for (auto it = v.begin(); it != v.end(); ++it) {
+        const std::string field = "tools." + keyField(it.key());
+        const json& p = array(it.value(), field, 2);
+        out.push_back({it.key(), Vec2(number(p[0], field + "[0]"), number(p[1], field + "[1]"))});
+    }
+    return out;
+}
+
 }  // namespace
 
 Robot parseRobot(const std::string& jsonText) {
@@ -91,11 +103,13 @@ Robot parseRobot(const std::string& jsonText) {
         throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"), {why});
     }
     if (!doc.is_object()) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "must hold a JSON object"));
-    static const std::set<std::string> known = {"name", "units", "base", "crank", "link", "platform"};
+    static const std::set<std::string> known = {"name", "units", "base", "crank", "link", "platform", "tools"};
     for (auto it = doc.begin(); it != doc.end(); ++it)
         if (!known.count(it.key())) throw RobotError(keyField(it.key()), RRR_TRANSLATE_NOOP("rrr::RobotError", "unknown key"));
-    return Robot(text(doc, "name", "unnamed"), text(doc, "units", "units"), points(doc, "base"),
-                 lengths(doc, "crank"), lengths(doc, "link"), points(doc, "platform"));
+    Robot robot(text(doc, "name", "unnamed"), text(doc, "units", "units"), points(doc, "base"), lengths(doc, "crank"),
+                lengths(doc, "link"), points(doc, "platform"));
+    if (doc.contains("tools")) robot.setTools(tools(doc.at("tools")));
+    return robot;
 }
 
 std::string robotToJson(const Robot& robot) {
@@ -108,6 +122,7 @@ std::string robotToJson(const Robot& robot) {
         doc["link"].push_back(robot.link(i));
         doc["platform"].push_back({robot.platform(i).x(), robot.platform(i).y()});
     }
+    for (const ToolPoint& t : robot.tools()) doc["tools"][t.name] = {t.offset.x(), t.offset.y()};
     return doc.dump(2) + "\n";
 }
 

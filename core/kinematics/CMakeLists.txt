@@ -2,6 +2,7 @@
 add_library(rrr_kinematics STATIC
   types.cpp
   robot.cpp
+  tool_point.cpp
   geometry.cpp
   jacobian.cpp
   inverse.cpp

@@ -131,4 +131,23 @@ Vec2 Robot::platformJoint(const Pose& pose, int i) const {
 
 Vec2 Robot::crankTip(int i, double theta) const { return m_base[i] + m_crank[i] * unit(theta); }
 
+const ToolPoint* Robot::tool(const std::string& name) const {
+    for (const ToolPoint& t : m_tools)
+        if (t.name == name) return &t;
+    return nullptr;
+}
+
+void Robot::setTools(std::vector<ToolPoint> tools) {
+    for (std::size_t k = 0; k < tools.size(); ++k) {
+        const std::string field = std::string("tools.").append(tools[k].name.empty() ? "\"\"" : tools[k].name);
+        if (tools[k].name.empty()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "a tool point needs a name"));
+        if (tools[k].name == "P")
+            throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "\"P\" is the platform's own point, not a tool name"));
+        for (std::size_t j = 0; j < k; ++j)
+            if (tools[j].name == tools[k].name) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "given twice"));
+        requireFinite(tools[k].offset, field);
+    }
+    m_tools = std::move(tools);
+}
+
 }  // namespace rrr

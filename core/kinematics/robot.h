@@ -43,6 +43,13 @@ private:
     std::string m_file;
 };
 
+//! A named point of the platform (a pen, a tool), in the platform frame relative to P:
+//! at pose (x, y, φ) it is at P + R(φ)·offset (kinematics/tool_point.h).
+struct ToolPoint {
+    std::string name;
+    Vec2 offset{0.0, 0.0};
+};
+
 //! Geometry of a 3-RRR robot.
 //!
 //! Chain i: ground joint A_i (`base[i]`, world frame) with a crank of length `crank[i]`,
@@ -108,6 +115,13 @@ public:
     static constexpr double kMaxLength = 1e100;
     static constexpr double kMinLength = 1e-100;
     const ChainTable& table() const { return m_table; }
+    //! Extra named points of the platform (robot files' "tools"); P itself is not one.
+    const std::vector<ToolPoint>& tools() const { return m_tools; }
+    //! The tool point called `name`, or null.
+    const ToolPoint* tool(const std::string& name) const;
+    //! Replaces the tool points; throws RobotError naming "tools.NAME" for an empty,
+    //! repeated or reserved ("P") name or a coordinate that is not finite or beyond 1e100.
+    void setTools(std::vector<ToolPoint> tools);
     //! 1 / size().
     double invSize() const { return m_invSize; }
 
@@ -121,6 +135,7 @@ private:
     double m_size = 1.0;
     double m_invSize = 1.0;
     ChainTable m_table{};
+    std::vector<ToolPoint> m_tools;
 };
 
 }  // namespace rrr
