@@ -1,5 +1,8 @@
 #include "args.h"
 
+#include "io/robot_file.h"
+#include "kinematics/tool_point.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -204,6 +207,11 @@ long Args::integer(const std::string& key) const {
     if (text.empty() || *end != '\0' || errno == ERANGE || v <= 0)
         throw UsageError("--" + key + ": expected a positive integer, got " + quoted(text));
     return v;
+}
+
+Robot robotOption(const Args& a) {
+    const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
+    return robotAtTool(robot, a.optional("tool").value_or(""));
 }
 
 }  // namespace rrr::cli

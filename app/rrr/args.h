@@ -1,6 +1,7 @@
 #pragma once
 //! Command-line parsing shared by the `rrr` subcommands. Every error names the argument.
 
+#include "kinematics/robot.h"
 #include "kinematics/types.h"
 
 #include <array>
@@ -77,5 +78,9 @@ double checkMagnitude(double v, double limit, const std::string& what, const cha
 double parseNumber(const std::string& text, const std::string& what);
 //! Parses a comma list of `n` finite doubles; throws UsageError naming `what`.
 std::vector<double> parseNumbers(const std::string& text, std::size_t n, const std::string& what);
+
+//! The robot of --robot (default thesis) seen from its tool point --tool NAME (default P):
+//! poses given and printed are then the tool's. Throws RobotError for an unknown tool.
+Robot robotOption(const Args& a);
 
 }  // namespace rrr::cli

@@ -23,7 +23,7 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<std::string> kCommon = {"robot"};
+const std::vector<std::string> kCommon = {"robot", "tool"};
 const std::vector<std::string> kFlags = {"json"};
 
 std::vector<std::string> with(std::vector<std::string> extra) {
@@ -35,7 +35,7 @@ std::vector<std::string> with(std::vector<std::string> extra) {
 // print as numbers nobody can read; no mechanism turns at 10⁹ degrees per second.
 std::vector<double> ratesFrom(const Args& a, const std::string& key) { return a.bounded(key, 3, 1e9, "1e9"); }
 
-Robot robotFrom(const Args& a) { return resolveRobot(a.optional("robot").value_or("thesis")); }
+Robot robotFrom(const Args& a) { return robotOption(a); }
 
 Cranks cranksFrom(const Args& a) {
     const auto v = a.bounded("cranks", 3, kMaxAngleDeg, "1e6 degrees");

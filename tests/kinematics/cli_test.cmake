@@ -105,9 +105,19 @@ endif()
 run(fk_none 3 fk --cranks 240,30,150 --json)
 
 # --- prototype preset and a robot file ---
-run(ik_proto 0 ik --robot prototype --pose 0,250,150 --mode +++ --json)
+# The prototype's P is the pen hole (the plate's centroid); its "vb6" tool point is the VB6
+# program's P, where the prototype is the thesis robot at 1/4 scale: the same angles.
+run(ik_proto 0 ik --robot prototype --tool vb6 --pose 0,250,150 --mode +++ --json)
 string(JSON c0 GET "${OUT}" solutions 0 cranks 0)
-expect_near(ik_proto_scaled "${c0}" 9.602 0.0005)   # same angles at 1/4 scale
+expect_near(ik_proto_scaled "${c0}" 9.602 0.0005)
+# The same configuration at P: 15.47 mm further along the platform axis (φ = 150°).
+run(ik_proto_p 0 ik --robot prototype --pose -13.397459621556135,257.73502691896257,150 --mode +++ --json)
+string(JSON c0 GET "${OUT}" solutions 0 cranks 0)
+expect_near(ik_proto_at_p "${c0}" 9.602 0.0005)
+run(ik_proto_no_tool 2 ik --robot prototype --tool knife --pose 0,250,150)
+if(NOT ERR MATCHES "no tool point 'knife'")
+  message(SEND_ERROR "ik_proto_no_tool: expected the missing tool named, got: ${ERR}")
+endif()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/cli_robot.json
   "{\"name\":\"file\",\"base\":[[0,0],[800,1385.6406460551018],[-800,1385.6406460551018]],\"crank\":[800,800,800],\"link\":[800,800,800],\"platform\":[[-400,0],[292.82032302755092,-400],[292.82032302755092,400]]}")
 run(ik_file 0 ik --robot ${CMAKE_CURRENT_BINARY_DIR}/cli_robot.json --pose 0,1000,150 --mode +++ --json)

@@ -1,7 +1,9 @@
 #include "io/robot_file.h"
+#include "kinematics/tool_point.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -44,14 +46,27 @@ TEST(RobotFile, PresetsMatchTheThesisNumbers) {
     EXPECT_NEAR((thesis.platform(2) - thesis.platform(0)).norm(), 800, 1e-9);
     EXPECT_NEAR((thesis.platform(2) - thesis.platform(1)).norm(), 800, 1e-9);
     EXPECT_NEAR(thesis.platform(0).norm(), 400, 1e-12);
+    // The prototype (thesis appendix II): the thesis robot at a quarter of the size, but with
+    // P at the pen hole, the centroid of its 200 mm plate: 200/√3 = 115.47 mm from each
+    // vertex. Its "vb6" tool is the VB6 program's P, 100 mm from point 3, so the prototype
+    // seen from there is exactly the quarter-size thesis robot.
     const Robot proto = presetRobot("prototype");
     EXPECT_EQ(proto.units(), "mm");
+    const Vec2 centroid = (proto.platform(0) + proto.platform(1) + proto.platform(2)) / 3.0;
+    EXPECT_LT(centroid.norm(), 1e-12);
+    ASSERT_TRUE(proto.tool("vb6"));
+    const Robot vb6 = robotAtTool(proto, "vb6");
     for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(proto.platform(i).norm(), 115.47, 0.005) << i;
+        EXPECT_NEAR(proto.platform(i).norm(), 200.0 / std::sqrt(3.0), 1e-12) << i;
+        EXPECT_NEAR((proto.platform((i + 1) % 3) - proto.platform(i)).norm(), 200.0, 1e-12) << i;
         EXPECT_NEAR((proto.base(i) * 4 - thesis.base(i)).norm(), 0, 1e-9);
-        EXPECT_NEAR((proto.platform(i) * 4 - thesis.platform(i)).norm(), 0, 1e-9);
+        EXPECT_NEAR((vb6.platform(i) * 4 - thesis.platform(i)).norm(), 0, 1e-9);
         EXPECT_EQ(proto.crank(i), 200);
         EXPECT_EQ(proto.link(i), 200);
     }
+    EXPECT_NEAR(proto.tool("vb6")->offset.norm(), 15.470053837925152, 1e-12);
+    EXPECT_TRUE(thesis.tools().empty());
     EXPECT_EQ(presetNames(), (std::vector<std::string>{"thesis", "prototype"}));
 }
 

@@ -1,6 +1,8 @@
 // The path model and its timeline without any widget: shapes to timed trajectories, file
 // errors, recomputation on a robot change, playback on the robot model, CSV export.
 
+#include "io/robot_file.h"
+#include "kinematics/tool_point.h"
 #include "path_csv.h"
 #include "path_model.h"
 #include "path_player.h"
@@ -239,12 +241,13 @@ void TestPathModel::robotChangeRecomputes() {
     QCOMPARE(m_path->state(), PathState::Ok);
     const double thesis = m_path->duration();
     QSignalSpy changed(m_path, &PathModel::changed);
-    QVERIFY(!m_robot->loadRobot(QStringLiteral("prototype")));
+    // The prototype seen from its "vb6" tool point (the VB6 program's P) is the thesis robot
+    // at a quarter of the size (its own P is the pen hole, 15.47 mm from there).
+    QVERIFY(m_robot->setRobot(robotAtTool(presetRobot("prototype"), "vb6"), RobotSource::preset(QStringLiteral("prototype"))));
     QVERIFY(changed.count() >= 1);
     QCOMPARE(m_path->path()->lengthScale(), m_robot->robot().size());
-    // The thesis-sized circle is out of the prototype's reach; a quarter of it is not, and since
-    // the prototype is the thesis robot at a quarter of the size, its cranks make the same
-    // motion in the same time.
+    // The thesis-sized circle is out of its reach; a quarter of it is not, and at a quarter of
+    // the size its cranks make the same motion in the same time.
     QCOMPARE(m_path->state(), PathState::Fails);
     QVERIFY(!m_path->hasTrajectory());
     m_path->setShape(PathShape{}.scaled(0.25));
