@@ -15,7 +15,9 @@ namespace {
 const char* kUsage = R"(usage: rrr <command> [options]
 
 Kinematics of a planar 3-RRR robot. Angles in degrees, lengths in the robot's units.
-Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototype), --json.
+Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototype), --json,
+--tool NAME (ik, fk, vel, acc, workspace, path, run: poses are those of the robot file's tool
+point NAME instead of P).
 
   ik         --pose X,Y,PHI [--mode +-+]            inverse position, every working mode
   fk         --cranks T1,T3,T5                        direct position, every assembly mode
@@ -28,6 +30,7 @@ Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototy
              [--feed UNITS_PER_MIN] [--rate HZ (1000)] [--csv OUT]
              [--max-speed DEG_S[,..] (30)] [--max-accel DEG_S2[,..] (90)]
              [--crank-limits MIN,MAX (-360,720)] [--start-phi PHI (G-code, 0)]
+             [--pen m|z (G-code pen: M3/M5, or also Z <= 0 down; m)]
              times the path within the crank limits, samples and checks it
   machine    --port PATH [--baud N] [--keep-dtr] | --parport DEV | --simulated   [--json]
              --status                 state, positions, commanded angles, E-stop, zeroed

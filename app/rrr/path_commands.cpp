@@ -85,9 +85,9 @@ std::size_t writeCsv(const std::string& file, const std::vector<TrajectorySample
 }  // namespace
 
 int runPath(const ArgList& args) {
-    const Args a(args, {"robot", "file", "mode", "timing", "feed", "rate", "csv", "max-speed", "max-accel", "crank-limits", "start-phi"},
+    const Args a(args, {"robot", "tool", "file", "mode", "timing", "feed", "rate", "csv", "max-speed", "max-accel", "crank-limits", "start-phi", "pen"},
                  {"json"});
-    const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
+    const Robot robot = robotOption(a);
     PathRequest request = pathRequest(a);
     const std::string& file = request.file;
     const std::string& timingKind = request.timingKind;

@@ -23,6 +23,9 @@ PathRequest pathRequest(const Args& a) {
     if (!(r.rate_hz >= 1.0 && r.rate_hz <= 100000.0)) throw UsageError("--rate: must be from 1 to 100000 Hz");
     if (a.has("mode")) r.mode = parseMode(a.required("mode"));
     if (a.has("start-phi")) r.startPhi_rad = degToRad(checkMagnitude(a.number("start-phi"), kMaxAngleDeg, "--start-phi", "1e6 degrees"));
+    const std::string pen = a.optional("pen").value_or("m");
+    if (pen != "m" && pen != "z") throw UsageError("--pen: expected m (M3 down, M5 up) or z (Z <= 0 down), got " + cli::quoted(pen));
+    r.penFromZ = pen == "z";
     return r;
 }
 
@@ -31,6 +34,7 @@ TimedPath timePath(const Robot& robot, const PathRequest& r) {
     po.lengthScale = robot.size();
     po.forcedMode = r.mode;
     po.startPhi = r.startPhi_rad;
+    po.penFromZ = r.penFromZ;
     TimedPath out;
     out.loaded = loadPathFile(r.file, po);
     if (!out.loaded.path)

@@ -28,11 +28,12 @@ struct PathRequest {
     CrankLimits crankLimits;
     std::optional<WorkingMode> mode;
     double startPhi_rad = 0.0;
+    bool penFromZ = false;  //!< --pen z: G-code Z words move the pen (else M3/M5 only)
     //! The samples' cranks start on the turn nearest these (the machine's), when given.
     std::optional<Cranks> startCranks;
 };
 
-//! Reads --file, --timing, --feed, --rate, --mode and --start-phi (limits are the caller's).
+//! Reads --file, --timing, --feed, --rate, --mode, --start-phi and --pen (limits are the caller's).
 PathRequest pathRequest(const Args& a);
 
 //! A loaded path, its timing and samples, and the first failed check (geometry, then the

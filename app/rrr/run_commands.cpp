@@ -37,10 +37,10 @@ std::string progressText(const drive::RunProgress& p) {
 
 int runRun(const ArgList& args) {
     g_prefix = "rrr run";
-    const Args a(args, {"port", "baud", "parport", "file", "robot", "mode", "timing", "feed", "rate", "start-phi", "speed-scale", "segment-ms"},
+    const Args a(args, {"port", "baud", "parport", "file", "robot", "tool", "mode", "timing", "feed", "rate", "start-phi", "pen", "speed-scale", "segment-ms"},
                  {"json", "simulated", "keep-dtr"});
     const bool asJson = a.has("json");
-    const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
+    const Robot robot = robotOption(a);
     PathRequest request = pathRequest(a);
     double scale = 1.0;
     if (a.has("speed-scale")) {

@@ -22,6 +22,8 @@ struct RunKnot {
     CrankDegrees deg{};   //!< commanded angles, absolute and multi-turn [°]
     Steps steps{};        //!< round(deg × steps per degree)
     int sample = 0;       //!< the trajectory sample it was taken from
+    //! The pen along the segment that ends here (knot 0: at the start).
+    bool penDown = true;
 };
 
 //! Knots in time order; knots[0] is where the run starts (t = 0).
@@ -30,6 +32,11 @@ struct CrankRun {
     double duration() const { return knots.empty() ? 0.0 : knots.back().t_s; }
     //! Segments (knots − 1).
     int segments() const { return knots.empty() ? 0 : static_cast<int>(knots.size()) - 1; }
+    //! The run works the pen (a path run): the machine sets it before each segment as the
+    //! segment's knot says, waits at rest while it moves, and lifts it at the end.
+    bool pen = false;
+    //! The pen while moving from knot k to k + 1.
+    bool penAfter(int k) const { return knots[static_cast<std::size_t>(k + 1)].penDown; }
 };
 
 //! Default segment length [s]: GRBL's 15 planner blocks then hold 0.3 s of motion, more
@@ -38,8 +45,11 @@ struct CrankRun {
 constexpr double kRunSegment_s = 0.02;
 
 //! Resamples crank angles `deg[k]` at times `t_s[k]` (increasing) into a run; empty when the
-//! input is empty, of unequal sizes, not finite or not increasing in time.
+//! input is empty, of unequal sizes, not finite or not increasing in time. With `penDown`
+//! (one per sample) the run works the pen: the last sample before the pen changes is always
+//! a knot, so the pen moves there (the path is at rest there); a pen stretch that moves no
+//! step is dropped (the pen would only dab).
 CrankRun resampleRun(const std::vector<double>& t_s, const std::vector<CrankDegrees>& deg, const MotorSet& motors,
-                     double segment_s = kRunSegment_s);
+                     double segment_s = kRunSegment_s, const std::vector<bool>& penDown = {});
 
 }  // namespace rrr::drive

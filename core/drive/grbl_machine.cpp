@@ -202,7 +202,8 @@ void GrblMachine::onAlarm(int code) {
     const QString text = tr("Alarm %1: %2").arg(code).arg(grbl::alarmText(code));
     setState(MachineState::Alarm);
     // GRBL dropped its planner: nothing of a run or move may follow (it would be refused anyway).
-    m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::RunLine) || l.tag == static_cast<int>(Tag::MoveSync); });
+    m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::RunLine) || l.tag == static_cast<int>(Tag::RunPen) ||
+                                             l.tag == static_cast<int>(Tag::MoveSync); });
     m_motion = Motion::None;
     m_runEnd.reset();
     finishMotion(MotionEnd::Aborted, text);
@@ -217,6 +218,8 @@ void GrblMachine::onBanner() {
     m_link.clear();
     m_wcoKnown = false;
     m_bannerTimer.stop();
+    // A reset turns the spindle enable (the pen) off.
+    if (penDown().value_or(false)) setPen(false);
     const bool expected = m_resetExpected;
     m_resetExpected = false;
     switch (m_linkPhase) {
@@ -320,6 +323,16 @@ void GrblMachine::onAnswer(const GrblLink::Line& line, bool ok, int code) {
             const int knot = m_runAcked;
             stopRun(MotionEnd::Aborted,
                     tr("GRBL refused run segment %1 of %2 (\"%3\"): %4").arg(knot).arg(run().segments()).arg(runLineText(knot), errorMessage),
+                    knot);
+        }
+        break;
+    case Tag::RunPen:
+        if (!isMoving() || m_kind != Kind::Run || m_motion == Motion::RunStopping || m_penAcked >= m_penLines.size()) break;
+        if (ok) {
+            setPen(m_penLines[m_penAcked++].first);
+        } else {
+            const auto [down, knot] = m_penLines[m_penAcked];
+            stopRun(MotionEnd::Aborted, tr("GRBL refused the pen command %1 at run segment %2: %3").arg(down ? "M3" : "M5").arg(knot).arg(errorMessage),
                     knot);
         }
         break;
@@ -564,13 +577,21 @@ std::optional<QString> GrblMachine::startJog(const Steps& target, double speed_d
 std::optional<QString> GrblMachine::startRun(const CrankRun& run) {
     if (m_linkPhase != LinkPhase::Up) return tr("the controller is not ready");
     // Every line is checked before any goes out: a run is sent whole or not at all.
-    std::vector<QByteArray> lines;
+    std::vector<std::pair<QByteArray, Tag>> lines;
+    std::vector<std::pair<bool, int>> pens;
     lines.reserve(run.knots.size() + 1);
-    lines.push_back("G90");
+    lines.emplace_back("G90", Tag::RunLine);
+    // The pen (the spindle enable) before each segment that needs it changed, and up at the
+    // end; M3 and M5 wait for the planner to run empty, so the pen moves at rest.
+    auto pen = [&](bool down, int knot) {
+        lines.emplace_back(down ? "M3" : "M5", Tag::RunPen);
+        pens.emplace_back(down, knot);
+    };
     double longest_s = 0.0;
     for (int k = 1; k <= run.segments(); ++k) {
         const RunKnot& a = run.knots[k - 1];
         const RunKnot& b = run.knots[k];
+        if (run.pen && (k == 1 || b.penDown != a.penDown)) pen(b.penDown, k - 1);
         double len2 = 0.0;
         QByteArray words = "G1";
         static const char names[3] = {'X', 'Y', 'Z'};
@@ -586,21 +607,24 @@ std::optional<QString> GrblMachine::startRun(const CrankRun& run) {
         const double feed = std::max(grbl::kMinFeed, std::sqrt(len2) / dt * 60.0);
         words += 'F' + grbl::number(feed, 3);
         if (words.size() + 1 > 80) return tr("run segment %1 does not fit a GRBL line: %2").arg(k).arg(QString::fromLatin1(words));
-        lines.push_back(words);
+        lines.emplace_back(words, Tag::RunLine);
     }
-    for (const QByteArray& l : lines) {
-        if (auto why = queue(l, Tag::RunLine)) {
-            m_link.dropQueued([](const GrblLink::Line& q) { return q.tag == static_cast<int>(Tag::RunLine); });
+    if (run.pen) pen(false, run.segments());
+    for (const auto& [l, tag] : lines) {
+        if (auto why = queue(l, tag)) {
+            m_link.dropQueued([](const GrblLink::Line& q) { return q.tag == static_cast<int>(Tag::RunLine) || q.tag == static_cast<int>(Tag::RunPen); });
             return why;
         }
     }
     if (auto why = queue("G4 P0", Tag::MoveSync)) {
-        m_link.dropQueued([](const GrblLink::Line& q) { return q.tag == static_cast<int>(Tag::RunLine); });
+        m_link.dropQueued([](const GrblLink::Line& q) { return q.tag == static_cast<int>(Tag::RunLine) || q.tag == static_cast<int>(Tag::RunPen); });
         writeRealtime(grbl::kFeedHold);
         return why;
     }
     m_kind = Kind::Run;
     m_runAcked = 0;
+    m_penLines = std::move(pens);
+    m_penAcked = 0;
     m_runEnd.reset();
     m_motion = Motion::Sent;
     m_lastProgress.start();
@@ -633,7 +657,8 @@ void GrblMachine::trackRun(const Steps& steps) {
 }
 
 void GrblMachine::stopRun(MotionEnd end, const QString& detail, int knot) {
-    m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::RunLine) || l.tag == static_cast<int>(Tag::MoveSync); });
+    m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::RunLine) || l.tag == static_cast<int>(Tag::RunPen) ||
+                                             l.tag == static_cast<int>(Tag::MoveSync); });
     m_runEnd = RunEnd{end, detail, knot};
     m_motion = Motion::RunStopping;
     writeRealtime(grbl::kFeedHold);

@@ -77,7 +77,7 @@ protected:
 
 private:
     //! What a queued line is, so that its answer is understood.
-    enum class Tag { Plain, Move, MoveSync, Jog, Setting, SetZero, Home, Unlock, Offsets, RunLine };
+    enum class Tag { Plain, Move, MoveSync, Jog, Setting, SetZero, Home, Unlock, Offsets, RunLine, RunPen };
     //! Where the connection is. Positions are reported only once the work offsets are
     //! known (`$#`, or a report carrying WCO): MPos alone is not the crank angle.
     enum class LinkPhase { Closed, AwaitBanner, AwaitBannerAfterReset, AwaitFirstStatus, AwaitOffsets, Up };
@@ -137,6 +137,10 @@ private:
     bool m_stopForRun = false;
     //! Run lines acknowledged `ok`; line k carries knot k (line 0 is the G90 before them).
     int m_runAcked = 0;
+    //! Pen states of the run's M3/M5 lines not yet acknowledged, in order (GRBL answers an
+    //! M3 or M5 once its planner has run empty: the pen then moves at rest).
+    std::vector<std::pair<bool, int>> m_penLines;
+    std::size_t m_penAcked = 0;
     struct RunEnd {
         MotionEnd end;
         QString detail;

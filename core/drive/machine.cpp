@@ -163,6 +163,12 @@ void Machine::setPosition(const Steps& steps) {
     emit positionChanged(steps);
 }
 
+void Machine::setPen(bool down) {
+    if (m_pen == down) return;
+    m_pen = down;
+    emit penChanged(down);
+}
+
 void Machine::finishMotion(MotionEnd end, const QString& detail, int runKnot) {
     if (!m_moving) return;
     m_moving = false;

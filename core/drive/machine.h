@@ -68,6 +68,9 @@ public:
     [[nodiscard]] Refused runTrajectory(const CrankRun& run);
     //! The run in progress, if any.
     const CrankRun& run() const { return m_run; }
+    //! The pen (GRBL's spindle enable, a parallel-port pin), as the machine last set it and
+    //! confirmed; nullopt before a run has worked it.
+    std::optional<bool> penDown() const { return m_pen; }
     //! Stops a run short (decelerating, nothing left to resume); it ends Cancelled once the
     //! machine has stopped.
     virtual void cancelRun() {}
@@ -113,6 +116,8 @@ signals:
     void message(const QString& text);
     //! A run reached knot `knot` (increasing; an estimate between status reports on GRBL).
     void runProgress(int knot);
+    //! The pen went down (true) or up, in order with the motion.
+    void penChanged(bool down);
     //! A move or jog ended (exactly once per accepted request).
     void motionFinished(const rrr::drive::MotionOutcome& outcome);
     void configured(bool ok, const QString& reason);
@@ -138,6 +143,8 @@ protected:
     virtual void motionOverdue(const QString& why);
     void setState(MachineState state);
     void setPosition(const Steps& steps);
+    //! The pen is now down (or up): penChanged when that is news.
+    void setPen(bool down);
     //! Ends the motion in progress, if any, and stops its deadline. For a run, `runKnot`
     //! -1 names the last knot reached.
     void finishMotion(MotionEnd end, const QString& detail = {}, int runKnot = -1);
@@ -158,6 +165,7 @@ private:
     bool m_moving = false;
     CrankRun m_run;
     int m_runReached = 0;
+    std::optional<bool> m_pen;
     QTimer m_deadline;
     int m_deadlineLeft_ms = 0;
 };

@@ -380,6 +380,8 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
     t.reserve(samples.size());
     deg.reserve(samples.size());
     plan.sampleSegment.reserve(samples.size());
+    std::vector<bool> pens;
+    pens.reserve(samples.size());
     // Each motor on the turn nearest its commanded angle; the samples are continuous.
     const Cranks first{samples.front().angles.crank};
     const CrankDegrees start = nearestTurn(first);
@@ -393,9 +395,10 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
         deg.push_back({s.angles.crank[0] * 180.0 / M_PI + offset[0], s.angles.crank[1] * 180.0 / M_PI + offset[1],
                        s.angles.crank[2] * 180.0 / M_PI + offset[2]});
         plan.sampleSegment.push_back(s.segment);
+        pens.push_back(s.penDown);
     }
     for (const Segment& seg : path.segments()) plan.segmentLine.push_back(seg.sourceLine);
-    plan.run = resampleRun(t, deg, m_session->motors(), options.segment_s);
+    plan.run = resampleRun(t, deg, m_session->motors(), options.segment_s, pens);
     if (plan.run.knots.empty()) return Refusal{R::BadRequest, tr("the trajectory's samples are not finite or not in time order")};
     if (plan.run.segments() < 1) return Refusal{R::BadRequest, tr("the path moves no motor by a step")};
     for (const RunKnot& k : plan.run.knots)

@@ -63,7 +63,13 @@ std::optional<QString> ParportMachine::startJog(const Steps& target, double spee
 std::optional<QString> ParportMachine::startRun(const CrankRun& run) {
     std::vector<StepKnot> knots;
     knots.reserve(run.knots.size());
-    for (const RunKnot& k : run.knots) knots.push_back(StepKnot{k.t_s, k.steps});
+    for (std::size_t k = 0; k < run.knots.size(); ++k) {
+        // The pen is set before each segment that needs it changed (and at the start).
+        int pen = -1;
+        const int seg = static_cast<int>(k);
+        if (run.pen && seg < run.segments() && (seg == 0 || run.penAfter(seg) != run.penAfter(seg - 1))) pen = run.penAfter(seg) ? 1 : 0;
+        knots.push_back(StepKnot{run.knots[k].t_s, run.knots[k].steps, pen});
+    }
     m_stopRequested = false;
     m_runHeld = false;
     if (!m_generator.runTrajectory(std::move(knots), motors())) return tr("the step generator is busy");
@@ -94,6 +100,7 @@ bool ParportMachine::restorePosition(const Steps& steps) {
 
 void ParportMachine::poll() {
     setPosition(m_generator.position());
+    if (m_generator.pen() >= 0) setPen(m_generator.pen() == 1);
     const std::uint64_t finished = m_generator.finishedMoves();
     if (m_running && finished == m_finishedSeen) {
         reachKnot(m_generator.runKnot());

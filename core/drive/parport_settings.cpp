@@ -27,10 +27,10 @@ void readPin(QSettings& s, const QString& key, Pin& pin) {
     if (auto p = parsePin(s.value(key).toString().trimmed().toStdString())) pin = *p;
 }
 
-void readTime(QSettings& s, const QString& key, std::int64_t& value) {
+void readTime(QSettings& s, const QString& key, std::int64_t& value, qlonglong max = 10000000) {
     bool ok = false;
     const qlonglong v = s.value(key, static_cast<qlonglong>(value)).toLongLong(&ok);
-    if (ok && v >= 0 && v <= 10000000) value = v;
+    if (ok && v >= 0 && v <= max) value = v;
 }
 
 }  // namespace
@@ -50,6 +50,9 @@ ParportConfig loadParportConfig(QSettings& s) {
     readTime(s, QStringLiteral("dirSetup_ns"), c.dirSetup_ns);
     readTime(s, QStringLiteral("dirHold_ns"), c.dirHold_ns);
     c.realtime = s.value(QStringLiteral("realtime"), c.realtime).toBool();
+    // "none" (or nothing) for no pen output.
+    if (auto p = parsePin(s.value(QStringLiteral("pen")).toString().trimmed().toStdString())) c.pen = *p;
+    readTime(s, QStringLiteral("penSettle_ns"), c.penSettle_ns, 5000000000LL);
     s.endGroup();
     // Pins read one by one may clash (hand edits): then the defaults are safer.
     if (c.validate()) {
@@ -75,6 +78,8 @@ void saveParportConfig(QSettings& s, const ParportConfig& c) {
     s.setValue(QStringLiteral("dirSetup_ns"), static_cast<qlonglong>(c.dirSetup_ns));
     s.setValue(QStringLiteral("dirHold_ns"), static_cast<qlonglong>(c.dirHold_ns));
     s.setValue(QStringLiteral("realtime"), c.realtime);
+    s.setValue(QStringLiteral("pen"), c.pen ? QString::fromStdString(pinName(*c.pen)) : QStringLiteral("none"));
+    s.setValue(QStringLiteral("penSettle_ns"), static_cast<qlonglong>(c.penSettle_ns));
     s.endGroup();
 }
 

@@ -76,6 +76,7 @@ void SimulatedMachine::tickRun() {
     const auto after = std::upper_bound(knots.begin(), knots.end(), t, [](double v, const RunKnot& k) { return v < k.t_s; });
     if (after == knots.end()) {
         setPosition(knots.back().steps);
+        if (run().pen) setPen(false);
         m_running = false;
         m_timer.stop();
         setState(MachineState::Idle);
@@ -84,6 +85,8 @@ void SimulatedMachine::tickRun() {
     }
     const RunKnot& b = *after;
     const RunKnot& a = *(after - 1);
+    // The pen switches at rest at a knot, before the segment that needs it.
+    if (run().pen) setPen(b.penDown);
     const double f = (t - a.t_s) / (b.t_s - a.t_s);
     Steps p{};
     for (int i = 0; i < 3; ++i) p[i] = a.steps[i] + std::llround(f * static_cast<double>(b.steps[i] - a.steps[i]));
@@ -93,6 +96,7 @@ void SimulatedMachine::tickRun() {
 
 void SimulatedMachine::cancelRun() {
     if (!m_running) return;
+    if (run().pen) setPen(false);
     m_running = false;
     m_holding = false;
     m_timer.stop();
@@ -135,6 +139,7 @@ void SimulatedMachine::cancelJog() {
 
 void SimulatedMachine::emergencyStop() {
     if (!isConnected()) return;
+    if (penDown()) setPen(false);
     m_running = false;
     m_move.reset();
     m_timer.stop();

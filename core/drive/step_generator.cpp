@@ -48,6 +48,7 @@ std::optional<std::string> ParportConfig::validate() const {
         return "step timings must not be negative";
     if (stepLength_ns > 10000000 || stepSpace_ns > 10000000 || dirSetup_ns > 10000000 || dirHold_ns > 10000000)
         return "step timings must be at most 10 ms";
+    if (penSettle_ns < 0 || penSettle_ns > 5000000000LL) return "the pen's settle time must be 0 to 5 s";
     std::set<std::pair<int, int>> used;
     auto take = [&](const Pin& p, const std::string& what) -> std::optional<std::string> {
         if (p.bit < 0 || p.bit > (p.port == Pin::Port::Data ? 7 : 3)) return what + ": no such pin";
@@ -67,6 +68,8 @@ std::optional<std::string> ParportConfig::validate() const {
                 if (auto e = take(phase[i][k], m + " phase " + std::to_string(k + 1))) return e;
         }
     }
+    if (pen)
+        if (auto e = take(*pen, "pen")) return e;
     return std::nullopt;
 }
 
@@ -278,7 +281,15 @@ void StepGenerator::flush() {
     }
 }
 
+void StepGenerator::setPen(bool down) {
+    if (!m_config.pen) return;
+    setPin(*m_config.pen, down);
+    m_penState = down ? 1 : 0;
+}
+
 void StepGenerator::idleOutputs() {
+    // The pen up: nothing draws while the motors are not driven.
+    if (m_config.pen) setPen(false);
     if (m_config.mode == DriveMode::StepDir)
         for (const Pin& p : m_config.step) setPin(p, false);
     // Phase outputs keep their coil pattern: the energised coils hold the crank in place.
@@ -469,6 +480,16 @@ void StepGenerator::executeRun(const Request& req) {
     };
     std::array<Cursor, 3> cur{};
     for (int i = 0; i < 3; ++i) place(cur[i], i);
+    // The next pen change: before leaving knot penKnot, at its time.
+    int penKnot = 0;
+    auto nextPen = [&](int from) {
+        if (!m_config.pen) return segments + 1;
+        for (int k = from; k < segments; ++k)
+            if (knots[static_cast<std::size_t>(k)].pen >= 0) return k;
+        return segments + 1;
+    };
+    penKnot = nextPen(0);
+    auto penTau = [&] { return penKnot <= segments ? knots[static_cast<std::size_t>(penKnot)].t_s - t0_s : kNever; };
 
     const std::int64_t start_ns = monotonicNs();
     auto secs = [&](std::int64_t ns) { return static_cast<double>(ns - start_ns) * 1e-9; };
@@ -512,6 +533,20 @@ void StepGenerator::executeRun(const Request& req) {
         double nextTau = kNever;
         for (const Cursor& c : cur) nextTau = std::min(nextTau, c.tau);
         if (nextTau == kNever) break;
+        if (penTau() < nextTau) {
+            // The pen moves at rest at its knot; the run's clock waits while it settles.
+            const std::int64_t due = dueNs(penTau());
+            if (due - now > kMaxSleep_ns) {
+                sleepUntil(now + kMaxSleep_ns);
+                continue;
+            }
+            sleepUntil(due);
+            setPen(knots[static_cast<std::size_t>(penKnot)].pen == 1);
+            flush();
+            clock.pause(secs(monotonicNs()), static_cast<double>(m_config.penSettle_ns) * 1e-9);
+            penKnot = nextPen(penKnot + 1);
+            continue;
+        }
         const std::int64_t next = dueNs(nextTau);
         std::int64_t when = next;
         if (m_config.mode == DriveMode::StepDir && when != INT64_MAX) when = std::max(when, m_lastStepFall + m_config.stepSpace_ns);
@@ -538,6 +573,10 @@ void StepGenerator::executeRun(const Request& req) {
     }
     m_runHeld = false;
     m_runKnot = reached(kNever);
+    if (m_config.pen && m_penState.load() == 1) {
+        setPen(false);
+        flush();
+    }
 }
 
 }  // namespace rrr::drive

@@ -43,6 +43,10 @@ struct ParportConfig {
     std::int64_t dirSetup_ns = 20000;    //!< direction stable before a step edge
     std::int64_t dirHold_ns = 20000;     //!< direction stable after a step pulse
     bool realtime = true;                //!< ask for SCHED_FIFO
+    //! The pen's output (an electromagnet's driver), high = down unless inverted; none: runs
+    //! do not work a pen.
+    std::optional<Pin> pen;
+    std::int64_t penSettle_ns = 150000000;  //!< at rest after the pen moved, before motion resumes
 
     //! The first problem (pin used twice, negative time), or nullopt.
     std::optional<std::string> validate() const;
@@ -64,6 +68,7 @@ struct JitterStats {
 struct StepKnot {
     double t_s = 0.0;
     Steps steps{};
+    int pen = -1;  //!< set the pen before leaving this knot: 1 down, 0 up, −1 leave it
 };
 
 //! Owns the pulse thread; every public call is thread-safe and returns at once.
@@ -99,6 +104,8 @@ public:
     bool runHeld() const { return m_runHeld.load(); }
     //! Knots of the run in progress (or the last run) reached so far.
     int runKnot() const { return m_runKnot.load(); }
+    //! The pen output: 1 down, 0 up, −1 never set (or no pen pin).
+    int pen() const { return m_penState.load(); }
     //! Decelerating stop of the current move; a run slows to a stop along its path and ends.
     void cancel();
     //! Stop now: the step outputs are cleared at once, the move dropped.
@@ -133,6 +140,7 @@ private:
     void setPin(const Pin& pin, bool level);
     void flush();
     void idleOutputs();
+    void setPen(bool down);
     void writePhase(int motor);
 
     std::unique_ptr<ParportOutput> m_out;
@@ -150,6 +158,7 @@ private:
     std::atomic<bool> m_holdRun{false};
     std::atomic<bool> m_runHeld{false};
     std::atomic<int> m_runKnot{0};
+    std::atomic<int> m_penState{-1};
     std::atomic<std::uint64_t> m_finished{0};
     std::array<std::atomic<std::int64_t>, 3> m_pos{};
     std::string m_realtimeNote;

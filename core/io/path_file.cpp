@@ -201,6 +201,7 @@ PathFileResult loadPathFile(const std::string& file, const PathFileOptions& opti
     if (out.format == "gcode") {
         GcodeOptions g;
         g.startPhi = options.startPhi;
+        g.penFromZ = options.penFromZ;
         r = parseGcode(text, mode, options.lengthScale, g);
     } else if (out.format == "csv") {
         r = parseWaypointsCsv(text, mode, options.lengthScale);

@@ -26,6 +26,7 @@ struct PathFileOptions {
     WorkingMode mode;               //!< used when the file names none (G-code, CSV never do)
     std::optional<WorkingMode> forcedMode;  //!< overrides the file's mode
     double startPhi = 0.0;          //!< G-code: φ of the first move without A [rad]
+    bool penFromZ = false;          //!< G-code: Z words move the pen (Z ≤ 0 down) besides M3/M5
 };
 
 struct PathFileResult : PathResult {

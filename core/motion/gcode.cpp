@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace rrr {
 
@@ -25,6 +26,7 @@ struct Word {
 struct Block {
     std::array<std::optional<Word>, 26> words{};
     std::optional<Word> motion, distance, plane, mcode;
+    std::optional<Word> pen;  //!< M3 (down) or M5 (up), also from Z in the Z pen mode
     int firstColumn = 0;
     bool empty = true;
     const std::optional<Word>& operator[](char c) const { return words[c - 'A']; }
@@ -45,7 +47,7 @@ std::string show(double v) {
 bool isInteger(double v) { return v == std::floor(v) && std::abs(v) < 1e9; }
 
 // Splits a line into words; a failure names the column.
-std::optional<Failure> tokenize(std::string_view line, Block& block) {
+std::optional<Failure> tokenize(std::string_view line, Block& block, bool penFromZ) {
     std::size_t i = 0;
     bool first = true;
     while (i < line.size()) {
@@ -96,10 +98,25 @@ std::optional<Failure> tokenize(std::string_view line, Block& block) {
             break;
         }
         case 'M':
+            if (isInteger(w.value) && (w.value == 3 || w.value == 5)) {
+                if (block.pen) return Failure{column, "two pen commands on one line"};
+                block.pen = w;
+                break;
+            }
             if (!isInteger(w.value) || (w.value != 2 && w.value != 30))
-                return Failure{column, text::cat({"unsupported M code M", show(w.value), " (supported: M2 M30)"})};
+                return Failure{column, text::cat({"unsupported M code M", show(w.value), " (supported: M2 M3 M5 M30)"})};
             if (block.mcode) return Failure{column, "two M codes on one line"};
             block.mcode = w;
+            break;
+        case 'Z':
+            if (!penFromZ)
+                return Failure{column, "Z is not an axis of this robot (for Z as the pen, Z <= 0 down, choose the Z pen mode)"};
+            if (block.pen) return Failure{column, "two pen commands on one line"};
+            block.pen = Word{'M', w.value <= 0.0 ? 3.0 : 5.0, column};
+            break;
+        case 'S':
+            if (block.words['S' - 'A']) return Failure{column, "S given twice on this line"};
+            block.words['S' - 'A'] = w;
             break;
         case 'X': case 'Y': case 'A': case 'I': case 'J': case 'R': case 'F':
             if (block.words[letter - 'A']) return Failure{column, text::cat({std::string_view(&letter, 1), " given twice on this line"})};
@@ -108,7 +125,7 @@ std::optional<Failure> tokenize(std::string_view line, Block& block) {
             break;
         default:
             return Failure{column, text::cat({"unsupported word '", std::string_view(&letter, 1), show(w.value),
-                                    "' (supported: G0-G3 G17 G90 G91 X Y A I J R F M2 M30 N)"})};
+                                    "' (supported: G0-G3 G17 G90 G91 X Y A I J R F M2 M3 M5 M30 N S, Z as the pen)"})};
         }
         first = false;
     }
@@ -130,6 +147,11 @@ public:
             m_feed = f->value / 60.0;  // units/min → units/s
         }
         if (b.motion) m_motion = int(b.motion->value);
+        if (b['S'] && !(b.pen && b.pen->value == 3.0)) return Failure{b['S']->column, "S belongs to M3 (pen down) on this robot"};
+        if (b.pen) {
+            m_pen = b.pen->value == 3.0 ? Pen::Down : Pen::Up;
+            m_penCommands = true;
+        }
         const bool axes = b['X'] || b['Y'] || b['A'];
         const bool arcWords = b['I'] || b['J'] || b['R'];
         if (!axes && !arcWords) return std::nullopt;
@@ -169,6 +191,7 @@ public:
         }
         seg.feed = m_motion == 0 ? kInf : m_feed;
         seg.sourceLine = lineNo;
+        m_pens.push_back(m_motion == 0 ? Pen::Up : m_pen);
         if (m_path.segments().size() >= m_options.maxSegments)
             return Failure{at.column, text::cat({"more than ", std::to_string(m_options.maxSegments), " segments"})};
         m_path.append(seg);
@@ -176,7 +199,18 @@ public:
         return std::nullopt;
     }
 
-    const Path& path() const { return m_path; }
+    //! The path with each segment's pen state: a file without pen commands draws all but
+    //! its G0 travels; in one with them the pen is up until the first M3.
+    Path path() const {
+        Path out(m_path.mode(), m_scale);
+        for (std::size_t k = 0; k < m_path.segments().size(); ++k) {
+            Segment seg = m_path.segments()[k];
+            seg.penDown = m_pens[k] == Pen::Down || (m_pens[k] == Pen::Unset && !m_penCommands);
+            out.append(seg);
+        }
+        return out;
+    }
+    bool empty() const { return m_path.empty(); }
     bool started() const { return m_started; }
 
 private:
@@ -226,7 +260,11 @@ private:
         return std::nullopt;
     }
 
+    enum class Pen { Unset, Up, Down };
     Path m_path;
+    std::vector<Pen> m_pens;
+    Pen m_pen = Pen::Unset;
+    bool m_penCommands = false;
     double m_scale;
     GcodeOptions m_options;
     Pose m_at;
@@ -251,7 +289,7 @@ PathResult parseGcode(std::string_view text, const WorkingMode& mode, double len
         ++lineNo;
         pos = nl + 1;
         Block block;
-        if (const auto f = tokenize(line, block)) {
+        if (const auto f = tokenize(line, block, options.penFromZ)) {
             result.error = {lineNo, f->column, f->message};
             return result;
         }
@@ -267,7 +305,7 @@ PathResult parseGcode(std::string_view text, const WorkingMode& mode, double len
         }
         if (block.mcode) endLine = lineNo;
     }
-    if (reader.path().empty()) {
+    if (reader.empty()) {
         result.error = {0, 0, reader.started() ? "the program has only one position: a path needs a move"
                                                : "the program has no moves"};
         return result;

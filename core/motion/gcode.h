@@ -12,6 +12,12 @@
 //! `startPhi`. Every later move is a segment with its source line and its feed (+inf for G0
 //! or before any F). A move to where P already is adds nothing. An arc's end must lie on its
 //! circle within 0.1 % of the radius (+1e-6 of the length scale); the arc ends on the circle.
+//!
+//! The pen: M3 puts it down and M5 lifts it (an S word with M3 is accepted and ignored); with
+//! `penFromZ`, a Z word does instead (Z ≤ 0 down, Z > 0 up; a line with only Z moves no axis),
+//! otherwise Z is an error. A pen command on a line with a move applies before the move.
+//! G0 always travels with the pen up. A file without pen commands draws every G1–G3; one with
+//! them starts with the pen up.
 //! Anything else — another word, a number where none belongs, a second X on a line, two
 //! motion commands on a line, text after M2 — is an error naming the line and column.
 
@@ -24,6 +30,7 @@ namespace rrr {
 struct GcodeOptions {
     double startPhi = 0.0;               //!< φ of the first move when it has no A [rad]
     std::size_t maxSegments = 1000000;   //!< more is an error (a runaway file)
+    bool penFromZ = false;               //!< Z words move the pen (Z ≤ 0 down), not M3/M5 only
 };
 
 //! Parses G-code text into a path in working mode `mode` with length scale `lengthScale`.

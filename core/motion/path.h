@@ -33,6 +33,9 @@ struct Segment {
     double feed = std::numeric_limits<double>::infinity();
     //! The source line it came from (G-code, CSV), 0 when none.
     int sourceLine = 0;
+    //! The pen is down (drawing) along this segment; G-code travels (G0) and the stretches
+    //! after M5 have it up. Shapes and waypoints draw.
+    bool penDown = true;
 };
 
 //! A pose on the path with dq/ds and d²q/ds², q = (x, y, φ).
@@ -88,7 +91,8 @@ private:
 };
 
 //! Whether the direction dq/ds jumps at the start of segment k (k ≥ 1) by more than
-//! `tolerance` (a corner: the path must be passed at rest there).
+//! `tolerance` (a corner), or the pen goes up or down there: the path must be passed at
+//! rest there.
 bool cornerBefore(const Path& path, int k, double tolerance = 1e-6);
 
 }  // namespace rrr

@@ -31,6 +31,7 @@ struct TrajectorySample {
     JointRates rates;    //!< [rad/s]
     JointRates accels;   //!< [rad/s²]
     SingularityMeasure measure;
+    bool penDown = true;  //!< the pen state of the sample's segment
 };
 
 struct SampleOptions {

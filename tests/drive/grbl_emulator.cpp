@@ -298,6 +298,16 @@ int GrblEmulator::statusReportsSent() const {
     return m_statusSent;
 }
 
+std::vector<GrblEmulator::SpindleEvent> GrblEmulator::spindleEvents() const {
+    std::lock_guard lock(m_mutex);
+    return m_spindleEvents;
+}
+
+bool GrblEmulator::spindleOn() const {
+    std::lock_guard lock(m_mutex);
+    return m_spindle;
+}
+
 int GrblEmulator::plannerStarvations() const {
     std::lock_guard lock(m_mutex);
     return m_starvations;
@@ -563,6 +573,12 @@ void GrblEmulator::onByte(unsigned char c, std::int64_t now) {
 
 void GrblEmulator::softReset() {
     const bool moving = m_moving && (m_state == State::Run || m_state == State::Jog);
+    if (m_spindle) {
+        // A reset turns the spindle off where the motors stopped.
+        advance(nowNs());
+        m_spindle = false;
+        m_spindleEvents.push_back({false, m_steps, m_motionLines});
+    }
     stopMotion();
     m_planner.clear();
     m_rx.clear();
@@ -722,6 +738,10 @@ bool GrblEmulator::execute(const std::string& raw) {
     if (motion && static_cast<int>(m_planner.size()) >= m_options.plannerBlocks) return false;
     const bool dwellAcked = m_fault == Fault::Stuck && m_options.stuckAcksDwell;
     if (line == "G4 P0" && (m_moving || !m_planner.empty()) && m_state != State::Alarm && !dwellAcked) return false;
+    // M3 / M5 synchronise with the planner as GRBL's spindle commands do: they run once the
+    // motion before them has ended.
+    const bool spindle = line == "M3" || line == "M5" || line.rfind("M3 ", 0) == 0 || line.rfind("M5 ", 0) == 0;
+    if (spindle && (m_moving || !m_planner.empty()) && m_state != State::Alarm) return false;
     if (m_state == State::Home) return false;
     m_lines.push_back(line);
     if (line.rfind("$J=", 0) == 0) m_lastJogTime = m_lineStart;
@@ -815,6 +835,11 @@ bool GrblEmulator::execute(const std::string& raw) {
         return reply(0), true;
     }
     if (m_state == State::Alarm || m_state == State::Jog) return reply(9), true;
+    if (spindle) {
+        m_spindle = line[1] == '3';
+        m_spindleEvents.push_back({m_spindle, m_steps, m_motionLines});
+        return reply(0), true;
+    }
     Words w = parseWords(line);
     if (!w.ok) return reply(1), true;
     bool g10 = false;

@@ -179,6 +179,15 @@ public:
     //! reset or a '$' command that ends a program). A driver that keeps the planner fed
     //! scores 0.
     int plannerStarvations() const;
+    //! A change of the spindle enable (M3 on, M5 or a reset off), in order with the motion:
+    //! where the motors were and how many motion lines had come before it.
+    struct SpindleEvent {
+        bool on = false;
+        std::array<std::int64_t, 3> steps{};
+        int motionLines = 0;
+    };
+    std::vector<SpindleEvent> spindleEvents() const;
+    bool spindleOn() const;
 
 private:
     enum class State { Idle, Run, Jog, Hold, Alarm, Home };
@@ -260,6 +269,8 @@ private:
     int m_motionLines = 0;
     bool m_drained = false;  // a G0/G1 block ended with the planner empty
     int m_starvations = 0;
+    bool m_spindle = false;
+    std::vector<SpindleEvent> m_spindleEvents;
     int m_statusSent = 0;
     int m_malformed = 0;  // reports broken so far (Rotate picks the next break)
     std::int64_t m_stuckSince = 0;

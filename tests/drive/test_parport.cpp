@@ -274,6 +274,8 @@ TEST(ParportSettings, RoundTripAndBadValues) {
     c.phase[2][1] = *parsePin("!C1");
     c.dirSetup_ns = 35000;
     c.realtime = false;
+    c.pen = *parsePin("!C3");
+    c.penSettle_ns = 250000000;
     saveParportConfig(s, c);
     const ParportConfig back = loadParportConfig(s);
     EXPECT_EQ(back.device, "/dev/parport1");
@@ -282,6 +284,16 @@ TEST(ParportSettings, RoundTripAndBadValues) {
     EXPECT_EQ(back.phase[2][1], c.phase[2][1]);
     EXPECT_EQ(back.dirSetup_ns, 35000);
     EXPECT_FALSE(back.realtime);
+    ASSERT_TRUE(back.pen);
+    EXPECT_EQ(*back.pen, *c.pen);
+    EXPECT_EQ(back.penSettle_ns, 250000000);
+    EXPECT_FALSE(ParportConfig{}.pen);  // no pen output unless one is chosen
+    // The pen pin cannot be a step pin.
+    ParportConfig penOnStep = c;
+    penOnStep.mode = DriveMode::StepDir;
+    penOnStep.pen = penOnStep.step[1];
+    ASSERT_TRUE(penOnStep.validate());
+    EXPECT_NE(penOnStep.validate()->find("pen"), std::string::npos);
     EXPECT_EQ(s.value("drive/parport/step1").toString(), "!D6");
     // Unreadable values keep the defaults; clashing pins fall back to the default set.
     s.setValue("drive/parport/mode", "warp");

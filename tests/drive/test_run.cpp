@@ -731,3 +731,142 @@ TEST(ControllerRun, ParportPathRunEndsAtTheLastCranksInSteps) {
     for (int i = 0; i < 3; ++i) EXPECT_EQ(d.steps[i], want[i] - home[i]) << i;
     EXPECT_TRUE(d.violations.empty()) << d.violations.front();
 }
+
+namespace {
+
+//! 1 kHz samples of cranks turning at constant rates for 1.2 s, the pen down from 0.4 s to
+//! 0.8 s (up before and after), resampled with the pen.
+CrankRun penRun(const MotorSet& motors) {
+    std::vector<double> t;
+    std::vector<CrankDegrees> deg;
+    std::vector<bool> pen;
+    for (int k = 0; k <= 1200; ++k) {
+        const double s = k / 1000.0;
+        t.push_back(s);
+        deg.push_back({30.0 * s, -20.0 * s, 25.0 * s});
+        pen.push_back(s >= 0.4 && s < 0.8);
+    }
+    return resampleRun(t, deg, motors, kRunSegment_s, pen);
+}
+
+//! The knots before which the pen changes, with the new state.
+std::vector<std::pair<int, bool>> penChanges(const CrankRun& run) {
+    std::vector<std::pair<int, bool>> out;
+    for (int k = 0; k < run.segments(); ++k)
+        if (k == 0 || run.penAfter(k) != run.penAfter(k - 1)) out.emplace_back(k, run.penAfter(k));
+    return out;
+}
+
+}  // namespace
+
+TEST(CrankRunResample, PenChangesAreKnots) {
+    const CrankRun run = penRun(unlimitedMotors());
+    ASSERT_TRUE(run.pen);
+    const auto changes = penChanges(run);
+    ASSERT_EQ(changes.size(), 3u);
+    EXPECT_FALSE(changes[0].second);
+    EXPECT_TRUE(changes[1].second);
+    EXPECT_FALSE(changes[2].second);
+    // The last sample before each change is a knot: 399 and 799.
+    EXPECT_EQ(run.knots[changes[1].first].sample, 399);
+    EXPECT_EQ(run.knots[changes[2].first].sample, 799);
+    EXPECT_TRUE(resampleRun({0.0, 1.0}, {CrankDegrees{}, CrankDegrees{10, 0, 0}}, unlimitedMotors(), kRunSegment_s, {true}).knots.empty());
+}
+
+TEST(GrblRun, PenCommandsReachTheSpindleInOrderWithTheMotion) {
+    GrblRig rig(booted(1.0));
+    ASSERT_TRUE(rig.connect());
+    std::vector<bool> pens;
+    QObject::connect(&rig.grbl, &Machine::penChanged, [&](bool down) { pens.push_back(down); });
+    const CrankRun run = penRun(rig.grbl.motors());
+    const auto changes = penChanges(run);
+    ASSERT_FALSE(rig.grbl.runTrajectory(run));
+    ASSERT_TRUE(rig.waitEnd(10000));
+    EXPECT_EQ(rig.outcomes[0].end, MotionEnd::Done) << rig.outcomes[0].detail.toStdString();
+    EXPECT_EQ(rig.emu.positionSteps(), run.knots.back().steps);
+    // The spindle enable: off at the start, on and off where the pen changes, off at the end;
+    // each at the knot's steps, after that knot's motion line and before the next one's.
+    const auto events = rig.emu.spindleEvents();
+    ASSERT_EQ(events.size(), changes.size() + 1);
+    for (std::size_t k = 0; k < changes.size(); ++k) {
+        EXPECT_EQ(events[k].on, changes[k].second) << k;
+        EXPECT_EQ(events[k].steps, run.knots[changes[k].first].steps) << k;
+        EXPECT_EQ(events[k].motionLines, changes[k].first) << k;
+    }
+    EXPECT_FALSE(events.back().on);
+    EXPECT_EQ(events.back().steps, run.knots.back().steps);
+    EXPECT_EQ(events.back().motionLines, run.segments());
+    EXPECT_FALSE(rig.emu.spindleOn());
+    EXPECT_EQ(pens, (std::vector<bool>{false, true, false}));
+    EXPECT_EQ(rig.grbl.penDown(), false);
+    // The pen lines end a planner's stretch on purpose: no starvation counted.
+    EXPECT_EQ(rig.emu.plannerStarvations(), 0);
+}
+
+TEST(ParportRun, PenPinMovesAtRestAndTheRunWaitsForItToSettle) {
+    auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
+    ParportConfig cfg;
+    cfg.realtime = false;
+    cfg.pen = *parsePin("!D6");
+    cfg.penSettle_ns = 80000000;
+    ParportMachine machine(cfg, unlimitedMotors(), std::make_unique<rrr::test::RecordingOutput>(log));
+    std::vector<bool> pens;
+    QObject::connect(&machine, &Machine::penChanged, [&](bool down) { pens.push_back(down); });
+    QSignalSpy done(&machine, &Machine::motionFinished);
+    machine.connectMachine();
+    const CrankRun run = penRun(machine.motors());
+    const auto changes = penChanges(run);
+    ASSERT_FALSE(machine.runTrajectory(run));
+    ASSERT_TRUE(done.wait(10000));
+    EXPECT_TRUE(done[0][0].value<MotionOutcome>().done()) << done[0][0].value<MotionOutcome>().detail.toStdString();
+    EXPECT_EQ(machine.position(), run.knots.back().steps);
+    const auto writes = log->snapshot();
+    // Pen level changes (inverted pin: low is down), with the steps made before each.
+    std::vector<std::pair<std::int64_t, bool>> levels;
+    bool last = true;  // idle: up, so the inverted pin is high
+    bool first = true;
+    for (const auto& w : writes) {
+        if (w.control) continue;
+        const bool down = ((w.value >> 6) & 1) == 0;
+        if (first || down != !last) levels.emplace_back(w.t_ns, down);
+        first = false;
+        last = !down;
+    }
+    // Down at the first change knot, up at the second, and up at the end (already up).
+    std::vector<std::pair<std::int64_t, bool>> downs;
+    for (std::size_t k = 1; k < levels.size(); ++k)
+        if (levels[k].second != levels[k - 1].second) downs.push_back(levels[k]);
+    ASSERT_EQ(downs.size(), 2u);
+    EXPECT_TRUE(downs[0].second);
+    EXPECT_FALSE(downs[1].second);
+    const rrr::test::Decoded d = rrr::test::decodeStepDir(writes, cfg);
+    EXPECT_TRUE(d.violations.empty()) << d.violations.front();
+    for (int c = 0; c < 2; ++c) {
+        const Steps at = run.knots[changes[c + 1].first].steps;
+        const std::int64_t when = downs[c].first;
+        for (int i = 0; i < 3; ++i) {
+            const auto& times = d.stepTimes[i];
+            const auto before = std::count_if(times.begin(), times.end(), [&](std::int64_t t) { return t < when; });
+            EXPECT_EQ(before, std::llabs(at[i])) << "change " << c << " M" << i + 1;  // each motor turns one way
+            // Nothing moves until the pen has settled.
+            const auto after = std::find_if(times.begin(), times.end(), [&](std::int64_t t) { return t > when; });
+            if (after != times.end()) {
+                EXPECT_GE(*after - when, cfg.penSettle_ns) << "change " << c << " M" << i + 1;
+            }
+        }
+    }
+    EXPECT_EQ(pens, (std::vector<bool>{false, true, false}));
+}
+
+TEST(ControllerRun, SimulatedMachineReportsThePen) {
+    SimBench b;
+    std::vector<bool> pens;
+    QObject::connect(b.session.machine(), &Machine::penChanged, [&](bool down) { pens.push_back(down); });
+    // Travel to the start with the pen up, draw the two sides, lift.
+    const TimedPath tp("G0 X0 Y1000 A150\nM3\nG1 X40 F6000\nG1 Y1040\nM5\n", b.session.motors());
+    ASSERT_FALSE(b.controller.runPath(tp.robot, *tp.path, tp.samples));
+    ASSERT_TRUE(b.ended());
+    EXPECT_EQ(b.ends[0].first.end, MotionEnd::Done) << b.ends[0].first.detail.toStdString();
+    EXPECT_EQ(pens, (std::vector<bool>{true, false}));
+    EXPECT_EQ(b.session.machine()->penDown(), false);
+}

@@ -106,7 +106,10 @@ TEST(Gcode, BadProgramsNameLineAndColumn) {
         {"G0 X0 Y0\nG1 X10 T1\n", 2, 8, "unsupported word 'T1'"},
         {"G4 P1\n", 1, 1, "unsupported G code G4"},
         {"G0 X0 Y0\nG21\n", 2, 1, "unsupported G code G21"},
-        {"G0 X0 Y0\nM3\n", 2, 1, "unsupported M code M3"},
+        {"G0 X0 Y0\nM4\n", 2, 1, "unsupported M code M4"},
+        {"G0 X0 Y0\nG1 X1 Z-1\n", 2, 7, "Z is not an axis"},
+        {"G0 X0 Y0\nM3 M5\n", 2, 4, "two pen commands"},
+        {"G0 X0 Y0\nG1 X1 S5\n", 2, 7, "S belongs to M3"},
         {"G0 X0 Y0\nG1 X10 X20\n", 2, 8, "X given twice"},
         {"G0 X0 Y0\nG1 G2 X1\n", 2, 4, "two motion commands"},
         {"G0 X0 Y0 (open comment\n", 1, 10, "not closed"},
@@ -195,3 +198,31 @@ TEST(WaypointsCsv, BadFilesNameLineAndColumn) {
 }
 
 }  // namespace
+
+TEST(Gcode, PenUpAndDown) {
+    // M3 down, M5 up; G0 always up; a pen word on a line with a move applies before it.
+    const PathResult r = parseGcode("G0 X0 Y0\nG1 X10\nM3 S1000\nG1 Y10\nG0 X20\nG1 X30\nG1 X40 M5\nG1 X50 M3\n", WorkingMode{}, kScale);
+    ASSERT_TRUE(r.path) << r.error.text();
+    const auto& segs = r.path->segments();
+    ASSERT_EQ(segs.size(), 6u);
+    const bool want[] = {false, true, false, true, false, true};
+    for (std::size_t k = 0; k < segs.size(); ++k) EXPECT_EQ(segs[k].penDown, want[k]) << "segment " << k << " line " << segs[k].sourceLine;
+    // The path stops wherever the pen moves.
+    EXPECT_TRUE(cornerBefore(*r.path, 1));
+    EXPECT_TRUE(cornerBefore(*r.path, 5));
+    // Without pen commands every G1 draws, G0 travels.
+    const PathResult plain = parseGcode("G0 X0 Y0\nG1 X10\nG0 X20\nG1 X30\n", WorkingMode{}, kScale);
+    ASSERT_TRUE(plain.path);
+    EXPECT_TRUE(plain.path->segments()[0].penDown);
+    EXPECT_FALSE(plain.path->segments()[1].penDown);
+    EXPECT_TRUE(plain.path->segments()[2].penDown);
+    // The Z mode: Z <= 0 down, Z > 0 up, a Z-only line moves nothing.
+    GcodeOptions z;
+    z.penFromZ = true;
+    const PathResult zr = parseGcode("G0 X0 Y0 Z5\nG1 Z0\nG1 X10\nG1 Z2\nG1 Y10\nG1 Z-0.5 X20\n", WorkingMode{}, kScale, z);
+    ASSERT_TRUE(zr.path) << zr.error.text();
+    ASSERT_EQ(zr.path->segments().size(), 3u);
+    EXPECT_TRUE(zr.path->segments()[0].penDown);
+    EXPECT_FALSE(zr.path->segments()[1].penDown);
+    EXPECT_TRUE(zr.path->segments()[2].penDown);
+}
