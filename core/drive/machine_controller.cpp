@@ -115,8 +115,8 @@ void MachineController::onStateChanged(MachineState state) {
 }
 
 void MachineController::onConnected() {
-    const Machine* m = machine();
-    const Steps reported = m->position();
+    Machine* m = machine();
+    Steps reported = m->position();
     CrankDegrees commanded = degreesOf(m_session->motors(), reported);
     bool zeroed = true;
     bool estop = m_estop;
@@ -124,6 +124,11 @@ void MachineController::onConnected() {
     if (m_memory && !key.isEmpty()) {
         QString problem;
         if (auto saved = m_memory->load(key, &problem)) {
+            // An open-loop machine starts from the steps it had counted when it was saved.
+            if (saved->reported != reported && m->restorePosition(saved->reported)) {
+                reported = m->position();
+                commanded = degreesOf(m_session->motors(), reported);
+            }
             // The commanded angles hold only while the machine still stands where they
             // were saved; the latch and the zero state hold until cleared.
             if (saved->reported == reported && stepsFor(m_session->motors(), saved->commanded) == reported)
@@ -376,6 +381,8 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
     t.reserve(samples.size());
     deg.reserve(samples.size());
     plan.sampleSegment.reserve(samples.size());
+    std::vector<bool> pens;
+    pens.reserve(samples.size());
     // Each motor on the turn nearest its commanded angle; the samples are continuous.
     const Cranks first{samples.front().angles.crank};
     const CrankDegrees start = nearestTurn(first);
@@ -389,9 +396,10 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
         deg.push_back({s.angles.crank[0] * 180.0 / M_PI + offset[0], s.angles.crank[1] * 180.0 / M_PI + offset[1],
                        s.angles.crank[2] * 180.0 / M_PI + offset[2]});
         plan.sampleSegment.push_back(s.segment);
+        pens.push_back(s.penDown);
     }
     for (const Segment& seg : path.segments()) plan.segmentLine.push_back(seg.sourceLine);
-    plan.run = resampleRun(t, deg, m_session->motors(), options.segment_s);
+    plan.run = resampleRun(t, deg, m_session->motors(), options.segment_s, pens);
     if (plan.run.knots.empty()) return Refusal{R::BadRequest, tr("the trajectory's samples are not finite or not in time order")};
     if (plan.run.segments() < 1) return Refusal{R::BadRequest, tr("the path moves no motor by a step")};
     for (const RunKnot& k : plan.run.knots)
