@@ -6,6 +6,8 @@ add_library(rrr_widgets STATIC
   view_transform.cpp
   robot_scene.cpp
   workspace_path.cpp
+  map_layer.cpp
+  map_panel.cpp
   robot_view.cpp
   panel_util.cpp
   inverse_panel.cpp

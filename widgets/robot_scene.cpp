@@ -1,5 +1,6 @@
 #include "robot_scene.h"
 
+#include "map_layer.h"
 #include "panel_util.h"
 #include "workspace_path.h"
 
@@ -140,6 +141,7 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
     p.setRenderHint(QPainter::TextAntialiasing, true);
     p.setClipRect(t.viewport());
     paintStatic(p, t, ui);
+    if (m_map) m_map->paint(p, t, ui);
 
     if (m_options.ghosts) {
         const auto& modes = m_model->assemblyModes();
@@ -185,6 +187,7 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
         p.drawLines(segments.constData(), static_cast<int>(segments.size()));
     }
     if (m_options.legend) paintLegend(p, t, ui);
+    if (m_map) m_map->paintColourBar(p, t.viewport(), ui);
     if (m_options.message && !h.hideMessage) paintMessage(p, t, ui);
     p.restore();
 }

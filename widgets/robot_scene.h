@@ -17,6 +17,8 @@
 
 namespace rrr {
 
+class MapLayer;
+
 //! Which optional layers are drawn.
 struct SceneOptions {
     bool grid = true;
@@ -52,6 +54,8 @@ public:
     //! The path to draw (the `path` layer), or none; not owned.
     void setPathModel(const PathModel* path) { m_path = path; }
     const PathModel* pathModel() const { return m_path; }
+    //! A computed map drawn under the robot, with its colour bar; not owned.
+    void setMapLayer(const MapLayer* map) { m_map = map; }
 
     SceneOptions& options() { return m_options; }
     const SceneOptions& options() const { return m_options; }
@@ -88,6 +92,7 @@ private:
 
     const RobotModel* m_model;
     const PathModel* m_path = nullptr;
+    const MapLayer* m_map = nullptr;
     SceneOptions m_options;
     // The workspace depends only on the robot and φ; recomputing it per frame while
     // dragging P would be wasted work.

@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include "machine_panel.h"
+#include "map_panel.h"
 #include "panel_util.h"
 #include "session_settings.h"
 
@@ -98,6 +99,11 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     QDockWidget* directDock = dock(this, m_direct, tr("Direct"), QStringLiteral("directDock"));
     addDockWidget(Qt::RightDockWidgetArea, inverseDock);
     addDockWidget(Qt::RightDockWidgetArea, directDock);
+    // Analysis maps, behind the direct panel.
+    QDockWidget* mapDock = dock(this, new MapPanel(m_model, m_view), tr("Maps"), QStringLiteral("mapDock"));
+    addDockWidget(Qt::RightDockWidgetArea, mapDock);
+    tabifyDockWidget(directDock, mapDock);
+    directDock->raise();
     QDockWidget* machineDock = nullptr;
     if (machinePanel) {
         m_machine = machinePanel(nullptr);

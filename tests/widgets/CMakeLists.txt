@@ -30,6 +30,7 @@ rrr_widget_test(test_path_dock)
 rrr_widget_test(test_robot_view)
 rrr_widget_test(test_export)
 rrr_widget_test(test_workspace_overlay)
+rrr_widget_test(test_map_panel)
 # The headless command line runs the real program.
 rrr_widget_test(test_studio_cli)
 target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")

@@ -8,10 +8,11 @@ add_library(rrr_document STATIC
   path_model.cpp
   path_player.cpp
   path_csv.cpp
+  map_job.cpp
 )
 add_library(rrr::document ALIAS rrr_document)
 target_include_directories(rrr_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rrr_document PUBLIC rrr::kinematics rrr::io Qt6::Core)
+target_link_libraries(rrr_document PUBLIC rrr::kinematics rrr::analysis rrr::io Qt6::Core)
 target_compile_features(rrr_document PUBLIC cxx_std_20)
 set_target_properties(rrr_document PROPERTIES AUTOMOC ON)
 rrr_target_warnings(rrr_document)

@@ -1,0 +1,105 @@
+#include "map_layer.h"
+
+#include "analysis/colour_map.h"
+
+#include <QLinearGradient>
+
+namespace rrr {
+
+namespace {
+const QColor kContour(0xdc, 0x26, 0x26);
+}
+
+void MapLayer::setMap(const std::optional<analysis::MapResult>& map) {
+    m_contours.clear();
+    if (!map || map->grid.size() == 0) {
+        m_image = QImage();
+        return;
+    }
+    m_grid = map->grid;
+    m_request = map->request;
+    const std::vector<analysis::Rgba> pixels = analysis::mapImage(*map);
+    m_image = QImage(m_grid.cols, m_grid.rows, QImage::Format_ARGB32);
+    for (int r = 0; r < m_grid.rows; ++r)
+        for (int c = 0; c < m_grid.cols; ++c)
+            m_image.setPixel(c, r, pixels[std::size_t(r) * std::size_t(m_grid.cols) + std::size_t(c)]);
+    if (map->request.kind == analysis::MapKind::Singularity)
+        m_contours = analysis::contourSegments(m_grid, map->typeIISigned, 0.0);
+}
+
+QString MapLayer::title(analysis::MapKind kind) {
+    switch (kind) {
+    case analysis::MapKind::Singularity: return tr("Closeness to the nearer singularity");
+    case analysis::MapKind::Dexterity: return tr("Dexterity (inverse condition number)");
+    case analysis::MapKind::Orientation: return tr("Reachable platform angles (°)");
+    case analysis::MapKind::Modes: return tr("Working modes away from singularities");
+    }
+    return {};
+}
+
+void MapLayer::paint(QPainter& p, const ViewTransform& t, double ui) const {
+    if (m_image.isNull()) return;
+    const QPointF topLeft = t.toScreen(Vec2(m_grid.x0, m_grid.y0 + m_grid.rows * m_grid.cell));
+    const QPointF bottomRight = t.toScreen(Vec2(m_grid.x0 + m_grid.cols * m_grid.cell, m_grid.y0));
+    p.save();
+    p.setOpacity(0.75);
+    // Cells as blocks: smoothing would blur the edge of the reachable region into its outside.
+    p.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    p.drawImage(QRectF(topLeft, bottomRight), m_image);
+    p.restore();
+    if (!m_contours.empty()) {
+        QVector<QLineF> lines;
+        lines.reserve(qsizetype(m_contours.size()));
+        for (const analysis::Segment& s : m_contours) lines.append(QLineF(t.toScreen(s.first), t.toScreen(s.second)));
+        p.setPen(QPen(kContour, 2.0 * ui, Qt::SolidLine, Qt::RoundCap));
+        p.drawLines(lines);
+    }
+}
+
+void MapLayer::paintColourBar(QPainter& p, const QRectF& vp, double ui) const {
+    if (m_image.isNull()) return;
+    const analysis::ScaleLegend legend = analysis::scaleLegend(m_request.kind);
+    QFont font = p.font();
+    font.setPixelSize(std::max(1, int(std::lround(11 * ui))));
+    p.setFont(font);
+    const QFontMetricsF fm(font);
+    const QString heading = title(m_request.kind);
+    QString detail;
+    if (m_request.kind != analysis::MapKind::Orientation)
+        detail = tr("at φ = %1°").arg(wrap360(radToDeg(m_request.phi)), 0, 'f', 1);
+    if (m_request.kind == analysis::MapKind::Singularity || m_request.kind == analysis::MapKind::Dexterity)
+        detail += tr(", mode %1").arg(QString::fromStdString(m_request.mode.toString()));
+    const double barW = 14 * ui, barH = 160 * ui, pad = 8 * ui;
+    const QString high = QString::number(legend.high, 'g', 4), low = QString::number(legend.low, 'g', 4);
+    const double textW = std::max({fm.horizontalAdvance(heading), fm.horizontalAdvance(detail),
+                                   barW + 6 * ui + std::max(fm.horizontalAdvance(high), fm.horizontalAdvance(low))});
+    const bool contours = !m_contours.empty();
+    const double height = 2 * fm.height() + barH + (contours ? fm.height() + 4 * ui : 0) + 3 * pad;
+    const QRectF box(vp.right() - textW - 2 * pad - 60 * ui, vp.top() + 12 * ui, textW + 2 * pad, height);
+    p.save();
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 225));
+    p.drawRoundedRect(box, 6 * ui, 6 * ui);
+    p.setPen(QColor(0x1f, 0x29, 0x37));
+    double y = box.top() + pad;
+    p.drawText(QPointF(box.left() + pad, y + fm.ascent()), heading);
+    y += fm.height();
+    p.drawText(QPointF(box.left() + pad, y + fm.ascent()), detail);
+    y += fm.height() + pad / 2;
+    const QRectF bar(box.left() + pad, y, barW, barH);
+    QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
+    for (int k = 0; k <= 8; ++k) gradient.setColorAt(k / 8.0, QColor::fromRgba(analysis::scaleColour(k / 8.0)));
+    p.fillRect(bar, gradient);
+    p.drawText(QPointF(bar.right() + 6 * ui, bar.top() + fm.ascent()), high);
+    p.drawText(QPointF(bar.right() + 6 * ui, bar.bottom()), low);
+    y = bar.bottom() + pad;
+    if (contours) {
+        p.setPen(QPen(kContour, 2.0 * ui));
+        p.drawLine(QPointF(box.left() + pad, y + fm.height() / 2), QPointF(box.left() + pad + barW, y + fm.height() / 2));
+        p.setPen(QColor(0x1f, 0x29, 0x37));
+        p.drawText(QPointF(bar.right() + 6 * ui, y + fm.ascent()), tr("type II singularity"));
+    }
+    p.restore();
+}
+
+}  // namespace rrr
