@@ -49,7 +49,8 @@ int OrientationSampler::reachableCount(const Vec2& p) const {
         const double d0 = wx[0] * x0[k] + wy[0] * y0[k];
         const double d1 = wx[1] * x1[k] + wy[1] * y1[k];
         const double d2 = wx[2] * x2[k] + wy[2] * y2[k];
-        count += int((d0 >= lo[0]) & (d0 <= hi[0]) & (d1 >= lo[1]) & (d1 <= hi[1]) & (d2 >= lo[2]) & (d2 <= hi[2]));
+        count += int(d0 >= lo[0]) & int(d0 <= hi[0]) & int(d1 >= lo[1]) & int(d1 <= hi[1]) & int(d2 >= lo[2]) &
+                 int(d2 <= hi[2]);
     }
     return count;
 }

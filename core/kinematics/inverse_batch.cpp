@@ -38,6 +38,12 @@ RRR_SIMD_INLINE T broadcast(double v) {
     return T{} + v;
 }
 
+// Lane masks combined: `&&`/`||` for one pose, bit operations for a vector's lanes.
+RRR_SIMD_INLINE bool both(bool a, bool b) { return a && b; }
+RRR_SIMD_INLINE simd::M4 both(simd::M4 a, simd::M4 b) { return a & b; }
+RRR_SIMD_INLINE bool either(bool a, bool b) { return a || b; }
+RRR_SIMD_INLINE simd::M4 either(simd::M4 a, simd::M4 b) { return a | b; }
+
 // sin and cos lane by lane, as fastSinCos (the same reduction and polynomials) for |x| ≤ 1e5;
 // larger or non-finite lanes go to the library.
 template <typename T>
@@ -64,10 +70,10 @@ RRR_SIMD_INLINE void sinCosT(T x, T& sinOut, T& cosOut) {
     // Quadrant k mod 4 without integers: for an integer k, (k − 1.5)/4 is never halfway
     // between two integers, so rounding it gives ⌊k/4⌋.
     const T q = k - 4.0 * (((k - 1.5) * 0.25 + kRound) - kRound);
-    const auto odd = (q == 1.0) | (q == 3.0);
+    const auto odd = either(q == 1.0, q == 3.0);
     const T sn = select(odd, c, s), cs = select(odd, s, c);
-    sinOut = select((q == 2.0) | (q == 3.0), -sn, sn);
-    cosOut = select((q == 1.0) | (q == 2.0), -cs, cs);
+    sinOut = select(either(q == 2.0, q == 3.0), -sn, sn);
+    cosOut = select(either(q == 1.0, q == 2.0), -cs, cs);
     for (int lane = 0; lane < kWidth<T>; ++lane) {
         const double v = simd::lane(x, lane);
         if (!(std::abs(v) <= 1e5)) {
@@ -96,7 +102,7 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
         s = broadcast<T>(ss), c = broadcast<T>(cc);
     }
     // NaN and infinities fail every comparison below except this one.
-    Mask ok = (abs(px) < 1e150) & (abs(py) < 1e150) & (s == s);
+    Mask ok = both(both(abs(px) < 1e150, abs(py) < 1e150), s == s);
     T aX[3], aY[3], aM[3], b[3], d2[3];
     T typeI = broadcast<T>(2.0);
     for (int i = 0; i < 3; ++i) {
@@ -107,7 +113,7 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
         const T k = 0.5 * (dd + t.crankSqMinusLinkSq[i]);
         const T disc = (r * r) * dd - k * k;
         constexpr double tiny = 1e-12;  // B_i on A_i: no crank direction (see inverse.cpp)
-        ok = ok & (disc >= 0.0) & (dd > tiny * tiny);
+        ok = both(ok, both(disc >= 0.0, dd > tiny * tiny));
         const T sh = static_cast<double>(sign[i]) * simd::sqrt(select(disc > 0.0, disc, T{}));
         const T cnX = k * eX + sh * eY, cnY = k * eY - sh * eX;
         const T lnX = dd * eX - cnX, lnY = dd * eY - cnY;
