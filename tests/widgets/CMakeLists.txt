@@ -34,6 +34,7 @@ rrr_widget_test(test_video_export)
 target_include_directories(test_video_export SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_video_export PRIVATE opencv_core opencv_videoio)
 rrr_widget_test(test_workspace_overlay)
+rrr_widget_test(test_map_panel)
 # The headless command line runs the real program.
 rrr_widget_test(test_studio_cli)
 target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
