@@ -8,6 +8,7 @@ add_executable(rrr
   machine_commands.cpp
   run_commands.cpp
   camera_commands.cpp
+  calibrate_commands.cpp
 )
 target_link_libraries(rrr PRIVATE rrr::kinematics rrr::io rrr::motion rrr::drive rrr::vision nlohmann_json::nlohmann_json Qt6::Core)
 rrr_target_warnings(rrr)

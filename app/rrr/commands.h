@@ -24,5 +24,7 @@ int runJog(const ArgList& args);
 int runRun(const ArgList& args);
 //! `rrr camera measure|sheet|calibrate` (core/vision).
 int runCamera(const ArgList& args);
+//! `rrr calibrate`: the robot's geometry identified from samples (core/kinematics).
+int runCalibrate(const ArgList& args);
 
 }  // namespace rrr::cli

@@ -51,6 +51,8 @@ Common options: --robot NAME|FILE.json (default thesis; presets: thesis, prototy
                    the setup's markers or a ChArUco board at true scale
   camera calibrate --images DIR --board COLSxROWS --square L --marker M --out camera.json
                    camera intrinsics from ChArUco pictures, reprojection error
+  calibrate        --robot R --samples S.csv --out calibrated.json [--json]
+                   geometry identified from samples (t1,t3,t5,x,y,phi in degrees)
 
 Exit status: 0 solved / done, 2 bad input, 3 no solution / refused / failed check / move or run aborted,
 4 machine or position lost, 1 internal error.
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
     const std::map<std::string, std::function<int(const ArgList&)>> commands = {
         {"ik", runIk},         {"fk", runFk},           {"vel", runVel}, {"acc", runAcc},
         {"workspace", runWorkspace}, {"path", runPath}, {"machine", runMachine}, {"jog", runJog}, {"run", runRun},
-        {"camera", runCamera},
+        {"camera", runCamera}, {"calibrate", runCalibrate},
     };
     if (argc < 2) {
         std::cerr << kUsage;

@@ -13,6 +13,7 @@ add_library(rrr_kinematics STATIC
   thesis_velocity.cpp
   thesis_acceleration.cpp
   workspace.cpp
+  calibration.cpp
 )
 add_library(rrr::kinematics ALIAS rrr_kinematics)
 target_include_directories(rrr_kinematics PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -8,7 +8,7 @@ gtest_discover_tests(test_vision DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # `rrr camera` from outside, on pictures rendered by make_fixtures.
 add_executable(make_camera_fixtures make_fixtures.cpp)
-target_link_libraries(make_camera_fixtures PRIVATE rrr::vision)
+target_link_libraries(make_camera_fixtures PRIVATE rrr::vision rrr::io)
 set_target_properties(make_camera_fixtures PROPERTIES AUTOMOC OFF)
 rrr_target_warnings(make_camera_fixtures)
 add_test(NAME rrr_camera_cli COMMAND ${CMAKE_COMMAND} -DRRR=$<TARGET_FILE:rrr> -DFIXTURES=$<TARGET_FILE:make_camera_fixtures>

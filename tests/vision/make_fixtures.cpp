@@ -4,7 +4,9 @@
 //   no_platform.png        the same view without platform markers
 //   one_base.png           only base marker 2 in view
 //   charuco/view*.png      a 7x5 board (30 mm squares, 22 mm markers), 16 views
+//   samples.csv            30 calibration samples of a perturbed prototype, 0.1 px noise
 // Usage: make_fixtures DIR
+#include "calibration_samples.h"
 #include "charuco_images.h"
 #include "scene.h"
 
@@ -36,6 +38,17 @@ int main(int argc, char** argv) {
     ok = ok && cv::imwrite((dir / "one_base.png").string(), synth.render(cam, sceneTextures(oneBase, pose)));
     for (const auto& [name, image] : testing::charucoViews(setup.camera, 7, 5, 30, 22, 16))
         ok = ok && cv::imwrite((dir / "charuco" / name).string(), image);
+    std::mt19937 rng(42);
+    const auto real = testing::perturbedPrototype(rng);
+    const auto samples = testing::cameraSamples(real, 30, 0.1, rng);
+    std::ofstream csv(dir / "samples.csv");
+    csv << "t1,t3,t5,x,y,phi\n";
+    csv.precision(12);
+    for (const auto& smp : samples)
+        csv << rrr::radToDeg(smp.commanded.theta[0]) << "," << rrr::radToDeg(smp.commanded.theta[1]) << ","
+            << rrr::radToDeg(smp.commanded.theta[2]) << "," << smp.measured.x << "," << smp.measured.y << ","
+            << rrr::radToDeg(smp.measured.phi) << "\n";
+    ok = ok && samples.size() == 30 && csv.good();
     if (!ok) {
         std::cerr << "make_fixtures: cannot write into " << dir << "\n";
         return 1;
