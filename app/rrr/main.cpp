@@ -30,7 +30,8 @@ point NAME instead of P).
              [--feed UNITS_PER_MIN] [--rate HZ (1000)] [--csv OUT]
              [--max-speed DEG_S[,..] (30)] [--max-accel DEG_S2[,..] (90)]
              [--crank-limits MIN,MAX (-360,720)] [--start-phi PHI (G-code, 0)]
-             [--pen m|z (G-code pen: M3/M5, or also Z <= 0 down; m)]
+             [--pen m|z (G-code pen: M3/M5, or also Z <= 0 down; m)] [--tool NAME]
+             [--ink OUT.svg (the pen-down stretches at true scale)]
              times the path within the crank limits, samples and checks it
   machine    --port PATH [--baud N] [--keep-dtr] | --parport DEV | --simulated   [--json]
              --status                 state, positions, commanded angles, E-stop, zeroed

@@ -3,6 +3,8 @@
 #include "commands.h"
 #include "path_timing.h"
 
+#include "motion/ink.h"
+
 #include "io/path_file.h"
 #include "io/robot_file.h"
 #include "motion/motor_defaults.h"
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 
 namespace rrr::cli {
@@ -85,7 +88,7 @@ std::size_t writeCsv(const std::string& file, const std::vector<TrajectorySample
 }  // namespace
 
 int runPath(const ArgList& args) {
-    const Args a(args, {"robot", "tool", "file", "mode", "timing", "feed", "rate", "csv", "max-speed", "max-accel", "crank-limits", "start-phi", "pen"},
+    const Args a(args, {"robot", "tool", "file", "mode", "timing", "feed", "rate", "csv", "max-speed", "max-accel", "crank-limits", "start-phi", "pen", "ink"},
                  {"json"});
     const Robot robot = robotOption(a);
     PathRequest request = pathRequest(a);
@@ -157,6 +160,23 @@ int runPath(const ArgList& args) {
             throw std::runtime_error("--csv: " + quoted(*csv) + " reads back " + std::to_string(rows) + " rows, " +
                                      std::to_string(sampling.samples.size()) + " written");
         out["csv"] = {{"file", *csv}, {"rows", rows}};
+    }
+    if (const auto file = a.optional("ink")) {
+        // What the pen draws, at true scale; read back before it is reported written.
+        const auto strokes = inkOf(sampling.samples);
+        const std::string svg = inkSvg(strokes, robot.units());
+        {
+            std::ofstream f(*file, std::ios::binary | std::ios::trunc);
+            f << svg;
+            f.flush();
+            if (!f) throw UsageError("--ink: cannot write " + quoted(*file));
+        }
+        std::ifstream in(*file, std::ios::binary);
+        const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (back != svg) throw std::runtime_error("--ink: " + quoted(*file) + " does not read back as written");
+        std::size_t points = 0;
+        for (const auto& st : strokes) points += st.points.size();
+        out["ink"] = {{"file", *file}, {"strokes", strokes.size()}, {"points", points}};
     }
     return finish(check.ok ? nullptr : &check, &sampling, timing.duration, rows);
 }

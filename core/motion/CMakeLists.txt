@@ -11,6 +11,7 @@ add_library(rrr_motion STATIC
   timing.cpp
   trajectory.cpp
   path_check.cpp
+  ink.cpp
 )
 add_library(rrr::motion ALIAS rrr_motion)
 target_include_directories(rrr_motion PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -139,3 +139,21 @@ run(too_many_samples 2 path --file ${DIR}/line.csv --max-speed 0.001 --max-accel
 expect_contains(too_many_samples "${ERR}" "lower --rate")
 run(help 0 path --help)
 expect_contains(help "${OUT}" "path       --file")
+
+# --- the pen and the ink: a prototype drawing at its pen hole (P), SVG in mm ---
+file(WRITE ${DIR}/pen.gcode "G0 X0 Y250 A150\nG0 X-10\nM3\nG1 X10 F600\nG1 Y260\nM5\nG0 X0 Y250\n")
+run(ink_ok 0 path --robot prototype --file ${DIR}/pen.gcode --ink ${DIR}/pen.svg --json)
+string(JSON strokes GET "${OUT}" ink strokes)
+if(NOT strokes EQUAL 1)
+  message(SEND_ERROR "ink_ok: ${strokes} strokes, expected the one pen-down stretch")
+endif()
+file(READ ${DIR}/pen.svg svg)
+# 20 × 10 mm of ink plus a 1 mm margin on each side (the samples end within 1e-4 mm).
+string(REGEX MATCH "width=\"([0-9.]+)mm\" height=\"([0-9.]+)mm\"" size "${svg}")
+expect_between(ink_width "${CMAKE_MATCH_1}" 21.99 22.01)
+expect_between(ink_height "${CMAKE_MATCH_2}" 11.99 12.01)
+# Z as the pen when asked; Z is an error otherwise.
+file(WRITE ${DIR}/penz.gcode "G0 X0 Y250 A150 Z5\nG1 X10 Z-1 F600\n")
+run(pen_z 0 path --robot prototype --file ${DIR}/penz.gcode --pen z --json)
+run(pen_z_refused 2 path --robot prototype --file ${DIR}/penz.gcode)
+expect_contains(pen_z_refused_msg "${ERR}" "Z is not an axis")
