@@ -274,8 +274,6 @@ TEST(ParportSettings, RoundTripAndBadValues) {
     c.phase[2][1] = *parsePin("!C1");
     c.dirSetup_ns = 35000;
     c.realtime = false;
-    c.pen = *parsePin("!C3");
-    c.penSettle_ns = 250000000;
     saveParportConfig(s, c);
     const ParportConfig back = loadParportConfig(s);
     EXPECT_EQ(back.device, "/dev/parport1");
@@ -284,10 +282,18 @@ TEST(ParportSettings, RoundTripAndBadValues) {
     EXPECT_EQ(back.phase[2][1], c.phase[2][1]);
     EXPECT_EQ(back.dirSetup_ns, 35000);
     EXPECT_FALSE(back.realtime);
-    ASSERT_TRUE(back.pen);
-    EXPECT_EQ(*back.pen, *c.pen);
-    EXPECT_EQ(back.penSettle_ns, 250000000);
-    EXPECT_FALSE(ParportConfig{}.pen);  // no pen output unless one is chosen
+    EXPECT_FALSE(back.pen);  // no pen output unless one is chosen
+    // The pen pin (phase modes use all twelve outputs, so in step/direction mode).
+    ParportConfig withPen;
+    withPen.pen = *parsePin("!C3");
+    withPen.penSettle_ns = 250000000;
+    saveParportConfig(s, withPen);
+    EXPECT_EQ(s.value("drive/parport/pen").toString(), "!C3");
+    const ParportConfig penBack = loadParportConfig(s);
+    ASSERT_TRUE(penBack.pen);
+    EXPECT_EQ(*penBack.pen, *withPen.pen);
+    EXPECT_EQ(penBack.penSettle_ns, 250000000);
+    saveParportConfig(s, c);
     // The pen pin cannot be a step pin.
     ParportConfig penOnStep = c;
     penOnStep.mode = DriveMode::StepDir;
