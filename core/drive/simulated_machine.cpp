@@ -152,10 +152,16 @@ void SimulatedMachine::emergencyStop() {
 void SimulatedMachine::hold() {
     if (m_running) {
         if (m_holding) return;
-        tickRun();
-        if (!m_running) return;
+        // The run stops where it is at this moment: its clock is frozen first and the
+        // position taken at that time, so the held position is final (a later tick finds the
+        // same one, however late it comes).
         m_holdStart_s = elapsed();
         m_holding = true;
+        tickRun();
+        if (!m_running) {
+            m_holding = false;
+            return;
+        }
         setState(MachineState::Hold);
         return;
     }
