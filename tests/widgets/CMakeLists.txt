@@ -41,6 +41,9 @@ target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE
 target_include_directories(test_studio_cli SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_studio_cli PRIVATE opencv_core opencv_videoio)
 add_dependencies(test_studio_cli rrr-studio)
+# It starts rrr-studio some forty times (screenshots, videos, refusals), each a Qt start-up;
+# under the sanitizers that is several minutes.
+set_tests_properties(widgets.test_studio_cli PROPERTIES TIMEOUT 600)
 # The main window is built from the program's own sources.
 set(RRR_MAIN_WINDOW_SOURCES ${PROJECT_SOURCE_DIR}/app/studio/main_window.cpp
   ${PROJECT_SOURCE_DIR}/app/studio/main_window_documents.cpp ${PROJECT_SOURCE_DIR}/app/studio/recent_files.cpp
