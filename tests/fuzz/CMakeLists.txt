@@ -37,5 +37,6 @@ rrr_add_fuzzer(fuzz_grbl_lines rrr::drive)
 rrr_add_fuzzer(fuzz_machine_memory rrr::drive)
 rrr_add_fuzzer(fuzz_paths rrr::io rrr::motion)
 rrr_add_fuzzer(fuzz_session_file rrr::io)
+rrr_add_fuzzer(fuzz_camera_setup rrr::vision)
 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzzers.txt CONTENT "${_fuzzer_list}")
