@@ -7,6 +7,7 @@ add_subdirectory(history)
 add_library(rrr_widgets STATIC
   view_transform.cpp
   robot_scene.cpp
+  ink_export.cpp
   workspace_path.cpp
   map_layer.cpp
   map_panel.cpp

@@ -1,5 +1,7 @@
 #include "path_run_panel.h"
 
+#include "ink_model.h"
+
 #include "path_player.h"
 
 #include <QGroupBox>
@@ -80,6 +82,7 @@ PathRunPanel::PathRunPanel(PathModel* path, drive::MachineController* controller
     connect(m_controller, &MachineController::motionFinished, this, &PathRunPanel::updateState);
     connect(m_controller->session(), &MachineSession::stateChanged, this, &PathRunPanel::updateState);
     connect(m_controller->session(), &MachineSession::machineChanged, this, &PathRunPanel::updateState);
+    connect(m_path->robotModel(), &RobotModel::machineCranksChanged, this, &PathRunPanel::machineMoved);
     connect(m_path, &PathModel::changed, this, [this] {
         m_followsPath = false;
         updateState();
@@ -119,6 +122,10 @@ void PathRunPanel::run() {
     // The animation gives way to the machine: the player's time becomes the run's.
     if (m_player) m_player->pause();
     m_path->robotModel()->clearTrace();
+    if (m_ink) {
+        m_ink->beginRun();
+        machineMoved();
+    }
     showMessage(QString(), false);
     updateState();
     emit runStarted();
@@ -171,8 +178,17 @@ void PathRunPanel::onFinished(const drive::MotionOutcome& outcome, const drive::
         const QString detail = outcome.detail.isEmpty() ? tr("no reason given") : outcome.detail;
         showMessage(tr("%1: %2").arg(how, detail), outcome.end != MotionEnd::Cancelled);
     }
+    if (m_ink && m_followsPath) m_ink->endRun();
     m_followsPath = false;
     updateState();
+}
+
+void PathRunPanel::machineMoved() {
+    if (!m_ink || !m_followsPath || !m_ink->collecting()) return;
+    const std::optional<Configuration> at = m_path->robotModel()->machineConfiguration();
+    if (!at) return;
+    const std::optional<bool> pen = m_controller->machine()->penDown();
+    m_ink->addReported(Vec2(at->pose.x, at->pose.y), pen.value_or(false));
 }
 
 void PathRunPanel::updateState() {

@@ -18,6 +18,7 @@ class QPushButton;
 
 namespace rrr {
 
+class InkModel;
 class PathPlayer;
 
 class PathRunPanel : public QWidget {
@@ -42,6 +43,10 @@ public:
     //! The last refusal or the end of the last run.
     QLabel* messageLabel() const { return m_message; }
 
+    //! `ink` (optional) collects the run's ink from the poses the machine reports, with the
+    //! pen as the machine set it; not owned.
+    void setInkModel(InkModel* ink) { m_ink = ink; }
+
     //! Why a run cannot start now (translated), or nullopt.
     std::optional<QString> whyNotReady() const;
 
@@ -61,10 +66,12 @@ private:
     void onProgress(const drive::RunProgress& p);
     void onFinished(const drive::MotionOutcome& outcome, const drive::RunProgress& at);
     void showMessage(const QString& text, bool isError);
+    void machineMoved();
 
     PathModel* m_path;
     drive::MachineController* m_controller;
     PathPlayer* m_player;
+    InkModel* m_ink = nullptr;
     QPushButton* m_run;
     QPushButton* m_hold;
     QPushButton* m_resume;

@@ -184,6 +184,7 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
     // which would hide them.
     if (m_options.path && m_path) paintPath(p, t, ui);
     if (m_options.path && m_path && h.waypointHandles) paintWaypoints(p, t, h, ui);
+    if (m_options.ink && m_ink) paintInk(p, t, ui);
     if (m_options.trace && m_model->trace().size() > 1) {
         // Separate segments take the raster engine's fast line path; a polyline is stroked as
         // one path, which costs several milliseconds per frame on a long trace.
@@ -207,6 +208,21 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
     if (m_map) m_map->paintColourBar(p, t.viewport(), ui);
     if (m_options.message && !h.hideMessage) paintMessage(p, t, ui);
     p.restore();
+}
+
+void RobotScene::paintInk(QPainter& p, const ViewTransform& t, double ui) const {
+    // Solid and dark, like a pen on paper; wider than the trace, which runs over it.
+    p.setPen(QPen(kInk, 2.5 * ui, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setBrush(Qt::NoBrush);
+    for (const InkStroke& stroke : m_ink->strokes()) {
+        if (stroke.points.empty()) continue;
+        QPolygonF line;
+        line.reserve(static_cast<qsizetype>(stroke.points.size()));
+        for (const Vec2& v : stroke.points) line << px(t, v);
+        // A stroke of one point is a dot.
+        if (line.size() == 1) line << line.front();
+        p.drawPolyline(line);
+    }
 }
 
 void RobotScene::paintStatic(QPainter& p, const ViewTransform& t, double ui) const {
@@ -577,6 +593,7 @@ void RobotScene::paintLegend(QPainter& p, const ViewTransform& t, double ui) con
     }
     if (m_options.machine && m_model->machineCranks()) entries.push_back({tr("Machine position"), kMachine, 3, 1.8});
     if (m_options.workspace) entries.push_back({tr("Workspace at this φ"), kWorkspaceEdge, 1, 1.5});
+    if (m_options.ink && m_ink) entries.push_back({tr("Ink (pen down)"), kInk, 0, 2.5});
     if (m_options.trace) entries.push_back({tr("Trace of P"), kTrace, 0, 1.5});
     if (m_options.path && m_path && m_path->outline().size() > 1) {
         entries.push_back({tr("Path"), kPath, 0, 2.0});

@@ -2,6 +2,7 @@
 //! Painting of the robot and its overlays into any QPainter (widget, image, SVG), and hit
 //! testing of its handles. Used by the view, the image export and the frame benchmark.
 
+#include "ink_model.h"
 #include "path_model.h"
 #include "robot_model.h"
 #include "view_transform.h"
@@ -25,6 +26,7 @@ struct SceneOptions {
     bool legend = true;
     bool ghosts = true;      //!< the other assembly modes
     bool trace = false;      //!< the path of P
+    bool ink = false;        //!< what the pen drew: the pen-down stretches only
     bool workspace = false;  //!< constant-orientation workspace for the current φ
     bool machine = true;     //!< the drive's reported pose, when it differs
     bool message = true;     //!< the model's refusal, inline
@@ -58,6 +60,9 @@ public:
     //! The path to draw (the `path` layer), or none; not owned.
     void setPathModel(const PathModel* path) { m_path = path; }
     const PathModel* pathModel() const { return m_path; }
+    //! The ink to draw (the `ink` layer), or none; not owned.
+    void setInkModel(const InkModel* ink) { m_ink = ink; }
+    const InkModel* inkModel() const { return m_ink; }
     //! A computed map drawn under the robot, with its colour bar; not owned.
     void setMapLayer(const MapLayer* map) { m_map = map; }
 
@@ -92,6 +97,7 @@ private:
                     const SceneHighlight& h, double ui) const;
     void paintFailure(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const;
     void paintPath(QPainter& p, const ViewTransform& t, double ui) const;
+    void paintInk(QPainter& p, const ViewTransform& t, double ui) const;
     void paintWaypoints(QPainter& p, const ViewTransform& t, const SceneHighlight& h, double ui) const;
     void paintLegend(QPainter& p, const ViewTransform& t, double ui) const;
     void paintMessage(QPainter& p, const ViewTransform& t, double ui) const;
@@ -101,6 +107,7 @@ private:
     const RobotModel* m_model;
     const PathModel* m_path = nullptr;
     const MapLayer* m_map = nullptr;
+    const InkModel* m_ink = nullptr;
     SceneOptions m_options;
     // The workspace depends only on the robot and φ; recomputing it per frame while
     // dragging P would be wasted work.

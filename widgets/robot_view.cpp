@@ -76,6 +76,19 @@ void RobotView::setShowTrace(bool on) {
     update();
 }
 
+void RobotView::setShowInk(bool on) {
+    m_scene.options().ink = on;
+    update();
+}
+
+void RobotView::setInkModel(InkModel* ink) {
+    if (m_ink) disconnect(m_ink, nullptr, this, nullptr);
+    m_ink = ink;
+    m_scene.setInkModel(ink);
+    if (ink) connect(ink, &InkModel::changed, this, qOverload<>(&RobotView::update));
+    update();
+}
+
 void RobotView::setShowWorkspace(bool on) {
     m_scene.options().workspace = on;
     update();

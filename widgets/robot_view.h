@@ -17,6 +17,8 @@ public:
     //! Draws `path` (not owned) in the `path` layer and repaints when it changes; the
     //! waypoints of a waypoint path are handles that drag them (x, y).
     void setPathModel(PathModel* path);
+    //! The ink drawn by the `ink` layer (none by default); not owned.
+    void setInkModel(InkModel* ink);
     const ViewTransform& transform() const { return m_transform; }
     //! The pose a drag asked for that the model refused, if the refusal still stands.
     const std::optional<Pose>& failedTarget() const { return m_highlight.failedTarget; }
@@ -37,6 +39,7 @@ public slots:
     void zoomOut();
     void setShowGhosts(bool on);
     void setShowTrace(bool on);
+    void setShowInk(bool on);
     void setShowWorkspace(bool on);
     void setShowGrid(bool on);
     void setShowLegend(bool on);
@@ -61,6 +64,7 @@ private:
 
     RobotModel* m_model;
     PathModel* m_path = nullptr;
+    InkModel* m_ink = nullptr;
     RobotScene m_scene;
     ViewTransform m_transform;
     SceneHighlight m_highlight;

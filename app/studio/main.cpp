@@ -159,6 +159,7 @@ int main(int argc, char** argv) {
         scene.ghosts = l.contains(QLatin1String("ghosts"));
         scene.workspace = l.contains(QLatin1String("workspace"));
         scene.trace = l.contains(QLatin1String("trace"));
+        scene.ink = l.contains(QLatin1String("ink"));
         scene.path = l.contains(QLatin1String("path"));
         return scene;
     };
@@ -172,6 +173,7 @@ int main(int argc, char** argv) {
                 if (layer == "ghosts") options.scene.ghosts = on;
                 if (layer == "workspace") options.scene.workspace = on;
                 if (layer == "trace") options.scene.trace = on;
+                if (layer == "ink") options.scene.ink = on;
                 if (layer == "path") options.scene.path = on;
             }
         }

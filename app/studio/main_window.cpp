@@ -14,6 +14,8 @@
 #include "named_poses_panel.h"
 #include "view_hint.h"
 #include "image_export.h"
+#include "ink_export.h"
+#include "ink_model.h"
 #include "inverse_panel.h"
 #include "path_panel.h"
 #include "path_player.h"
@@ -34,6 +36,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -123,6 +126,8 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     if (paths.path && paths.player) {
         m_pathModel = paths.path;
         m_view->setPathModel(paths.path);
+        m_ink = new InkModel(paths.path, paths.player, this);
+        m_view->setInkModel(m_ink);
         m_pathPanel = new PathPanel(paths.path);
         QWidget* pathContent = m_pathPanel;
         if (auto* machine = qobject_cast<MachinePanel*>(m_machine)) {
@@ -132,6 +137,7 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
             column->setContentsMargins(0, 0, 0, 0);
             column->addWidget(m_pathPanel);
             m_pathRun = new PathRunPanel(paths.path, machine->controller(), paths.player, pathContent);
+            m_pathRun->setInkModel(m_ink);
             column->addWidget(m_pathRun);
             column->addStretch();
         }
@@ -205,12 +211,14 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         connect(paths.player, &PathPlayer::phaseChanged, this, [this](PathPlayer::Phase phase) {
             if (phase != PathPlayer::Phase::Playing) return;
             if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
+            if (auto* a = findChild<QAction*>(QStringLiteral("showInk"))) a->setChecked(true);
         });
     }
     if (m_pathRun) {
         // So does a run on the machine, the machine's reported pose beside it.
         connect(m_pathRun, &PathRunPanel::runStarted, this, [this] {
             if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
+            if (auto* a = findChild<QAction*>(QStringLiteral("showInk"))) a->setChecked(true);
         });
     }
     connect(m_model, &RobotModel::changed, this, &MainWindow::updateStatus);
@@ -243,6 +251,10 @@ void MainWindow::buildActions(const QString& language) {
     file->addSeparator();
     QAction* exportAction = file->addAction(icon("export"), tr("&Export image…"), this, &MainWindow::exportImage);
     exportAction->setShortcut(QKeySequence(tr("Ctrl+E")));
+    if (m_ink) {
+        QAction* drawing = file->addAction(tr("Export &drawing…"), this, &MainWindow::exportDrawing);
+        drawing->setObjectName(QStringLiteral("exportDrawing"));
+    }
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -286,6 +298,9 @@ void MainWindow::buildActions(const QString& language) {
                                 &RobotView::setShowWorkspace, QStringLiteral("showWorkspace"));
     toggle(nullptr, tr("&Grid"), QString(), o.grid, &RobotView::setShowGrid, QStringLiteral("showGrid"));
     toggle(nullptr, tr("&Legend"), QString(), o.legend, &RobotView::setShowLegend, QStringLiteral("showLegend"));
+    if (m_ink) {
+        toggle(nullptr, tr("&Ink (pen down)"), tr("Ctrl+I"), o.ink, &RobotView::setShowInk, QStringLiteral("showInk"));
+    }
     if (m_pathPanel) {
         toggle(nullptr, tr("&Path"), tr("Ctrl+Shift+P"), o.path, &RobotView::setShowPath, QStringLiteral("showPath"));
     }
@@ -404,6 +419,30 @@ void MainWindow::openRobotFile() {
     if (!path.isEmpty()) openRobot(path);
 }
 
+void MainWindow::exportDrawing() {
+    const QString title = tr("Export drawing");
+    if (!m_ink || m_ink->strokes().empty()) {
+        QMessageBox::information(this, title, tr("There is no ink yet: play or run a path with the pen down first."));
+        return;
+    }
+    QString filter;
+    const QString path = QFileDialog::getSaveFileName(this, title, QStringLiteral("drawing.svg"),
+                                                      tr("SVG drawing (*.svg);;PNG image (*.png)"), &filter);
+    if (path.isEmpty()) return;
+    double dpi = InkExport::kDefaultDpi;
+    if (!path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
+        bool ok = false;
+        dpi = QInputDialog::getInt(this, title, tr("Resolution (dots per inch):"), static_cast<int>(InkExport::kDefaultDpi),
+                                   static_cast<int>(InkExport::kMinDpi), static_cast<int>(InkExport::kMaxDpi), 50, &ok);
+        if (!ok) return;
+    }
+    if (const auto error = InkExport::write(path, m_ink->strokes(), dpi)) {
+        QMessageBox::warning(this, title, *error);
+    } else {
+        statusBar()->showMessage(tr("Exported the drawing to %1").arg(QFileInfo(path).fileName()), 4000);
+    }
+}
+
 void MainWindow::exportImage() {
     ExportOptions initial;
     initial.scene = m_view->scene().options();
@@ -489,7 +528,7 @@ void MainWindow::restoreLayout() {
     // off screen.
     keepOnScreen(*this);
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
-    for (const char* name : {"showGhosts", "showTrace", "showWorkspace", "showGrid", "showLegend", "showPath"}) {
+    for (const char* name : {"showGhosts", "showTrace", "showInk", "showWorkspace", "showGrid", "showLegend", "showPath"}) {
         const QString key = QStringLiteral("view/%1").arg(QLatin1String(name));
         if (auto* a = findChild<QAction*>(QLatin1String(name)); a && s.contains(key)) a->setChecked(s.value(key).toBool());
     }
@@ -499,7 +538,7 @@ void MainWindow::saveLayout() {
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     s.setValue(QStringLiteral("window/state"), saveState());
-    for (const char* name : {"showGhosts", "showTrace", "showWorkspace", "showGrid", "showLegend", "showPath"}) {
+    for (const char* name : {"showGhosts", "showTrace", "showInk", "showWorkspace", "showGrid", "showLegend", "showPath"}) {
         if (auto* a = findChild<QAction*>(QLatin1String(name))) {
             s.setValue(QStringLiteral("view/%1").arg(QLatin1String(name)), a->isChecked());
         }

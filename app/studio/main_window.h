@@ -21,6 +21,7 @@ class NamedPosesPanel;
 struct Session;
 class PathModel;
 class PathPanel;
+class InkModel;
 class PathPlayer;
 class PathPlots;
 class PathRunPanel;
@@ -83,6 +84,8 @@ public:
     PathPlots* pathPlots() const { return m_plots; }
     //! Run on machine in the Path dock; null without a machine panel or a path document.
     PathRunPanel* pathRunPanel() const { return m_pathRun; }
+    //! The ink of the path being played or run; null without a path.
+    InkModel* inkModel() const { return m_ink; }
 
     //! Loads a preset or robot file into the model (which keeps where it came from); the
     //! reason when it cannot.
@@ -117,6 +120,8 @@ private:
     void saveRobotDialog();
     void openRobotFile();
     void exportImage();
+    //! File > Export drawing…: the ink as SVG or PNG at true scale.
+    void exportDrawing();
     void copyImage();
     void about();
     void updateStatus();
@@ -138,6 +143,7 @@ private:
     QLabel* m_singularLabel;
     DesignDocument m_design;
     PathModel* m_pathModel = nullptr;
+    InkModel* m_ink = nullptr;
     QString m_language;
     GeometryPanel* m_geometry = nullptr;
     BaseJointDrag* m_baseDrag = nullptr;

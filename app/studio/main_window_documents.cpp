@@ -34,7 +34,7 @@ namespace {
 // The view's layers as a session names them, and the window's actions that switch them.
 constexpr std::pair<const char*, const char*> kLayers[] = {
     {"ghosts", "showGhosts"}, {"trace", "showTrace"},   {"workspace", "showWorkspace"},
-    {"grid", "showGrid"},     {"legend", "showLegend"}, {"path", "showPath"}};
+    {"grid", "showGrid"},     {"legend", "showLegend"}, {"path", "showPath"}, {"ink", "showInk"}};
 
 }  // namespace
 

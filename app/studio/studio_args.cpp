@@ -35,7 +35,7 @@ QString studioUsage() {
               "  --mode M        working mode for --pose, e.g. +-+\n"
               "  --screenshot F  render the robot view to F without showing a window, then exit\n"
               "  --size WxH      size of the screenshot in pixels (default 1600x1000; a video's 1280x720)\n"
-              "  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path\n"
+              "  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path\n"
               "  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video\n"
               "  --video F       render the path's animation to F (.mp4, or .avi: Motion JPEG), then exit\n"
               "  --fps N         frames per second of the video, 1…240 (default 30)\n"
@@ -125,7 +125,7 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
             out.size = QSize(w, h);
             out.sizeGiven = true;
         } else if (name == QLatin1String("--layers")) {
-            static const QStringList known{"grid", "legend", "ghosts", "workspace", "trace", "path"};
+            static const QStringList known{"grid", "legend", "ghosts", "workspace", "trace", "ink", "path"};
             QStringList layers = value.split(QChar(','), Qt::SkipEmptyParts);
             for (QString& layer : layers) {
                 layer = layer.trimmed();

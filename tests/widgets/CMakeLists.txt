@@ -29,6 +29,7 @@ rrr_widget_test(test_panels)
 rrr_widget_test(test_path_dock)
 rrr_widget_test(test_robot_view)
 rrr_widget_test(test_export)
+rrr_widget_test(test_ink)
 # The video export, read back with OpenCV's VideoCapture.
 rrr_widget_test(test_video_export)
 target_include_directories(test_video_export SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

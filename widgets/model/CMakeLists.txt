@@ -7,6 +7,7 @@ add_library(rrr_document STATIC
   robot_text.cpp
   path_model.cpp
   path_player.cpp
+  ink_model.cpp
   path_csv.cpp
   document_state.cpp
   named_poses.cpp
