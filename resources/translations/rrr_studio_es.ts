@@ -58,6 +58,26 @@
         <source>cannot use the robot “%1”: %2</source>
         <translation>no se puede usar el robot «%1»: %2</translation>
     </message>
+    <message>
+        <source>cannot open the session “%1”: %2</source>
+        <translation>no se puede abrir la sesión «%1»: %2</translation>
+    </message>
+    <message>
+        <source>--video “%1”: its folder does not exist.</source>
+        <translation>--video «%1»: su carpeta no existe.</translation>
+    </message>
+    <message>
+        <source>--path: %1</source>
+        <translation>--path: %1</translation>
+    </message>
+    <message>
+        <source>Wrote %1: %2 frames, %3×%4 at %5 fps (%6 s of path), read back.</source>
+        <translation>Se escribió %1: %2 cuadros, %3×%4 a %5 fps (%6 s de trayectoria), releído.</translation>
+    </message>
+    <message>
+        <source>no MP4 writer opened “%1”; wrote Motion JPEG in “%2” instead.</source>
+        <translation>ningún codificador MP4 abrió «%1»; se escribió Motion JPEG en «%2» en su lugar.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::DirectPanel</name>
@@ -131,6 +151,37 @@
     </message>
 </context>
 <context>
+    <name>rrr::DocumentHistory</name>
+    <message>
+        <source>Edit geometry</source>
+        <translation>Editar geometría</translation>
+    </message>
+    <message>
+        <source>Move platform</source>
+        <translation>Mover la plataforma</translation>
+    </message>
+    <message>
+        <source>Change working mode</source>
+        <translation>Cambiar modo de trabajo</translation>
+    </message>
+    <message>
+        <source>Turn cranks</source>
+        <translation>Girar manivelas</translation>
+    </message>
+    <message>
+        <source>Choose assembly mode</source>
+        <translation>Elegir modo de ensamble</translation>
+    </message>
+    <message>
+        <source>Edit path</source>
+        <translation>Editar trayectoria</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Cambio</translation>
+    </message>
+</context>
+<context>
     <name>rrr::ExportDialog</name>
     <message>
         <source>Export image</source>
@@ -167,6 +218,89 @@
     <message>
         <source>Caption text</source>
         <translation>Texto del pie</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::GeometryPanel</name>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Unidades</translation>
+    </message>
+    <message>
+        <source>Chains</source>
+        <translation>Cadenas</translation>
+    </message>
+    <message>
+        <source>A x</source>
+        <translation>A x</translation>
+    </message>
+    <message>
+        <source>A y</source>
+        <translation>A y</translation>
+    </message>
+    <message>
+        <source>Crank</source>
+        <translation>Manivela</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Eslabón</translation>
+    </message>
+    <message>
+        <source>Chain %1</source>
+        <translation>Cadena %1</translation>
+    </message>
+    <message>
+        <source>Platform joints (platform frame, from P)</source>
+        <translation>Articulaciones de la plataforma (ejes de la plataforma, desde P)</translation>
+    </message>
+    <message>
+        <source>b x</source>
+        <translation>b x</translation>
+    </message>
+    <message>
+        <source>b y</source>
+        <translation>b y</translation>
+    </message>
+    <message>
+        <source>b%1</source>
+        <translation>b%1</translation>
+    </message>
+    <message>
+        <source>Equilateral</source>
+        <translation>Equilátera</translation>
+    </message>
+    <message>
+        <source>Replace the platform with an equilateral triangle of this side</source>
+        <translation>Sustituir la plataforma por un triángulo equilátero de este lado</translation>
+    </message>
+    <message>
+        <source>P at the centroid</source>
+        <translation>P en el centroide</translation>
+    </message>
+    <message>
+        <source>P at b1</source>
+        <translation>P en b1</translation>
+    </message>
+    <message>
+        <source>side</source>
+        <translation>lado</translation>
+    </message>
+    <message>
+        <source>Drag base joints in the view</source>
+        <translation>Arrastrar las articulaciones de la base en la vista</translation>
+    </message>
+    <message>
+        <source>Use it at its home pose</source>
+        <translation>Usarlo en su posición inicial</translation>
+    </message>
+    <message>
+        <source>The robot cannot be assembled.</source>
+        <translation>El robot no se puede ensamblar.</translation>
     </message>
 </context>
 <context>
@@ -741,6 +875,213 @@
     </message>
 </context>
 <context>
+    <name>rrr::ManualWindow</name>
+    <message>
+        <source>RRR Studio — User manual</source>
+        <translation>RRR Studio — Manual de usuario</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::MapLayer</name>
+    <message>
+        <source>Closeness to the nearer singularity</source>
+        <translation>Cercanía a la singularidad más próxima</translation>
+    </message>
+    <message>
+        <source>Dexterity (inverse condition number)</source>
+        <translation>Destreza (inverso del número de condición)</translation>
+    </message>
+    <message>
+        <source>Reachable platform angles (°)</source>
+        <translation>Ángulos alcanzables de la plataforma (°)</translation>
+    </message>
+    <message>
+        <source>Working modes away from singularities</source>
+        <translation>Modos de trabajo lejos de singularidades</translation>
+    </message>
+    <message>
+        <source>at φ = %1°</source>
+        <translation>con φ = %1°</translation>
+    </message>
+    <message>
+        <source>, mode %1</source>
+        <translation>, modo %1</translation>
+    </message>
+    <message>
+        <source>type II singularity</source>
+        <translation>singularidad de tipo II</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::MapPanel</name>
+    <message>
+        <source>Singularity closeness</source>
+        <translation>Cercanía a singularidad</translation>
+    </message>
+    <message>
+        <source>Dexterity</source>
+        <translation>Destreza</translation>
+    </message>
+    <message>
+        <source>Working modes</source>
+        <translation>Modos de trabajo</translation>
+    </message>
+    <message>
+        <source>Orientation workspace</source>
+        <translation>Espacio de orientaciones</translation>
+    </message>
+    <message>
+        <source>At the platform angle and working mode shown; the orientation workspace covers every angle</source>
+        <translation>Con el ángulo de la plataforma y el modo de trabajo mostrados; el espacio de orientaciones cubre todos los ángulos</translation>
+    </message>
+    <message>
+        <source>Cells along the longer side of the workspace</source>
+        <translation>Celdas a lo largo del lado mayor del espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation>Mapa</translation>
+    </message>
+    <message>
+        <source>Resolution</source>
+        <translation>Resolución</translation>
+    </message>
+    <message>
+        <source>Compute</source>
+        <translation>Calcular</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Show in the view</source>
+        <translation>Mostrar en la vista</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Exportar PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Exportar CSV…</translation>
+    </message>
+    <message>
+        <source>The robot changed: compute the map again.</source>
+        <translation>El robot cambió: vuelva a calcular el mapa.</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Calculando…</translation>
+    </message>
+    <message>
+        <source>%1 × %2 cells; reachable area %3</source>
+        <translation>%1 × %2 celdas; área alcanzable %3</translation>
+    </message>
+    <message>
+        <source>; dexterous (every φ) area %1</source>
+        <translation>; área diestra (todo φ) %1</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>No map: %1</source>
+        <translation>Sin mapa: %1</translation>
+    </message>
+    <message>
+        <source>There is no map to export.</source>
+        <translation>No hay mapa que exportar.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>No se puede escribir %1.</translation>
+    </message>
+    <message>
+        <source>%1 does not read back as written.</source>
+        <translation>%1 no se lee igual que se escribió.</translation>
+    </message>
+    <message>
+        <source>Export map image</source>
+        <translation>Exportar imagen del mapa</translation>
+    </message>
+    <message>
+        <source>Export map values</source>
+        <translation>Exportar valores del mapa</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>Imagen PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>CSV file (*.csv)</source>
+        <translation>Archivo CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Exportar mapa</translation>
+    </message>
+    <message>
+        <source>Saved %1 (read back).</source>
+        <translation>Se guardó %1 (releído).</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::NamedPoseList</name>
+    <message>
+        <source>A pose needs a name.</source>
+        <translation>Una posición necesita un nombre.</translation>
+    </message>
+    <message>
+        <source>There is already a pose named “%1”.</source>
+        <translation>Ya existe una posición llamada «%1».</translation>
+    </message>
+    <message>
+        <source>There is no pose %1.</source>
+        <translation>No existe la posición %1.</translation>
+    </message>
+    <message>
+        <source>The pose “%1” cannot be reached by this robot in working mode %2.</source>
+        <translation>Este robot no alcanza la posición «%1» en el modo de trabajo %2.</translation>
+    </message>
+    <message>
+        <source>The pose is not a number.</source>
+        <translation>La posición no es un número.</translation>
+    </message>
+    <message>
+        <source>Pose %1</source>
+        <translation>Posición %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::NamedPosesPanel</name>
+    <message>
+        <source>Store pose</source>
+        <translation>Guardar posición</translation>
+    </message>
+    <message>
+        <source>Keep the present pose and working mode under a name</source>
+        <translation>Guardar con un nombre la posición y el modo de trabajo actuales</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Ir a</translation>
+    </message>
+    <message>
+        <source>Rename</source>
+        <translation>Renombrar</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Borrar</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3°) in working mode %4</source>
+        <translation>(%1, %2, %3°) en el modo de trabajo %4</translation>
+    </message>
+</context>
+<context>
     <name>rrr::PathCsv</name>
     <message>
         <source>Cannot write “%1”: %2</source>
@@ -1156,6 +1497,18 @@
         <source>The robot can follow this path in working mode %1.</source>
         <translation>El robot puede seguir esta trayectoria en el modo de trabajo %1.</translation>
     </message>
+    <message>
+        <source>Export video…</source>
+        <translation>Exportar video…</translation>
+    </message>
+    <message>
+        <source>The animation as MP4 (or AVI), at a chosen size and frame rate</source>
+        <translation>La animación en MP4 (o AVI), con el tamaño y los cuadros por segundo elegidos</translation>
+    </message>
+    <message>
+        <source>A video is being written already.</source>
+        <translation>Ya se está escribiendo un video.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::PathPlots</name>
@@ -1472,6 +1825,110 @@
         <source>must be between 1e-100 and 1e100 (rescale the units)</source>
         <translation>debe estar entre 1e-100 y 1e100 (cambie la escala de las unidades)</translation>
     </message>
+    <message>
+        <source>&apos;%1&apos; does not read back as written</source>
+        <translation>«%1» no se lee igual que se escribió</translation>
+    </message>
+    <message>
+        <source>must be an object of named [x, y] points</source>
+        <translation>debe ser un objeto de puntos [x, y] con nombre</translation>
+    </message>
+    <message>
+        <source>nested deeper than %1 levels</source>
+        <translation>anidado a más de %1 niveles</translation>
+    </message>
+    <message>
+        <source>must be a JSON object</source>
+        <translation>debe ser un objeto JSON</translation>
+    </message>
+    <message>
+        <source>must be true or false</source>
+        <translation>debe ser true o false</translation>
+    </message>
+    <message>
+        <source>must be a working mode such as &quot;+-+&quot;</source>
+        <translation>debe ser un modo de trabajo como &quot;+-+&quot;</translation>
+    </message>
+    <message>
+        <source>must be line, arc, circle, rectangle or polygon, not &apos;%1&apos;</source>
+        <translation>debe ser line, arc, circle, rectangle o polygon, no «%1»</translation>
+    </message>
+    <message>
+        <source>must be a whole number from 3 to 1000</source>
+        <translation>debe ser un número entero de 3 a 1000</translation>
+    </message>
+    <message>
+        <source>must be an array of [x, y, phi]</source>
+        <translation>debe ser una lista de [x, y, phi]</translation>
+    </message>
+    <message>
+        <source>has more than %1 entries</source>
+        <translation>tiene más de %1 elementos</translation>
+    </message>
+    <message>
+        <source>must not be empty</source>
+        <translation>no debe estar vacío</translation>
+    </message>
+    <message>
+        <source>must be none, shape, waypoints or file, not &apos;%1&apos;</source>
+        <translation>debe ser none, shape, waypoints o file, no «%1»</translation>
+    </message>
+    <message>
+        <source>not used by the source &apos;%1&apos;</source>
+        <translation>no se usa con el origen «%1»</translation>
+    </message>
+    <message>
+        <source>must be optimal or feed, not &apos;%1&apos;</source>
+        <translation>debe ser optimal o feed, no «%1»</translation>
+    </message>
+    <message>
+        <source>is longer than %1 bytes</source>
+        <translation>tiene más de %1 bytes</translation>
+    </message>
+    <message>
+        <source>is larger than %1 bytes</source>
+        <translation>ocupa más de %1 bytes</translation>
+    </message>
+    <message>
+        <source>must be &quot;%1&quot;: this is not a session file</source>
+        <translation>debe ser &quot;%1&quot;: no es un archivo de sesión</translation>
+    </message>
+    <message>
+        <source>must be a whole number from 1</source>
+        <translation>debe ser un número entero desde 1</translation>
+    </message>
+    <message>
+        <source>%1 is newer than this program reads (%2)</source>
+        <translation>%1 es más nuevo de lo que lee este programa (%2)</translation>
+    </message>
+    <message>
+        <source>must be an array</source>
+        <translation>debe ser una lista</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; was written but does not read back: %2</source>
+        <translation>«%1» se escribió pero no se puede releer: %2</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is a directory, not %2</source>
+        <translation>«%1» es una carpeta, no %2</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is too large for %2</source>
+        <translation>«%1» es demasiado grande para %2</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>no se puede escribir «%1»</translation>
+    </message>
+    <message>
+        <source>a tool point needs a name</source>
+        <translation>un punto de herramienta necesita un nombre</translation>
+    </message>
+    <message>
+        <source>&quot;P&quot; is the platform&apos;s own point, not a tool name</source>
+        <translation>&quot;P&quot; es el punto propio de la plataforma, no un nombre de herramienta</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotModel</name>
@@ -1539,6 +1996,10 @@
         <source>The system had no solution: %1.</source>
         <translation>El sistema no tuvo solución: %1.</translation>
     </message>
+    <message>
+        <source>The edited robot cannot reach the present pose in working mode %1.</source>
+        <translation>El robot editado no alcanza la posición actual en el modo de trabajo %1.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotScene</name>
@@ -1590,6 +2051,236 @@
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
         <translation>Arrastre P para mover la plataforma, la punta de la flecha para girarla, la punta de una manivela para girar esa manivela, el cuadrado de un punto de paso para moverlo.
 Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplazar</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::Session</name>
+    <message>
+        <source>pose: the robot “%1” cannot reach (%2, %3, %4°) in working mode %5</source>
+        <translation>pose: el robot «%1» no alcanza (%2, %3, %4°) en el modo de trabajo %5</translation>
+    </message>
+    <message>
+        <source>pose: not a number</source>
+        <translation>pose: no es un número</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::ShortcutsWindow</name>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Atajos de teclado</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Teclas</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Acción</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::VideoExport</name>
+    <message>
+        <source>The video size %1×%2 must be even numbers of pixels from %3 to %4.</source>
+        <translation>El tamaño del video %1×%2 debe ser un número par de píxeles de %3 a %4.</translation>
+    </message>
+    <message>
+        <source>The frame rate %1 is outside 1…%2 frames per second.</source>
+        <translation>%1 cuadros por segundo está fuera de 1…%2.</translation>
+    </message>
+    <message>
+        <source>There is no path to export.</source>
+        <translation>No hay trayectoria que exportar.</translation>
+    </message>
+    <message>
+        <source>The path fails its check, so it is not exported. %1</source>
+        <translation>La trayectoria no pasa la comprobación, así que no se exporta. %1</translation>
+    </message>
+    <message>
+        <source>There is no trajectory to export.</source>
+        <translation>No hay trayectoria que exportar.</translation>
+    </message>
+    <message>
+        <source>%1 · t = %2 s of %3 s · P = (%4, %5) %6 · θ_pot = %7 · %8</source>
+        <translation>%1 · t = %2 s de %3 s · P = (%4, %5) %6 · θ_pot = %7 · %8</translation>
+    </message>
+    <message>
+        <source>The video is already open.</source>
+        <translation>El video ya está abierto.</translation>
+    </message>
+    <message>
+        <source>The video would have %1 frames, more than %2: lower the frame rate.</source>
+        <translation>El video tendría %1 cuadros, más de %2: baje los cuadros por segundo.</translation>
+    </message>
+    <message>
+        <source>“%1” is neither an .mp4 nor an .avi file.</source>
+        <translation>«%1» no es un archivo .mp4 ni .avi.</translation>
+    </message>
+    <message>
+        <source>The folder of “%1” does not exist.</source>
+        <translation>La carpeta de «%1» no existe.</translation>
+    </message>
+    <message>
+        <source>Cannot write the video “%1”: no video writer opens it.</source>
+        <translation>No se puede escribir el video «%1»: ningún codificador de video lo abre.</translation>
+    </message>
+    <message>
+        <source>The video is not open.</source>
+        <translation>El video no está abierto.</translation>
+    </message>
+    <message>
+        <source>Cannot encode frame %1 of “%2”: %3</source>
+        <translation>No se puede codificar el cuadro %1 de «%2»: %3</translation>
+    </message>
+    <message>
+        <source>Only %1 of %2 frames were written.</source>
+        <translation>Solo se escribieron %1 de %2 cuadros.</translation>
+    </message>
+    <message>
+        <source>The video “%1” did not read back: %2</source>
+        <translation>El video «%1» no se pudo releer: %2</translation>
+    </message>
+    <message>
+        <source>it does not open.</source>
+        <translation>no se abre.</translation>
+    </message>
+    <message>
+        <source>%1 frames instead of %2.</source>
+        <translation>%1 cuadros en lugar de %2.</translation>
+    </message>
+    <message>
+        <source>its first frame is not a %1×%2 picture.</source>
+        <translation>su primer cuadro no es una imagen de %1×%2.</translation>
+    </message>
+    <message>
+        <source>its last frame does not decode.</source>
+        <translation>su último cuadro no se decodifica.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::VideoExportDialog</name>
+    <message>
+        <source>Export video</source>
+        <translation>Exportar video</translation>
+    </message>
+    <message>
+        <source>.mp4 (MPEG-4) or .avi (Motion JPEG)</source>
+        <translation>.mp4 (MPEG-4) o .avi (Motion JPEG)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Examinar…</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Archivo</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Ancho</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Alto</translation>
+    </message>
+    <message>
+        <source> fps</source>
+        <translation> fps</translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation>Cuadros por segundo</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Cuadrícula</translation>
+    </message>
+    <message>
+        <source>Legend</source>
+        <translation>Leyenda</translation>
+    </message>
+    <message>
+        <source>Other assembly modes</source>
+        <translation>Otros modos de ensamble</translation>
+    </message>
+    <message>
+        <source>Workspace</source>
+        <translation>Espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Trace of P</source>
+        <translation>Trayectoria de P</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Trayectoria</translation>
+    </message>
+    <message>
+        <source>Layers</source>
+        <translation>Capas</translation>
+    </message>
+    <message>
+        <source>MP4 video (*.mp4);;AVI, Motion JPEG (*.avi)</source>
+        <translation>Video MP4 (*.mp4);;AVI, Motion JPEG (*.avi)</translation>
+    </message>
+    <message>
+        <source>%1 frames for %2 s of path</source>
+        <translation>%1 cuadros para %2 s de trayectoria</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::VideoExportJob</name>
+    <message>
+        <source>Writing %1…</source>
+        <translation>Escribiendo %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Export video</source>
+        <translation>Exportar video</translation>
+    </message>
+    <message>
+        <source>The path changed during the export; the video was not written.</source>
+        <translation>La trayectoria cambió durante la exportación; no se escribió el video.</translation>
+    </message>
+    <message>
+        <source>The export is already running.</source>
+        <translation>La exportación ya está en curso.</translation>
+    </message>
+    <message>
+        <source>Reading %1 back…</source>
+        <translation>Releyendo %1…</translation>
+    </message>
+    <message>
+        <source>Wrote %1: %2 frames, %3×%4 at %5 fps (read back).</source>
+        <translation>Se escribió %1: %2 cuadros, %3×%4 a %5 fps (releído).</translation>
+    </message>
+    <message>
+        <source>No MP4 writer opened, so it is Motion JPEG in AVI.</source>
+        <translation>No se abrió ningún codificador MP4, así que es Motion JPEG en AVI.</translation>
+    </message>
+    <message>
+        <source>The video export was cancelled; no file was left.</source>
+        <translation>Se canceló la exportación del video; no quedó ningún archivo.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::ViewHint</name>
+    <message>
+        <source>Drag &lt;b&gt;P&lt;/b&gt; to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</source>
+        <translation>Arrastre &lt;b&gt;P&lt;/b&gt; para mover la plataforma, el &lt;b&gt;asa redonda&lt;/b&gt; para girarla, la &lt;b&gt;punta de una manivela&lt;/b&gt; para girar esa manivela. Rueda: zoom; Mayús+rueda: girar.</translation>
+    </message>
+    <message>
+        <source>Do not show this hint again</source>
+        <translation>No volver a mostrar esta ayuda</translation>
     </message>
 </context>
 <context>
@@ -1843,6 +2534,10 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>run cancelled</source>
         <translation>ejecución cancelada</translation>
+    </message>
+    <message>
+        <source>GRBL refused the pen command %1 at run segment %2: %3</source>
+        <translation>GRBL rechazó la orden de pluma %1 en el segmento %2 de la ejecución: %3</translation>
     </message>
 </context>
 <context>
@@ -2233,6 +2928,14 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>cannot set zero while the motors move</source>
         <translation>no se puede fijar el cero mientras los motores se mueven</translation>
+    </message>
+    <message>
+        <source>run cancelled</source>
+        <translation>ejecución cancelada</translation>
+    </message>
+    <message>
+        <source>the step generator stopped short of the run&apos;s end</source>
+        <translation>el generador de pasos se detuvo antes del final de la ejecución</translation>
     </message>
 </context>
 <context>
@@ -2663,10 +3366,6 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <translation> Robot: </translation>
     </message>
     <message>
-        <source>Robot preset</source>
-        <translation>Robot predefinido</translation>
-    </message>
-    <message>
         <source>Open robot</source>
         <translation>Abrir robot</translation>
     </message>
@@ -2774,6 +3473,196 @@ En su lugar se muestra el robot como estaba.</translation>
         <source>Ctrl+Shift+P</source>
         <translation>Ctrl+Shift+P</translation>
     </message>
+    <message>
+        <source>Maps</source>
+        <translation>Mapas</translation>
+    </message>
+    <message>
+        <source>Saved a video of %1 frames to %2 (read back)</source>
+        <translation>Se guardó un video de %1 cuadros en %2 (releído)</translation>
+    </message>
+    <message>
+        <source>Geometry</source>
+        <translation>Geometría</translation>
+    </message>
+    <message>
+        <source>Poses</source>
+        <translation>Posiciones</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Historial</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;abierto&gt;</translation>
+    </message>
+    <message>
+        <source>User &amp;manual</source>
+        <translation>&amp;Manual de usuario</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>A&amp;tajos de teclado</translation>
+    </message>
+    <message>
+        <source>Robot preset or file</source>
+        <translation>Robot predefinido o archivo</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Version %1&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Versión %1&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>%1 — RRR Studio</source>
+        <translation>%1 — RRR Studio</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Abrir &amp;reciente</translation>
+    </message>
+    <message>
+        <source>Save robot &amp;as…</source>
+        <translation>Guardar robot &amp;como…</translation>
+    </message>
+    <message>
+        <source>Open &amp;session…</source>
+        <translation>Abr&amp;ir sesión…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>&amp;Save session</source>
+        <translation>&amp;Guardar sesión</translation>
+    </message>
+    <message>
+        <source>Save session as…</source>
+        <translation>Guardar sesión como…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+S</source>
+        <translation>Ctrl+Shift+S</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <source>Ctrl+Z</source>
+        <translation>Ctrl+Z</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Z</source>
+        <translation>Ctrl+Shift+Z</translation>
+    </message>
+    <message>
+        <source>Ctrl+Y</source>
+        <translation>Ctrl+Y</translation>
+    </message>
+    <message>
+        <source>&amp;History</source>
+        <translation>&amp;Historial</translation>
+    </message>
+    <message>
+        <source>Cannot open the session “%1”:
+%2</source>
+        <translation>No se puede abrir la sesión «%1»:
+%2</translation>
+    </message>
+    <message>
+        <source>Opened the session %1</source>
+        <translation>Se abrió la sesión %1</translation>
+    </message>
+    <message>
+        <source>Cannot save the session:
+%1</source>
+        <translation>No se puede guardar la sesión:
+%1</translation>
+    </message>
+    <message>
+        <source>Saved the session to %1 (read back)</source>
+        <translation>Se guardó la sesión en %1 (releída)</translation>
+    </message>
+    <message>
+        <source>Cannot save the robot:
+%1</source>
+        <translation>No se puede guardar el robot:
+%1</translation>
+    </message>
+    <message>
+        <source>The robot was saved, but the model refused it.</source>
+        <translation>El robot se guardó, pero el modelo lo rechazó.</translation>
+    </message>
+    <message>
+        <source>Saved the robot to %1 (read back)</source>
+        <translation>Se guardó el robot en %1 (releído)</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Abrir sesión</translation>
+    </message>
+    <message>
+        <source>RRR Studio sessions (*.rrr);;All files (*)</source>
+        <translation>Sesiones de RRR Studio (*.rrr);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>Guardar sesión</translation>
+    </message>
+    <message>
+        <source>RRR Studio sessions (*.rrr)</source>
+        <translation>Sesiones de RRR Studio (*.rrr)</translation>
+    </message>
+    <message>
+        <source>Save robot as</source>
+        <translation>Guardar robot como</translation>
+    </message>
+    <message>
+        <source>Robot files (*.json)</source>
+        <translation>Archivos de robot (*.json)</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>E-stop (anywhere in the window)</source>
+        <translation>Paro de emergencia (en cualquier parte de la ventana)</translation>
+    </message>
+    <message>
+        <source>Q / A, W / S, E / D</source>
+        <translation>Q / A, W / S, E / D</translation>
+    </message>
+    <message>
+        <source>Jog motor M1, M2, M3 while held (Machine panel)</source>
+        <translation>Mover el motor M1, M2, M3 mientras se mantiene pulsada (panel Máquina)</translation>
+    </message>
+    <message>
+        <source>Shift+wheel</source>
+        <translation>Mayús+rueda</translation>
+    </message>
+    <message>
+        <source>Turn the platform (robot view)</source>
+        <translation>Girar la plataforma (vista del robot)</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Rueda</translation>
+    </message>
+    <message>
+        <source>Zoom (robot view)</source>
+        <translation>Zoom (vista del robot)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -2822,32 +3711,90 @@ En su lugar se muestra el robot como estaba.</translation>
         <translation>--mode se aplica a --pose; las manivelas fijan por sí mismas el modo de trabajo.</translation>
     </message>
     <message>
+        <source>--layers: unknown layer “%1” (known: %2).</source>
+        <translation>--layers: capa desconocida «%1» (conocidas: %2).</translation>
+    </message>
+    <message>
         <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
   --robot R       preset (thesis, prototype) or robot file (.json)
   --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
   --cranks T1,T3,T5  crank angles in degrees (direct solve)
   --mode M        working mode for --pose, e.g. +-+
   --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000)
-  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace
+  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
+  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
+  --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
 </source>
         <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                  [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
+                 [--path ARCHIVO --video ARCHIVO.mp4|ARCHIVO.avi [--size AxA] [--fps N]]
   --robot R       robot predefinido (thesis, prototype) o archivo de robot (.json)
   --pose X,Y,PHI  posición de la plataforma: P en unidades del robot, PHI (θ_pot) en grados
   --cranks T1,T3,T5  ángulos de las manivelas en grados (problema directo)
   --mode M        modo de trabajo para --pose, p. ej. +-+
   --screenshot F  dibuja la vista del robot en F sin mostrar ventana y termina
-  --size AxA      tamaño de la captura en píxeles (1600x1000 si no se indica)
-  --layers L      capas de la captura, p. ej. grid,legend,ghosts,workspace,trace (cuadrícula, leyenda, otros modos, espacio de trabajo, trayectoria)
+  --size AxA      tamaño de la captura en píxeles (1600x1000 si no se indica; el de un video, 1280x720)
+  --layers L      capas dibujadas, p. ej. grid,legend,ghosts,workspace,trace,path (cuadrícula, leyenda, otros modos, espacio de trabajo, rastro, trayectoria)
+  --path F        archivo de trayectoria (.gcode, .nc, .ngc, .csv, .json) para --video
+  --video F       anima la trayectoria en F (.mp4, o .avi: Motion JPEG) y termina
+  --fps N         cuadros por segundo del video, 1…240 (30 si no se indica)
   --lang L        idioma de la interfaz: en o es
 </translation>
     </message>
     <message>
-        <source>--layers: unknown layer “%1” (known: %2).</source>
-        <translation>--layers: capa desconocida «%1» (conocidas: %2).</translation>
+        <source>  FILE.rrr        a saved session to open: its robot, pose, path, layers and view
+</source>
+        <translation>  ARCHIVO.rrr     una sesión guardada que abrir: su robot, posición, trayectoria, capas y vista
+</translation>
+    </message>
+    <message>
+        <source>Give one session file, not “%1” and “%2”.</source>
+        <translation>Indique un solo archivo de sesión, no «%1» y «%2».</translation>
+    </message>
+    <message>
+        <source>--path needs a path file.</source>
+        <translation>--path necesita un archivo de trayectoria.</translation>
+    </message>
+    <message>
+        <source>--video “%1”: the file must end in .mp4 or .avi.</source>
+        <translation>--video «%1»: el archivo debe terminar en .mp4 o .avi.</translation>
+    </message>
+    <message>
+        <source>--fps “%1”: expected a whole number of frames per second, 1…%2.</source>
+        <translation>--fps «%1»: se esperaba un número entero de cuadros por segundo, 1…%2.</translation>
+    </message>
+    <message>
+        <source>A session holds its robot: give either a session file or --robot, not both.</source>
+        <translation>Una sesión contiene su robot: indique un archivo de sesión o --robot, no ambos.</translation>
+    </message>
+    <message>
+        <source>Give either --screenshot or --video, not both.</source>
+        <translation>Indique --screenshot o --video, no ambos.</translation>
+    </message>
+    <message>
+        <source>--video needs --path FILE, the path to animate.</source>
+        <translation>--video necesita --path ARCHIVO, la trayectoria que animar.</translation>
+    </message>
+    <message>
+        <source>--path goes with --video (in the window, import a path in the Path dock).</source>
+        <translation>--path va con --video (en la ventana, importe una trayectoria en el panel Trayectoria).</translation>
+    </message>
+    <message>
+        <source>--fps applies to --video.</source>
+        <translation>--fps se aplica a --video.</translation>
+    </message>
+    <message>
+        <source>--size %1x%2: a video needs an even width and height.</source>
+        <translation>--size %1x%2: un video necesita ancho y alto pares.</translation>
+    </message>
+    <message>
+        <source>--size %1x%2: a video is at most %3 pixels on each side.</source>
+        <translation>--size %1x%2: un video tiene como máximo %3 píxeles por lado.</translation>
     </message>
 </context>
 </TS>
