@@ -58,6 +58,26 @@
         <source>cannot use the robot “%1”: %2</source>
         <translation>cannot use the robot “%1”: %2</translation>
     </message>
+    <message>
+        <source>cannot open the session “%1”: %2</source>
+        <translation>cannot open the session “%1”: %2</translation>
+    </message>
+    <message>
+        <source>--video “%1”: its folder does not exist.</source>
+        <translation>--video “%1”: its folder does not exist.</translation>
+    </message>
+    <message>
+        <source>--path: %1</source>
+        <translation>--path: %1</translation>
+    </message>
+    <message>
+        <source>Wrote %1: %2 frames, %3×%4 at %5 fps (%6 s of path), read back.</source>
+        <translation>Wrote %1: %2 frames, %3×%4 at %5 fps (%6 s of path), read back.</translation>
+    </message>
+    <message>
+        <source>no MP4 writer opened “%1”; wrote Motion JPEG in “%2” instead.</source>
+        <translation>no MP4 writer opened “%1”; wrote Motion JPEG in “%2” instead.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::DirectPanel</name>
@@ -131,6 +151,37 @@
     </message>
 </context>
 <context>
+    <name>rrr::DocumentHistory</name>
+    <message>
+        <source>Edit geometry</source>
+        <translation>Edit geometry</translation>
+    </message>
+    <message>
+        <source>Move platform</source>
+        <translation>Move platform</translation>
+    </message>
+    <message>
+        <source>Change working mode</source>
+        <translation>Change working mode</translation>
+    </message>
+    <message>
+        <source>Turn cranks</source>
+        <translation>Turn cranks</translation>
+    </message>
+    <message>
+        <source>Choose assembly mode</source>
+        <translation>Choose assembly mode</translation>
+    </message>
+    <message>
+        <source>Edit path</source>
+        <translation>Edit path</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Change</translation>
+    </message>
+</context>
+<context>
     <name>rrr::ExportDialog</name>
     <message>
         <source>Export image</source>
@@ -167,6 +218,89 @@
     <message>
         <source>Caption text</source>
         <translation>Caption text</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::GeometryPanel</name>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Units</translation>
+    </message>
+    <message>
+        <source>Chains</source>
+        <translation>Chains</translation>
+    </message>
+    <message>
+        <source>A x</source>
+        <translation>A x</translation>
+    </message>
+    <message>
+        <source>A y</source>
+        <translation>A y</translation>
+    </message>
+    <message>
+        <source>Crank</source>
+        <translation>Crank</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Link</translation>
+    </message>
+    <message>
+        <source>Chain %1</source>
+        <translation>Chain %1</translation>
+    </message>
+    <message>
+        <source>Platform joints (platform frame, from P)</source>
+        <translation>Platform joints (platform frame, from P)</translation>
+    </message>
+    <message>
+        <source>b x</source>
+        <translation>b x</translation>
+    </message>
+    <message>
+        <source>b y</source>
+        <translation>b y</translation>
+    </message>
+    <message>
+        <source>b%1</source>
+        <translation>b%1</translation>
+    </message>
+    <message>
+        <source>Equilateral</source>
+        <translation>Equilateral</translation>
+    </message>
+    <message>
+        <source>Replace the platform with an equilateral triangle of this side</source>
+        <translation>Replace the platform with an equilateral triangle of this side</translation>
+    </message>
+    <message>
+        <source>P at the centroid</source>
+        <translation>P at the centroid</translation>
+    </message>
+    <message>
+        <source>P at b1</source>
+        <translation>P at b1</translation>
+    </message>
+    <message>
+        <source>side</source>
+        <translation>side</translation>
+    </message>
+    <message>
+        <source>Drag base joints in the view</source>
+        <translation>Drag base joints in the view</translation>
+    </message>
+    <message>
+        <source>Use it at its home pose</source>
+        <translation>Use it at its home pose</translation>
+    </message>
+    <message>
+        <source>The robot cannot be assembled.</source>
+        <translation>The robot cannot be assembled.</translation>
     </message>
 </context>
 <context>
@@ -634,19 +768,19 @@
     </message>
     <message>
         <source>Keep DTR</source>
-        <translation type="unfinished"></translation>
+        <translation>Keep DTR</translation>
     </message>
     <message>
         <source>Keep DTR up when the port closes, so that an Arduino does not reboot (and lose its position) on every reconnect; the first connection after plugging in still reboots it</source>
-        <translation type="unfinished"></translation>
+        <translation>Keep DTR up when the port closes, so that an Arduino does not reboot (and lose its position) on every reconnect; the first connection after plugging in still reboots it</translation>
     </message>
     <message>
         <source>E-STOP</source>
-        <translation type="unfinished"></translation>
+        <translation>E-STOP</translation>
     </message>
     <message>
         <source>Emergency stop (Esc): stop the machine and latch until cleared</source>
-        <translation type="unfinished"></translation>
+        <translation>Emergency stop (Esc): stop the machine and latch until cleared</translation>
     </message>
 </context>
 <context>
@@ -738,6 +872,213 @@
     <message>
         <source>M%1 phases: &apos;%2&apos; is not a pin</source>
         <translation>M%1 phases: &apos;%2&apos; is not a pin</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::ManualWindow</name>
+    <message>
+        <source>RRR Studio — User manual</source>
+        <translation>RRR Studio — User manual</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::MapLayer</name>
+    <message>
+        <source>Closeness to the nearer singularity</source>
+        <translation>Closeness to the nearer singularity</translation>
+    </message>
+    <message>
+        <source>Dexterity (inverse condition number)</source>
+        <translation>Dexterity (inverse condition number)</translation>
+    </message>
+    <message>
+        <source>Reachable platform angles (°)</source>
+        <translation>Reachable platform angles (°)</translation>
+    </message>
+    <message>
+        <source>Working modes away from singularities</source>
+        <translation>Working modes away from singularities</translation>
+    </message>
+    <message>
+        <source>at φ = %1°</source>
+        <translation>at φ = %1°</translation>
+    </message>
+    <message>
+        <source>, mode %1</source>
+        <translation>, mode %1</translation>
+    </message>
+    <message>
+        <source>type II singularity</source>
+        <translation>type II singularity</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::MapPanel</name>
+    <message>
+        <source>Singularity closeness</source>
+        <translation>Singularity closeness</translation>
+    </message>
+    <message>
+        <source>Dexterity</source>
+        <translation>Dexterity</translation>
+    </message>
+    <message>
+        <source>Working modes</source>
+        <translation>Working modes</translation>
+    </message>
+    <message>
+        <source>Orientation workspace</source>
+        <translation>Orientation workspace</translation>
+    </message>
+    <message>
+        <source>At the platform angle and working mode shown; the orientation workspace covers every angle</source>
+        <translation>At the platform angle and working mode shown; the orientation workspace covers every angle</translation>
+    </message>
+    <message>
+        <source>Cells along the longer side of the workspace</source>
+        <translation>Cells along the longer side of the workspace</translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation>Map</translation>
+    </message>
+    <message>
+        <source>Resolution</source>
+        <translation>Resolution</translation>
+    </message>
+    <message>
+        <source>Compute</source>
+        <translation>Compute</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Show in the view</source>
+        <translation>Show in the view</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Export PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Export CSV…</translation>
+    </message>
+    <message>
+        <source>The robot changed: compute the map again.</source>
+        <translation>The robot changed: compute the map again.</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Computing…</translation>
+    </message>
+    <message>
+        <source>%1 × %2 cells; reachable area %3</source>
+        <translation>%1 × %2 cells; reachable area %3</translation>
+    </message>
+    <message>
+        <source>; dexterous (every φ) area %1</source>
+        <translation>; dexterous (every φ) area %1</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelled.</translation>
+    </message>
+    <message>
+        <source>No map: %1</source>
+        <translation>No map: %1</translation>
+    </message>
+    <message>
+        <source>There is no map to export.</source>
+        <translation>There is no map to export.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>Cannot write %1.</translation>
+    </message>
+    <message>
+        <source>%1 does not read back as written.</source>
+        <translation>%1 does not read back as written.</translation>
+    </message>
+    <message>
+        <source>Export map image</source>
+        <translation>Export map image</translation>
+    </message>
+    <message>
+        <source>Export map values</source>
+        <translation>Export map values</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG image (*.png)</translation>
+    </message>
+    <message>
+        <source>CSV file (*.csv)</source>
+        <translation>CSV file (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export map</source>
+        <translation>Export map</translation>
+    </message>
+    <message>
+        <source>Saved %1 (read back).</source>
+        <translation>Saved %1 (read back).</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::NamedPoseList</name>
+    <message>
+        <source>A pose needs a name.</source>
+        <translation>A pose needs a name.</translation>
+    </message>
+    <message>
+        <source>There is already a pose named “%1”.</source>
+        <translation>There is already a pose named “%1”.</translation>
+    </message>
+    <message>
+        <source>There is no pose %1.</source>
+        <translation>There is no pose %1.</translation>
+    </message>
+    <message>
+        <source>The pose “%1” cannot be reached by this robot in working mode %2.</source>
+        <translation>The pose “%1” cannot be reached by this robot in working mode %2.</translation>
+    </message>
+    <message>
+        <source>The pose is not a number.</source>
+        <translation>The pose is not a number.</translation>
+    </message>
+    <message>
+        <source>Pose %1</source>
+        <translation>Pose %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::NamedPosesPanel</name>
+    <message>
+        <source>Store pose</source>
+        <translation>Store pose</translation>
+    </message>
+    <message>
+        <source>Keep the present pose and working mode under a name</source>
+        <translation>Keep the present pose and working mode under a name</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Go to</translation>
+    </message>
+    <message>
+        <source>Rename</source>
+        <translation>Rename</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Delete</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3°) in working mode %4</source>
+        <translation>(%1, %2, %3°) in working mode %4</translation>
     </message>
 </context>
 <context>
@@ -1156,6 +1497,18 @@
         <source>The robot can follow this path in working mode %1.</source>
         <translation>The robot can follow this path in working mode %1.</translation>
     </message>
+    <message>
+        <source>Export video…</source>
+        <translation>Export video…</translation>
+    </message>
+    <message>
+        <source>The animation as MP4 (or AVI), at a chosen size and frame rate</source>
+        <translation>The animation as MP4 (or AVI), at a chosen size and frame rate</translation>
+    </message>
+    <message>
+        <source>A video is being written already.</source>
+        <translation>A video is being written already.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::PathPlots</name>
@@ -1232,103 +1585,103 @@
     <name>rrr::PathRunPanel</name>
     <message>
         <source>Run on machine</source>
-        <translation type="unfinished"></translation>
+        <translation>Run on machine</translation>
     </message>
     <message>
         <source>Moves the machine to the path&apos;s start along a checked crank path, then runs the timed path (the Machine dock&apos;s connection, limits and E-stop)</source>
-        <translation type="unfinished"></translation>
+        <translation>Moves the machine to the path&apos;s start along a checked crank path, then runs the timed path (the Machine dock&apos;s connection, limits and E-stop)</translation>
     </message>
     <message>
         <source>Hold</source>
-        <translation type="unfinished">Hold</translation>
+        <translation>Hold</translation>
     </message>
     <message>
         <source>Resume</source>
-        <translation type="unfinished">Resume</translation>
+        <translation>Resume</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancel</translation>
     </message>
     <message>
         <source>Decelerates and drops the rest of the run</source>
-        <translation type="unfinished"></translation>
+        <translation>Decelerates and drops the rest of the run</translation>
     </message>
     <message>
         <source>A run is in progress.</source>
-        <translation type="unfinished"></translation>
+        <translation>A run is in progress.</translation>
     </message>
     <message>
         <source>There is no path to run.</source>
-        <translation type="unfinished"></translation>
+        <translation>There is no path to run.</translation>
     </message>
     <message>
         <source>The path has no trajectory: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>The path has no trajectory: %1</translation>
     </message>
     <message>
         <source>The path fails its check, so it is not run: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>The path fails its check, so it is not run: %1</translation>
     </message>
     <message>
         <source>The path has no trajectory.</source>
-        <translation type="unfinished"></translation>
+        <translation>The path has no trajectory.</translation>
     </message>
     <message>
         <source>Run refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Run refused: %1</translation>
     </message>
     <message>
         <source>Moving to the path&apos;s start…</source>
-        <translation type="unfinished"></translation>
+        <translation>Moving to the path&apos;s start…</translation>
     </message>
     <message>
         <source>Segment %1 of %2 · %3 s of %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Segment %1 of %2 · %3 s of %4 s</translation>
     </message>
     <message>
         <source> · path segment %1</source>
-        <translation type="unfinished"></translation>
+        <translation> · path segment %1</translation>
     </message>
     <message>
         <source>, line %1</source>
-        <translation type="unfinished">, line %1</translation>
+        <translation>, line %1</translation>
     </message>
     <message>
         <source>Run done: the machine is idle at the path&apos;s last point (%1 s, %2 segments).</source>
-        <translation type="unfinished"></translation>
+        <translation>Run done: the machine is idle at the path&apos;s last point (%1 s, %2 segments).</translation>
     </message>
     <message>
         <source>Run cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>Run cancelled</translation>
     </message>
     <message>
         <source>Run stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Run stopped</translation>
     </message>
     <message>
         <source>Run aborted</source>
-        <translation type="unfinished"></translation>
+        <translation>Run aborted</translation>
     </message>
     <message>
         <source>Run lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Run lost</translation>
     </message>
     <message>
         <source>no reason given</source>
-        <translation type="unfinished"></translation>
+        <translation>no reason given</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Held: Resume goes on, Cancel drops the rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>Held: Resume goes on, Cancel drops the rest.</translation>
     </message>
     <message>
         <source>Ready: %1 s on %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ready: %1 s on %2.</translation>
     </message>
 </context>
 <context>
@@ -1466,11 +1819,115 @@
     </message>
     <message>
         <source>coordinates must be at most 1e100 in magnitude (rescale the units)</source>
-        <translation type="unfinished"></translation>
+        <translation>coordinates must be at most 1e100 in magnitude (rescale the units)</translation>
     </message>
     <message>
         <source>must be between 1e-100 and 1e100 (rescale the units)</source>
-        <translation type="unfinished"></translation>
+        <translation>must be between 1e-100 and 1e100 (rescale the units)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; does not read back as written</source>
+        <translation>&apos;%1&apos; does not read back as written</translation>
+    </message>
+    <message>
+        <source>must be an object of named [x, y] points</source>
+        <translation>must be an object of named [x, y] points</translation>
+    </message>
+    <message>
+        <source>nested deeper than %1 levels</source>
+        <translation>nested deeper than %1 levels</translation>
+    </message>
+    <message>
+        <source>must be a JSON object</source>
+        <translation>must be a JSON object</translation>
+    </message>
+    <message>
+        <source>must be true or false</source>
+        <translation>must be true or false</translation>
+    </message>
+    <message>
+        <source>must be a working mode such as &quot;+-+&quot;</source>
+        <translation>must be a working mode such as &quot;+-+&quot;</translation>
+    </message>
+    <message>
+        <source>must be line, arc, circle, rectangle or polygon, not &apos;%1&apos;</source>
+        <translation>must be line, arc, circle, rectangle or polygon, not &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>must be a whole number from 3 to 1000</source>
+        <translation>must be a whole number from 3 to 1000</translation>
+    </message>
+    <message>
+        <source>must be an array of [x, y, phi]</source>
+        <translation>must be an array of [x, y, phi]</translation>
+    </message>
+    <message>
+        <source>has more than %1 entries</source>
+        <translation>has more than %1 entries</translation>
+    </message>
+    <message>
+        <source>must not be empty</source>
+        <translation>must not be empty</translation>
+    </message>
+    <message>
+        <source>must be none, shape, waypoints or file, not &apos;%1&apos;</source>
+        <translation>must be none, shape, waypoints or file, not &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>not used by the source &apos;%1&apos;</source>
+        <translation>not used by the source &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>must be optimal or feed, not &apos;%1&apos;</source>
+        <translation>must be optimal or feed, not &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>is longer than %1 bytes</source>
+        <translation>is longer than %1 bytes</translation>
+    </message>
+    <message>
+        <source>is larger than %1 bytes</source>
+        <translation>is larger than %1 bytes</translation>
+    </message>
+    <message>
+        <source>must be &quot;%1&quot;: this is not a session file</source>
+        <translation>must be &quot;%1&quot;: this is not a session file</translation>
+    </message>
+    <message>
+        <source>must be a whole number from 1</source>
+        <translation>must be a whole number from 1</translation>
+    </message>
+    <message>
+        <source>%1 is newer than this program reads (%2)</source>
+        <translation>%1 is newer than this program reads (%2)</translation>
+    </message>
+    <message>
+        <source>must be an array</source>
+        <translation>must be an array</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; was written but does not read back: %2</source>
+        <translation>&apos;%1&apos; was written but does not read back: %2</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is a directory, not %2</source>
+        <translation>&apos;%1&apos; is a directory, not %2</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is too large for %2</source>
+        <translation>&apos;%1&apos; is too large for %2</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>cannot write &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>a tool point needs a name</source>
+        <translation>a tool point needs a name</translation>
+    </message>
+    <message>
+        <source>&quot;P&quot; is the platform&apos;s own point, not a tool name</source>
+        <translation>&quot;P&quot; is the platform&apos;s own point, not a tool name</translation>
     </message>
 </context>
 <context>
@@ -1539,6 +1996,10 @@
         <source>The system had no solution: %1.</source>
         <translation>The system had no solution: %1.</translation>
     </message>
+    <message>
+        <source>The edited robot cannot reach the present pose in working mode %1.</source>
+        <translation>The edited robot cannot reach the present pose in working mode %1.</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotScene</name>
@@ -1588,7 +2049,238 @@
     <message>
         <source>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank, a waypoint square to move it.
 Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
-        <translation type="unfinished"></translation>
+        <translation>Drag P to move the platform, the arrow tip to turn it, a crank tip to turn that crank, a waypoint square to move it.
+Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::Session</name>
+    <message>
+        <source>pose: the robot “%1” cannot reach (%2, %3, %4°) in working mode %5</source>
+        <translation>pose: the robot “%1” cannot reach (%2, %3, %4°) in working mode %5</translation>
+    </message>
+    <message>
+        <source>pose: not a number</source>
+        <translation>pose: not a number</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::ShortcutsWindow</name>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Keyboard shortcuts</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Keys</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Action</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::VideoExport</name>
+    <message>
+        <source>The video size %1×%2 must be even numbers of pixels from %3 to %4.</source>
+        <translation>The video size %1×%2 must be even numbers of pixels from %3 to %4.</translation>
+    </message>
+    <message>
+        <source>The frame rate %1 is outside 1…%2 frames per second.</source>
+        <translation>The frame rate %1 is outside 1…%2 frames per second.</translation>
+    </message>
+    <message>
+        <source>There is no path to export.</source>
+        <translation>There is no path to export.</translation>
+    </message>
+    <message>
+        <source>The path fails its check, so it is not exported. %1</source>
+        <translation>The path fails its check, so it is not exported. %1</translation>
+    </message>
+    <message>
+        <source>There is no trajectory to export.</source>
+        <translation>There is no trajectory to export.</translation>
+    </message>
+    <message>
+        <source>%1 · t = %2 s of %3 s · P = (%4, %5) %6 · θ_pot = %7 · %8</source>
+        <translation>%1 · t = %2 s of %3 s · P = (%4, %5) %6 · θ_pot = %7 · %8</translation>
+    </message>
+    <message>
+        <source>The video is already open.</source>
+        <translation>The video is already open.</translation>
+    </message>
+    <message>
+        <source>The video would have %1 frames, more than %2: lower the frame rate.</source>
+        <translation>The video would have %1 frames, more than %2: lower the frame rate.</translation>
+    </message>
+    <message>
+        <source>“%1” is neither an .mp4 nor an .avi file.</source>
+        <translation>“%1” is neither an .mp4 nor an .avi file.</translation>
+    </message>
+    <message>
+        <source>The folder of “%1” does not exist.</source>
+        <translation>The folder of “%1” does not exist.</translation>
+    </message>
+    <message>
+        <source>Cannot write the video “%1”: no video writer opens it.</source>
+        <translation>Cannot write the video “%1”: no video writer opens it.</translation>
+    </message>
+    <message>
+        <source>The video is not open.</source>
+        <translation>The video is not open.</translation>
+    </message>
+    <message>
+        <source>Cannot encode frame %1 of “%2”: %3</source>
+        <translation>Cannot encode frame %1 of “%2”: %3</translation>
+    </message>
+    <message>
+        <source>Only %1 of %2 frames were written.</source>
+        <translation>Only %1 of %2 frames were written.</translation>
+    </message>
+    <message>
+        <source>The video “%1” did not read back: %2</source>
+        <translation>The video “%1” did not read back: %2</translation>
+    </message>
+    <message>
+        <source>it does not open.</source>
+        <translation>it does not open.</translation>
+    </message>
+    <message>
+        <source>%1 frames instead of %2.</source>
+        <translation>%1 frames instead of %2.</translation>
+    </message>
+    <message>
+        <source>its first frame is not a %1×%2 picture.</source>
+        <translation>its first frame is not a %1×%2 picture.</translation>
+    </message>
+    <message>
+        <source>its last frame does not decode.</source>
+        <translation>its last frame does not decode.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::VideoExportDialog</name>
+    <message>
+        <source>Export video</source>
+        <translation>Export video</translation>
+    </message>
+    <message>
+        <source>.mp4 (MPEG-4) or .avi (Motion JPEG)</source>
+        <translation>.mp4 (MPEG-4) or .avi (Motion JPEG)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Width</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Height</translation>
+    </message>
+    <message>
+        <source> fps</source>
+        <translation> fps</translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation>Frame rate</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Grid</translation>
+    </message>
+    <message>
+        <source>Legend</source>
+        <translation>Legend</translation>
+    </message>
+    <message>
+        <source>Other assembly modes</source>
+        <translation>Other assembly modes</translation>
+    </message>
+    <message>
+        <source>Workspace</source>
+        <translation>Workspace</translation>
+    </message>
+    <message>
+        <source>Trace of P</source>
+        <translation>Trace of P</translation>
+    </message>
+    <message>
+        <source>Path</source>
+        <translation>Path</translation>
+    </message>
+    <message>
+        <source>Layers</source>
+        <translation>Layers</translation>
+    </message>
+    <message>
+        <source>MP4 video (*.mp4);;AVI, Motion JPEG (*.avi)</source>
+        <translation>MP4 video (*.mp4);;AVI, Motion JPEG (*.avi)</translation>
+    </message>
+    <message>
+        <source>%1 frames for %2 s of path</source>
+        <translation>%1 frames for %2 s of path</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::VideoExportJob</name>
+    <message>
+        <source>Writing %1…</source>
+        <translation>Writing %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Export video</source>
+        <translation>Export video</translation>
+    </message>
+    <message>
+        <source>The path changed during the export; the video was not written.</source>
+        <translation>The path changed during the export; the video was not written.</translation>
+    </message>
+    <message>
+        <source>The export is already running.</source>
+        <translation>The export is already running.</translation>
+    </message>
+    <message>
+        <source>Reading %1 back…</source>
+        <translation>Reading %1 back…</translation>
+    </message>
+    <message>
+        <source>Wrote %1: %2 frames, %3×%4 at %5 fps (read back).</source>
+        <translation>Wrote %1: %2 frames, %3×%4 at %5 fps (read back).</translation>
+    </message>
+    <message>
+        <source>No MP4 writer opened, so it is Motion JPEG in AVI.</source>
+        <translation>No MP4 writer opened, so it is Motion JPEG in AVI.</translation>
+    </message>
+    <message>
+        <source>The video export was cancelled; no file was left.</source>
+        <translation>The video export was cancelled; no file was left.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::ViewHint</name>
+    <message>
+        <source>Drag &lt;b&gt;P&lt;/b&gt; to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</source>
+        <translation>Drag &lt;b&gt;P&lt;/b&gt; to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</translation>
+    </message>
+    <message>
+        <source>Do not show this hint again</source>
+        <translation>Do not show this hint again</translation>
     </message>
 </context>
 <context>
@@ -1670,11 +2362,11 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
     </message>
     <message>
         <source>the serial port %1 failed (cable pulled or device gone)</source>
-        <translation type="unfinished"></translation>
+        <translation>the serial port %1 failed (cable pulled or device gone)</translation>
     </message>
     <message>
         <source>no valid answer for %1 ms (%2 bytes that are not GRBL lines)</source>
-        <translation type="unfinished"></translation>
+        <translation>no valid answer for %1 ms (%2 bytes that are not GRBL lines)</translation>
     </message>
 </context>
 <context>
@@ -1829,19 +2521,23 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
     </message>
     <message>
         <source> (feed hold and soft reset sent, but GRBL did not restart)</source>
-        <translation type="unfinished"></translation>
+        <translation> (feed hold and soft reset sent, but GRBL did not restart)</translation>
     </message>
     <message>
         <source>GRBL refused run segment %1 of %2 (&quot;%3&quot;): %4</source>
-        <translation type="unfinished"></translation>
+        <translation>GRBL refused run segment %1 of %2 (&quot;%3&quot;): %4</translation>
     </message>
     <message>
         <source>run segment %1 does not fit a GRBL line: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>run segment %1 does not fit a GRBL line: %2</translation>
     </message>
     <message>
         <source>run cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>run cancelled</translation>
+    </message>
+    <message>
+        <source>GRBL refused the pen command %1 at run segment %2: %3</source>
+        <translation>GRBL refused the pen command %1 at run segment %2: %3</translation>
     </message>
 </context>
 <context>
@@ -1892,23 +2588,23 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
     </message>
     <message>
         <source>this machine cannot run a trajectory</source>
-        <translation type="unfinished"></translation>
+        <translation>this machine cannot run a trajectory</translation>
     </message>
     <message>
         <source>the trajectory has no segment to run</source>
-        <translation type="unfinished"></translation>
+        <translation>the trajectory has no segment to run</translation>
     </message>
     <message>
         <source>the machine is not at the trajectory&apos;s first point</source>
-        <translation type="unfinished"></translation>
+        <translation>the machine is not at the trajectory&apos;s first point</translation>
     </message>
     <message>
         <source>the trajectory&apos;s times must increase (knot %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>the trajectory&apos;s times must increase (knot %1)</translation>
     </message>
     <message>
         <source>at %1 s of the trajectory: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>at %1 s of the trajectory: %2</translation>
     </message>
 </context>
 <context>
@@ -2023,67 +2719,67 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
     </message>
     <message>
         <source>the move to the path&apos;s start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>the move to the path&apos;s start: %1</translation>
     </message>
     <message>
         <source>run cancelled before the path started</source>
-        <translation type="unfinished"></translation>
+        <translation>run cancelled before the path started</translation>
     </message>
     <message>
         <source>the machine reported the run done but is not idle at its last point</source>
-        <translation type="unfinished"></translation>
+        <translation>the machine reported the run done but is not idle at its last point</translation>
     </message>
     <message>
         <source>the trajectory has fewer than two samples</source>
-        <translation type="unfinished"></translation>
+        <translation>the trajectory has fewer than two samples</translation>
     </message>
     <message>
         <source>the segment length must be above 0 and at most 10 s</source>
-        <translation type="unfinished"></translation>
+        <translation>the segment length must be above 0 and at most 10 s</translation>
     </message>
     <message>
         <source>the trajectory is not solved at %1 s (check the path first)</source>
-        <translation type="unfinished"></translation>
+        <translation>the trajectory is not solved at %1 s (check the path first)</translation>
     </message>
     <message>
         <source>the trajectory&apos;s samples are not finite or not in time order</source>
-        <translation type="unfinished"></translation>
+        <translation>the trajectory&apos;s samples are not finite or not in time order</translation>
     </message>
     <message>
         <source>the path moves no motor by a step</source>
-        <translation type="unfinished"></translation>
+        <translation>the path moves no motor by a step</translation>
     </message>
     <message>
         <source>at %1 s of the path: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>at %1 s of the path: %2</translation>
     </message>
     <message>
         <source>a path run started</source>
-        <translation type="unfinished"></translation>
+        <translation>a path run started</translation>
     </message>
     <message>
         <source>the machine is at the path&apos;s first cranks but in another assembly mode</source>
-        <translation type="unfinished"></translation>
+        <translation>the machine is at the path&apos;s first cranks but in another assembly mode</translation>
     </message>
     <message>
         <source>the move to the path&apos;s start is refused: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>the move to the path&apos;s start is refused: %1</translation>
     </message>
     <message>
         <source>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</source>
-        <translation type="unfinished"></translation>
+        <translation>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</translation>
     </message>
     <message>
         <source>path segment %1</source>
-        <translation type="unfinished"></translation>
+        <translation>path segment %1</translation>
     </message>
     <message>
         <source>, line %1</source>
-        <translation type="unfinished">, line %1</translation>
+        <translation>, line %1</translation>
     </message>
     <message>
         <source>%1 (at %2, %3 s into the run)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (at %2, %3 s into the run)</translation>
     </message>
 </context>
 <context>
@@ -2233,6 +2929,14 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
         <source>cannot set zero while the motors move</source>
         <translation>cannot set zero while the motors move</translation>
     </message>
+    <message>
+        <source>run cancelled</source>
+        <translation>run cancelled</translation>
+    </message>
+    <message>
+        <source>the step generator stopped short of the run&apos;s end</source>
+        <translation>the step generator stopped short of the run&apos;s end</translation>
+    </message>
 </context>
 <context>
     <name>rrr::drive::SimulatedMachine</name>
@@ -2294,7 +2998,7 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
     </message>
     <message>
         <source>run cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>run cancelled</translation>
     </message>
 </context>
 <context>
@@ -2662,10 +3366,6 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</source>
         <translation> Robot: </translation>
     </message>
     <message>
-        <source>Robot preset</source>
-        <translation>Robot preset</translation>
-    </message>
-    <message>
         <source>Open robot</source>
         <translation>Open robot</translation>
     </message>
@@ -2773,6 +3473,196 @@ The robot is shown as it was instead.</translation>
         <source>Ctrl+Shift+P</source>
         <translation>Ctrl+Shift+P</translation>
     </message>
+    <message>
+        <source>Maps</source>
+        <translation>Maps</translation>
+    </message>
+    <message>
+        <source>Saved a video of %1 frames to %2 (read back)</source>
+        <translation>Saved a video of %1 frames to %2 (read back)</translation>
+    </message>
+    <message>
+        <source>Geometry</source>
+        <translation>Geometry</translation>
+    </message>
+    <message>
+        <source>Poses</source>
+        <translation>Poses</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>History</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;opened&gt;</translation>
+    </message>
+    <message>
+        <source>User &amp;manual</source>
+        <translation>User &amp;manual</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Keyboard shortcuts</translation>
+    </message>
+    <message>
+        <source>Robot preset or file</source>
+        <translation>Robot preset or file</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Version %1&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Version %1&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>%1 — RRR Studio</source>
+        <translation>%1 — RRR Studio</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Open &amp;recent</translation>
+    </message>
+    <message>
+        <source>Save robot &amp;as…</source>
+        <translation>Save robot &amp;as…</translation>
+    </message>
+    <message>
+        <source>Open &amp;session…</source>
+        <translation>Open &amp;session…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>&amp;Save session</source>
+        <translation>&amp;Save session</translation>
+    </message>
+    <message>
+        <source>Save session as…</source>
+        <translation>Save session as…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+S</source>
+        <translation>Ctrl+Shift+S</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Undo</translation>
+    </message>
+    <message>
+        <source>Ctrl+Z</source>
+        <translation>Ctrl+Z</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Redo</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Z</source>
+        <translation>Ctrl+Shift+Z</translation>
+    </message>
+    <message>
+        <source>Ctrl+Y</source>
+        <translation>Ctrl+Y</translation>
+    </message>
+    <message>
+        <source>&amp;History</source>
+        <translation>&amp;History</translation>
+    </message>
+    <message>
+        <source>Cannot open the session “%1”:
+%2</source>
+        <translation>Cannot open the session “%1”:
+%2</translation>
+    </message>
+    <message>
+        <source>Opened the session %1</source>
+        <translation>Opened the session %1</translation>
+    </message>
+    <message>
+        <source>Cannot save the session:
+%1</source>
+        <translation>Cannot save the session:
+%1</translation>
+    </message>
+    <message>
+        <source>Saved the session to %1 (read back)</source>
+        <translation>Saved the session to %1 (read back)</translation>
+    </message>
+    <message>
+        <source>Cannot save the robot:
+%1</source>
+        <translation>Cannot save the robot:
+%1</translation>
+    </message>
+    <message>
+        <source>The robot was saved, but the model refused it.</source>
+        <translation>The robot was saved, but the model refused it.</translation>
+    </message>
+    <message>
+        <source>Saved the robot to %1 (read back)</source>
+        <translation>Saved the robot to %1 (read back)</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Open session</translation>
+    </message>
+    <message>
+        <source>RRR Studio sessions (*.rrr);;All files (*)</source>
+        <translation>RRR Studio sessions (*.rrr);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>Save session</translation>
+    </message>
+    <message>
+        <source>RRR Studio sessions (*.rrr)</source>
+        <translation>RRR Studio sessions (*.rrr)</translation>
+    </message>
+    <message>
+        <source>Save robot as</source>
+        <translation>Save robot as</translation>
+    </message>
+    <message>
+        <source>Robot files (*.json)</source>
+        <translation>Robot files (*.json)</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>E-stop (anywhere in the window)</source>
+        <translation>E-stop (anywhere in the window)</translation>
+    </message>
+    <message>
+        <source>Q / A, W / S, E / D</source>
+        <translation>Q / A, W / S, E / D</translation>
+    </message>
+    <message>
+        <source>Jog motor M1, M2, M3 while held (Machine panel)</source>
+        <translation>Jog motor M1, M2, M3 while held (Machine panel)</translation>
+    </message>
+    <message>
+        <source>Shift+wheel</source>
+        <translation>Shift+wheel</translation>
+    </message>
+    <message>
+        <source>Turn the platform (robot view)</source>
+        <translation>Turn the platform (robot view)</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Wheel</translation>
+    </message>
+    <message>
+        <source>Zoom (robot view)</source>
+        <translation>Zoom (robot view)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -2821,32 +3711,90 @@ The robot is shown as it was instead.</translation>
         <translation>--mode applies to --pose; the cranks fix the working mode themselves.</translation>
     </message>
     <message>
+        <source>--layers: unknown layer “%1” (known: %2).</source>
+        <translation>--layers: unknown layer “%1” (known: %2).</translation>
+    </message>
+    <message>
         <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
   --robot R       preset (thesis, prototype) or robot file (.json)
   --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
   --cranks T1,T3,T5  crank angles in degrees (direct solve)
   --mode M        working mode for --pose, e.g. +-+
   --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000)
-  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace
+  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
+  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
+  --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
 </source>
         <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
   --robot R       preset (thesis, prototype) or robot file (.json)
   --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
   --cranks T1,T3,T5  crank angles in degrees (direct solve)
   --mode M        working mode for --pose, e.g. +-+
   --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000)
-  --layers L      layers of the screenshot, e.g. grid,legend,ghosts,workspace,trace
+  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
+  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
+  --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
 </translation>
     </message>
     <message>
-        <source>--layers: unknown layer “%1” (known: %2).</source>
-        <translation>--layers: unknown layer “%1” (known: %2).</translation>
+        <source>  FILE.rrr        a saved session to open: its robot, pose, path, layers and view
+</source>
+        <translation>  FILE.rrr        a saved session to open: its robot, pose, path, layers and view
+</translation>
+    </message>
+    <message>
+        <source>Give one session file, not “%1” and “%2”.</source>
+        <translation>Give one session file, not “%1” and “%2”.</translation>
+    </message>
+    <message>
+        <source>--path needs a path file.</source>
+        <translation>--path needs a path file.</translation>
+    </message>
+    <message>
+        <source>--video “%1”: the file must end in .mp4 or .avi.</source>
+        <translation>--video “%1”: the file must end in .mp4 or .avi.</translation>
+    </message>
+    <message>
+        <source>--fps “%1”: expected a whole number of frames per second, 1…%2.</source>
+        <translation>--fps “%1”: expected a whole number of frames per second, 1…%2.</translation>
+    </message>
+    <message>
+        <source>A session holds its robot: give either a session file or --robot, not both.</source>
+        <translation>A session holds its robot: give either a session file or --robot, not both.</translation>
+    </message>
+    <message>
+        <source>Give either --screenshot or --video, not both.</source>
+        <translation>Give either --screenshot or --video, not both.</translation>
+    </message>
+    <message>
+        <source>--video needs --path FILE, the path to animate.</source>
+        <translation>--video needs --path FILE, the path to animate.</translation>
+    </message>
+    <message>
+        <source>--path goes with --video (in the window, import a path in the Path dock).</source>
+        <translation>--path goes with --video (in the window, import a path in the Path dock).</translation>
+    </message>
+    <message>
+        <source>--fps applies to --video.</source>
+        <translation>--fps applies to --video.</translation>
+    </message>
+    <message>
+        <source>--size %1x%2: a video needs an even width and height.</source>
+        <translation>--size %1x%2: a video needs an even width and height.</translation>
+    </message>
+    <message>
+        <source>--size %1x%2: a video is at most %3 pixels on each side.</source>
+        <translation>--size %1x%2: a video is at most %3 pixels on each side.</translation>
     </message>
 </context>
 </TS>
