@@ -296,7 +296,7 @@
     </message>
     <message>
         <source>Use it at its home pose</source>
-        <translation>Usarlo en su posición inicial</translation>
+        <translation>Usarlo en su posición de inicio</translation>
     </message>
     <message>
         <source>The robot cannot be assembled.</source>
