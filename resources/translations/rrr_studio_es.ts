@@ -3645,7 +3645,7 @@ En su lugar se muestra el robot como estaba.</translation>
     </message>
     <message>
         <source>Jog motor M1, M2, M3 while held (Machine panel)</source>
-        <translation>Mover el motor M1, M2, M3 mientras se mantiene pulsada (panel Máquina)</translation>
+        <translation>Mover los motores M1, M2, M3 con la tecla pulsada (panel Máquina)</translation>
     </message>
     <message>
         <source>Shift+wheel</source>
