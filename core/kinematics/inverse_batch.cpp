@@ -153,8 +153,12 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
         // its condition number is the Jacobian's. G = M·Mᵀ from the rows' dot products.
         T u[3];
         for (int i = 0; i < 3; ++i) u[i] = 1.0 / (d2[i] * b[i]);
-        const auto dot = [&](int i, int j) { return (aX[i] * aX[j] + aY[i] * aY[j] + aM[i] * aM[j]) * (u[i] * u[j]); };
-        const T g00 = dot(0, 0), g01 = dot(0, 1), g02 = dot(0, 2), g11 = dot(1, 1), g12 = dot(1, 2), g22 = dot(2, 2);
+        // Written out, not as a lambda: clang compiles a lambda without the enclosing function's
+        // target("avx2"), and a 256-bit vector returned from it then crosses an ABI boundary.
+        T g[3][3];
+        for (int i = 0; i < 3; ++i)
+            for (int j = i; j < 3; ++j) g[i][j] = (aX[i] * aX[j] + aY[i] * aY[j] + aM[i] * aM[j]) * (u[i] * u[j]);
+        const T g00 = g[0][0], g01 = g[0][1], g02 = g[0][2], g11 = g[1][1], g12 = g[1][2], g22 = g[2][2];
         const T detM = det * (u[0] * u[1] * u[2]);
         for (int lane = 0; lane < kWidth<T>; ++lane) {
             double d = std::numeric_limits<double>::quiet_NaN();
