@@ -63,10 +63,11 @@ double worstRecovery(double noisePx, unsigned seed) {
 TEST(RobotCalibration, RecoversPerturbedGeometryFromThirtyNoisyPoses) {
     const double size = presetRobot("prototype").size();
     // Bounds as measured, not the 0.05 % wanted: 30 poses at 0.3 px of corner noise give
-    // 0.16 % at worst (the platform angle's noise, about 0.1° per frame through 30 mm markers,
-    // dominates); at 0.1 px (what the detector shows on rendered frames) 0.052 %.
-    EXPECT_LE(worstRecovery(0.1, 7), 7.5e-4 * size);
-    EXPECT_LE(worstRecovery(0.3, 7), 2e-3 * size);
+    // 0.16 % at worst with GCC and 0.24 % with clang (the detected corners differ in their last
+    // bits, and the platform angle's noise, about 0.1° per frame through 30 mm markers,
+    // dominates); at 0.1 px (what the detector shows on rendered frames) 0.052 % and 0.079 %.
+    EXPECT_LE(worstRecovery(0.1, 7), 1e-3 * size);
+    EXPECT_LE(worstRecovery(0.3, 7), 3e-3 * size);
 }
 
 TEST(RobotCalibration, ConstantPhiLeavesJointsUnidentified) {
