@@ -508,6 +508,28 @@ TEST(Forward, AClusterNearAContinuumDoesNotPushOutAWellConditionedAssembly) {
     EXPECT_LT(best, 1e-9);
 }
 
+namespace {
+
+// Of the eight inverse solutions of `pose`, those away from singularities, each through the
+// direct solver: the pose must be among its assemblies. Returns how many were checked.
+int directFindsThePoseFromEachInverseSolution(const Robot& robot, const Pose& pose) {
+    const IkResult ik = solveInverse(robot, pose);
+    EXPECT_EQ(ik.solutions.size(), 8u);
+    int checked = 0;
+    for (const IkSolution& s : ik.solutions) {
+        if (s.singular != SingularityKind::None) continue;
+        const FkResult fk = solveForward(robot, Cranks{s.angles.crank});
+        EXPECT_TRUE(fk.status == Status::Ok || fk.status == Status::Degraded);
+        double best = INFINITY;
+        for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
+        EXPECT_LT(best, 1e-9) << "cranks " << s.angles.crank[0] << " " << s.angles.crank[1] << " " << s.angles.crank[2];
+        ++checked;
+    }
+    return checked;
+}
+
+}  // namespace
+
 // Found by fuzz_solvers (tests/fuzz/corpus/fuzz_solvers/congruent-cluster): base and platform
 // congruent right triangles (the platform is the base turned by 180°), cranks and links all
 // equal. For one of the inverse solutions of (0, 0, 0) the direct problem has a near-continuum
@@ -524,19 +546,7 @@ TEST(Forward, ACongruentClusterClosingToRoundingDoesNotPushOutAnAssembly) {
                        Vec2(2.0546950501119882e-81, -1.1724612805047198e-284),
                        Vec2(1.7800600791745665e-307, -1.1725433712407388e-284)});
     const Pose pose{-2.4810402583443351e-265, 8.1194748237550457e-320, 2.4344096567535741e-319};
-    const IkResult ik = solveInverse(robot, pose);
-    ASSERT_EQ(ik.solutions.size(), 8u);
-    int checked = 0;
-    for (const IkSolution& s : ik.solutions) {
-        if (s.singular != SingularityKind::None) continue;
-        const FkResult fk = solveForward(robot, Cranks{s.angles.crank});
-        ASSERT_TRUE(fk.status == Status::Ok || fk.status == Status::Degraded);
-        double best = INFINITY;
-        for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
-        EXPECT_LT(best, 1e-9) << "cranks " << s.angles.crank[0] << " " << s.angles.crank[1] << " " << s.angles.crank[2];
-        ++checked;
-    }
-    EXPECT_EQ(checked, 4);
+    EXPECT_EQ(directFindsThePoseFromEachInverseSolution(robot, pose), 4);
 }
 
 // Found by fuzz_solvers (tests/fuzz/corpus/fuzz_solvers/congruent-isolated-beside-continuum):
@@ -554,17 +564,5 @@ TEST(Forward, AnIsolatedAssemblyBesideANearContinuumIsFound) {
                        Vec2(2.2525263425757741e-23, 2.0546476441630254e-81),
                        Vec2(2.0546950501119882e-81, 1.0012491512498406e-312)});
     const Pose pose{2.0546950501119882e-81, 1.9888063122736397e-81, 2.0546950501117485e-81};
-    const IkResult ik = solveInverse(robot, pose);
-    ASSERT_EQ(ik.solutions.size(), 8u);
-    int checked = 0;
-    for (const IkSolution& s : ik.solutions) {
-        if (s.singular != SingularityKind::None) continue;
-        const FkResult fk = solveForward(robot, Cranks{s.angles.crank});
-        ASSERT_TRUE(fk.status == Status::Ok || fk.status == Status::Degraded);
-        double best = INFINITY;
-        for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
-        EXPECT_LT(best, 1e-9) << "cranks " << s.angles.crank[0] << " " << s.angles.crank[1] << " " << s.angles.crank[2];
-        ++checked;
-    }
-    EXPECT_EQ(checked, 4);
+    EXPECT_EQ(directFindsThePoseFromEachInverseSolution(robot, pose), 4);
 }
