@@ -16,7 +16,11 @@ using namespace rrr;
 // A square around the thesis workspace at 150°, so that the grid is N × N.
 constexpr analysis::Bounds kSquare{-820, -90, 1170, 1900};
 
-void batchInverse(benchmark::State& state, bool scalar) {
+void batchInverse(benchmark::State& state, detail::BatchKernel kernel) {
+    if (!detail::kernelAvailable(kernel)) {
+        state.SkipWithError("this CPU lacks the kernel's instructions");
+        return;
+    }
     const Robot robot = Robot::thesis();
     constexpr std::size_t n = 4096;
     std::mt19937_64 gen(7);
@@ -32,22 +36,25 @@ void batchInverse(benchmark::State& state, bool scalar) {
     o.typeI = t1.data(), o.typeII = t2.data(), o.reachable = reach.data();
     const WorkingMode mode;
     for (auto _ : state) {
-        if (scalar) detail::solveInverseBatchScalar(robot, poses, mode, o);
-        else solveInverseBatch(robot, poses, mode, o);
+        detail::solveInverseBatch(kernel, robot, poses, mode, o);
         benchmark::DoNotOptimize(out[0].data());
         benchmark::ClobberMemory();
     }
     std::size_t reachable = 0;
     for (unsigned char r : reach) reachable += r;
     state.counters["reachable"] = double(reachable) / n;
+    state.SetLabel(detail::kernelName(kernel));
     // Per pose (and mode: one mode per call): angles, both closenesses, the reach flag.
     state.counters["ns_per_pose"] =
         benchmark::Counter(double(n) * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_IK_Batch(benchmark::State& state) { batchInverse(state, false); }
+// What solveInverseBatch runs on this CPU (the widest build), then each narrower build.
+void BM_IK_Batch(benchmark::State& state) { batchInverse(state, detail::widestKernel()); }
 BENCHMARK(BM_IK_Batch);
-void BM_IK_Batch_Scalar(benchmark::State& state) { batchInverse(state, true); }
+void BM_IK_Batch_Avx2(benchmark::State& state) { batchInverse(state, detail::BatchKernel::Avx2); }
+BENCHMARK(BM_IK_Batch_Avx2);
+void BM_IK_Batch_Scalar(benchmark::State& state) { batchInverse(state, detail::BatchKernel::Scalar); }
 BENCHMARK(BM_IK_Batch_Scalar);
 
 void map(benchmark::State& state, analysis::MapKind kind, int resolution) {

@@ -8,15 +8,12 @@
 
 namespace rrr {
 
-//! cos and sin of x. |x| ≤ 1e5 is reduced by π/2 in three parts (Cody–Waite), then
-//! sin r = r·S(r²) and cos r = C(r²) on |r| ≤ π/4 with degree-7 polynomials from Chebyshev
-//! fits (fit errors 1.8e-21 and 3.0e-20); larger |x| goes to the library.
-inline void fastSinCos(double x, double& sinOut, double& cosOut) {
-    if (!(std::abs(x) <= 1e5)) {
-        sinOut = std::sin(x);
-        cosOut = std::cos(x);
-        return;
-    }
+//! The reduction and polynomials of fastSinCos, for a double or lane by lane for a vector:
+//! x = k·π/2 + r with |r| ≤ π/4 (Cody–Waite, π/2 in three parts, valid for |x| ≤ 1e5), then
+//! sin r = r·S(r²) and cos r = C(r²) with degree-7 polynomials from Chebyshev fits (fit
+//! errors 1.8e-21 and 3.0e-20). The caller turns (sin r, cos r) by the quadrant k mod 4.
+template <typename T>
+RRR_SIMD_INLINE void sinCosReduced(T x, T& k, T& sinR, T& cosR) {
     constexpr double kTwoOverPi = 0.63661977236758134308;
     constexpr double kPio2a = 1.5707963267341256;     // 33 bits: k·a is exact
     constexpr double kPio2b = 6.077100506506192e-11;
@@ -24,20 +21,32 @@ inline void fastSinCos(double x, double& sinOut, double& cosOut) {
     // Round to nearest by adding and removing 1.5·2^52 (|x·2/π| < 2^51 here), which keeps
     // the library call out of the hot path.
     constexpr double kRound = 6755399441055744.0;
-    const double k = (x * kTwoOverPi + kRound) - kRound;
-    const double r = ((x - k * kPio2a) - k * kPio2b) - k * kPio2c;
+    k = (x * kTwoOverPi + kRound) - kRound;
+    const T r = ((x - k * kPio2a) - k * kPio2b) - k * kPio2c;
     // Both polynomials by Estrin's scheme: independent multiply-adds, short dependency chains.
-    const double w = r * r, w2 = w * w, w4 = w2 * w2;
-    const double s0 = -0.16666666666666666 + 0.008333333333333321 * w;
-    const double s1 = -0.00019841269841253478 + 2.7557319213562225e-06 * w;
-    const double s2 = -2.5052104779095043e-08 + 1.6058352428871255e-10 * w;
-    const double sp = s0 + w2 * s1 + w4 * (s2 - 7.578090160922686e-13 * w2);
-    const double s = r + r * w * sp;
-    const double c0 = -0.5 + 0.04166666666666645 * w;
-    const double c1 = -0.0013888888888861095 + 2.4801587283881152e-05 * w;
-    const double c2 = -2.7557313097790086e-07 + 2.0875582380663952e-09 * w;
-    const double cp = c0 + w2 * c1 + w4 * (c2 - 1.1353379638297575e-11 * w2);
-    const double c = 1.0 + w * cp;
+    const T w = r * r, w2 = w * w, w4 = w2 * w2;
+    const T s0 = -0.16666666666666666 + 0.008333333333333321 * w;
+    const T s1 = -0.00019841269841253478 + 2.7557319213562225e-06 * w;
+    const T s2 = -2.5052104779095043e-08 + 1.6058352428871255e-10 * w;
+    const T sp = s0 + w2 * s1 + w4 * (s2 - 7.578090160922686e-13 * w2);
+    sinR = r + r * w * sp;
+    const T c0 = -0.5 + 0.04166666666666645 * w;
+    const T c1 = -0.0013888888888861095 + 2.4801587283881152e-05 * w;
+    const T c2 = -2.7557313097790086e-07 + 2.0875582380663952e-09 * w;
+    const T cp = c0 + w2 * c1 + w4 * (c2 - 1.1353379638297575e-11 * w2);
+    cosR = 1.0 + w * cp;
+}
+
+//! cos and sin of x, accurate to a few units in the last place; |x| > 1e5 (and NaN, ±inf)
+//! goes to the library.
+inline void fastSinCos(double x, double& sinOut, double& cosOut) {
+    if (!(std::abs(x) <= 1e5)) {
+        sinOut = std::sin(x);
+        cosOut = std::cos(x);
+        return;
+    }
+    double k, s, c;
+    sinCosReduced(x, k, s, c);
     switch (static_cast<long>(k) & 3) {
     case 0: sinOut = s, cosOut = c; break;
     case 1: sinOut = c, cosOut = -s; break;

@@ -11,11 +11,14 @@ namespace rrr {
 namespace {
 
 using simd::D4;
+using simd::D8;
 
 template <typename T>
 constexpr int kWidth = 1;
 template <>
 constexpr int kWidth<D4> = 4;
+template <>
+constexpr int kWidth<D8> = 8;
 
 template <typename T>
 RRR_SIMD_INLINE T loadLanes(const double* p);
@@ -24,6 +27,13 @@ RRR_SIMD_INLINE double loadLanes<double>(const double* p) { return *p; }
 template <>
 RRR_SIMD_INLINE D4 loadLanes<D4>(const double* p) {
     D4 v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+}
+
+template <>
+RRR_SIMD_INLINE D8 loadLanes<D8>(const double* p) {
+    D8 v;
     __builtin_memcpy(&v, p, sizeof v);
     return v;
 }
@@ -43,30 +53,17 @@ RRR_SIMD_INLINE bool both(bool a, bool b) { return a && b; }
 RRR_SIMD_INLINE simd::M4 both(simd::M4 a, simd::M4 b) { return a & b; }
 RRR_SIMD_INLINE bool either(bool a, bool b) { return a || b; }
 RRR_SIMD_INLINE simd::M4 either(simd::M4 a, simd::M4 b) { return a | b; }
+RRR_SIMD_INLINE simd::M8 both(simd::M8 a, simd::M8 b) { return a & b; }
+RRR_SIMD_INLINE simd::M8 either(simd::M8 a, simd::M8 b) { return a | b; }
 
 // sin and cos lane by lane, as fastSinCos (the same reduction and polynomials) for |x| ≤ 1e5;
 // larger or non-finite lanes go to the library.
 template <typename T>
 RRR_SIMD_INLINE void sinCosT(T x, T& sinOut, T& cosOut) {
     using simd::select;
-    constexpr double kTwoOverPi = 0.63661977236758134308;
-    constexpr double kPio2a = 1.5707963267341256;
-    constexpr double kPio2b = 6.077100506506192e-11;
-    constexpr double kPio2c = 3.5215598651832e-27;
     constexpr double kRound = 6755399441055744.0;
-    const T k = (x * kTwoOverPi + kRound) - kRound;
-    const T r = ((x - k * kPio2a) - k * kPio2b) - k * kPio2c;
-    const T w = r * r, w2 = w * w, w4 = w2 * w2;
-    const T s0 = -0.16666666666666666 + 0.008333333333333321 * w;
-    const T s1 = -0.00019841269841253478 + 2.7557319213562225e-06 * w;
-    const T s2 = -2.5052104779095043e-08 + 1.6058352428871255e-10 * w;
-    const T sp = s0 + w2 * s1 + w4 * (s2 - 7.578090160922686e-13 * w2);
-    const T s = r + r * w * sp;
-    const T c0 = -0.5 + 0.04166666666666645 * w;
-    const T c1 = -0.0013888888888861095 + 2.4801587283881152e-05 * w;
-    const T c2 = -2.7557313097790086e-07 + 2.0875582380663952e-09 * w;
-    const T cp = c0 + w2 * c1 + w4 * (c2 - 1.1353379638297575e-11 * w2);
-    const T c = 1.0 + w * cp;
+    T k, s, c;
+    sinCosReduced(x, k, s, c);
     // Quadrant k mod 4 without integers: for an integer k, (k − 1.5)/4 is never halfway
     // between two integers, so rounding it gives ⌊k/4⌋.
     const T q = k - 4.0 * (((k - 1.5) * 0.25 + kRound) - kRound);
@@ -74,6 +71,7 @@ RRR_SIMD_INLINE void sinCosT(T x, T& sinOut, T& cosOut) {
     const T sn = select(odd, c, s), cs = select(odd, s, c);
     sinOut = select(either(q == 2.0, q == 3.0), -sn, sn);
     cosOut = select(either(q == 1.0, q == 2.0), -cs, cs);
+    if (simd::allLanes(simd::abs(x) <= 1e5)) return;
     for (int lane = 0; lane < kWidth<T>; ++lane) {
         const double v = simd::lane(x, lane);
         if (!(std::abs(v) <= 1e5)) {
@@ -139,7 +137,8 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
     if (out.reachable) {
         for (int lane = 0; lane < kWidth<T>; ++lane) out.reachable[first + lane] = simd::isSet(ok, lane) ? 1 : 0;
     }
-    if (out.crank[0] || out.crank[1] || out.crank[2] || out.link[0] || out.link[1] || out.link[2]) {
+    if (!simd::allLanes(ok) &&
+        (out.crank[0] || out.crank[1] || out.crank[2] || out.link[0] || out.link[1] || out.link[2])) {
         for (int lane = 0; lane < kWidth<T>; ++lane) {
             if (simd::isSet(ok, lane)) continue;
             for (int i = 0; i < 3; ++i) {
@@ -172,24 +171,36 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
     }
 }
 
-template <typename T>
+// Blocks of `Wide`, then of `Narrow`, then one pose at a time.
+template <typename Wide, typename Narrow = double>
 RRR_SIMD_INLINE void solveAll(const Robot& robot, const PoseArrays& poses, const WorkingMode& mode,
                               const IkBatchOutput& out) {
     const int sign[3] = {mode.sign[0], mode.sign[1], mode.sign[2]};
     std::size_t i = 0;
-    for (; i + kWidth<T> <= poses.count; i += kWidth<T>) solveBlock<T>(robot, poses, sign, i, out);
+    for (; i + kWidth<Wide> <= poses.count; i += kWidth<Wide>) solveBlock<Wide>(robot, poses, sign, i, out);
+    for (; i + kWidth<Narrow> <= poses.count; i += kWidth<Narrow>) solveBlock<Narrow>(robot, poses, sign, i, out);
     for (; i < poses.count; ++i) solveBlock<double>(robot, poses, sign, i, out);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-#define RRR_HAVE_AVX2_BATCH 1
+#define RRR_HAVE_VECTOR_BATCH 1
+// The same templates compiled for AVX2 + FMA and for AVX-512; called only where the CPU has them.
 [[gnu::target("avx2,fma")]] void solveAllAvx2(const Robot& robot, const PoseArrays& poses, const WorkingMode& mode,
                                               const IkBatchOutput& out) {
     solveAll<D4>(robot, poses, mode, out);
 }
-bool cpuHasAvx2() {
+// Eight lanes need AVX-512's masks: without them the compiler takes a comparison of two D8 apart
+// lane by lane (six times slower than D4 with AVX2).
+[[gnu::target("avx512f,avx512dq,avx512vl,avx2,fma")]] void solveAllAvx512(const Robot& robot, const PoseArrays& poses,
+                                                                          const WorkingMode& mode, const IkBatchOutput& out) {
+    solveAll<D8, D4>(robot, poses, mode, out);
+}
+bool cpuHas(detail::BatchKernel kernel) {
     __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    if (kernel == detail::BatchKernel::Avx2) return avx2;
+    return avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512vl");
 }
 #endif
 
@@ -227,20 +238,42 @@ double inverseConditionNumber(double g00, double g01, double g02, double g11, do
 }
 
 void solveInverseBatch(const Robot& robot, const PoseArrays& poses, const WorkingMode& mode, const IkBatchOutput& out) {
-#ifdef RRR_HAVE_AVX2_BATCH
-    static const bool avx2 = cpuHasAvx2();
-    if (avx2) {
-        solveAllAvx2(robot, poses, mode, out);
-        return;
-    }
-#endif
-    solveAll<double>(robot, poses, mode, out);
+    static const detail::BatchKernel widest = detail::widestKernel();
+    detail::solveInverseBatch(widest, robot, poses, mode, out);
 }
 
 namespace detail {
 
-void solveInverseBatchScalar(const Robot& robot, const PoseArrays& poses, const WorkingMode& mode,
-                             const IkBatchOutput& out) {
+bool kernelAvailable(BatchKernel kernel) {
+    if (kernel == BatchKernel::Scalar) return true;
+#ifdef RRR_HAVE_VECTOR_BATCH
+    return cpuHas(kernel);
+#else
+    return false;
+#endif
+}
+
+BatchKernel widestKernel() {
+    for (BatchKernel k : {BatchKernel::Avx512, BatchKernel::Avx2})
+        if (kernelAvailable(k)) return k;
+    return BatchKernel::Scalar;
+}
+
+const char* kernelName(BatchKernel kernel) {
+    switch (kernel) {
+    case BatchKernel::Scalar: return "scalar";
+    case BatchKernel::Avx2: return "AVX2";
+    case BatchKernel::Avx512: return "AVX-512";
+    }
+    return "?";
+}
+
+void solveInverseBatch(BatchKernel kernel, const Robot& robot, const PoseArrays& poses, const WorkingMode& mode,
+                       const IkBatchOutput& out) {
+#ifdef RRR_HAVE_VECTOR_BATCH
+    if (kernel == BatchKernel::Avx512 && kernelAvailable(BatchKernel::Avx512)) return solveAllAvx512(robot, poses, mode, out);
+    if (kernel != BatchKernel::Scalar && kernelAvailable(BatchKernel::Avx2)) return solveAllAvx2(robot, poses, mode, out);
+#endif
     solveAll<double>(robot, poses, mode, out);
 }
 

@@ -2,8 +2,9 @@
 //! Inverse position problem for many poses per call, for maps over the task plane.
 //!
 //! The same closed form as inverse.h (crank and link from the triangle A_i, C_i, B_i) with
-//! the poses in the lanes of a vector instead of the chains: four poses at a time in one AVX2
-//! vector on x86-64 CPUs with AVX2 and FMA, one at a time elsewhere. Angles and both
+//! the poses in the lanes of a vector instead of the chains: eight poses at a time in one
+//! AVX-512 vector on x86-64 CPUs with AVX-512 (F, DQ, VL), four in one AVX2 vector on those
+//! with AVX2 and FMA, one at a time elsewhere. Angles and both
 //! singularity measures agree with solveInverse() to rounding; a pose within rounding of a
 //! reach limit may be reported either way.
 
@@ -47,9 +48,20 @@ double inverseConditionNumber(double g00, double g01, double g02, double g11, do
 
 namespace detail {
 
-//! solveInverseBatch with the plain double kernel, for tests and benchmarks.
-void solveInverseBatchScalar(const Robot& robot, const PoseArrays& poses, const WorkingMode& mode,
-                             const IkBatchOutput& out);
+//! The builds of the batch, from one source; solveInverseBatch takes the widest the CPU has.
+enum class BatchKernel { Scalar, Avx2, Avx512 };
+
+//! Whether this build and this CPU can run the kernel.
+bool kernelAvailable(BatchKernel kernel);
+//! The kernel solveInverseBatch runs here.
+BatchKernel widestKernel();
+//! "scalar", "AVX2", "AVX-512".
+const char* kernelName(BatchKernel kernel);
+
+//! solveInverseBatch with the given kernel, for tests and benchmarks; the widest available one
+//! not wider than it.
+void solveInverseBatch(BatchKernel kernel, const Robot& robot, const PoseArrays& poses, const WorkingMode& mode,
+                       const IkBatchOutput& out);
 
 }  // namespace detail
 

@@ -18,7 +18,7 @@ struct Batch {
     std::vector<double> crank[3], link[3], typeI, typeII, signedII, dexterity;
     std::vector<unsigned char> reachable;
 
-    void solve(const Robot& robot, const WorkingMode& mode, bool scalar, bool fixedPhi) {
+    void solve(const Robot& robot, const WorkingMode& mode, detail::BatchKernel kernel, bool fixedPhi) {
         const std::size_t n = x.size();
         for (int i = 0; i < 3; ++i) crank[i].assign(n, 0), link[i].assign(n, 0);
         typeI.assign(n, 0), typeII.assign(n, 0), signedII.assign(n, 0), dexterity.assign(n, 0), reachable.assign(n, 9);
@@ -30,10 +30,20 @@ struct Batch {
         for (int i = 0; i < 3; ++i) out.crank[i] = crank[i].data(), out.link[i] = link[i].data();
         out.typeI = typeI.data(), out.typeII = typeII.data(), out.typeIISigned = signedII.data();
         out.dexterity = dexterity.data(), out.reachable = reachable.data();
-        if (scalar) detail::solveInverseBatchScalar(robot, poses, mode, out);
-        else solveInverseBatch(robot, poses, mode, out);
+        detail::solveInverseBatch(kernel, robot, poses, mode, out);
+    }
+    void solve(const Robot& robot, const WorkingMode& mode, bool fixedPhi = false) {
+        solve(robot, mode, detail::widestKernel(), fixedPhi);
     }
 };
+
+// Every build this CPU can run, the widest first.
+std::vector<detail::BatchKernel> kernels() {
+    std::vector<detail::BatchKernel> out;
+    for (auto k : {detail::BatchKernel::Avx512, detail::BatchKernel::Avx2, detail::BatchKernel::Scalar})
+        if (detail::kernelAvailable(k)) out.push_back(k);
+    return out;
+}
 
 // 1/κ₂ of the Jacobian with the moment column in units of the size, by an SVD.
 double svdDexterity(const Robot& robot, const Configuration& config) {
@@ -54,24 +64,27 @@ TEST(InverseBatch, MatchesThePoseByPoseSolverOnRandomRobots) {
         const Robot robot = rnd.robot();
         const Vec2 centre = (robot.base(0) + robot.base(1) + robot.base(2)) / 3.0;
         Batch b;
-        for (int k = 0; k < 203; ++k) {  // not a multiple of 4: the tail goes through the scalar path
+        // 207 = 25·8 + 4 + 3: the wide kernel's tail goes through the narrower ones.
+        for (int k = 0; k < 207; ++k) {
             b.x.push_back(centre.x() + rnd.uniform(-700, 700));
             b.y.push_back(centre.y() + rnd.uniform(-700, 700));
             b.phi.push_back(rnd.uniform(-kPi, kPi));
         }
         const WorkingMode mode = WorkingMode::fromIndex(trial % 8);
-        for (bool scalar : {false, true}) {
-            b.solve(robot, mode, scalar, false);
+        for (detail::BatchKernel kernel : kernels()) {
+            const bool widest = kernel == kernels().front();
+            b.solve(robot, mode, kernel, false);
             for (std::size_t k = 0; k < b.x.size(); ++k) {
                 const Pose pose{b.x[k], b.y[k], b.phi[k]};
                 const IkModeResult r = solveInverse(robot, pose, mode);
                 const bool reach = r.status == Status::Ok || r.status == Status::Degraded;
-                ASSERT_EQ(bool(b.reachable[k]), reach) << "trial " << trial << " pose " << k;
+                ASSERT_EQ(bool(b.reachable[k]), reach)
+                    << detail::kernelName(kernel) << " trial " << trial << " pose " << k;
                 if (!reach) {
                     EXPECT_TRUE(std::isnan(b.typeI[k]) && std::isnan(b.crank[0][k]) && std::isnan(b.dexterity[k]));
                     continue;
                 }
-                reachableSeen += !scalar;
+                reachableSeen += widest;
                 for (int i = 0; i < 3; ++i) {
                     EXPECT_NEAR(wrapPi(b.crank[i][k] - r.solution.angles.crank[i]), 0.0, 1e-10);
                     EXPECT_NEAR(wrapPi(b.link[i][k] - r.solution.angles.link[i]), 0.0, 1e-10);
@@ -80,7 +93,8 @@ TEST(InverseBatch, MatchesThePoseByPoseSolverOnRandomRobots) {
                 EXPECT_NEAR(b.typeII[k], r.solution.measure.typeII, 1e-10);
                 EXPECT_NEAR(std::abs(b.signedII[k]), b.typeII[k], 0.0);
                 const double svd = svdDexterity(robot, {pose, r.solution.angles});
-                EXPECT_NEAR(b.dexterity[k], svd, 1e-7 + 1e-6 * svd) << "trial " << trial << " pose " << k;
+                EXPECT_NEAR(b.dexterity[k], svd, 1e-7 + 1e-6 * svd)
+                    << detail::kernelName(kernel) << " trial " << trial << " pose " << k;
             }
         }
     }
@@ -94,8 +108,8 @@ TEST(InverseBatch, FixedAngleEqualsThePerPoseAngle) {
         a.x.push_back(-300 + 10.0 * k), a.y.push_back(900 + 3.0 * k), a.phi.push_back(degToRad(150));
     }
     b = a;
-    a.solve(robot, WorkingMode{}, false, false);
-    b.solve(robot, WorkingMode{}, false, true);
+    a.solve(robot, WorkingMode{}, false);
+    b.solve(robot, WorkingMode{}, true);
     for (std::size_t k = 0; k < a.x.size(); ++k) {
         EXPECT_EQ(a.reachable[k], b.reachable[k]);
         EXPECT_NEAR(a.crank[1][k], b.crank[1][k], 1e-12);
@@ -109,7 +123,7 @@ TEST(InverseBatch, SignedTypeTwoChangesSignAcrossTheSingularity) {
     const Robot robot = Robot::thesis();
     Batch b;
     for (int k = 0; k <= 400; ++k) b.x.push_back(-600 + 3.0 * k), b.y.push_back(1000), b.phi.push_back(degToRad(150));
-    b.solve(robot, WorkingMode{}, false, true);
+    b.solve(robot, WorkingMode{}, true);
     int changes = 0;
     for (std::size_t k = 1; k < b.x.size(); ++k) {
         if (!b.reachable[k] || !b.reachable[k - 1]) continue;
@@ -126,9 +140,18 @@ TEST(InverseBatch, NonFinitePosesAreUnreachable) {
     const Robot robot = Robot::thesis();
     Batch b;
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-    b.x = {0, nan, 0, inf, 0}, b.y = {1000, 1000, nan, 1000, 1000}, b.phi = {2.6, 2.6, 2.6, 2.6, nan};
-    b.solve(robot, WorkingMode{}, false, false);
-    EXPECT_EQ(b.reachable, (std::vector<unsigned char>{1, 0, 0, 0, 0}));
+    // Five poses four times over: through eight, four and one lanes at a time.
+    std::vector<unsigned char> expected;
+    for (int r = 0; r < 4; ++r) {
+        for (double v : {0.0, nan, 0.0, inf, 0.0}) b.x.push_back(v);
+        for (double v : {1000.0, 1000.0, nan, 1000.0, 1000.0}) b.y.push_back(v);
+        for (double v : {2.6, 2.6, 2.6, 2.6, nan}) b.phi.push_back(v);
+        for (unsigned char v : {1, 0, 0, 0, 0}) expected.push_back(v);
+    }
+    for (detail::BatchKernel kernel : kernels()) {
+        b.solve(robot, WorkingMode{}, kernel, false);
+        EXPECT_EQ(b.reachable, expected) << detail::kernelName(kernel);
+    }
 }
 
 TEST(InverseBatch, ConditionNumberOfKnownMatrices) {
