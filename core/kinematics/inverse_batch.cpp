@@ -1,5 +1,6 @@
 #include "inverse_batch.h"
 
+#include "chain_rates.h"
 #include "fast_math.h"
 
 #include <algorithm>
@@ -81,6 +82,13 @@ RRR_SIMD_INLINE void sinCosT(T x, T& sinOut, T& cosOut) {
     }
 }
 
+// Crank rates are computed when every derivative input and rate output is given.
+bool wantsRates(const PoseArrays& poses, const IkBatchOutput& out) {
+    for (int i = 0; i < 3; ++i)
+        if (!poses.d1[i] || !poses.d2[i] || !out.crankD1[i] || !out.crankD2[i]) return false;
+    return true;
+}
+
 // The block of poses starting at `first` (kWidth<T> of them).
 template <typename T>
 RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, const int (&sign)[3], std::size_t first,
@@ -101,7 +109,9 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
     }
     // NaN and infinities fail every comparison below except this one.
     Mask ok = both(both(abs(px) < 1e150, abs(py) < 1e150), s == s);
-    T aX[3], aY[3], aM[3], b[3], d2[3];
+    T aX[3], aY[3], aM[3], b[3], d2[3], rate1[3], rate2[3];
+    const bool rates = wantsRates(poses, out);
+    const T nan = broadcast<T>(std::numeric_limits<double>::quiet_NaN());
     T typeI = broadcast<T>(2.0);
     for (int i = 0; i < 3; ++i) {
         const double bx = t.platformX[i], by = t.platformY[i], r = t.crank[i];
@@ -120,8 +130,20 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
         aX[i] = lnX, aY[i] = lnY, aM[i] = armX * lnY - armY * lnX, b[i] = sh, d2[i] = dd;
         const T v = abs(sh) * t.invCrankLink[i];
         typeI = select(v < typeI, v, typeI);
+        if (rates) {
+            // In units of the size: c = cn/D², l = ln/D², c × l = sh; p′ and p″ scaled alike.
+            const T invD2 = 1.0 / dd;
+            T r1, r2;
+            chainRates(cnX * invD2, cnY * invD2, lnX * invD2, lnY * invD2, armX, armY, broadcast<T>(2.0 * t.halfInvLink[i]),
+                       1.0 / sh, loadLanes<T>(poses.d1[0] + first) * inv, loadLanes<T>(poses.d1[1] + first) * inv,
+                       loadLanes<T>(poses.d1[2] + first), loadLanes<T>(poses.d2[0] + first) * inv,
+                       loadLanes<T>(poses.d2[1] + first) * inv, loadLanes<T>(poses.d2[2] + first), r1, r2);
+            // A chain at a type I singularity has no finite rate.
+            const auto solvable = v >= 1e-10;
+            rate1[i] = select(solvable, r1, nan);
+            rate2[i] = select(solvable, r2, nan);
+        }
     }
-    const T nan = broadcast<T>(std::numeric_limits<double>::quiet_NaN());
     if (out.typeI) storeLanes(out.typeI + first, select(ok, select(typeI < 1.0, typeI, broadcast<T>(1.0)), nan));
     // det A of the rows as computed (each scaled by D_i², which the normalised measure ignores).
     const T det = aX[0] * (aY[1] * aM[2] - aM[1] * aY[2]) - aY[0] * (aX[1] * aM[2] - aM[1] * aX[2]) +
@@ -133,6 +155,12 @@ RRR_SIMD_INLINE void solveBlock(const Robot& robot, const PoseArrays& poses, con
         m = select(m > 1.0, broadcast<T>(1.0), select(m < -1.0, broadcast<T>(-1.0), m));
         if (out.typeII) storeLanes(out.typeII + first, select(ok, abs(m), nan));
         if (out.typeIISigned) storeLanes(out.typeIISigned + first, select(ok, m, nan));
+    }
+    if (rates) {
+        for (int i = 0; i < 3; ++i) {
+            storeLanes(out.crankD1[i] + first, select(ok, rate1[i], nan));
+            storeLanes(out.crankD2[i] + first, select(ok, rate2[i], nan));
+        }
     }
     if (out.reachable) {
         for (int lane = 0; lane < kWidth<T>; ++lane) out.reachable[first + lane] = simd::isSet(ok, lane) ? 1 : 0;

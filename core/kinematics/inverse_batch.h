@@ -21,6 +21,10 @@ struct PoseArrays {
     const double* phi = nullptr;  //!< [rad], or null
     double fixedPhi = 0.0;        //!< [rad], used when `phi` is null
     std::size_t count = 0;
+    //! Optional, for the crank rates: the poses' first and second derivatives (x′, y′, φ′) and
+    //! (x″, y″, φ″) with respect to some parameter (time, or the length along a path).
+    const double* d1[3] = {nullptr, nullptr, nullptr};
+    const double* d2[3] = {nullptr, nullptr, nullptr};
 };
 
 //! Where the results go: arrays of `count` entries, each optional (null: not computed).
@@ -36,6 +40,11 @@ struct IkBatchOutput {
     //! of the robot size: 1 isotropic, 0 singular (either type).
     double* dexterity = nullptr;
     unsigned char* reachable = nullptr;  //!< 1 reachable in the mode, 0 not
+    //! θ′ and θ″ of each crank from the poses' d1 and d2 (chain_rates.h), computed only when all
+    //! six derivative inputs and all six of these are given. NaN where unreachable and where
+    //! the chain is at a type I singularity (its closeness below 1e-10: c × l ≈ 0).
+    double* crankD1[3] = {nullptr, nullptr, nullptr};
+    double* crankD2[3] = {nullptr, nullptr, nullptr};
 };
 
 //! Solves every pose of `poses` in working mode `mode`. Non-finite poses are unreachable.

@@ -1,9 +1,11 @@
 #include "timing.h"
 
-#include "path_joints.h"
+#include "kinematics/inverse_batch.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace rrr {
 
@@ -34,7 +36,54 @@ struct IntervalRows {
     double length = 0.0;
 };
 
-IntervalRows rowsOf(const PathJoints& a, const PathJoints& b, double delta, const CrankRateLimits& lim) {
+// θ′ and θ″ of the three cranks at one grid point.
+struct PointRates {
+    std::array<double, 3> d1, d2;
+};
+
+// Path points solved together by the batched inverse solver: poses, their derivatives along
+// the path, and the cranks' θ′ and θ″ (NaN where unsolvable: out of reach, or B singular).
+class PointBatch {
+public:
+    //! Room for `capacity` points in one block (its 15 arrays side by side).
+    explicit PointBatch(std::size_t capacity) : m_capacity(capacity), m_data(kArrays * capacity) {}
+    void clear() { m_size = 0; }
+    void add(const PathPoint& p) {
+        const std::size_t k = m_size++;
+        at(kX)[k] = p.pose.x, at(kY)[k] = p.pose.y, at(kPhi)[k] = p.pose.phi;
+        for (int j = 0; j < 3; ++j) at(kD1 + j)[k] = p.d1[j], at(kD2 + j)[k] = p.d2[j];
+    }
+    std::size_t size() const { return m_size; }
+    void solve(const Robot& robot, const WorkingMode& mode) {
+        PoseArrays poses;
+        poses.x = at(kX), poses.y = at(kY), poses.phi = at(kPhi), poses.count = m_size;
+        IkBatchOutput out;
+        for (int j = 0; j < 3; ++j) {
+            poses.d1[j] = at(kD1 + j), poses.d2[j] = at(kD2 + j);
+            out.crankD1[j] = at(kR1 + j), out.crankD2[j] = at(kR2 + j);
+        }
+        solveInverseBatch(robot, poses, mode, out);
+    }
+    //! False when the point is out of reach or at a type I singularity.
+    bool solved(std::size_t k) const {
+        double sum = 0.0;
+        for (int j = 0; j < 3; ++j) sum += at(kR1 + j)[k] + at(kR2 + j)[k];
+        return !std::isnan(sum);
+    }
+    PointRates rates(std::size_t k) const {
+        return {{at(kR1)[k], at(kR1 + 1)[k], at(kR1 + 2)[k]}, {at(kR2)[k], at(kR2 + 1)[k], at(kR2 + 2)[k]}};
+    }
+
+private:
+    enum : int { kX = 0, kY = 1, kPhi = 2, kD1 = 3, kD2 = 6, kR1 = 9, kR2 = 12, kArrays = 15 };
+    double* at(int array) { return m_data.data() + std::size_t(array) * m_capacity; }
+    const double* at(int array) const { return m_data.data() + std::size_t(array) * m_capacity; }
+
+    std::size_t m_capacity, m_size = 0;
+    std::vector<double> m_data;
+};
+
+IntervalRows rowsOf(const PointRates& a, const PointRates& b, double delta, const CrankRateLimits& lim) {
     IntervalRows r;
     r.length = delta;
     for (int j = 0; j < 3; ++j) {
@@ -103,7 +152,7 @@ double largestX(const IntervalRows& r, double xCap, double next) {
 
 bool positiveFinite(double v) { return v > 0.0 && std::isfinite(v); }
 
-double xCapOf(const PathJoints& p, const CrankRateLimits& lim) {
+double xCapOf(const PointRates& p, const CrankRateLimits& lim) {
     double cap = kInf;
     for (int j = 0; j < 3; ++j)
         if (p.d1[j] != 0.0) cap = std::min(cap, std::pow(lim.speed[j] / p.d1[j], 2));
@@ -161,40 +210,47 @@ Timing timeOptimal(const Robot& robot, const Path& path, const CrankRateLimits& 
         intervals += at.size() - 1;
     }
 
-    // The cranks at every node, on each side of a segment joint.
-    // Filled in order (node − 1 = rows.size()), not value-initialised first: 3 MB for a
-    // 10 000-interval grid, which cost as much as a tenth of the whole timing.
-    std::vector<IntervalRows> rows;
-    rows.reserve(intervals);
+    // The cranks at every node, on each side of a segment joint (a joint's node is solved
+    // once for each of its segments), solved together.
+    PointBatch points(intervals + segs.size());
+    for (std::size_t k = 0; k < segs.size(); ++k)
+        for (double local : nodes[k]) points.add(path.atSegment(int(k), local));
+    points.solve(robot, path.mode());
+
+    // The rows of interval n join points n + k and n + k + 1 (k its segment: each segment's
+    // points include both its ends); made again when needed rather than kept (3 MB for a
+    // 10 000-interval grid).
+    const auto rowsAt = [&](std::size_t n) {
+        const TimedInterval& iv = out.intervals[n];
+        const std::size_t p = n + std::size_t(iv.segment);
+        return rowsOf(points.rates(p), points.rates(p + 1), iv.length, limits);
+    };
     std::vector<double> xCap(intervals + 1, kInf);
     out.intervals.resize(intervals);
-    std::size_t i = 0;
+    std::size_t i = 0, point = 0;
     for (std::size_t k = 0; k < segs.size(); ++k) {
         const double feed = std::min(options.feed, segs[k].feed);
         const double feedCap = std::isfinite(feed) ? feed * feed : kInf;
         const std::vector<double>& at = nodes[k];
-        PathJoints left;
-        for (std::size_t n = 0; n < at.size(); ++n) {
+            for (std::size_t n = 0; n < at.size(); ++n, ++point) {
             const double local = at[n];
-            const PathJoints here = pathJoints(robot, path.mode(), path.atSegment(int(k), local));
-            if (here.status != Status::Ok && here.status != Status::Degraded) {
+            if (!points.solved(point)) {
                 out.status = TimingStatus::NotSolvable;
                 out.failedAt = path.segmentStart(int(k)) + local;
                 out.intervals.clear();
                 return out;
             }
+            const PointRates here = points.rates(point);
             const std::size_t node = i + n;
             xCap[node] = std::min({xCap[node], xCapOf(here, limits), feedCap});
             if (n > 0) {
                 const double delta = at[n] - at[n - 1];
-                rows.push_back(rowsOf(left, here, delta, limits));
                 TimedInterval& iv = out.intervals[node - 1];
                 iv.segment = int(k);
                 iv.s0 = path.segmentStart(int(k)) + at[n - 1];
                 iv.local0 = at[n - 1];
                 iv.length = delta;
             }
-            left = here;
         }
         if (k > 0 && cornerBefore(path, int(k))) xCap[i] = 0.0;
         i += at.size() - 1;
@@ -204,13 +260,13 @@ Timing timeOptimal(const Robot& robot, const Path& path, const CrankRateLimits& 
 
     // Backward: the largest controllable x at each node.
     std::vector<double> reach(intervals + 1, 0.0);
-    for (std::size_t n = intervals; n-- > 0;) reach[n] = largestX(rows[n], xCap[n], reach[n + 1]);
+    for (std::size_t n = intervals; n-- > 0;) reach[n] = largestX(rowsAt(n), xCap[n], reach[n + 1]);
 
     // Forward: the largest admissible acceleration that stays controllable.
     double x = 0.0, t = 0.0;
     for (std::size_t n = 0; n < intervals; ++n) {
         TimedInterval& iv = out.intervals[n];
-        const UBounds u = uBounds(rows[n], x, reach[n + 1]);
+        const UBounds u = uBounds(rowsAt(n), x, reach[n + 1]);
         const double next = std::clamp(x + 2.0 * iv.length * u.hi, 0.0, reach[n + 1]);
         iv.x0 = x;
         iv.u = (next - x) / (2.0 * iv.length);
@@ -229,10 +285,14 @@ Timing timeOptimal(const Robot& robot, const Path& path, const CrankRateLimits& 
     out.status = TimingStatus::Ok;
 
     // The limits between nodes: the exact rates and accelerations at each midpoint.
+    points.clear();
+    for (const TimedInterval& iv : out.intervals) points.add(path.atSegment(iv.segment, iv.local0 + iv.length / 2));
+    points.solve(robot, path.mode());
     double worst = 1.0;
-    for (const TimedInterval& iv : out.intervals) {
-        const PathJoints mid = pathJoints(robot, path.mode(), path.atSegment(iv.segment, iv.local0 + iv.length / 2));
-        if (mid.status != Status::Ok && mid.status != Status::Degraded) continue;  // the checks report it
+    for (std::size_t n = 0; n < out.intervals.size(); ++n) {
+        if (!points.solved(n)) continue;  // the checks report it
+        const TimedInterval& iv = out.intervals[n];
+        const PointRates mid = points.rates(n);
         const double xm = iv.x0 + iv.length * iv.u;
         for (int j = 0; j < 3; ++j) {
             worst = std::max(worst, std::abs(mid.d1[j]) * std::sqrt(xm) / limits.speed[j]);

@@ -2,6 +2,7 @@
 
 #include "kinematics/inverse.h"
 #include "kinematics/jacobian.h"
+#include "kinematics/velocity.h"
 #include "random_robots.h"
 
 #include <Eigen/SVD>
@@ -99,6 +100,57 @@ TEST(InverseBatch, MatchesThePoseByPoseSolverOnRandomRobots) {
         }
     }
     EXPECT_GT(reachableSeen, 500);
+}
+
+TEST(InverseBatch, CrankRatesMatchTheVelocityAndAccelerationModels) {
+    test::RandomRobots rnd(77);
+    int compared = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+        const Robot robot = rnd.robot();
+        const Vec2 centre = (robot.base(0) + robot.base(1) + robot.base(2)) / 3.0;
+        constexpr std::size_t n = 207;
+        std::vector<double> x(n), y(n), phi(n), d1[3], d2[3], r1[3], r2[3];
+        for (int k = 0; k < 3; ++k) d1[k].resize(n), d2[k].resize(n), r1[k].assign(n, 0), r2[k].assign(n, 0);
+        for (std::size_t k = 0; k < n; ++k) {
+            x[k] = centre.x() + rnd.uniform(-700, 700), y[k] = centre.y() + rnd.uniform(-700, 700);
+            phi[k] = rnd.uniform(-kPi, kPi);
+            for (int j = 0; j < 2; ++j) d1[j][k] = rnd.uniform(-300, 300), d2[j][k] = rnd.uniform(-3000, 3000);
+            d1[2][k] = rnd.uniform(-2, 2), d2[2][k] = rnd.uniform(-20, 20);
+        }
+        PoseArrays poses;
+        poses.x = x.data(), poses.y = y.data(), poses.phi = phi.data(), poses.count = n;
+        for (int j = 0; j < 3; ++j) poses.d1[j] = d1[j].data(), poses.d2[j] = d2[j].data();
+        const WorkingMode mode = WorkingMode::fromIndex(trial % 8);
+        for (detail::BatchKernel kernel : kernels()) {
+            IkBatchOutput out;
+            for (int j = 0; j < 3; ++j) out.crankD1[j] = r1[j].data(), out.crankD2[j] = r2[j].data();
+            detail::solveInverseBatch(kernel, robot, poses, mode, out);
+            for (std::size_t k = 0; k < n; ++k) {
+                const Pose pose{x[k], y[k], phi[k]};
+                const IkModeResult ik = solveInverse(robot, pose, mode);
+                const bool reach = ik.status == Status::Ok || ik.status == Status::Degraded;
+                if (!reach) {
+                    EXPECT_TRUE(std::isnan(r1[0][k]) && std::isnan(r2[2][k])) << detail::kernelName(kernel) << " pose " << k;
+                    continue;
+                }
+                if (ik.solution.measure.typeI < 1e-3) continue;  // rates unbounded: compared only away from it
+                const Configuration config{pose, ik.solution.angles};
+                const Twist twist{d1[0][k], d1[1][k], d1[2][k]}, accel{d2[0][k], d2[1][k], d2[2][k]};
+                const VelocityResult v = inverseVelocity(robot, config, twist);
+                const AccelerationResult a = inverseAcceleration(robot, config, twist, accel);
+                ASSERT_TRUE(v.status == Status::Ok || v.status == Status::Degraded) << int(v.status);
+                ASSERT_TRUE(a.status == Status::Ok || a.status == Status::Degraded) << int(a.status);
+                for (int j = 0; j < 3; ++j) {
+                    EXPECT_NEAR(r1[j][k], v.rates.crank[j], 1e-9 * (1 + std::abs(v.rates.crank[j])))
+                        << detail::kernelName(kernel) << " trial " << trial << " pose " << k;
+                    EXPECT_NEAR(r2[j][k], a.accels.crank[j], 1e-8 * (1 + std::abs(a.accels.crank[j])))
+                        << detail::kernelName(kernel) << " trial " << trial << " pose " << k;
+                }
+                ++compared;
+            }
+        }
+    }
+    EXPECT_GT(compared, 300);
 }
 
 TEST(InverseBatch, FixedAngleEqualsThePerPoseAngle) {
