@@ -57,6 +57,12 @@ target_sources(rrr_widgets PRIVATE video_export.cpp video_export_dialog.cpp vide
 target_include_directories(rrr_widgets SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rrr_widgets PRIVATE opencv_core opencv_imgproc opencv_videoio)
 
+# The Camera dock: frames grabbed and measured on a worker thread (camera_worker and
+# camera_feed use QtCore only), the measured platform as a view layer, Set zero from camera.
+target_sources(rrr_widgets PRIVATE camera_worker.cpp camera_feed.cpp camera_zero.cpp camera_layer.cpp
+  camera_image.cpp camera_panel.cpp)
+target_link_libraries(rrr_widgets PUBLIC rrr::vision)
+
 # English and Spanish (the thesis's language); compiled into the library's resources as
 # :/i18n/rrr_studio_<lang>.qm, so the program and the tests both have them.
 # The drive module's messages (states, GRBL alarms and errors) show in the machine panel,

@@ -1,5 +1,6 @@
 #include "robot_scene.h"
 
+#include "camera_layer.h"
 #include "map_layer.h"
 #include "panel_util.h"
 #include "workspace_path.h"
@@ -180,6 +181,7 @@ void RobotScene::paint(QPainter& p, const ViewTransform& t, const SceneHighlight
     }
     paintFailure(p, t, h, ui);
     paintRobot(p, t, m_model->configuration(), Main, h, ui);
+    if (m_options.camera && m_measured) paintMeasuredPlatform(p, t, m_model->robot(), *m_measured, ui);
     // The path and the trace over the robot: they run under the platform (a pen in its hole),
     // which would hide them.
     if (m_options.path && m_path) paintPath(p, t, ui);
@@ -592,6 +594,7 @@ void RobotScene::paintLegend(QPainter& p, const ViewTransform& t, double ui) con
         entries.push_back({tr("Other assembly modes"), kGhost, 3, 1.6});
     }
     if (m_options.machine && m_model->machineCranks()) entries.push_back({tr("Machine position"), kMachine, 3, 1.8});
+    if (m_options.camera && m_measured) entries.push_back({tr("Platform seen by the camera"), measuredPlatformColour(), 3, 2.2});
     if (m_options.workspace) entries.push_back({tr("Workspace at this φ"), kWorkspaceEdge, 1, 1.5});
     if (m_options.ink && m_ink) entries.push_back({tr("Ink (pen down)"), kInk, 0, 2.5});
     if (m_options.trace) entries.push_back({tr("Trace of P"), kTrace, 0, 1.5});

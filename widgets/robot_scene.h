@@ -31,6 +31,7 @@ struct SceneOptions {
     bool machine = true;     //!< the drive's reported pose, when it differs
     bool message = true;     //!< the model's refusal, inline
     bool path = true;        //!< the path model's path, its failing stretches in red
+    bool camera = true;      //!< the platform where the camera measured it, when it did
 };
 
 //! Grabbable parts of the drawing.
@@ -65,6 +66,9 @@ public:
     const InkModel* inkModel() const { return m_ink; }
     //! A computed map drawn under the robot, with its colour bar; not owned.
     void setMapLayer(const MapLayer* map) { m_map = map; }
+    //! The platform pose the camera measured (the `camera` layer), or none.
+    void setMeasuredPose(const std::optional<Pose>& pose) { m_measured = pose; }
+    const std::optional<Pose>& measuredPose() const { return m_measured; }
 
     SceneOptions& options() { return m_options; }
     const SceneOptions& options() const { return m_options; }
@@ -108,6 +112,7 @@ private:
     const PathModel* m_path = nullptr;
     const MapLayer* m_map = nullptr;
     const InkModel* m_ink = nullptr;
+    std::optional<Pose> m_measured;
     SceneOptions m_options;
     // The workspace depends only on the robot and φ; recomputing it per frame while
     // dragging P would be wasted work.

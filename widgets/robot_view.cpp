@@ -116,6 +116,16 @@ void RobotView::setShowPath(bool on) {
     update();
 }
 
+void RobotView::setShowCamera(bool on) {
+    m_scene.options().camera = on;
+    update();
+}
+
+void RobotView::setMeasuredPose(const std::optional<Pose>& pose) {
+    m_scene.setMeasuredPose(pose);
+    if (m_scene.options().camera) update();
+}
+
 void RobotView::setShowLegend(bool on) {
     m_scene.options().legend = on;
     update();

@@ -44,6 +44,9 @@ public slots:
     void setShowGrid(bool on);
     void setShowLegend(bool on);
     void setShowPath(bool on);
+    void setShowCamera(bool on);
+    //! The platform pose the camera measured, drawn by the `camera` layer; none to hide it.
+    void setMeasuredPose(const std::optional<Pose>& pose);
 
 protected:
     void paintEvent(QPaintEvent* event) override;

@@ -5,6 +5,7 @@
 #include "session_settings.h"
 #include "studio_args.h"
 
+#include "camera_feed.h"
 #include "document_history.h"
 #include "image_export.h"
 #include "named_poses.h"
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
         scene.trace = l.contains(QLatin1String("trace"));
         scene.ink = l.contains(QLatin1String("ink"));
         scene.path = l.contains(QLatin1String("path"));
+        scene.camera = l.contains(QLatin1String("camera"));
         return scene;
     };
     if (args.screenshot) {
@@ -175,6 +177,7 @@ int main(int argc, char** argv) {
                 if (layer == "trace") options.scene.trace = on;
                 if (layer == "ink") options.scene.ink = on;
                 if (layer == "path") options.scene.path = on;
+                if (layer == "camera") options.scene.camera = on;
             }
         }
         options.scene = chosenLayers(options.scene);
@@ -246,6 +249,8 @@ int main(int argc, char** argv) {
     // The named poses and the undo history live beside the model too. The history ends a
     // gesture on every click, focus change and Return, and records nothing while a path plays.
     rrr::NamedPoseList poses;
+    // The camera too: a language switch keeps it grabbing.
+    rrr::CameraFeed camera;
     rrr::DocumentHistory history(&model, &path);
     app.installEventFilter(&history);
     QObject::connect(&player, &rrr::PathPlayer::phaseChanged, &history,
@@ -261,7 +266,7 @@ int main(int argc, char** argv) {
         if (previous) previous->deleteLater();
         translations.install(lang);
         settings.setValue(QStringLiteral("language"), lang);
-        window = new rrr::studio::MainWindow(&model, lang, machinePanel, {&path, &player}, {&history, &poses});
+        window = new rrr::studio::MainWindow(&model, lang, machinePanel, {&path, &player}, {&history, &poses, &camera});
         window->setAttribute(Qt::WA_DeleteOnClose);
         window->restoreLayout();
         // In the old window's place, not the saved frame's (a window manager would put it a

@@ -6,6 +6,8 @@
 #include "session_settings.h"
 
 #include "base_joint_drag.h"
+#include "camera_feed.h"
+#include "camera_panel.h"
 #include "direct_panel.h"
 #include "document_history.h"
 #include "export_dialog.h"
@@ -195,6 +197,21 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         addDockWidget(Qt::LeftDockWidgetArea, historyDock);
         historyDock->hide();
     }
+    // The camera: its dock beside the machine's, its measured platform over the robot.
+    m_camera = m_design.camera ? m_design.camera : new CameraFeed(this);
+    auto* machineForCamera = qobject_cast<MachinePanel*>(m_machine);
+    m_cameraPanel = new CameraPanel(m_camera, m_model, machineForCamera ? machineForCamera->controller() : nullptr);
+    QDockWidget* cameraDock = dock(this, m_cameraPanel, tr("Camera"), QStringLiteral("cameraDock"));
+    addDockWidget(machineDock ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea, cameraDock);
+    tabifyDockWidget(machineDock ? machineDock : directDock, cameraDock);
+    (machineDock ? machineDock : directDock)->raise();
+    const auto measured = [this] {
+        m_view->setMeasuredPose(m_camera->measuredPose());
+        updateCameraStatus();
+    };
+    connect(m_camera, &CameraFeed::frameChanged, this, measured);
+    connect(m_camera, &CameraFeed::freshnessChanged, this, &MainWindow::updateCameraStatus);
+    connect(m_model, &RobotModel::machineCranksChanged, this, &MainWindow::updateCameraStatus);
     new ViewHint(m_view);
 
     m_poseLabel = new QLabel(this);
@@ -204,6 +221,10 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     statusBar()->addWidget(m_poseLabel, 1);
     statusBar()->addPermanentWidget(m_modeLabel);
     statusBar()->addPermanentWidget(m_singularLabel);
+    m_cameraLabel = new QLabel(this);
+    m_cameraLabel->setObjectName(QStringLiteral("cameraOffset"));
+    m_cameraLabel->setVisible(false);
+    statusBar()->addPermanentWidget(m_cameraLabel);
 
     buildActions(language);
     if (paths.player) {
@@ -222,10 +243,12 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         });
     }
     connect(m_model, &RobotModel::changed, this, &MainWindow::updateStatus);
+    connect(m_model, &RobotModel::changed, this, &MainWindow::updateCameraStatus);
     connect(m_model, &RobotModel::issueChanged, this, &MainWindow::updateStatus);
     connect(m_model, &RobotModel::robotChanged, this, &MainWindow::updateRobotChooser);
     updateStatus();
     updateRobotChooser();
+    m_view->setMeasuredPose(m_camera->measuredPose());
     resize(1400, 900);
     // The inverse panel needs only its own height; the rest goes to the direct panel, whose
     // assembly-mode list would otherwise be cut.
@@ -304,6 +327,8 @@ void MainWindow::buildActions(const QString& language) {
     if (m_pathPanel) {
         toggle(nullptr, tr("&Path"), tr("Ctrl+Shift+P"), o.path, &RobotView::setShowPath, QStringLiteral("showPath"));
     }
+    toggle(nullptr, tr("&Camera: measured platform"), QString(), o.camera, &RobotView::setShowCamera,
+           QStringLiteral("showCamera"));
     view->addAction(tr("&Clear trace"), m_model, &RobotModel::clearTrace);
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
@@ -502,6 +527,22 @@ void MainWindow::updateStatus() {
                                        : QStringLiteral("color: #b45309; font-weight: bold;"));
 }
 
+void MainWindow::updateCameraStatus() {
+    const std::optional<Pose> measured = m_camera->measuredPose();
+    m_cameraLabel->setVisible(measured.has_value());
+    if (!measured) return;
+    // The machine's pose when one reports its cranks, else the model's.
+    const std::optional<Configuration> machine = m_model->machineConfiguration();
+    const PoseOffset d = poseOffset(machine ? machine->pose : m_model->pose(), *measured);
+    const QString units = panel::unitsName(m_model->robot());
+    const QString text = machine ? tr("Machine − camera: Δx %1, Δy %2 %3, Δφ %4°")
+                                 : tr("Model − camera: Δx %1, Δy %2 %3, Δφ %4°");
+    m_cameraLabel->setText(text.arg(QString::number(d.dx, 'f', 2), QString::number(d.dy, 'f', 2), units,
+                                    QString::number(radToDeg(d.dphi), 'f', 3)));
+    m_cameraLabel->setStyleSheet(m_camera->freshPose() ? QString() : QStringLiteral("color: #6b7280;"));
+    m_cameraLabel->setToolTip(m_camera->freshPose() ? QString() : tr("The measurement is not recent"));
+}
+
 void MainWindow::updateRobotChooser() {
     const QString name = QString::fromStdString(m_model->robot().name());
     setWindowTitle(tr("%1 — RRR Studio").arg(name));
@@ -528,7 +569,7 @@ void MainWindow::restoreLayout() {
     // off screen.
     keepOnScreen(*this);
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
-    for (const char* name : {"showGhosts", "showTrace", "showInk", "showWorkspace", "showGrid", "showLegend", "showPath"}) {
+    for (const char* name : {"showGhosts", "showTrace", "showInk", "showWorkspace", "showGrid", "showLegend", "showPath", "showCamera"}) {
         const QString key = QStringLiteral("view/%1").arg(QLatin1String(name));
         if (auto* a = findChild<QAction*>(QLatin1String(name)); a && s.contains(key)) a->setChecked(s.value(key).toBool());
     }
@@ -538,7 +579,7 @@ void MainWindow::saveLayout() {
     QSettings s;
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     s.setValue(QStringLiteral("window/state"), saveState());
-    for (const char* name : {"showGhosts", "showTrace", "showInk", "showWorkspace", "showGrid", "showLegend", "showPath"}) {
+    for (const char* name : {"showGhosts", "showTrace", "showInk", "showWorkspace", "showGrid", "showLegend", "showPath", "showCamera"}) {
         if (auto* a = findChild<QAction*>(QLatin1String(name))) {
             s.setValue(QStringLiteral("view/%1").arg(QLatin1String(name)), a->isChecked());
         }
@@ -548,6 +589,7 @@ void MainWindow::saveLayout() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveLayout();
+    m_camera->stop();
     QMainWindow::closeEvent(event);
 }
 

@@ -14,6 +14,8 @@ class QMenu;
 
 namespace rrr {
 class BaseJointDrag;
+class CameraFeed;
+class CameraPanel;
 class DocumentHistory;
 class GeometryPanel;
 class NamedPoseList;
@@ -40,11 +42,13 @@ struct PathDocument {
     PathPlayer* player = nullptr;
 };
 
-//! The undo history and the named poses (each may be null), owned by the caller like the model,
-//! so that they outlive a window rebuilt in another language.
+//! The undo history, the named poses and the camera (each may be null), owned by the caller like
+//! the model, so that they outlive a window rebuilt in another language. Without a camera
+//! feed the window makes its own.
 struct DesignDocument {
     DocumentHistory* history = nullptr;
     NamedPoseList* poses = nullptr;
+    CameraFeed* camera = nullptr;
 };
 
 class MainWindow : public QMainWindow {
@@ -86,6 +90,11 @@ public:
     PathRunPanel* pathRunPanel() const { return m_pathRun; }
     //! The ink of the path being played or run; null without a path.
     InkModel* inkModel() const { return m_ink; }
+    //! The Camera dock's panel and its feed.
+    CameraPanel* cameraPanel() const { return m_cameraPanel; }
+    CameraFeed* cameraFeed() const { return m_camera; }
+    //! The status bar's model (or machine) pose minus the measured one; hidden without a measurement.
+    QLabel* cameraOffsetLabel() const { return m_cameraLabel; }
 
     //! Loads a preset or robot file into the model (which keeps where it came from); the
     //! reason when it cannot.
@@ -125,6 +134,7 @@ private:
     void copyImage();
     void about();
     void updateStatus();
+    void updateCameraStatus();
     void updateRobotChooser();
     void saveLayout();
 
@@ -141,6 +151,9 @@ private:
     QLabel* m_poseLabel;
     QLabel* m_modeLabel;
     QLabel* m_singularLabel;
+    QLabel* m_cameraLabel = nullptr;
+    CameraFeed* m_camera = nullptr;
+    CameraPanel* m_cameraPanel = nullptr;
     DesignDocument m_design;
     PathModel* m_pathModel = nullptr;
     InkModel* m_ink = nullptr;

@@ -34,7 +34,8 @@ namespace {
 // The view's layers as a session names them, and the window's actions that switch them.
 constexpr std::pair<const char*, const char*> kLayers[] = {
     {"ghosts", "showGhosts"}, {"trace", "showTrace"},   {"workspace", "showWorkspace"},
-    {"grid", "showGrid"},     {"legend", "showLegend"}, {"path", "showPath"}, {"ink", "showInk"}};
+    {"grid", "showGrid"},     {"legend", "showLegend"}, {"path", "showPath"}, {"ink", "showInk"},
+    {"camera", "showCamera"}};
 
 }  // namespace
 

@@ -125,7 +125,7 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
             out.size = QSize(w, h);
             out.sizeGiven = true;
         } else if (name == QLatin1String("--layers")) {
-            static const QStringList known{"grid", "legend", "ghosts", "workspace", "trace", "ink", "path"};
+            static const QStringList known{"grid", "legend", "ghosts", "workspace", "trace", "ink", "path", "camera"};
             QStringList layers = value.split(QChar(','), Qt::SkipEmptyParts);
             for (QString& layer : layers) {
                 layer = layer.trimmed();

@@ -84,3 +84,8 @@ set_tests_properties(widgets.test_session PROPERTIES TIMEOUT 120 LABELS widgets)
 rrr_widget_test(test_studio_session_cli)
 target_compile_definitions(test_studio_session_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
 add_dependencies(test_studio_session_cli rrr-studio)
+
+# The Camera dock in the window, on videos of rendered frames (tests/vision/scene_video.h).
+rrr_widget_test(test_camera_dock ${RRR_MAIN_WINDOW_SOURCES})
+target_include_directories(test_camera_dock PRIVATE ${PROJECT_SOURCE_DIR}/app/studio ${PROJECT_SOURCE_DIR}/tests/vision)
+target_compile_definitions(test_camera_dock PRIVATE RRR_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,103 @@
+#pragma once
+//! The camera as the studio sees it (QtCore only): the setup file, the worker thread that
+//! grabs and measures frames (CameraWorker), the latest frame and its measurement, and
+//! whether that measurement is fresh enough to act on. The Camera dock, the camera layer of
+//! the robot view, the status bar's offsets and Set zero from camera all observe it.
+
+#include "camera_worker.h"
+
+#include "kinematics/types.h"
+
+#include <QObject>
+#include <QString>
+#include <QThread>
+#include <QTimer>
+
+#include <optional>
+
+namespace rrr {
+
+//! A pose minus a measured one: Δx, Δy [robot units], Δφ [rad] in (−π, π].
+struct PoseOffset {
+    double dx = 0.0, dy = 0.0, dphi = 0.0;
+};
+PoseOffset poseOffset(const Pose& pose, const Pose& measured);
+
+class CameraFeed : public QObject {
+    Q_OBJECT
+public:
+    enum class Phase {
+        Idle,      //!< never started
+        Starting,  //!< the worker is opening the source
+        Running,
+        Paused,
+        Stopped,   //!< by the user
+        Ended,     //!< a file or folder ran out of frames
+        Failed,    //!< message() says why
+    };
+
+    //! A measurement older than this is not acted on (Set zero from camera).
+    static constexpr std::chrono::milliseconds kFreshFor{2000};
+
+    explicit CameraFeed(QObject* parent = nullptr);
+    //! Stops the worker and waits for it (a camera read ends within its frame time).
+    ~CameraFeed() override;
+
+    //! Reads a setup file (JSON, see the README); the reason, naming the field, when it is
+    //! refused, in which case the setup stays as it was. Refused while running.
+    [[nodiscard]] std::optional<QString> loadSetup(const QString& path);
+    bool hasSetup() const { return m_setup.has_value(); }
+    const std::optional<vision::CameraSetup>& setup() const { return m_setup; }
+    const QString& setupPath() const { return m_setupPath; }
+
+    //! Starts grabbing from `spec`; refused (with the reason) without a setup or while running.
+    //! Opening happens on the worker thread: a source that cannot be opened ends in Failed.
+    [[nodiscard]] std::optional<QString> start(const vision::SourceSpec& spec, bool loop = false);
+    //! Stops the worker and waits for it; the latest frame stays.
+    void stop();
+    void setPaused(bool paused);
+
+    Phase phase() const { return m_phase; }
+    bool active() const { return m_phase == Phase::Starting || m_phase == Phase::Running || m_phase == Phase::Paused; }
+    //! Why it failed or ended; empty otherwise.
+    const QString& message() const { return m_message; }
+    //! The open source ("video clip.avi"), its frames (-1 unknown) and declared rate.
+    const QString& sourceDescription() const { return m_description; }
+    int sourceFrames() const { return m_sourceFrames; }
+
+    //! The latest frame taken from the worker, if any.
+    const std::optional<CameraFrame>& latest() const { return m_latest; }
+    //! The latest frame's platform pose when it was measured (status Ok).
+    std::optional<Pose> measuredPose() const;
+    //! measuredPose() when it is also younger than kFreshFor.
+    std::optional<Pose> freshPose() const;
+    //! Frames taken from the worker since start().
+    int framesTaken() const { return m_taken; }
+
+signals:
+    //! A new frame (and measurement) is in latest().
+    void frameChanged();
+    //! The latest measurement became too old to act on (freshPose() is now empty).
+    void freshnessChanged();
+    void phaseChanged(rrr::CameraFeed::Phase phase);
+
+private:
+    void setPhase(Phase phase, const QString& message = {});
+    void takeFrame();
+    void finishWorker();
+
+    std::optional<vision::CameraSetup> m_setup;
+    QString m_setupPath;
+    QThread* m_thread = nullptr;
+    CameraWorker* m_worker = nullptr;
+    Phase m_phase = Phase::Idle;
+    QString m_message;
+    QString m_description;
+    int m_sourceFrames = -1;
+    std::optional<CameraFrame> m_latest;
+    int m_taken = 0;
+    int m_run = 0;  // which start() the worker is of
+    QTimer m_staleTimer;
+};
+
+}  // namespace rrr

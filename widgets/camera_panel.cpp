@@ -1,0 +1,297 @@
+#include "camera_panel.h"
+
+#include "camera_image.h"
+#include "camera_zero.h"
+#include "panel_util.h"
+#include "robot_model.h"
+
+#include "drive/machine_controller.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace rrr {
+
+namespace {
+
+QString ids(const std::vector<int>& list) { return QString::fromStdString(vision::idList(list)); }
+
+}  // namespace
+
+CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineController* controller, QWidget* parent)
+    : QWidget(parent), m_feed(feed), m_model(model), m_controller(controller) {
+    setObjectName(QStringLiteral("cameraPanel"));
+    auto* column = new QVBoxLayout(this);
+    auto* form = new QFormLayout;
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+
+    auto* setupRow = new QHBoxLayout;
+    m_setupEdit = new QLineEdit(this);
+    m_setupEdit->setObjectName(QStringLiteral("cameraSetup"));
+    m_setupEdit->setReadOnly(true);
+    m_setupEdit->setPlaceholderText(tr("camera and markers (JSON)"));
+    auto* setupButton = new QPushButton(tr("Choose…"), this);
+    setupButton->setObjectName(QStringLiteral("cameraSetupChoose"));
+    setupRow->addWidget(m_setupEdit, 1);
+    setupRow->addWidget(setupButton);
+    form->addRow(tr("Setup:"), setupRow);
+
+    m_kind = new QComboBox(this);
+    m_kind->setObjectName(QStringLiteral("cameraSourceKind"));
+    m_kind->addItem(tr("Camera"), static_cast<int>(vision::SourceKind::Camera));
+    m_kind->addItem(tr("Video file"), static_cast<int>(vision::SourceKind::Video));
+    m_kind->addItem(tr("Image folder"), static_cast<int>(vision::SourceKind::Folder));
+    form->addRow(tr("Source:"), m_kind);
+    auto* locationRow = new QHBoxLayout;
+    m_location = new QLineEdit(QStringLiteral("0"), this);
+    m_location->setObjectName(QStringLiteral("cameraLocation"));
+    m_browse = new QPushButton(tr("Browse…"), this);
+    m_browse->setObjectName(QStringLiteral("cameraBrowse"));
+    locationRow->addWidget(m_location, 1);
+    locationRow->addWidget(m_browse);
+    form->addRow(tr("Location:"), locationRow);
+    m_loop = new QCheckBox(tr("Loop (files and folders)"), this);
+    m_loop->setObjectName(QStringLiteral("cameraLoop"));
+    m_loop->setToolTip(tr("Start a video or folder again from its first frame at its end"));
+    form->addRow(QString(), m_loop);
+    column->addLayout(form);
+
+    auto* buttons = new QHBoxLayout;
+    m_start = new QPushButton(tr("Start"), this);
+    m_start->setObjectName(QStringLiteral("cameraStart"));
+    m_pause = new QPushButton(tr("Pause"), this);
+    m_pause->setObjectName(QStringLiteral("cameraPause"));
+    m_pause->setCheckable(true);
+    m_stop = new QPushButton(tr("Stop"), this);
+    m_stop->setObjectName(QStringLiteral("cameraStop"));
+    buttons->addWidget(m_start);
+    buttons->addWidget(m_pause);
+    buttons->addWidget(m_stop);
+    buttons->addStretch();
+    column->addLayout(buttons);
+
+    m_image = new CameraImageView(this);
+    m_image->setObjectName(QStringLiteral("cameraImage"));
+    column->addWidget(m_image, 1);
+
+    const auto info = [this](const char* name) {
+        auto* l = new QLabel(this);
+        l->setObjectName(QLatin1String(name));
+        l->setWordWrap(true);
+        l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        return l;
+    };
+    m_pose = info("cameraPose");
+    m_error = info("cameraError");
+    m_rate = info("cameraRate");
+    m_status = info("cameraStatus");
+    for (QLabel* l : {m_pose, m_error, m_rate, m_status}) column->addWidget(l);
+
+    if (m_controller) {
+        m_zero = new QPushButton(tr("Set zero from camera"), this);
+        m_zero->setObjectName(QStringLiteral("cameraSetZero"));
+        column->addWidget(m_zero);
+        connect(m_zero, &QPushButton::clicked, this, [this] { static_cast<void>(setZeroFromCamera()); });
+        drive::MachineSession* session = m_controller->session();
+        connect(session, &drive::MachineSession::stateChanged, this, &CameraPanel::updateZero);
+        connect(session, &drive::MachineSession::machineChanged, this, &CameraPanel::updateZero);
+        connect(m_controller, &drive::MachineController::zeroFinished, this, [this](bool ok, const QString& why) {
+            if (!m_zeroPending) return;
+            m_zeroPending = false;
+            if (ok) {
+                const drive::CrankDegrees& c = m_controller->commanded();
+                showMessage(tr("Zero set from the camera: the machine is at %1°, %2°, %3°")
+                                .arg(QString::number(c[0], 'f', 3), QString::number(c[1], 'f', 3), QString::number(c[2], 'f', 3)),
+                            false);
+            } else {
+                showMessage(tr("Set zero from camera failed: %1").arg(why), true);
+            }
+        });
+    }
+    m_message = panel::messageLabel(this, QStringLiteral("cameraMessage"));
+    column->addWidget(m_message);
+
+    connect(setupButton, &QPushButton::clicked, this, &CameraPanel::chooseSetup);
+    connect(m_browse, &QPushButton::clicked, this, &CameraPanel::browse);
+    connect(m_kind, &QComboBox::currentIndexChanged, this, [this] {
+        const bool camera = kind() == vision::SourceKind::Camera;
+        m_browse->setEnabled(!camera);
+        m_location->setPlaceholderText(camera ? tr("0, 1, … or /dev/video0")
+                                              : kind() == vision::SourceKind::Video ? tr("a video file") : tr("a folder of images"));
+        if (camera && m_location->text().contains(QLatin1Char('.'))) m_location->setText(QStringLiteral("0"));
+        updateState();
+    });
+    connect(m_start, &QPushButton::clicked, this, [this] { static_cast<void>(start()); });
+    connect(m_pause, &QPushButton::toggled, m_feed, &CameraFeed::setPaused);
+    connect(m_stop, &QPushButton::clicked, m_feed, &CameraFeed::stop);
+    connect(m_feed, &CameraFeed::frameChanged, this, &CameraPanel::updateFrame);
+    connect(m_feed, &CameraFeed::freshnessChanged, this, &CameraPanel::updateZero);
+    connect(m_feed, &CameraFeed::phaseChanged, this, &CameraPanel::updateState);
+    connect(m_model, &RobotModel::robotChanged, this, &CameraPanel::updateFrame);
+    connect(m_model, &RobotModel::changed, this, &CameraPanel::updateZero);  // the working mode in its tooltip
+    m_browse->setEnabled(false);
+    if (m_feed->hasSetup()) m_setupEdit->setText(m_feed->setupPath());
+    updateFrame();
+    updateState();
+}
+
+vision::SourceKind CameraPanel::kind() const { return static_cast<vision::SourceKind>(m_kind->currentData().toInt()); }
+
+void CameraPanel::showMessage(const QString& text, bool error) {
+    m_message->setStyleSheet(error ? QStringLiteral("color: #b91c1c;") : QStringLiteral("color: #166534;"));
+    panel::showMessage(m_message, text);
+}
+
+std::optional<QString> CameraPanel::openSetup(const QString& path) {
+    if (std::optional<QString> error = m_feed->loadSetup(path)) {
+        showMessage(*error, true);
+        return error;
+    }
+    m_setupEdit->setText(m_feed->setupPath());
+    m_setupEdit->setToolTip(m_feed->setupPath());
+    showMessage({}, false);
+    updateState();
+    return std::nullopt;
+}
+
+void CameraPanel::chooseSetup() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Camera setup"), m_feed->setupPath(),
+                                                      tr("Camera setup (*.json);;All files (*)"));
+    if (!path.isEmpty()) static_cast<void>(openSetup(path));
+}
+
+void CameraPanel::browse() {
+    QString path;
+    if (kind() == vision::SourceKind::Video) {
+        path = QFileDialog::getOpenFileName(this, tr("Video file"), m_location->text(),
+                                            tr("Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)"));
+    } else if (kind() == vision::SourceKind::Folder) {
+        path = QFileDialog::getExistingDirectory(this, tr("Image folder"), m_location->text());
+    }
+    if (!path.isEmpty()) m_location->setText(path);
+}
+
+void CameraPanel::setSource(vision::SourceKind kind, const QString& location) {
+    m_kind->setCurrentIndex(m_kind->findData(static_cast<int>(kind)));
+    m_location->setText(location);
+}
+
+std::optional<QString> CameraPanel::start() {
+    m_pause->setChecked(false);
+    const vision::SourceSpec spec{kind(), m_location->text().trimmed().toStdString()};
+    if (std::optional<QString> refusal = m_feed->start(spec, m_loop->isChecked())) {
+        showMessage(*refusal, true);
+        return refusal;
+    }
+    showMessage({}, false);
+    return std::nullopt;
+}
+
+std::optional<QString> CameraPanel::setZeroFromCamera() {
+    if (!m_controller) return tr("There is no machine.");
+    // Pending before the call: a machine may finish setting zero within it.
+    m_zeroPending = true;
+    showMessage(tr("Setting zero from the camera…"), false);
+    if (std::optional<QString> why = CameraZero::apply(*m_controller, *m_feed, m_model->robot(), m_model->workingMode())) {
+        m_zeroPending = false;
+        showMessage(tr("Set zero from camera refused: %1").arg(*why), true);
+        return why;
+    }
+    return std::nullopt;
+}
+
+void CameraPanel::updateFrame() {
+    const std::optional<CameraFrame>& frame = m_feed->latest();
+    const vision::CameraSetup* setup = m_feed->setup() ? &*m_feed->setup() : nullptr;
+    m_image->setFrame(frame ? &*frame : nullptr, setup);
+    const QString units = panel::unitsName(m_model->robot());
+    if (!frame) {
+        m_pose->setText(tr("Measured pose: —"));
+        m_error->clear();
+        m_rate->clear();
+    } else {
+        const vision::Measurement& m = frame->measurement;
+        if (m.status == vision::MeasureStatus::Ok) {
+            const Pose& p = m.platform.pose;
+            m_pose->setText(tr("Measured pose: x = %1, y = %2, φ = %3")
+                                .arg(panel::length(p.x, units), panel::length(p.y, units), panel::degrees(p.phi)));
+            const vision::PoseError& e = m.platform.error;
+            m_error->setText(tr("Error estimate: corners RMS %1 (%2 px), largest %3; σ x %4, y %5, φ %6°")
+                                 .arg(panel::length(e.rms, units), QString::number(e.rmsPx, 'f', 2), panel::length(e.max, units),
+                                      QString::number(e.sigmaX, 'f', 3), QString::number(e.sigmaY, 'f', 3) + QLatin1Char(' ') + units,
+                                      QString::number(radToDeg(e.sigmaPhi), 'f', 4)));
+        } else {
+            m_pose->setText(tr("Measured pose: — (not measured in this frame)"));
+            m_error->clear();
+        }
+        m_rate->setText(tr("Frame %1: %2 frames/s measured, %3 dropped (shown late)")
+                            .arg(frame->index + 1)
+                            .arg(QString::number(frame->rate_hz, 'f', 1))
+                            .arg(frame->dropped));
+    }
+    updateState();
+}
+
+void CameraPanel::updateState() {
+    using Phase = CameraFeed::Phase;
+    const Phase phase = m_feed->phase();
+    const bool active = m_feed->active();
+    m_start->setEnabled(!active && m_feed->hasSetup());
+    m_start->setToolTip(m_feed->hasSetup() ? QString() : tr("Choose a camera setup file first"));
+    m_pause->setEnabled(phase == Phase::Running || phase == Phase::Paused);
+    m_stop->setEnabled(active);
+    m_kind->setEnabled(!active);
+    m_location->setEnabled(!active);
+    m_browse->setEnabled(!active && kind() != vision::SourceKind::Camera);
+    m_loop->setEnabled(!active);
+
+    QString state;
+    switch (phase) {
+    case Phase::Idle: state = m_feed->hasSetup() ? tr("Not started.") : tr("Choose a setup file, then a source."); break;
+    case Phase::Starting: state = tr("Opening the source…"); break;
+    case Phase::Running: state = tr("Running: %1.").arg(m_feed->sourceDescription()); break;
+    case Phase::Paused: state = tr("Paused: %1.").arg(m_feed->sourceDescription()); break;
+    case Phase::Stopped: state = tr("Stopped."); break;
+    case Phase::Ended: state = tr("Ended: %1.").arg(m_feed->message()); break;
+    case Phase::Failed: state = tr("Failed: %1").arg(m_feed->message()); break;
+    }
+    QString markers;
+    if (const std::optional<CameraFrame>& frame = m_feed->latest()) {
+        const vision::Measurement& m = frame->measurement;
+        if (m.status != vision::MeasureStatus::Ok) {
+            markers = QString::fromStdString(m.message);
+        } else if (m.base.missing.empty() && m.platform.missing.empty()) {
+            markers = tr("All markers seen.");
+        } else {
+            QStringList missing;
+            if (!m.base.missing.empty()) missing << tr("base %1").arg(ids(m.base.missing));
+            if (!m.platform.missing.empty()) missing << tr("platform %1").arg(ids(m.platform.missing));
+            markers = tr("Markers not seen: %1.").arg(missing.join(QStringLiteral("; ")));
+        }
+    }
+    const bool bad = phase == Phase::Failed ||
+                     (m_feed->latest() && m_feed->latest()->measurement.status != vision::MeasureStatus::Ok);
+    m_status->setText(markers.isEmpty() ? state : state + QLatin1Char('\n') + markers);
+    m_status->setStyleSheet(bad ? QStringLiteral("color: #b91c1c;") : QString());
+    updateZero();
+}
+
+void CameraPanel::updateZero() {
+    if (!m_zero) return;
+    const std::optional<QString> why = CameraZero::unavailable(*m_controller, *m_feed);
+    m_zero->setEnabled(!why);
+    m_zero->setToolTip(why ? tr("Not now: %1").arg(*why)
+                           : tr("Solve the measured pose in the model's working mode (%1) and declare those cranks "
+                                "the machine's present position")
+                                 .arg(QString::fromStdString(m_model->workingMode().toString())));
+}
+
+}  // namespace rrr
