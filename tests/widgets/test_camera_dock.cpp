@@ -30,6 +30,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -77,6 +78,7 @@ private slots:
     void refusalsAreExplained();
     void aSourceThatDiesSaysSo();
     void closingStopsTheWorker();
+    void aBusyGuiDropsFramesInsteadOfQueueing();
 
 private:
     QTemporaryDir m_dir;
@@ -343,6 +345,33 @@ void TestCameraDock::closingStopsTheWorker() {
         QCOMPARE(w.cameraPanel()->start(), std::nullopt);
         QTRY_VERIFY_WITH_TIMEOUT(w.cameraFeed()->framesTaken() >= 1, 20000);
     }
+}
+
+void TestCameraDock::aBusyGuiDropsFramesInsteadOfQueueing() {
+    CameraWorker worker(vision::testing::sceneSetup(), {vision::SourceKind::Video, m_video.toStdString()}, true);
+    QThread thread;
+    worker.moveToThread(&thread);
+    int ready = 0;
+    QObject receiver;
+    connect(&worker, &CameraWorker::frameReady, &receiver, [&ready] { ++ready; });
+    connect(&thread, &QThread::started, &worker, &CameraWorker::run);
+    thread.start();
+    // The GUI thread busy for a while: the worker goes on measuring, keeping only the latest.
+    QThread::msleep(1500);
+    QCoreApplication::processEvents();
+    QCOMPARE(ready, 1);  // one notification waited, however many frames were measured
+    std::optional<CameraFrame> frame = worker.take();
+    QVERIFY(frame.has_value());
+    QVERIFY2(frame->dropped >= 3, qPrintable(QString::number(frame->dropped)));
+    QVERIFY(frame->index >= 0 && frame->index < 4);
+    QVERIFY(frame->rate_hz > 0);
+    QVERIFY(frame->measurement.status == vision::MeasureStatus::Ok);
+    QVERIFY(!worker.take().has_value());  // taken once
+    // Taken: the next frame notifies again.
+    QTRY_VERIFY(ready >= 2);
+    worker.requestStop();
+    thread.quit();
+    QVERIFY(thread.wait(5000));
 }
 
 QTEST_MAIN(TestCameraDock)
