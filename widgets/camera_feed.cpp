@@ -10,7 +10,16 @@ PoseOffset poseOffset(const Pose& pose, const Pose& measured) {
 
 CameraFeed::CameraFeed(QObject* parent) : QObject(parent) {
     m_staleTimer.setSingleShot(true);
-    connect(&m_staleTimer, &QTimer::timeout, this, &CameraFeed::freshnessChanged);
+    m_staleTimer.setTimerType(Qt::PreciseTimer);
+    connect(&m_staleTimer, &QTimer::timeout, this, [this] {
+        // A timer may fire a little early: wait out the rest.
+        if (freshPose()) {
+            const auto left = kFreshFor - (std::chrono::steady_clock::now() - m_latest->grabbed);
+            m_staleTimer.start(std::chrono::duration_cast<std::chrono::milliseconds>(left) + std::chrono::milliseconds(1));
+            return;
+        }
+        emit freshnessChanged();
+    });
 }
 
 CameraFeed::~CameraFeed() { finishWorker(); }

@@ -16,6 +16,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QVBoxLayout>
 
 namespace rrr {
@@ -138,7 +139,18 @@ CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineCont
     connect(m_model, &RobotModel::robotChanged, this, &CameraPanel::updateFrame);
     connect(m_model, &RobotModel::changed, this, &CameraPanel::updateZero);  // the working mode in its tooltip
     m_browse->setEnabled(false);
-    if (m_feed->hasSetup()) m_setupEdit->setText(m_feed->setupPath());
+    // The choices of the last run come back; a setup file that no longer loads says why.
+    const QSettings settings;
+    const int kindIndex = m_kind->findData(settings.value(QStringLiteral("camera/kind"), 0).toInt());
+    if (kindIndex >= 0) m_kind->setCurrentIndex(kindIndex);
+    m_location->setText(settings.value(QStringLiteral("camera/location"), m_location->text()).toString());
+    m_loop->setChecked(settings.value(QStringLiteral("camera/loop"), false).toBool());
+    const QString lastSetup = settings.value(QStringLiteral("camera/setup")).toString();
+    if (m_feed->hasSetup()) {
+        m_setupEdit->setText(m_feed->setupPath());
+    } else if (!lastSetup.isEmpty()) {
+        static_cast<void>(openSetup(lastSetup));
+    }
     updateFrame();
     updateState();
 }
@@ -157,6 +169,7 @@ std::optional<QString> CameraPanel::openSetup(const QString& path) {
     }
     m_setupEdit->setText(m_feed->setupPath());
     m_setupEdit->setToolTip(m_feed->setupPath());
+    QSettings().setValue(QStringLiteral("camera/setup"), m_feed->setupPath());
     showMessage({}, false);
     updateState();
     return std::nullopt;
@@ -191,6 +204,10 @@ std::optional<QString> CameraPanel::start() {
         showMessage(*refusal, true);
         return refusal;
     }
+    QSettings settings;
+    settings.setValue(QStringLiteral("camera/kind"), static_cast<int>(kind()));
+    settings.setValue(QStringLiteral("camera/location"), m_location->text());
+    settings.setValue(QStringLiteral("camera/loop"), m_loop->isChecked());
     showMessage({}, false);
     return std::nullopt;
 }

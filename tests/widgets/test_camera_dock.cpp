@@ -22,6 +22,8 @@
 #include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
+#include <QLineEdit>
 #include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -270,14 +272,29 @@ void TestCameraDock::refusalsAreExplained() {
     QVERIFY(none && none->contains(QStringLiteral("no camera measurement")));
     QVERIFY(panel.messageLabel()->text().contains(QStringLiteral("refused")));
 
-    // A bad setup names the field and keeps nothing; no start without a setup.
+    // The last run's setup and source came back with the new panel.
+    QVERIFY(feed.hasSetup());
+    QCOMPARE(feed.setupPath(), QFileInfo(m_setup).absoluteFilePath());
+    QCOMPARE(panel.findChild<QLineEdit*>(QStringLiteral("cameraLocation"))->text(), m_video);
+    QVERIFY(panel.loopBox()->isChecked());
+
+    // A bad setup names the field and changes nothing.
     const QString bad = m_dir.filePath(QStringLiteral("bad_setup.json"));
     std::ofstream(bad.toStdString()) << R"({"camera": {"matrix": [[1,0,0],[0,1,0],[0,0,1]], "distortion": [0,0,0,0,0], "size": [640, 480]}, "base_markers": []})";
     const std::optional<QString> refused = panel.openSetup(bad);
     QVERIFY(refused && refused->contains(QStringLiteral("base_markers")));
-    QVERIFY(!feed.hasSetup());
-    QVERIFY(panel.start().has_value());
+    QCOMPARE(feed.setupPath(), QFileInfo(m_setup).absoluteFilePath());
+    QCOMPARE(feed.setup()->baseMarkers.size(), std::size_t(4));
     session.machine()->disconnectMachine();
+
+    // Without any setup there is no start.
+    QSettings().remove(QStringLiteral("camera"));
+    CameraFeed bare;
+    CameraPanel fresh(&bare, &model);
+    QVERIFY(!bare.hasSetup());
+    QVERIFY(!fresh.startButton()->isEnabled());
+    const std::optional<QString> noSetup = fresh.start();
+    QVERIFY(noSetup && noSetup->contains(QStringLiteral("setup file")));
 }
 
 void TestCameraDock::aSourceThatDiesSaysSo() {
