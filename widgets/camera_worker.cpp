@@ -2,6 +2,8 @@
 
 #include <QThread>
 
+#include <exception>
+
 namespace rrr {
 
 using Clock = std::chrono::steady_clock;
@@ -40,6 +42,15 @@ void CameraWorker::publish(CameraFrame frame) {
 }
 
 void CameraWorker::run() {
+    // An exception must not leave this thread (it would end the program): it ends the run.
+    try {
+        runSource();
+    } catch (const std::exception& e) {
+        emit finished(CameraEnd::Failed, tr("the camera stopped: %1").arg(QString::fromLocal8Bit(e.what())));
+    }
+}
+
+void CameraWorker::runSource() {
     vision::FrameSource source;
     source.setExpectedSize(m_setup.camera.width, m_setup.camera.height);
     if (const std::optional<std::string> error = source.open(m_spec)) {

@@ -63,6 +63,7 @@ signals:
     void finished(rrr::CameraEnd end, const QString& message);
 
 private:
+    void runSource();
     void publish(CameraFrame frame);
     double rate(std::chrono::steady_clock::time_point now);
 
