@@ -249,7 +249,7 @@ void CameraPanel::updateFrame() {
             m_pose->setText(tr("Measured pose: — (not measured in this frame)"));
             m_error->clear();
         }
-        m_rate->setText(tr("Frame %1: %2 frames/s measured, %3 dropped (shown late)")
+        m_rate->setText(tr("Frame %1: %2 frames/s measured, %3 skipped by the display")
                             .arg(frame->index + 1)
                             .arg(QString::number(frame->rate_hz, 'f', 1))
                             .arg(frame->dropped));
