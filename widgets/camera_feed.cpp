@@ -75,6 +75,8 @@ std::optional<QString> CameraFeed::start(const vision::SourceSpec& spec, bool lo
 
 void CameraFeed::finishWorker() {
     if (!m_thread) return;
+    // What the old worker still has on its way (an end it reached meanwhile) is not news.
+    ++m_run;
     if (m_worker) m_worker->requestStop();
     m_thread->quit();
     m_thread->wait();

@@ -161,7 +161,10 @@ void TestCameraDock::measuresTheVideoAndDrawsTheLayer() {
         if (name == "camera") saved = true, savedOn = shown;
     }
     QVERIFY(saved && !savedOn);
-    layer->trigger();
+    Session shown;
+    shown.overlays.emplace_back("camera", true);
+    w.applySessionView(shown);
+    QVERIFY(layer->isChecked() && w.view()->scene().options().camera);
 
     // A picture of the dock, to look at.
     feed.setPaused(true);
