@@ -60,8 +60,9 @@ bool BaseJointDrag::eventFilter(QObject* watched, QEvent* event) {
             // grabbed the joint in, so that the joint stays under the mouse.
             const ViewTransform framing = m_view->transform();
             try {
-                const Robot moved(r.name(), r.units(), base, {r.crank(0), r.crank(1), r.crank(2)},
-                                  {r.link(0), r.link(1), r.link(2)}, {r.platform(0), r.platform(1), r.platform(2)});
+                Robot moved(r.name(), r.units(), base, {r.crank(0), r.crank(1), r.crank(2)},
+                            {r.link(0), r.link(1), r.link(2)}, {r.platform(0), r.platform(1), r.platform(2)});
+                moved.setTools(r.tools());
                 if (m_model->editRobot(moved, RobotSource{RobotSource::Kind::File, QString()})) emit refused(QString());
                 else emit refused(m_model->issue() ? m_model->issue()->text : QString());
             } catch (const RobotError& err) {

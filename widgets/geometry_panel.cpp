@@ -195,6 +195,8 @@ void GeometryPanel::apply(const Values& v) {
     try {
         // The robot's constructor is the check robot files go through: the same messages.
         robot.emplace(m_name->text().toStdString(), m_units->text().toStdString(), v.base, v.crank, v.link, v.platform);
+        // The tool points are not edited here: they stay where they are on the platform.
+        robot->setTools(m_model->robot().tools());
     } catch (const RobotError& e) {
         markField(e.field());
         panel::showMessage(m_message, robotErrorText(e));

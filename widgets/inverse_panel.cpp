@@ -2,6 +2,8 @@
 
 #include "panel_util.h"
 
+#include "kinematics/tool_point.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
@@ -13,6 +15,8 @@
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace rrr {
 
 InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent), m_model(model) {
@@ -21,6 +25,11 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
 
     auto* input = new QGroupBox(tr("Platform pose"), this);
     auto* form = new QFormLayout(input);
+    m_tool = new QComboBox(input);
+    m_tool->setObjectName(QStringLiteral("toolPoint"));
+    m_tool->setToolTip(tr("The platform point the pose is given for: P, or a tool point of the robot file "
+                          "(e.g. the pen); paths and the ink follow it too"));
+    form->addRow(tr("Tool point"), m_tool);
     m_x = panel::lengthSpin(input, QStringLiteral("xPot"));
     m_y = panel::lengthSpin(input, QStringLiteral("yPot"));
     m_phi = panel::angleSpin(input, QStringLiteral("thetaPot"));
@@ -71,6 +80,7 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
         });
     }
     connect(m_mode, &QComboBox::activated, this, &InversePanel::chooseMode);
+    connect(m_tool, &QComboBox::activated, this, &InversePanel::chooseTool);
     connect(m_model, &RobotModel::changed, this, &InversePanel::refresh);
     connect(m_model, &RobotModel::robotChanged, this, &InversePanel::configureForRobot);
     configureForRobot();
@@ -78,7 +88,7 @@ InversePanel::InversePanel(RobotModel* model, QWidget* parent) : QWidget(parent)
 
 void InversePanel::apply() {
     const Pose pose{m_x->value(), m_y->value(), degToRad(m_phi->value())};
-    if (m_model->setPose(pose)) {
+    if (m_model->setToolPose(pose)) {
         panel::showMessage(m_message, {});
     } else if (m_model->issue()) {
         panel::showMessage(m_message, m_model->issue()->text);
@@ -87,7 +97,8 @@ void InversePanel::apply() {
 
 void InversePanel::home() {
     // The model's home brings back the home working mode too; the fields follow the model.
-    const Pose pose = RobotModel::homePose(m_model->robot());
+    // Home is P's; the fields show where it puts the tool point.
+    const Pose pose = rrr::toolPose(RobotModel::homePose(m_model->robot()), m_model->toolOffset());
     panel::setQuietly(m_x, pose.x);
     panel::setQuietly(m_y, pose.y);
     panel::setQuietly(m_phi, radToDeg(pose.phi));
@@ -108,23 +119,56 @@ void InversePanel::chooseMode(int index) {
     }
 }
 
+void InversePanel::chooseTool(int index) {
+    const std::string name = m_tool->itemData(index).toString().toStdString();
+    if (m_model->setTool(name)) {
+        panel::showMessage(m_message, {});
+    } else if (m_model->issue()) {
+        panel::showMessage(m_message, m_model->issue()->text);
+    }
+    // The model's tool, whether the choice was taken or not; the fields follow it.
+    fillTools();
+    refresh();
+}
+
+void InversePanel::fillTools() {
+    const QSignalBlocker block(m_tool);
+    m_tool->clear();
+    m_tool->addItem(tr("P (reference point)"), QStringLiteral("P"));
+    for (const ToolPoint& t : m_model->robot().tools()) {
+        const QString name = QString::fromStdString(t.name);
+        m_tool->addItem(name, name);
+    }
+    m_tool->setCurrentIndex(std::max(0, m_tool->findData(QString::fromStdString(m_model->tool()))));
+    // Only a robot with tool points has a choice to offer.
+    m_tool->setEnabled(m_tool->count() > 1);
+}
+
 void InversePanel::configureForRobot() {
     const QString units = panel::unitsName(m_model->robot());
     panel::configureLength(m_x, m_model->robot().size(), units);
     panel::configureLength(m_y, m_model->robot().size(), units);
-    panel::showRange(m_x, tr("X of the operation point P"));
-    panel::showRange(m_y, tr("Y of the operation point P"));
+    fillTools();
     panel::showMessage(m_message, {});
     refresh();
 }
 
 void InversePanel::refresh() {
     const Configuration& c = m_model->configuration();
-    panel::setQuietly(m_x, c.pose.x);
-    panel::setQuietly(m_y, c.pose.y);
+    const Pose tool = m_model->toolPose();
+    panel::setQuietly(m_x, tool.x);
+    panel::setQuietly(m_y, tool.y);
     // Keep the user's own way of writing the same angle (e.g. -210° for 150°).
-    if (std::abs(wrapPi(degToRad(m_phi->value()) - c.pose.phi)) > 1e-9) {
-        panel::setQuietly(m_phi, wrap360(radToDeg(c.pose.phi)));
+    if (std::abs(wrapPi(degToRad(m_phi->value()) - tool.phi)) > 1e-9) {
+        panel::setQuietly(m_phi, wrap360(radToDeg(tool.phi)));
+    }
+    const bool atP = m_model->tool() == "P";
+    const QString point = atP ? tr("the operation point P") : tr("the tool point %1").arg(QString::fromStdString(m_model->tool()));
+    panel::showRange(m_x, tr("X of %1").arg(point));
+    panel::showRange(m_y, tr("Y of %1").arg(point));
+    {
+        const QSignalBlocker block(m_tool);
+        m_tool->setCurrentIndex(std::max(0, m_tool->findData(QString::fromStdString(m_model->tool()))));
     }
     for (int chain = 0; chain < 3; ++chain) {
         m_angles[2 * chain]->setText(panel::degrees(c.angles.crank[chain]));

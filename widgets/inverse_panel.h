@@ -1,5 +1,6 @@
 #pragma once
-//! Inverse position panel, after the thesis's inverse form: pose in, six joint angles out.
+//! Inverse position panel, after the thesis's inverse form: pose in, six joint angles out. The
+//! pose is that of the tool point chosen here (P by default), as the robot model holds it.
 
 #include "robot_model.h"
 
@@ -27,6 +28,8 @@ public:
     QPushButton* applyButton() const { return m_apply; }
     QPushButton* homeButton() const { return m_home; }
     QCheckBox* liveCheck() const { return m_live; }
+    //! The tool point the pose fields are for: "P", then the robot's tools (item data: the name).
+    QComboBox* toolBox() const { return m_tool; }
     //! The 8 working modes by mode index; unreachable ones are disabled.
     QComboBox* modeBox() const { return m_mode; }
     //! Output label of θ(k+1), k = 0..5: θ1, θ3, θ5 cranks at 0, 2, 4; θ2, θ4, θ6 links at 1, 3, 5.
@@ -43,6 +46,8 @@ private:
     void refresh();
     void configureForRobot();
     void chooseMode(int index);
+    void chooseTool(int index);
+    void fillTools();
 
     RobotModel* m_model;
     QDoubleSpinBox* m_x;
@@ -52,6 +57,7 @@ private:
     QPushButton* m_home;
     QCheckBox* m_live;
     QComboBox* m_mode;
+    QComboBox* m_tool;
     std::array<QLabel*, 6> m_angles{};
     QLabel* m_message;
 };

@@ -4,6 +4,8 @@
 
 #include "path_player.h"
 
+#include "kinematics/tool_point.h"
+
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -112,7 +114,8 @@ void PathRunPanel::run() {
         showMessage(tr("Run refused: %1").arg(*why), true);
         return;
     }
-    const Robot& robot = m_path->robotModel()->robot();
+    // The path is the tool point's: it runs on the robot seen from the tool (same cranks).
+    const Robot& robot = m_path->pathRobot();
     if (const drive::Refused why = m_controller->runPath(robot, *m_path->path(), m_path->samples())) {
         showMessage(tr("Run refused: %1").arg(why->text), true);
         updateState();
@@ -188,7 +191,9 @@ void PathRunPanel::machineMoved() {
     const std::optional<Configuration> at = m_path->robotModel()->machineConfiguration();
     if (!at) return;
     const std::optional<bool> pen = m_controller->machine()->penDown();
-    m_ink->addReported(Vec2(at->pose.x, at->pose.y), pen.value_or(false));
+    // The pen is at the tool point.
+    const Pose pen_at = toolPose(at->pose, m_path->robotModel()->toolOffset());
+    m_ink->addReported(Vec2(pen_at.x, pen_at.y), pen.value_or(false));
 }
 
 void PathRunPanel::updateState() {

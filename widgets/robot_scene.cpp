@@ -111,7 +111,8 @@ double RobotScene::axisLengthPx(const ViewTransform& t) const {
 }
 
 QPointF RobotScene::rotationHandle(const ViewTransform& t) const {
-    const Pose pose = m_model->pose();
+    // The platform turns about the tool point it is worked at.
+    const Pose pose = m_model->toolPose();
     const QPointF p = px(t, Vec2(pose.x, pose.y));
     const double len = axisLengthPx(t);
     // Screen y points down, world y up.
@@ -123,7 +124,7 @@ SceneHandle RobotScene::hitTest(const QPointF& at, const ViewTransform& t) const
         const QPointF d = q - at;
         return std::hypot(d.x(), d.y()) <= kGrabRadius;
     };
-    const Pose pose = m_model->pose();
+    const Pose pose = m_model->toolPose();
     if (near(px(t, Vec2(pose.x, pose.y)))) return SceneHandle::Point;
     if (near(rotationHandle(t))) return SceneHandle::Rotation;
     const Configuration& c = m_model->configuration();
@@ -465,11 +466,15 @@ void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configura
         return;
     }
 
-    // P and its axis along φ, ending in the rotation handle.
+    // The handle (P, or the tool point worked at) and its axis along φ, ending in the
+    // rotation handle.
+    const bool atTool = m_model->tool() != "P";
+    const Pose toolAt = m_model->toolPose();
+    const QPointF T = atTool ? px(t, Vec2(toolAt.x, toolAt.y)) : P;
     const QPointF handle = rotationHandle(t);
     p.setPen(QPen(kPoint, 2.0 * ui, Qt::SolidLine, Qt::FlatCap));
-    p.drawLine(P, handle);
-    const QPointF dir = (handle - P) / std::max(1e-9, std::hypot((handle - P).x(), (handle - P).y()));
+    p.drawLine(T, handle);
+    const QPointF dir = (handle - T) / std::max(1e-9, std::hypot((handle - T).x(), (handle - T).y()));
     const QPointF normal(-dir.y(), dir.x());
     const double head = 9 * ui;
     p.setBrush(kPoint);
@@ -478,8 +483,23 @@ void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configura
     const bool rotHot = h.hover == SceneHandle::Rotation || h.active == SceneHandle::Rotation;
     drawJoint(p, handle, (rotHot ? 8 : 6) * ui, kPoint, rotHot ? kHover : QColor(Qt::white), 2.0 * ui);
     const bool pHot = h.hover == SceneHandle::Point || h.active == SceneHandle::Point;
-    if (pHot) drawJoint(p, P, 11 * ui, kHover, kHover, 1.0 * ui);
-    drawJoint(p, P, 6 * ui, Qt::white, kPoint, 2.0 * ui);
+    if (atTool) {
+        // P stays marked, small, where the platform's reference is; the tool point is the handle.
+        p.setPen(QPen(kPoint, 1.5 * ui));
+        p.setBrush(Qt::white);
+        p.drawEllipse(P, 3.5 * ui, 3.5 * ui);
+    }
+    if (pHot) drawJoint(p, T, 11 * ui, kHover, kHover, 1.0 * ui);
+    drawJoint(p, T, 6 * ui, Qt::white, kPoint, 2.0 * ui);
+    if (atTool) {
+        // A cross hair: the point that draws.
+        p.setPen(QPen(kPoint, 1.5 * ui));
+        const double k = 10 * ui;
+        p.drawLine(T + QPointF(-k, 0), T + QPointF(-6 * ui, 0));
+        p.drawLine(T + QPointF(6 * ui, 0), T + QPointF(k, 0));
+        p.drawLine(T + QPointF(0, -k), T + QPointF(0, -6 * ui));
+        p.drawLine(T + QPointF(0, 6 * ui), T + QPointF(0, k));
+    }
 
     QFont font = p.font();
     font.setPixelSize(std::max(1, static_cast<int>(std::lround(12 * ui))));
@@ -487,6 +507,7 @@ void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configura
     p.setFont(font);
     p.setPen(kPoint);
     p.drawText(P + QPointF(9 * ui, 16 * ui), QStringLiteral("P"));
+    if (atTool) p.drawText(T + QPointF(12 * ui, -8 * ui), QString::fromStdString(m_model->tool()));
     p.setPen(kInk);
     font.setBold(false);
     font.setPixelSize(std::max(1, static_cast<int>(std::lround(11 * ui))));

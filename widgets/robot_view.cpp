@@ -163,7 +163,7 @@ void RobotView::mousePressEvent(QMouseEvent* event) {
         m_panning = true;
         m_userView = true;
     } else if (handle == SceneHandle::Point) {
-        const Pose pose = m_model->pose();
+        const Pose pose = m_model->toolPose();
         m_grabOffset = Vec2(pose.x, pose.y) - m_transform.toWorld(event->position());
     }
     updateCursor();
@@ -228,7 +228,8 @@ void RobotView::mouseDoubleClickEvent(QMouseEvent* event) {
 
 void RobotView::dragTo(const QPointF& at) {
     const Vec2 world = m_transform.toWorld(at);
-    const Pose pose = m_model->pose();
+    // The handle is the tool point: it moves, and the platform turns about it.
+    const Pose pose = m_model->toolPose();
     switch (m_highlight.active) {
     case SceneHandle::Point: {
         const Vec2 p = world + m_grabOffset;
@@ -259,11 +260,11 @@ void RobotView::dragWaypointTo(const QPointF& at) {
     m_path->moveWaypoint(m_highlight.waypointActive, p.x(), p.y());
 }
 
-void RobotView::setPoseFromView(const Pose& pose) {
-    if (m_model->setPose(pose)) return;
-    // The model kept its pose and says why; remember where the user wanted to go so that
+void RobotView::setPoseFromView(const Pose& tool) {
+    if (m_model->setToolPose(tool)) return;
+    // The model kept its pose and says why; remember where the user wanted P to go so that
     // the failing chain can be shown against it.
-    m_highlight.failedTarget = pose;
+    m_highlight.failedTarget = m_model->platformPoseFor(tool);
     update();
 }
 
@@ -271,7 +272,7 @@ void RobotView::wheelEvent(QWheelEvent* event) {
     const double notches = event->angleDelta().y() / 120.0 + event->angleDelta().x() / 120.0;
     if (notches == 0.0) return;
     if (event->modifiers() & Qt::ShiftModifier) {
-        const Pose pose = m_model->pose();
+        const Pose pose = m_model->toolPose();
         setPoseFromView(Pose{pose.x, pose.y, pose.phi + notches * kWheelRotation});
     } else {
         m_transform.zoomAt(event->position(), std::pow(kZoomStep, event->angleDelta().y() / 120.0));

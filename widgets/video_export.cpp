@@ -96,6 +96,8 @@ VideoExport::VideoExport(const PathModel& path, const VideoOptions& options)
     m_scene.options().machine = false;
     m_frameCount = path.hasTrajectory() ? frameCountFor(path.duration(), std::max(1, options.fps)) : 0;
     (void)m_model.setRobot(path.robotModel()->robot(), path.robotModel()->source());
+    // The samples are the tool point's poses: the model works at the same tool to take them.
+    (void)m_model.setTool(path.robotModel()->tool());
     m_ui = ImageExport::uiScale(options.size);
 
     // A camera that stays put: the view holds every frame's robot and the whole path.
@@ -108,7 +110,7 @@ VideoExport::VideoExport(const PathModel& path, const VideoOptions& options)
         const std::size_t stride = std::max<std::size_t>(1, samples.size() / kBoundsPoses);
         const auto include = [&](const TrajectorySample& s) {
             if (s.status != Status::Ok && s.status != Status::Degraded) return;
-            if (m_model.setConfiguration(Configuration{s.pose, s.angles})) bounds |= m_scene.robotBounds();
+            if (m_model.setConfiguration(Configuration{m_model.platformPoseFor(s.pose), s.angles})) bounds |= m_scene.robotBounds();
         };
         for (std::size_t i = 0; i < samples.size(); i += stride) include(samples[i]);
         include(samples.back());
@@ -140,7 +142,7 @@ void VideoExport::pose(int k) {
         m_lastSample = -1;
     }
     const auto adopt = [this](const TrajectorySample& s) {
-        if (s.status == Status::Ok || s.status == Status::Degraded) (void)m_model.setConfiguration(Configuration{s.pose, s.angles});
+        if (s.status == Status::Ok || s.status == Status::Degraded) (void)m_model.setConfiguration(Configuration{m_model.platformPoseFor(s.pose), s.angles});
     };
     QPointF last = m_lastSample >= 0 ? m_transform.toScreen(Vec2(m_model.pose().x, m_model.pose().y)) : QPointF();
     for (long i = m_lastSample + 1; i < target; ++i) {

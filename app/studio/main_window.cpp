@@ -204,6 +204,12 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     statusBar()->addWidget(m_poseLabel, 1);
     statusBar()->addPermanentWidget(m_modeLabel);
     statusBar()->addPermanentWidget(m_singularLabel);
+    // A new robot without the tool point worked at: the model is back at P; say so.
+    connect(m_model, &RobotModel::toolFellBack, this, [this](const QString& name) {
+        statusBar()->showMessage(tr("This robot has no tool point “%1”: the pose, the path and the ink are P's again.")
+                                     .arg(name),
+                                 8000);
+    });
 
     buildActions(language);
     if (paths.player) {
@@ -487,6 +493,12 @@ void MainWindow::updateStatus() {
     m_poseLabel->setText(tr("P = (%1, %2) %3 &nbsp; θ<sub>pot</sub> = %4°")
                              .arg(QString::number(p.x, 'f', 2), QString::number(p.y, 'f', 2), units,
                                   QString::number(wrap360(radToDeg(p.phi)), 'f', 2)));
+    if (m_model->tool() != "P") {
+        const Pose t = m_model->toolPose();
+        m_poseLabel->setText(m_poseLabel->text() + tr(" &nbsp; %1 = (%2, %3) %4")
+                                                       .arg(QString::fromStdString(m_model->tool()).toHtmlEscaped(),
+                                                            QString::number(t.x, 'f', 2), QString::number(t.y, 'f', 2), units));
+    }
     m_modeLabel->setText(tr("Working mode %1   Assembly %2/%3")
                              .arg(QString::fromStdString(m_model->workingMode().toString()))
                              .arg(m_model->assemblyIndex() + 1)

@@ -16,6 +16,7 @@ const QString kX = QStringLiteral("pose/x");
 const QString kY = QStringLiteral("pose/y");
 const QString kPhi = QStringLiteral("pose/phiDeg");
 const QString kMode = QStringLiteral("pose/mode");
+const QString kTool = QStringLiteral("pose/tool");
 }  // namespace
 
 void saveSession(QSettings& settings, const RobotModel& model) {
@@ -25,6 +26,7 @@ void saveSession(QSettings& settings, const RobotModel& model) {
     settings.setValue(kY, p.y);
     settings.setValue(kPhi, radToDeg(p.phi));
     settings.setValue(kMode, QString::fromStdString(model.workingMode().toString()));
+    settings.setValue(kTool, QString::fromStdString(model.tool()));
 }
 
 void restoreSession(const QSettings& settings, RobotModel& model) {
@@ -39,6 +41,9 @@ void restoreSession(const QSettings& settings, RobotModel& model) {
     const Pose last{settings.value(kX).toDouble(&okX), settings.value(kY).toDouble(&okY),
                     degToRad(settings.value(kPhi).toDouble(&okPhi))};
     if (okX && okY && okPhi) model.setPose(last);
+    // A tool the robot no longer has stays P.
+    const std::string tool = settings.value(kTool, QStringLiteral("P")).toString().toStdString();
+    if (model.robot().tool(tool)) static_cast<void>(model.setTool(tool));
 }
 
 void placeLike(QWidget& window, const QWidget& previous) {

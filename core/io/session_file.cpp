@@ -175,7 +175,7 @@ const char* sourceName(SessionPath::Source s) {
 }
 
 SessionPath path(const json& v, const std::string& field) {
-    onlyKeys(v, field, {"source", "shape", "waypoints", "file", "mode", "timing", "feed"});
+    onlyKeys(v, field, {"source", "shape", "waypoints", "file", "mode", "timing", "feed", "pen"});
     SessionPath p;
     const std::string source = text(member(v, field, "source"), sub(field, "source"));
     if (source == "shape") {
@@ -211,6 +211,12 @@ SessionPath path(const json& v, const std::string& field) {
         p.feedTiming = timing == "feed";
     }
     if (v.contains("feed") && !v.at("feed").is_null()) p.feed_units_per_min = positive(v.at("feed"), sub(field, "feed"));
+    if (v.contains("pen")) {
+        const std::string pen = text(v.at("pen"), sub(field, "pen"));
+        if (pen != "m" && pen != "z")
+            throw RobotError(sub(field, "pen"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be m (M3/M5) or z (Z too), not '%1'"), {pen});
+        p.penFromZ = pen == "z";
+    }
     return p;
 }
 
@@ -225,6 +231,7 @@ json pathJson(const SessionPath& p) {
     out["mode"] = p.mode ? json(p.mode->toString()) : json(nullptr);
     out["timing"] = p.feedTiming ? "feed" : "optimal";
     out["feed"] = p.feed_units_per_min ? json(*p.feed_units_per_min) : json(nullptr);
+    out["pen"] = p.penFromZ ? "z" : "m";
     return out;
 }
 
@@ -242,7 +249,7 @@ Session parseSession(std::string_view bytes) {
     if (bytes.size() > kMaxSessionBytes)
         throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "is larger than %1 bytes"), {std::to_string(kMaxSessionBytes)});
     const json doc = parseStrict(bytes);
-    onlyKeys(doc, "", {"format", "version", "robot", "robotSource", "pose", "mode", "overlays", "namedPoses", "path", "view"});
+    onlyKeys(doc, "", {"format", "version", "robot", "robotSource", "pose", "mode", "tool", "overlays", "namedPoses", "path", "view"});
     if (text(member(doc, "", "format"), "format") != kFormatName)
         throw RobotError("format", RRR_TRANSLATE_NOOP("rrr::RobotError", "must be \"%1\": this is not a session file"), {kFormatName});
     const json& version = member(doc, "", "version");
@@ -264,6 +271,16 @@ Session parseSession(std::string_view bytes) {
     if (doc.contains("robotSource")) s.robotSource = text(doc.at("robotSource"), "robotSource");
     s.pose = pose(member(doc, "", "pose"), "pose");
     s.mode = mode(member(doc, "", "mode"), "mode");
+    if (doc.contains("tool")) {
+        s.tool = text(doc.at("tool"), "tool");
+        if (s.tool.empty()) throw RobotError("tool", RRR_TRANSLATE_NOOP("rrr::RobotError", "must not be empty"));
+        if (s.tool != "P" && !s.robot.tool(s.tool)) {
+            std::string names = "P";
+            for (const ToolPoint& t : s.robot.tools()) names.append(", ").append(t.name);
+            throw RobotError("tool", RRR_TRANSLATE_NOOP("rrr::RobotError", "the robot has no tool point '%1' (it has: %2)"),
+                             {s.tool, names});
+        }
+    }
     if (doc.contains("overlays")) {
         const json& o = doc.at("overlays");
         if (!o.is_object()) throw RobotError("overlays", RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a JSON object"));
@@ -301,6 +318,7 @@ std::string sessionToJson(const Session& s) {
     doc["robotSource"] = s.robotSource;
     doc["pose"] = poseJson(s.pose);
     doc["mode"] = s.mode.toString();
+    doc["tool"] = s.tool;
     doc["overlays"] = json::object();
     for (const auto& [key, on] : s.overlays) doc["overlays"][key] = on;
     doc["namedPoses"] = json::array();

@@ -47,6 +47,8 @@ struct SessionPath {
     std::optional<WorkingMode> mode;  //!< nullopt: the file's, else the robot's
     bool feedTiming = false;          //!< false: time-optimal; true: at the feed
     std::optional<double> feed_units_per_min;
+    //! G-code pen: false M3/M5 only, true also Z (Z ≤ 0 down, Z > 0 up); "pen" "m" or "z".
+    bool penFromZ = false;
 };
 
 //! What the view shows: the world point at its centre and its scale.
@@ -56,8 +58,9 @@ struct SessionView {
 };
 
 struct Session {
-    //! The format version this program writes; files of a later version are refused.
-    static constexpr int kFormatVersion = 1;
+    //! The format version this program writes; files of a later version are refused. Version 2
+    //! added "tool" and "path.pen"; version 1 files read with P and M3/M5.
+    static constexpr int kFormatVersion = 2;
 
     Robot robot = Robot::thesis();
     //! Where the robot came from when the session was saved (a preset name or a robot file),
@@ -65,6 +68,8 @@ struct Session {
     std::string robotSource;
     Pose pose;
     WorkingMode mode;
+    //! The tool point the studio works at: "P" or one of the robot's tools (checked on reading).
+    std::string tool = "P";
     //! The view's layers by name ("ghosts", "trace", …) and whether they are shown.
     std::vector<std::pair<std::string, bool>> overlays;
     std::vector<NamedPose> namedPoses;

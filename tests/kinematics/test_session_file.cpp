@@ -32,6 +32,8 @@ Session sample() {
     s.path.mode = *WorkingMode::parse("+-+");
     s.path.feedTiming = true;
     s.path.feed_units_per_min = 600;
+    s.path.penFromZ = true;
+    s.tool = "vb6";
     s.view = SessionView{Vec2(3, 240), 1.75};
     return s;
 }
@@ -79,6 +81,8 @@ TEST(SessionFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(back.path.mode->toString(), "+-+");
     EXPECT_TRUE(back.path.feedTiming);
     EXPECT_EQ(back.path.feed_units_per_min, 600);
+    EXPECT_TRUE(back.path.penFromZ);
+    EXPECT_EQ(back.tool, "vb6");
     ASSERT_TRUE(back.view);
     EXPECT_EQ(back.view->scale_px_per_unit, 1.75);
     // Written again, the text is the same.
@@ -104,9 +108,28 @@ TEST(SessionFile, WaypointsAndFilePathsRoundTrip) {
     EXPECT_FALSE(back.view);
 }
 
+TEST(SessionFile, VersionOneFilesReadWithPAndM3M5) {
+    // A file as version 1 wrote it: no tool, no pen convention.
+    std::string text = sessionToJson(sample());
+    const auto cut = [&text](const std::string& what) {
+        const auto at = text.find(what);
+        ASSERT_NE(at, std::string::npos) << what;
+        text.erase(at, what.size());
+    };
+    cut("  \"tool\": \"vb6\",\n");
+    cut(",\n    \"pen\": \"z\"");
+    const auto version = text.find("\"version\": 2");
+    ASSERT_NE(version, std::string::npos);
+    text.replace(version, 12, "\"version\": 1");
+    const Session back = parseSession(text);
+    EXPECT_EQ(back.tool, "P");
+    EXPECT_FALSE(back.path.penFromZ);
+    EXPECT_EQ(back.path.shape.sides, 5);
+}
+
 TEST(SessionFile, BadFieldsAreNamed) {
-    EXPECT_EQ(failingField("\"version\": 1", "\"version\": 2"), "version");
-    EXPECT_EQ(failingField("\"version\": 1", "\"version\": \"1\""), "version");
+    EXPECT_EQ(failingField("\"version\": 2", "\"version\": 3"), "version");
+    EXPECT_EQ(failingField("\"version\": 2", "\"version\": \"2\""), "version");
     EXPECT_EQ(failingField("\"format\": \"rrr-studio session\"", "\"format\": \"x\""), "format");
     EXPECT_EQ(failingField("\"mode\": \"+-+\",\n  \"namedPoses\"", "\"mode\": \"+x+\",\n  \"namedPoses\""), "mode");
     EXPECT_EQ(failingField("\"crank\": [\n      200.0,", "\"crank\": [\n      -200.0,"), "robot.crank[0]");
@@ -121,6 +144,10 @@ TEST(SessionFile, BadFieldsAreNamed) {
     EXPECT_EQ(failingField("\"ghosts\": false", "\"ghosts\": 0"), "overlays.ghosts");
     EXPECT_EQ(failingField("\"robotSource\"", "\"extra\": 1, \"robotSource\""), "extra");
     EXPECT_EQ(failingField("\"robotSource\"", "\"version\": 1, \"robotSource\""), "version");
+    EXPECT_EQ(failingField("\"tool\": \"vb6\"", "\"tool\": \"laser\""), "tool");
+    EXPECT_EQ(failingField("\"tool\": \"vb6\"", "\"tool\": \"\""), "tool");
+    EXPECT_EQ(failingField("\"tool\": \"vb6\"", "\"tool\": 3"), "tool");
+    EXPECT_EQ(failingField("\"pen\": \"z\"", "\"pen\": \"up\""), "path.pen");
     EXPECT_EQ(failingField("\"format\": \"rrr-studio session\"", "\"format\": 1"), "format");
     EXPECT_EQ(failingField("\"format\"", "\"format\": 1, \"fmt\""), "fmt");
 }

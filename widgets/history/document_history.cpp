@@ -97,6 +97,7 @@ QString DocumentHistory::label(DocumentEdit kind) {
         case DocumentEdit::Cranks: return tr("Turn cranks");
         case DocumentEdit::Assembly: return tr("Choose assembly mode");
         case DocumentEdit::Path: return tr("Edit path");
+        case DocumentEdit::Tool: return tr("Choose tool point");
         case DocumentEdit::None: break;
     }
     return tr("Change");

@@ -1,7 +1,7 @@
 #pragma once
 //! The document's undo history: every change of the robot model and the path model becomes a
 //! step of a QUndoStack, named by what changed (pose, working mode, cranks, assembly mode,
-//! geometry, path). A step holds the document before and after; undo and redo put one back.
+//! geometry, path, tool point). A step holds the document before and after; undo and redo put one back.
 //!
 //! Steps of one gesture merge: the changes of a drag (or of typing in one field) are one step
 //! until endGesture() — the studio calls it on every mouse press and release, on a focus change

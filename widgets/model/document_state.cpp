@@ -33,12 +33,16 @@ bool sameRobot(const Robot& a, const Robot& b) {
         if (a.base(i) != b.base(i) || a.crank(i) != b.crank(i) || a.link(i) != b.link(i) || a.platform(i) != b.platform(i))
             return false;
     }
+    if (a.tools().size() != b.tools().size()) return false;
+    for (std::size_t k = 0; k < a.tools().size(); ++k) {
+        if (a.tools()[k].name != b.tools()[k].name || a.tools()[k].offset != b.tools()[k].offset) return false;
+    }
     return true;
 }
 
 bool samePath(const SessionPath& a, const SessionPath& b) {
     if (a.source != b.source || a.mode != b.mode || a.feedTiming != b.feedTiming ||
-        a.feed_units_per_min != b.feed_units_per_min)
+        a.feed_units_per_min != b.feed_units_per_min || a.penFromZ != b.penFromZ)
         return false;
     switch (a.source) {
         case SessionPath::Source::Shape: return sameShape(a.shape, b.shape);
@@ -111,6 +115,7 @@ SessionPath pathInputs(const PathModel& path) {
     out.mode = path.chosenMode();
     out.feedTiming = path.timing() == PathTimingKind::Feed;
     out.feed_units_per_min = path.feed();
+    out.penFromZ = path.penFromZ();
     return out;
 }
 
@@ -121,6 +126,7 @@ void applyPathInputs(const SessionPath& inputs, PathModel& path) {
     const PathTimingKind timing = inputs.feedTiming ? PathTimingKind::Feed : PathTimingKind::Optimal;
     if (path.timing() != timing) path.setTiming(timing);
     if (path.feed() != inputs.feed_units_per_min) path.setFeed(inputs.feed_units_per_min);
+    if (path.penFromZ() != inputs.penFromZ) path.setPenFromZ(inputs.penFromZ);
     switch (inputs.source) {
         case SessionPath::Source::None: path.clear(); break;
         case SessionPath::Source::Shape: path.setShape(fromSessionShape(inputs.shape)); break;
@@ -134,14 +140,18 @@ DocumentState captureState(const RobotModel& model, const PathModel* path) {
     s.robot = model.robot();
     s.source = model.source();
     s.config = model.configuration();
+    s.tool = model.tool();
     if (path) s.path = pathInputs(*path);
     return s;
 }
 
 bool restoreState(const DocumentState& state, RobotModel& model, PathModel* path) {
     if (!sameRobot(state.robot, model.robot()) || !(state.source == model.source())) {
+        // Leave a tool the robot put back lacks first, so that no fallback is announced.
+        if (model.tool() != "P" && !state.robot.tool(model.tool())) static_cast<void>(model.setTool("P"));
         if (!model.setRobotAt(state.robot, state.source, state.config)) return false;
     }
+    if (state.tool != model.tool() && !model.setTool(state.tool)) return false;
     if (!sameConfig(state.config, model.configuration()) && !model.setConfiguration(state.config)) return false;
     if (path && state.path) applyPathInputs(*state.path, *path);
     return true;
@@ -149,6 +159,7 @@ bool restoreState(const DocumentState& state, RobotModel& model, PathModel* path
 
 DocumentEdit classifyEdit(const DocumentState& before, const DocumentState& after, ModelEdit last) {
     if (!sameRobot(before.robot, after.robot) || !(before.source == after.source)) return DocumentEdit::Geometry;
+    if (before.tool != after.tool) return DocumentEdit::Tool;
     if (before.path && after.path && !samePath(*before.path, *after.path)) return DocumentEdit::Path;
     if (sameConfig(before.config, after.config)) return DocumentEdit::None;
     switch (last) {
@@ -156,6 +167,7 @@ DocumentEdit classifyEdit(const DocumentState& before, const DocumentState& afte
         case ModelEdit::Cranks: return DocumentEdit::Cranks;
         case ModelEdit::Assembly: return DocumentEdit::Assembly;
         case ModelEdit::Robot:  // a robot that is the same robot: only its pose moved
+        case ModelEdit::Tool:   // the same tool: nothing of it changed
         case ModelEdit::Pose:
         case ModelEdit::Configuration: break;
     }

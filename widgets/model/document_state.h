@@ -13,12 +13,14 @@
 namespace rrr {
 
 //! What the user edits, as the undo history names its steps.
-enum class DocumentEdit { None, Geometry, Pose, WorkingMode, Cranks, Assembly, Path };
+enum class DocumentEdit { None, Geometry, Pose, WorkingMode, Cranks, Assembly, Path, Tool };
 
 struct DocumentState {
     Robot robot = Robot::thesis();
     RobotSource source;
     Configuration config;
+    //! The tool point worked at ("P" or one of the robot's tools).
+    std::string tool = "P";
     //! The path's inputs; nullopt when there is no path model.
     std::optional<SessionPath> path;
 };
@@ -34,7 +36,7 @@ bool restoreState(const DocumentState& state, RobotModel& model, PathModel* path
 //! change, which tells a pose edit from a crank edit (both move the platform and the cranks).
 DocumentEdit classifyEdit(const DocumentState& before, const DocumentState& after, ModelEdit last);
 
-//! Bit-for-bit equal geometry, name and units.
+//! Bit-for-bit equal geometry, name, units and tool points.
 bool sameRobot(const Robot& a, const Robot& b);
 bool samePath(const SessionPath& a, const SessionPath& b);
 

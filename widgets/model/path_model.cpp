@@ -3,6 +3,7 @@
 #include "robot_text.h"
 
 #include "io/path_file.h"
+#include "kinematics/tool_point.h"
 #include "motion/motor_defaults.h"
 #include "motion/shapes.h"
 
@@ -46,6 +47,7 @@ PathModel::PathModel(RobotModel* robot, QObject* parent) : QObject(parent), m_ro
         m_crankLimits.max[i] = degToRad(kDefaultCrankMax_deg);
     }
     connect(m_robot, &RobotModel::robotChanged, this, &PathModel::recompute);
+    connect(m_robot, &RobotModel::toolChanged, this, &PathModel::recompute);
     // Throttled, not debounced: a steady drag still sees its path every interval.
     m_editTimer.setSingleShot(true);
     m_editTimer.setInterval(kEditInterval_ms);
@@ -107,6 +109,17 @@ void PathModel::setFeed(std::optional<double> units_per_min) {
     recompute();
 }
 
+void PathModel::setPenFromZ(bool on) {
+    if (on == m_penFromZ) return;
+    m_penFromZ = on;
+    recompute();
+}
+
+Configuration PathModel::modelConfiguration(std::size_t k) const {
+    const TrajectorySample& s = m_samples[k];
+    return Configuration{platformPose(s.pose, m_pathToolOffset), s.angles};
+}
+
 void PathModel::setRateLimits(const CrankRateLimits& limits) {
     m_rateLimits = limits;
     recompute();
@@ -129,7 +142,7 @@ std::size_t PathModel::sampleAt(double t) const {
 }
 
 std::optional<Path> PathModel::buildPath() {
-    const Robot& robot = m_robot->robot();
+    const Robot& robot = m_pathRobot;
     const double scale = robot.size();
     const WorkingMode mode = m_mode.value_or(m_robot->workingMode());
     switch (m_source) {
@@ -140,6 +153,7 @@ std::optional<Path> PathModel::buildPath() {
         o.mode = m_robot->workingMode();
         o.forcedMode = m_mode;
         o.startPhi = m_fileStartPhi;
+        o.penFromZ = m_penFromZ;
         const PathFileResult r = loadPathFile(m_file.toStdString(), o);
         if (!r.path) {
             m_error = tr("Cannot read the path file “%1”: %2").arg(m_file, QString::fromStdString(r.error.text()));
@@ -237,6 +251,8 @@ void PathModel::recompute() {
     m_check.reset();
     m_samples.clear();
     m_usedRate = 0.0;
+    m_pathRobot = m_robot->toolRobot();
+    m_pathToolOffset = m_robot->toolOffset();
     const auto done = [this](PathState state) {
         m_state = state;
         buildOutlines();
@@ -250,7 +266,7 @@ void PathModel::recompute() {
         m_path.reset();
     }
     if (!m_path) return done(m_error.isEmpty() ? PathState::Empty : PathState::Invalid);
-    const Robot& robot = m_robot->robot();
+    const Robot& robot = m_pathRobot;
     const Path& path = *m_path;
 
     // The geometry first: a path out of reach cannot be timed, but it is still drawn with its

@@ -1,8 +1,12 @@
 #pragma once
 //! The studio's path: where it comes from (a shape, waypoints or a file), its working mode,
 //! its timing and limits, and what follows from them — the path, the timed trajectory sampled
-//! at a fixed rate, and the check. Recomputed whenever an input or the robot changes; the dock,
-//! the view, the timeline and the plots observe it. QtCore only.
+//! at a fixed rate, and the check. Recomputed whenever an input, the robot or its tool point
+//! changes; the dock, the view, the timeline and the plots observe it. QtCore only.
+//!
+//! The path is followed by the robot model's tool point: its poses, the samples' poses and
+//! the outlines are the tool's (as `rrr path --tool`), computed on RobotModel::toolRobot();
+//! modelConfiguration() gives a sample as the robot model holds it (P's pose).
 
 #include "robot_model.h"
 
@@ -95,6 +99,10 @@ public:
     //! none [robot units/min]; nullopt for none.
     void setFeed(std::optional<double> units_per_min);
     std::optional<double> feed() const { return m_feed; }
+    //! G-code pen convention: false M3/M5 only (the default), true a Z word too (Z ≤ 0 down,
+    //! Z > 0 up). A G-code file is parsed again when it changes.
+    void setPenFromZ(bool on);
+    bool penFromZ() const { return m_penFromZ; }
     //! Crank speed and acceleration limits [rad/s], [rad/s²]; default the motor settings' 30 °/s
     //! and 90 °/s² on every motor.
     void setRateLimits(const CrankRateLimits& limits);
@@ -125,10 +133,14 @@ public:
     double usedRate() const { return m_usedRate; }
     //! The index of the last sample at or before t (clamped); the trajectory must not be empty.
     std::size_t sampleAt(double t) const;
+    //! Sample `k` as the robot model's configuration: the same angles, P's pose for the tool's.
+    Configuration modelConfiguration(std::size_t k) const;
+    //! The robot the path was computed on (the robot model's toolRobot() at the time).
+    const Robot& pathRobot() const { return m_pathRobot; }
 
-    //! P along the path, for drawing: one polyline, arcs split every 2°.
+    //! The tool point along the path, for drawing: one polyline, arcs split every 2°.
     const std::vector<Vec2>& outline() const { return m_outline; }
-    //! P along each failing stretch.
+    //! The tool point along each failing stretch.
     const std::vector<std::vector<Vec2>>& failingOutlines() const { return m_failing; }
 
     //! The reason of a failing point in words (translated).
@@ -154,6 +166,9 @@ private:
     std::optional<WorkingMode> m_mode;
     PathTimingKind m_timing = PathTimingKind::Optimal;
     std::optional<double> m_feed;
+    bool m_penFromZ = false;
+    Robot m_pathRobot = Robot::thesis();
+    Vec2 m_pathToolOffset{0.0, 0.0};
     CrankRateLimits m_rateLimits;
     CrankLimits m_crankLimits;
     double m_rate_hz = 1000.0;

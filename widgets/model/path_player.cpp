@@ -108,7 +108,7 @@ void PathPlayer::show(double t) {
     const TrajectorySample& s = m_path->samples()[k];
     // An unreachable sample repeats the previous one's angles: the robot stays there.
     if (static_cast<long>(k) != m_index && (s.status == Status::Ok || s.status == Status::Degraded)) {
-        m_path->robotModel()->setConfiguration(Configuration{s.pose, s.angles});
+        m_path->robotModel()->setConfiguration(m_path->modelConfiguration(k));
     }
     m_index = static_cast<long>(k);
     emit timeChanged(m_time);

@@ -3,6 +3,7 @@
 #include "robot_text.h"
 
 #include "io/robot_file.h"
+#include "kinematics/tool_point.h"
 #include "kinematics/tracking.h"
 
 #include <algorithm>
@@ -18,6 +19,13 @@ constexpr std::size_t kTraceCapacity = 4000;
 // Crank drags are split into steps no larger than this so that the tracking solver always
 // starts close to the answer, even when the mouse jumps.
 constexpr double kMaxCrankStep = degToRad(2.0);
+
+// The platform's own reference point, as tool names call it. A named string rather than a
+// literal assigned in place: GCC 12 warns falsely (-Wrestrict) on the latter.
+const std::string& pointP() {
+    static const std::string p = "P";
+    return p;
+}
 
 
 // Unit-free distance between two poses, used to keep continuity when choosing among
@@ -42,7 +50,8 @@ int nearestSolution(const Robot& robot, const SmallVec<FkSolution, 6>& solutions
 }  // namespace
 
 RobotModel::RobotModel(QObject* parent)
-    : QObject(parent), m_robot(Robot::thesis()), m_source(RobotSource::preset(QStringLiteral("thesis"))) {
+    : QObject(parent), m_robot(Robot::thesis()), m_source(RobotSource::preset(QStringLiteral("thesis"))),
+      m_toolRobot(m_robot) {
     // The thesis's home pose in "+++" is the configuration of its direct-form home cranks.
     const IkModeResult r = solveInverse(m_robot, homePose(m_robot), m_mode);
     if (r.status == Status::Ok || r.status == Status::Degraded) {
@@ -133,14 +142,57 @@ bool RobotModel::replaceRobot(const Robot& robot, RobotSource source, std::optio
     m_lastEdit = ModelEdit::Robot;
     m_robot = robot;
     m_source = std::move(source);
+    // A tool the new robot does not have gives way to P, and the user is told.
+    QString dropped;
+    if (m_tool != pointP() && !m_robot.tool(m_tool)) {
+        dropped = QString::fromStdString(m_tool);
+        m_tool = pointP();
+    }
+    refreshTool();
     ++m_robotGeneration;
     m_trace.clear();
     m_machine.reset();
     adopt(*start, true);
     setIssue(std::nullopt);
     emit robotChanged();
+    if (!dropped.isEmpty()) emit toolFellBack(dropped);
     emit changed();
     return true;
+}
+
+Pose RobotModel::toolPose() const { return rrr::toolPose(m_config.pose, m_toolOffset); }
+
+Pose RobotModel::platformPoseFor(const Pose& tool) const { return platformPose(tool, m_toolOffset); }
+
+bool RobotModel::setTool(const std::string& name) {
+    const std::string& chosen = name.empty() ? pointP() : name;
+    if (chosen == m_tool) return true;
+    if (chosen != "P" && !m_robot.tool(chosen)) {
+        QStringList names{QStringLiteral("P")};
+        for (const ToolPoint& t : m_robot.tools()) names << QString::fromStdString(t.name);
+        setIssue(ModelIssue{tr("The robot has no tool point “%1” (it has %2).")
+                                .arg(QString::fromStdString(chosen), names.join(QStringLiteral(", "))),
+                            -1});
+        return false;
+    }
+    m_tool = chosen;
+    refreshTool();
+    setIssue(std::nullopt);
+    m_lastEdit = ModelEdit::Tool;
+    emit toolChanged();
+    emit changed();
+    return true;
+}
+
+bool RobotModel::setToolPose(const Pose& tool) {
+    if (!isFinite(tool)) return setPose(tool);
+    return setPose(platformPoseFor(tool));
+}
+
+void RobotModel::refreshTool() {
+    // Only names the robot has reach here, so neither call throws.
+    m_toolOffset = rrr::toolOffset(m_robot, m_tool);
+    m_toolRobot = robotAtTool(m_robot, m_tool);
 }
 
 std::optional<RobotRefusal> RobotModel::loadRobot(const QString& nameOrPath) {

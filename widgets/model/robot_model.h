@@ -41,7 +41,7 @@ struct RobotRefusal {
 };
 
 //! What the last change of the model was (its undo history names and merges steps by it).
-enum class ModelEdit { Robot, Pose, WorkingMode, Cranks, Assembly, Configuration };
+enum class ModelEdit { Robot, Pose, WorkingMode, Cranks, Assembly, Configuration, Tool };
 
 class RobotModel : public QObject {
     Q_OBJECT
@@ -85,6 +85,25 @@ public:
 
     //! Inverse solve in the current working mode; on failure keeps the pose and sets issue().
     bool setPose(const Pose& pose);
+
+    //! The tool point the user works at: "P" or the name of one of robot().tools(). The pose,
+    //! the cranks and the trace stay P's; the inverse panel, the view's handle, the path and
+    //! the ink work at the tool (kinematics/tool_point.h).
+    const std::string& tool() const { return m_tool; }
+    //! The robot seen from the tool: its P is the tool point (robotAtTool), so that paths,
+    //! checks and solvers work at the tool unchanged; robot() itself for "P".
+    const Robot& toolRobot() const { return m_toolRobot; }
+    //! The tool's offset in the platform frame (zero for P).
+    Vec2 toolOffset() const { return m_toolOffset; }
+    //! Where the tool point is at the present pose (P's φ).
+    Pose toolPose() const;
+    //! P's pose that puts the tool at `tool` (its φ is the platform's).
+    Pose platformPoseFor(const Pose& tool) const;
+    //! Chooses the tool point ("" means "P"); refused (false, nothing changes, issue() says
+    //! which tools there are) for a name the robot does not have. Emits toolChanged().
+    bool setTool(const std::string& name);
+    //! setPose() for a pose of the tool point.
+    bool setToolPose(const Pose& tool);
     //! The thesis home: homePose() in the home working mode +++, whatever mode is current
     //! (in the current mode when +++ cannot reach it); false, as setPose(), when unreachable.
     bool goHome();
@@ -136,12 +155,18 @@ signals:
     void machineCranksChanged();
     //! A request was refused (issue() says why) or the refusal was cleared.
     void issueChanged();
+    //! setTool() chose another tool point (then changed() follows). A new robot that changes
+    //! the tool says so with robotChanged() and, when it lacks the tool, toolFellBack().
+    void toolChanged();
+    //! The new robot has no tool point `name`: the model works at P again.
+    void toolFellBack(const QString& name);
 
 private:
     bool replaceRobot(const Robot& robot, RobotSource source, std::optional<Configuration> start);
     void adopt(const Configuration& config, bool recomputeAssemblies);
     void refreshDerived(bool recomputeAssemblies);
     void setIssue(std::optional<ModelIssue> issue);
+    void refreshTool();
     QString describeUnreachable(const SmallVec<ChainFailure, 3>& failures) const;
     static ModelIssue unreachableIssue(QString text, const SmallVec<ChainFailure, 3>& failures);
 
@@ -159,6 +184,9 @@ private:
     std::vector<Vec2> m_trace;
     int m_robotGeneration = 0;
     ModelEdit m_lastEdit = ModelEdit::Robot;
+    std::string m_tool = "P";
+    Robot m_toolRobot;
+    Vec2 m_toolOffset{0.0, 0.0};
 };
 
 }  // namespace rrr

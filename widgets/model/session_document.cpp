@@ -18,6 +18,7 @@ Session captureSession(const RobotModel& model, const PathModel* path, const Nam
     s.robotSource = model.source().nameOrPath.toStdString();
     s.pose = model.pose();
     s.mode = model.workingMode();
+    s.tool = model.tool();
     if (path) s.path = pathInputs(*path);
     if (poses) s.namedPoses = poses->poses();
     return s;
@@ -40,6 +41,11 @@ RobotSource sourceOf(const Robot& robot, const std::string& named) {
 }
 
 std::optional<QString> applySession(const Session& s, RobotModel& model, PathModel* path, NamedPoseList* poses) {
+    // parseSession() checked that the robot has the tool; a session built in code may not.
+    if (!s.tool.empty() && s.tool != "P" && !s.robot.tool(s.tool)) {
+        return QCoreApplication::translate("rrr::Session", "tool: the robot has no tool point “%1”")
+            .arg(QString::fromStdString(s.tool));
+    }
     const IkModeResult r = solveInverse(s.robot, s.pose, s.mode);
     if (r.status != Status::Ok && r.status != Status::Degraded) {
         return QCoreApplication::translate("rrr::Session", "pose: the robot “%1” cannot reach (%2, %3, %4°) in working mode %5")
@@ -47,9 +53,12 @@ std::optional<QString> applySession(const Session& s, RobotModel& model, PathMod
                  QString::number(s.pose.y, 'g', 10), QString::number(radToDeg(s.pose.phi), 'g', 10),
                  QString::fromStdString(s.mode.toString()));
     }
+    // Leave a tool the session's robot lacks first, so that no fallback is announced.
+    if (model.tool() != "P" && !s.robot.tool(model.tool())) static_cast<void>(model.setTool("P"));
     if (!model.setRobotAt(s.robot, sourceOf(s.robot, s.robotSource), Configuration{s.pose, r.solution.angles})) {
         return QCoreApplication::translate("rrr::Session", "pose: not a number");
     }
+    static_cast<void>(model.setTool(s.tool));  // checked above
     if (path) applyPathInputs(s.path, *path);
     if (poses) poses->setPoses(s.namedPoses);
     return std::nullopt;
