@@ -6,11 +6,14 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace rrr {
 
@@ -62,6 +65,45 @@ MachineParportDialog::MachineParportDialog(const drive::ParportConfig& config, Q
     timing->addRow(m_realtime);
     layout->addLayout(timing);
 
+    // The pen's electromagnet driver: one output, high = down unless inverted.
+    auto* pen = new QGroupBox(tr("Pen"), this);
+    auto* penForm = new QFormLayout(pen);
+    m_penPin = new QComboBox(pen);
+    m_penPin->setObjectName(QStringLiteral("penPin"));
+    m_penPin->addItem(tr("None (runs work no pen)"), QString());
+    for (int bit = 0; bit < 8; ++bit)
+        m_penPin->addItem(tr("D%1 (pin %2)").arg(bit).arg(bit + 2), QStringLiteral("D%1").arg(bit));
+    const int controlPins[4] = {1, 14, 16, 17};
+    for (int bit = 0; bit < 4; ++bit)
+        m_penPin->addItem(tr("C%1 (pin %2)").arg(bit).arg(controlPins[bit]), QStringLiteral("C%1").arg(bit));
+    m_penPin->setToolTip(tr("The output wired to the pen's electromagnet driver: a data or a control pin"));
+    m_penInvert = new QCheckBox(tr("Inverted (low = pen down)"), pen);
+    m_penInvert->setObjectName(QStringLiteral("penInvert"));
+    if (config.pen) {
+        drive::Pin plain = *config.pen;
+        plain.invert = false;
+        m_penPin->setCurrentIndex(std::max(0, m_penPin->findData(QString::fromStdString(drive::pinName(plain)))));
+        m_penInvert->setChecked(config.pen->invert);
+    }
+    m_penSettle = new QSpinBox(pen);
+    m_penSettle->setObjectName(QStringLiteral("penSettle"));
+    m_penSettle->setRange(0, 5000);
+    m_penSettle->setSingleStep(10);
+    m_penSettle->setSuffix(tr(" ms"));
+    m_penSettle->setValue(static_cast<int>(config.penSettle_ns / 1000000));
+    m_penSettle->setToolTip(tr("How long the machine stands still after the pen moved, before motion resumes"));
+    penForm->addRow(tr("Pen pin"), m_penPin);
+    penForm->addRow(QString(), m_penInvert);
+    penForm->addRow(tr("Settle delay"), m_penSettle);
+    const auto enablePen = [this] {
+        const bool any = m_penPin->currentIndex() > 0;
+        m_penInvert->setEnabled(any);
+        m_penSettle->setEnabled(any);
+    };
+    connect(m_penPin, &QComboBox::currentIndexChanged, this, enablePen);
+    enablePen();
+    layout->addWidget(pen);
+
     m_error = new QLabel(this);
     m_error->setStyleSheet(QStringLiteral("color: #b00000;"));
     m_error->setWordWrap(true);
@@ -106,6 +148,14 @@ void MachineParportDialog::tryAccept() {
     c.dirSetup_ns = m_times[2]->value();
     c.dirHold_ns = m_times[3]->value();
     c.realtime = m_realtime->isChecked();
+    c.pen.reset();
+    if (const QString name = m_penPin->currentData().toString(); !name.isEmpty()) {
+        if (auto p = drive::parsePin(name.toStdString())) {
+            p->invert = m_penInvert->isChecked();
+            c.pen = *p;
+        }
+    }
+    c.penSettle_ns = static_cast<std::int64_t>(m_penSettle->value()) * 1000000;
     if (auto why = c.validate()) {
         m_error->setText(QString::fromStdString(*why));
         return;

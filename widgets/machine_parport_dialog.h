@@ -1,6 +1,7 @@
 #pragma once
 //! Parallel-port setup like LinuxCNC's StepConf: drive mode, pin per signal (with '!' for
-//! inverted), step/direction timing, real-time priority.
+//! inverted), step/direction timing, real-time priority, and the pen's output pin (data or
+//! control, inversion, settle delay).
 
 #include "drive/step_generator.h"
 
@@ -28,6 +29,11 @@ public:
     QLineEdit* stepEdit(int motor) const { return m_step[motor]; }
     QLineEdit* dirEdit(int motor) const { return m_dir[motor]; }
     QLineEdit* phaseEdit(int motor) const { return m_phase[motor]; }
+    //! "None" at 0, then D0–D7 and C0–C3 (item data: the pin's name).
+    QComboBox* penPinBox() const { return m_penPin; }
+    QCheckBox* penInvertCheck() const { return m_penInvert; }
+    //! The pen's settle delay before motion resumes [ms].
+    QSpinBox* penSettleSpin() const { return m_penSettle; }
     QLabel* errorLabel() const { return m_error; }
 
 public slots:
@@ -42,6 +48,9 @@ private:
     std::array<QLineEdit*, 3> m_phase{};
     std::array<QSpinBox*, 4> m_times{};
     QCheckBox* m_realtime;
+    QComboBox* m_penPin;
+    QCheckBox* m_penInvert;
+    QSpinBox* m_penSettle;
     QLabel* m_error;
 };
 

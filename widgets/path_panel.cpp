@@ -147,6 +147,16 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     m_fileLabel->setWordWrap(true);
     fileLayout->addWidget(import);
     fileLayout->addWidget(m_fileLabel);
+    auto* penForm = new QFormLayout;
+    penForm->setContentsMargins(0, 0, 0, 0);
+    m_pen = new QComboBox(filePage);
+    m_pen->setObjectName(QStringLiteral("penConvention"));
+    m_pen->addItem(tr("M3 down, M5 up"));
+    m_pen->addItem(tr("M3/M5 and Z (Z ≤ 0 down)"));
+    m_pen->setToolTip(tr("How the G-code file moves the pen: M3/M5 only, or also a Z word "
+                         "(Z ≤ 0 down, Z > 0 up); the file is read again when this changes"));
+    penForm->addRow(tr("Pen"), m_pen);
+    fileLayout->addLayout(penForm);
     fileLayout->addStretch();
     m_pages->addWidget(filePage);
     layout->addWidget(sourceBox);
@@ -215,6 +225,7 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     connect(remove, &QPushButton::clicked, this, &PathPanel::removeWaypoint);
     connect(use, &QPushButton::clicked, this, &PathPanel::useWaypoints);
     connect(import, &QPushButton::clicked, this, [this] { importFile(); });
+    connect(m_pen, &QComboBox::activated, this, [this](int index) { m_path->setPenFromZ(index == 1); });
     connect(m_export, &QPushButton::clicked, this, [this] { exportCsv(); });
     connect(m_exportVideo, &QPushButton::clicked, this, [this] { exportVideo(); });
     for (QComboBox* box : {m_mode, m_timing}) connect(box, &QComboBox::activated, this, &PathPanel::applyOptions);
@@ -304,9 +315,9 @@ void PathPanel::createShape() {
 }
 
 void PathPanel::addWaypoint() {
-    // A new row continues from the last one (or starts at the robot's present pose).
+    // A new row continues from the last one (or starts at the tool point's present pose).
     const int row = m_table->rowCount();
-    Pose p = m_path->robotModel()->pose();
+    Pose p = m_path->robotModel()->toolPose();
     QString phi = QString::number(wrap360(radToDeg(p.phi)), 'f', 2);
     if (row > 0) {
         bool okX = false, okY = false, okPhi = false;
@@ -463,6 +474,10 @@ void PathPanel::refresh() {
         m_feed->setValue(m_path->feed().value_or(0.0));
         m_speed->setValue(radToDeg(m_path->rateLimits().speed[0]));
         m_accel->setValue(radToDeg(m_path->rateLimits().accel[0]));
+    }
+    {
+        const QSignalBlocker block(m_pen);
+        m_pen->setCurrentIndex(m_path->penFromZ() ? 1 : 0);
     }
     const QString units = panel::unitsName(m_path->robotModel()->robot());
     const std::optional<Path>& path = m_path->path();

@@ -39,6 +39,8 @@ public:
     //! Time-optimal at 0, constant feed at 1.
     QComboBox* timingBox() const { return m_timing; }
     QDoubleSpinBox* feedSpin() const { return m_feed; }
+    //! The G-code pen convention: M3/M5 only at 0, Z too (Z ≤ 0 down) at 1.
+    QComboBox* penBox() const { return m_pen; }
     QLabel* statusLabel() const { return m_status; }
     QLabel* messageLabel() const { return m_message; }
 
@@ -93,6 +95,7 @@ private:
     QCheckBox* m_interpolate;
     QTableWidget* m_table;
     QLabel* m_fileLabel;
+    QComboBox* m_pen;
     QComboBox* m_mode;
     QComboBox* m_timing;
     QDoubleSpinBox* m_feed;
