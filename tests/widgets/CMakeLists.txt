@@ -30,6 +30,7 @@ rrr_widget_test(test_path_dock)
 rrr_widget_test(test_robot_view)
 rrr_widget_test(test_export)
 rrr_widget_test(test_ink)
+rrr_widget_test(test_tool_pen)
 # The video export, read back with OpenCV's VideoCapture.
 rrr_widget_test(test_video_export)
 target_include_directories(test_video_export SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
