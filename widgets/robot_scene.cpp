@@ -5,6 +5,7 @@
 #include "workspace_path.h"
 
 #include <QCoreApplication>
+#include <QFontMetricsF>
 #include <QPaintEngine>
 #include <QPainterPath>
 #include <QVarLengthArray>
@@ -506,8 +507,19 @@ void RobotScene::paintRobot(QPainter& p, const ViewTransform& t, const Configura
     font.setBold(true);
     p.setFont(font);
     p.setPen(kPoint);
-    p.drawText(P + QPointF(9 * ui, 16 * ui), QStringLiteral("P"));
-    if (atTool) p.drawText(T + QPointF(12 * ui, -8 * ui), QString::fromStdString(m_model->tool()));
+    if (!atTool) {
+        p.drawText(P + QPointF(9 * ui, 16 * ui), QStringLiteral("P"));
+    } else {
+        // The tool's name where P's label usually is; P's label on its side away from the tool.
+        p.drawText(T + QPointF(12 * ui, 16 * ui), QString::fromStdString(m_model->tool()));
+        const QPointF away = P - T;
+        const double n = std::hypot(away.x(), away.y());
+        const QPointF u = n > 1e-9 ? away / n : QPointF(-1.0, 0.0);
+        const QFontMetricsF metrics(font);
+        const QPointF centre = P + u * (12 * ui + 0.5 * metrics.horizontalAdvance(QStringLiteral("P")));
+        p.drawText(centre + QPointF(-0.5 * metrics.horizontalAdvance(QStringLiteral("P")), 0.35 * metrics.height()),
+                   QStringLiteral("P"));
+    }
     p.setPen(kInk);
     font.setBold(false);
     font.setPixelSize(std::max(1, static_cast<int>(std::lround(11 * ui))));
