@@ -180,6 +180,10 @@
         <source>Change</source>
         <translation>Change</translation>
     </message>
+    <message>
+        <source>Choose tool point</source>
+        <translation>Choose tool point</translation>
+    </message>
 </context>
 <context>
     <name>rrr::ExportDialog</name>
@@ -331,18 +335,41 @@
     </message>
 </context>
 <context>
+    <name>rrr::InkExport</name>
+    <message>
+        <source>There is no ink to export: nothing was drawn with the pen down.</source>
+        <translation>There is no ink to export: nothing was drawn with the pen down.</translation>
+    </message>
+    <message>
+        <source>Cannot write “%1”: %2</source>
+        <translation>Cannot write “%1”: %2</translation>
+    </message>
+    <message>
+        <source>“%1” does not read back as written.</source>
+        <translation>“%1” does not read back as written.</translation>
+    </message>
+    <message>
+        <source>The resolution %1 dpi is out of range (%2 to %3).</source>
+        <translation>The resolution %1 dpi is out of range (%2 to %3).</translation>
+    </message>
+    <message>
+        <source>The drawing is too large for an image at %1 dpi.</source>
+        <translation>The drawing is too large for an image at %1 dpi.</translation>
+    </message>
+    <message>
+        <source>Cannot write “%1”.</source>
+        <translation>Cannot write “%1”.</translation>
+    </message>
+    <message>
+        <source>“%1” does not read back as the drawing: %2</source>
+        <translation>“%1” does not read back as the drawing: %2</translation>
+    </message>
+</context>
+<context>
     <name>rrr::InversePanel</name>
     <message>
         <source>Platform pose</source>
         <translation>Platform pose</translation>
-    </message>
-    <message>
-        <source>X of the operation point P</source>
-        <translation>X of the operation point P</translation>
-    </message>
-    <message>
-        <source>Y of the operation point P</source>
-        <translation>Y of the operation point P</translation>
     </message>
     <message>
         <source>Platform angle: direction from platform point 3 to P, from +x, counter-clockwise</source>
@@ -407,6 +434,34 @@
     <message>
         <source>θ&lt;sub&gt;pot&lt;/sub&gt;</source>
         <translation>θ&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>The platform point the pose is given for: P, or a tool point of the robot file (e.g. the pen); paths and the ink follow it too</source>
+        <translation>The platform point the pose is given for: P, or a tool point of the robot file (e.g. the pen); paths and the ink follow it too</translation>
+    </message>
+    <message>
+        <source>Tool point</source>
+        <translation>Tool point</translation>
+    </message>
+    <message>
+        <source>P (reference point)</source>
+        <translation>P (reference point)</translation>
+    </message>
+    <message>
+        <source>the operation point P</source>
+        <translation>the operation point P</translation>
+    </message>
+    <message>
+        <source>the tool point %1</source>
+        <translation>the tool point %1</translation>
+    </message>
+    <message>
+        <source>X of %1</source>
+        <translation>X of %1</translation>
+    </message>
+    <message>
+        <source>Y of %1</source>
+        <translation>Y of %1</translation>
     </message>
 </context>
 <context>
@@ -872,6 +927,46 @@
     <message>
         <source>M%1 phases: &apos;%2&apos; is not a pin</source>
         <translation>M%1 phases: &apos;%2&apos; is not a pin</translation>
+    </message>
+    <message>
+        <source>Pen</source>
+        <translation>Pen</translation>
+    </message>
+    <message>
+        <source>None (runs work no pen)</source>
+        <translation>None (runs work no pen)</translation>
+    </message>
+    <message>
+        <source>D%1 (pin %2)</source>
+        <translation>D%1 (pin %2)</translation>
+    </message>
+    <message>
+        <source>C%1 (pin %2)</source>
+        <translation>C%1 (pin %2)</translation>
+    </message>
+    <message>
+        <source>The output wired to the pen&apos;s electromagnet driver: a data or a control pin</source>
+        <translation>The output wired to the pen&apos;s electromagnet driver: a data or a control pin</translation>
+    </message>
+    <message>
+        <source>Inverted (low = pen down)</source>
+        <translation>Inverted (low = pen down)</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>How long the machine stands still after the pen moved, before motion resumes</source>
+        <translation>How long the machine stands still after the pen moved, before motion resumes</translation>
+    </message>
+    <message>
+        <source>Pen pin</source>
+        <translation>Pen pin</translation>
+    </message>
+    <message>
+        <source>Settle delay</source>
+        <translation>Settle delay</translation>
     </message>
 </context>
 <context>
@@ -1509,6 +1604,22 @@
         <source>A video is being written already.</source>
         <translation>A video is being written already.</translation>
     </message>
+    <message>
+        <source>M3 down, M5 up</source>
+        <translation>M3 down, M5 up</translation>
+    </message>
+    <message>
+        <source>M3/M5 and Z (Z ≤ 0 down)</source>
+        <translation>M3/M5 and Z (Z ≤ 0 down)</translation>
+    </message>
+    <message>
+        <source>How the G-code file moves the pen: M3/M5 only, or also a Z word (Z ≤ 0 down, Z &gt; 0 up); the file is read again when this changes</source>
+        <translation>How the G-code file moves the pen: M3/M5 only, or also a Z word (Z ≤ 0 down, Z &gt; 0 up); the file is read again when this changes</translation>
+    </message>
+    <message>
+        <source>Pen</source>
+        <translation>Pen</translation>
+    </message>
 </context>
 <context>
     <name>rrr::PathPlots</name>
@@ -1929,6 +2040,14 @@
         <source>&quot;P&quot; is the platform&apos;s own point, not a tool name</source>
         <translation>&quot;P&quot; is the platform&apos;s own point, not a tool name</translation>
     </message>
+    <message>
+        <source>must be m (M3/M5) or z (Z too), not &apos;%1&apos;</source>
+        <translation>must be m (M3/M5) or z (Z too), not &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the robot has no tool point &apos;%1&apos; (it has: %2)</source>
+        <translation>the robot has no tool point &apos;%1&apos; (it has: %2)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotModel</name>
@@ -2000,6 +2119,10 @@
         <source>The edited robot cannot reach the present pose in working mode %1.</source>
         <translation>The edited robot cannot reach the present pose in working mode %1.</translation>
     </message>
+    <message>
+        <source>The robot has no tool point “%1” (it has %2).</source>
+        <translation>The robot has no tool point “%1” (it has %2).</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotScene</name>
@@ -2043,6 +2166,10 @@
         <source>Where the path fails</source>
         <translation>Where the path fails</translation>
     </message>
+    <message>
+        <source>Ink (pen down)</source>
+        <translation>Ink (pen down)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotView</name>
@@ -2062,6 +2189,10 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>pose: not a number</source>
         <translation>pose: not a number</translation>
+    </message>
+    <message>
+        <source>tool: the robot has no tool point “%1”</source>
+        <translation>tool: the robot has no tool point “%1”</translation>
     </message>
 </context>
 <context>
@@ -3663,6 +3794,46 @@ The robot is shown as it was instead.</translation>
         <source>Zoom (robot view)</source>
         <translation>Zoom (robot view)</translation>
     </message>
+    <message>
+        <source>This robot has no tool point “%1”: the pose, the path and the ink are P&apos;s again.</source>
+        <translation>This robot has no tool point “%1”: the pose, the path and the ink are P&apos;s again.</translation>
+    </message>
+    <message>
+        <source>Export &amp;drawing…</source>
+        <translation>Export &amp;drawing…</translation>
+    </message>
+    <message>
+        <source>&amp;Ink (pen down)</source>
+        <translation>&amp;Ink (pen down)</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Export drawing</source>
+        <translation>Export drawing</translation>
+    </message>
+    <message>
+        <source>There is no ink yet: play or run a path with the pen down first.</source>
+        <translation>There is no ink yet: play or run a path with the pen down first.</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg);;PNG image (*.png)</source>
+        <translation>SVG drawing (*.svg);;PNG image (*.png)</translation>
+    </message>
+    <message>
+        <source>Resolution (dots per inch):</source>
+        <translation>Resolution (dots per inch):</translation>
+    </message>
+    <message>
+        <source>Exported the drawing to %1</source>
+        <translation>Exported the drawing to %1</translation>
+    </message>
+    <message>
+        <source> &amp;nbsp; %1 = (%2, %3) %4</source>
+        <translation> &amp;nbsp; %1 = (%2, %3) %4</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -3715,38 +3886,6 @@ The robot is shown as it was instead.</translation>
         <translation>--layers: unknown layer “%1” (known: %2).</translation>
     </message>
     <message>
-        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
-                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
-  --robot R       preset (thesis, prototype) or robot file (.json)
-  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
-  --cranks T1,T3,T5  crank angles in degrees (direct solve)
-  --mode M        working mode for --pose, e.g. +-+
-  --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
-  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path
-  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
-  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
-  --fps N         frames per second of the video, 1…240 (default 30)
-  --lang L        language of the interface: en or es
-</source>
-        <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
-                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
-  --robot R       preset (thesis, prototype) or robot file (.json)
-  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
-  --cranks T1,T3,T5  crank angles in degrees (direct solve)
-  --mode M        working mode for --pose, e.g. +-+
-  --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
-  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path
-  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
-  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
-  --fps N         frames per second of the video, 1…240 (default 30)
-  --lang L        language of the interface: en or es
-</translation>
-    </message>
-    <message>
         <source>  FILE.rrr        a saved session to open: its robot, pose, path, layers and view
 </source>
         <translation>  FILE.rrr        a saved session to open: its robot, pose, path, layers and view
@@ -3795,6 +3934,38 @@ The robot is shown as it was instead.</translation>
     <message>
         <source>--size %1x%2: a video is at most %3 pixels on each side.</source>
         <translation>--size %1x%2: a video is at most %3 pixels on each side.</translation>
+    </message>
+    <message>
+        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
+  --robot R       preset (thesis, prototype) or robot file (.json)
+  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
+  --cranks T1,T3,T5  crank angles in degrees (direct solve)
+  --mode M        working mode for --pose, e.g. +-+
+  --screenshot F  render the robot view to F without showing a window, then exit
+  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
+  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
+  --fps N         frames per second of the video, 1…240 (default 30)
+  --lang L        language of the interface: en or es
+</source>
+        <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
+  --robot R       preset (thesis, prototype) or robot file (.json)
+  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
+  --cranks T1,T3,T5  crank angles in degrees (direct solve)
+  --mode M        working mode for --pose, e.g. +-+
+  --screenshot F  render the robot view to F without showing a window, then exit
+  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
+  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
+  --fps N         frames per second of the video, 1…240 (default 30)
+  --lang L        language of the interface: en or es
+</translation>
     </message>
 </context>
 </TS>

@@ -180,6 +180,10 @@
         <source>Change</source>
         <translation>Cambio</translation>
     </message>
+    <message>
+        <source>Choose tool point</source>
+        <translation>Elegir punto de herramienta</translation>
+    </message>
 </context>
 <context>
     <name>rrr::ExportDialog</name>
@@ -331,18 +335,41 @@
     </message>
 </context>
 <context>
+    <name>rrr::InkExport</name>
+    <message>
+        <source>There is no ink to export: nothing was drawn with the pen down.</source>
+        <translation>No hay tinta que exportar: no se dibujó nada con la pluma abajo.</translation>
+    </message>
+    <message>
+        <source>Cannot write “%1”: %2</source>
+        <translation>No se puede escribir «%1»: %2</translation>
+    </message>
+    <message>
+        <source>“%1” does not read back as written.</source>
+        <translation>«%1» no se lee igual que se escribió.</translation>
+    </message>
+    <message>
+        <source>The resolution %1 dpi is out of range (%2 to %3).</source>
+        <translation>La resolución de %1 ppp está fuera de rango (%2 a %3).</translation>
+    </message>
+    <message>
+        <source>The drawing is too large for an image at %1 dpi.</source>
+        <translation>El dibujo es demasiado grande para una imagen a %1 ppp.</translation>
+    </message>
+    <message>
+        <source>Cannot write “%1”.</source>
+        <translation>No se puede escribir «%1».</translation>
+    </message>
+    <message>
+        <source>“%1” does not read back as the drawing: %2</source>
+        <translation>«%1» no se lee igual que el dibujo: %2</translation>
+    </message>
+</context>
+<context>
     <name>rrr::InversePanel</name>
     <message>
         <source>Platform pose</source>
         <translation>Posición de la plataforma</translation>
-    </message>
-    <message>
-        <source>X of the operation point P</source>
-        <translation>X del punto terminal P</translation>
-    </message>
-    <message>
-        <source>Y of the operation point P</source>
-        <translation>Y del punto terminal P</translation>
     </message>
     <message>
         <source>Platform angle: direction from platform point 3 to P, from +x, counter-clockwise</source>
@@ -407,6 +434,34 @@
     <message>
         <source>θ&lt;sub&gt;pot&lt;/sub&gt;</source>
         <translation>θ&lt;sub&gt;pot&lt;/sub&gt;</translation>
+    </message>
+    <message>
+        <source>The platform point the pose is given for: P, or a tool point of the robot file (e.g. the pen); paths and the ink follow it too</source>
+        <translation>El punto de la plataforma al que se refiere la posición: P, o un punto de herramienta del archivo del robot (p. ej. la pluma); las trayectorias y la tinta también lo siguen</translation>
+    </message>
+    <message>
+        <source>Tool point</source>
+        <translation>Punto de herramienta</translation>
+    </message>
+    <message>
+        <source>P (reference point)</source>
+        <translation>P (punto de referencia)</translation>
+    </message>
+    <message>
+        <source>the operation point P</source>
+        <translation>el punto de operación P</translation>
+    </message>
+    <message>
+        <source>the tool point %1</source>
+        <translation>el punto de herramienta %1</translation>
+    </message>
+    <message>
+        <source>X of %1</source>
+        <translation>X de %1</translation>
+    </message>
+    <message>
+        <source>Y of %1</source>
+        <translation>Y de %1</translation>
     </message>
 </context>
 <context>
@@ -872,6 +927,46 @@
     <message>
         <source>M%1 phases: &apos;%2&apos; is not a pin</source>
         <translation>M%1 fases: &apos;%2&apos; no es un pin</translation>
+    </message>
+    <message>
+        <source>Pen</source>
+        <translation>Pluma</translation>
+    </message>
+    <message>
+        <source>None (runs work no pen)</source>
+        <translation>Ninguno (las ejecuciones no mueven la pluma)</translation>
+    </message>
+    <message>
+        <source>D%1 (pin %2)</source>
+        <translation>D%1 (pin %2)</translation>
+    </message>
+    <message>
+        <source>C%1 (pin %2)</source>
+        <translation>C%1 (pin %2)</translation>
+    </message>
+    <message>
+        <source>The output wired to the pen&apos;s electromagnet driver: a data or a control pin</source>
+        <translation>La salida conectada al controlador del electroimán de la pluma: un pin de datos o de control</translation>
+    </message>
+    <message>
+        <source>Inverted (low = pen down)</source>
+        <translation>Invertido (bajo = pluma abajo)</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>How long the machine stands still after the pen moved, before motion resumes</source>
+        <translation>Cuánto tiempo queda quieta la máquina después de mover la pluma, antes de reanudar el movimiento</translation>
+    </message>
+    <message>
+        <source>Pen pin</source>
+        <translation>Pin de la pluma</translation>
+    </message>
+    <message>
+        <source>Settle delay</source>
+        <translation>Espera de asentamiento</translation>
     </message>
 </context>
 <context>
@@ -1509,6 +1604,22 @@
         <source>A video is being written already.</source>
         <translation>Ya se está escribiendo un video.</translation>
     </message>
+    <message>
+        <source>M3 down, M5 up</source>
+        <translation>M3 abajo, M5 arriba</translation>
+    </message>
+    <message>
+        <source>M3/M5 and Z (Z ≤ 0 down)</source>
+        <translation>M3/M5 y Z (Z ≤ 0 abajo)</translation>
+    </message>
+    <message>
+        <source>How the G-code file moves the pen: M3/M5 only, or also a Z word (Z ≤ 0 down, Z &gt; 0 up); the file is read again when this changes</source>
+        <translation>Cómo mueve la pluma el archivo G-code: solo M3/M5, o también una palabra Z (Z ≤ 0 abajo, Z &gt; 0 arriba); al cambiarlo, el archivo se vuelve a leer</translation>
+    </message>
+    <message>
+        <source>Pen</source>
+        <translation>Pluma</translation>
+    </message>
 </context>
 <context>
     <name>rrr::PathPlots</name>
@@ -1929,6 +2040,14 @@
         <source>&quot;P&quot; is the platform&apos;s own point, not a tool name</source>
         <translation>&quot;P&quot; es el punto propio de la plataforma, no un nombre de herramienta</translation>
     </message>
+    <message>
+        <source>must be m (M3/M5) or z (Z too), not &apos;%1&apos;</source>
+        <translation>debe ser m (M3/M5) o z (también Z), no &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the robot has no tool point &apos;%1&apos; (it has: %2)</source>
+        <translation>el robot no tiene el punto de herramienta &apos;%1&apos; (tiene: %2)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotModel</name>
@@ -2000,6 +2119,10 @@
         <source>The edited robot cannot reach the present pose in working mode %1.</source>
         <translation>El robot editado no alcanza la posición actual en el modo de trabajo %1.</translation>
     </message>
+    <message>
+        <source>The robot has no tool point “%1” (it has %2).</source>
+        <translation>El robot no tiene el punto de herramienta «%1» (tiene %2).</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotScene</name>
@@ -2043,6 +2166,10 @@
         <source>Where the path fails</source>
         <translation>Donde falla la trayectoria</translation>
     </message>
+    <message>
+        <source>Ink (pen down)</source>
+        <translation>Tinta (pluma abajo)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotView</name>
@@ -2062,6 +2189,10 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>pose: not a number</source>
         <translation>pose: no es un número</translation>
+    </message>
+    <message>
+        <source>tool: the robot has no tool point “%1”</source>
+        <translation>tool: el robot no tiene el punto de herramienta «%1»</translation>
     </message>
 </context>
 <context>
@@ -3663,6 +3794,46 @@ En su lugar se muestra el robot como estaba.</translation>
         <source>Zoom (robot view)</source>
         <translation>Zoom (vista del robot)</translation>
     </message>
+    <message>
+        <source>This robot has no tool point “%1”: the pose, the path and the ink are P&apos;s again.</source>
+        <translation>Este robot no tiene el punto de herramienta «%1»: la posición, la trayectoria y la tinta vuelven a ser las de P.</translation>
+    </message>
+    <message>
+        <source>Export &amp;drawing…</source>
+        <translation>Exportar &amp;dibujo…</translation>
+    </message>
+    <message>
+        <source>&amp;Ink (pen down)</source>
+        <translation>&amp;Tinta (pluma abajo)</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Export drawing</source>
+        <translation>Exportar dibujo</translation>
+    </message>
+    <message>
+        <source>There is no ink yet: play or run a path with the pen down first.</source>
+        <translation>Aún no hay tinta: primero reproduzca o ejecute una trayectoria con la pluma abajo.</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg);;PNG image (*.png)</source>
+        <translation>Dibujo SVG (*.svg);;Imagen PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Resolution (dots per inch):</source>
+        <translation>Resolución (puntos por pulgada):</translation>
+    </message>
+    <message>
+        <source>Exported the drawing to %1</source>
+        <translation>Dibujo exportado a %1</translation>
+    </message>
+    <message>
+        <source> &amp;nbsp; %1 = (%2, %3) %4</source>
+        <translation> &amp;nbsp; %1 = (%2, %3) %4</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -3715,38 +3886,6 @@ En su lugar se muestra el robot como estaba.</translation>
         <translation>--layers: capa desconocida «%1» (conocidas: %2).</translation>
     </message>
     <message>
-        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
-                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
-  --robot R       preset (thesis, prototype) or robot file (.json)
-  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
-  --cranks T1,T3,T5  crank angles in degrees (direct solve)
-  --mode M        working mode for --pose, e.g. +-+
-  --screenshot F  render the robot view to F without showing a window, then exit
-  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
-  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,path
-  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
-  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
-  --fps N         frames per second of the video, 1…240 (default 30)
-  --lang L        language of the interface: en or es
-</source>
-        <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                 [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
-                 [--path ARCHIVO --video ARCHIVO.mp4|ARCHIVO.avi [--size AxA] [--fps N]]
-  --robot R       robot predefinido (thesis, prototype) o archivo de robot (.json)
-  --pose X,Y,PHI  posición de la plataforma: P en unidades del robot, PHI (θ_pot) en grados
-  --cranks T1,T3,T5  ángulos de las manivelas en grados (problema directo)
-  --mode M        modo de trabajo para --pose, p. ej. +-+
-  --screenshot F  dibuja la vista del robot en F sin mostrar ventana y termina
-  --size AxA      tamaño de la captura en píxeles (1600x1000 si no se indica; el de un video, 1280x720)
-  --layers L      capas dibujadas, p. ej. grid,legend,ghosts,workspace,trace,path (cuadrícula, leyenda, otros modos, espacio de trabajo, rastro, trayectoria)
-  --path F        archivo de trayectoria (.gcode, .nc, .ngc, .csv, .json) para --video
-  --video F       anima la trayectoria en F (.mp4, o .avi: Motion JPEG) y termina
-  --fps N         cuadros por segundo del video, 1…240 (30 si no se indica)
-  --lang L        idioma de la interfaz: en o es
-</translation>
-    </message>
-    <message>
         <source>  FILE.rrr        a saved session to open: its robot, pose, path, layers and view
 </source>
         <translation>  ARCHIVO.rrr     una sesión guardada que abrir: su robot, posición, trayectoria, capas y vista
@@ -3795,6 +3934,38 @@ En su lugar se muestra el robot como estaba.</translation>
     <message>
         <source>--size %1x%2: a video is at most %3 pixels on each side.</source>
         <translation>--size %1x%2: un video tiene como máximo %3 píxeles por lado.</translation>
+    </message>
+    <message>
+        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
+                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
+  --robot R       preset (thesis, prototype) or robot file (.json)
+  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
+  --cranks T1,T3,T5  crank angles in degrees (direct solve)
+  --mode M        working mode for --pose, e.g. +-+
+  --screenshot F  render the robot view to F without showing a window, then exit
+  --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
+  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
+  --fps N         frames per second of the video, 1…240 (default 30)
+  --lang L        language of the interface: en or es
+</source>
+        <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                 [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
+                 [--path ARCHIVO --video ARCHIVO.mp4|ARCHIVO.avi [--size AxA] [--fps N]]
+  --robot R       robot predefinido (thesis, prototype) o archivo de robot (.json)
+  --pose X,Y,PHI  posición de la plataforma: P en unidades del robot, PHI (θ_pot) en grados
+  --cranks T1,T3,T5  ángulos de las manivelas en grados (problema directo)
+  --mode M        modo de trabajo para --pose, p. ej. +-+
+  --screenshot F  dibuja la vista del robot en F sin mostrar ventana y termina
+  --size AxA      tamaño de la captura en píxeles (1600x1000 si no se indica; el de un video, 1280x720)
+  --layers L      capas dibujadas, p. ej. grid,legend,ghosts,workspace,trace,ink,path (cuadrícula, leyenda, otros modos, espacio de trabajo, rastro, tinta, trayectoria)
+  --path F        archivo de trayectoria (.gcode, .nc, .ngc, .csv, .json) para --video
+  --video F       anima la trayectoria en F (.mp4, o .avi: Motion JPEG) y termina
+  --fps N         cuadros por segundo del video, 1…240 (30 si no se indica)
+  --lang L        idioma de la interfaz: en o es
+</translation>
     </message>
 </context>
 </TS>
