@@ -479,6 +479,15 @@ void PathPanel::refresh() {
         const QSignalBlocker block(m_pen);
         m_pen->setCurrentIndex(m_path->penFromZ() ? 1 : 0);
     }
+    if (m_path->sourceKind() == PathSourceKind::File && m_fileLabel->toolTip() != m_path->file()) {
+        // A file path set elsewhere (a session, undo): its page and name shown, once, so that
+        // a recomputation does not take the user away from another page.
+        const QSignalBlocker block(m_source);
+        m_source->setCurrentIndex(FilePage);
+        m_pages->setCurrentIndex(FilePage);
+        m_fileLabel->setText(QFileInfo(m_path->file()).fileName());
+        m_fileLabel->setToolTip(m_path->file());
+    }
     const QString units = panel::unitsName(m_path->robotModel()->robot());
     const std::optional<Path>& path = m_path->path();
     m_length->setText(path ? panel::length(path->length(), units) : QStringLiteral("—"));

@@ -303,6 +303,16 @@ private slots:
         QCOMPARE(path.state(), PathState::Invalid);
         path.setPenFromZ(true);
         QCOMPARE(panel.penBox()->currentIndex(), 1);
+
+        // A file path given to the model (a session opened) shows on the dock's file page.
+        PathPanel other(&path);
+        QCOMPARE(other.sourceBox()->currentIndex(), 2);
+        QCOMPARE(other.penBox()->currentIndex(), 1);
+        const QString second = dir.filePath(QStringLiteral("second.gcode"));
+        QVERIFY(QFile::copy(file, second));
+        choose(other.sourceBox(), 0);
+        path.setFile(second);
+        QCOMPARE(other.sourceBox()->currentIndex(), 2);
     }
 
     void parportPenPinConflictIsRefused() {
