@@ -175,6 +175,12 @@ bool RobotModel::setTool(const std::string& name) {
                             -1});
         return false;
     }
+    try {
+        static_cast<void>(robotAtTool(m_robot, chosen));
+    } catch (const RobotError& e) {
+        setIssue(ModelIssue{robotErrorText(e), -1});
+        return false;
+    }
     m_tool = chosen;
     refreshTool();
     setIssue(std::nullopt);
@@ -190,9 +196,16 @@ bool RobotModel::setToolPose(const Pose& tool) {
 }
 
 void RobotModel::refreshTool() {
-    // Only names the robot has reach here, so neither call throws.
-    m_toolOffset = rrr::toolOffset(m_robot, m_tool);
-    m_toolRobot = robotAtTool(m_robot, m_tool);
+    // Only names the robot has reach here; the robot seen from the tool can still be refused
+    // (coordinates beyond the robot's limits once moved), and then P is the tool.
+    try {
+        m_toolRobot = robotAtTool(m_robot, m_tool);
+        m_toolOffset = rrr::toolOffset(m_robot, m_tool);
+    } catch (const RobotError&) {
+        m_tool = pointP();
+        m_toolRobot = m_robot;
+        m_toolOffset = Vec2(0.0, 0.0);
+    }
 }
 
 std::optional<RobotRefusal> RobotModel::loadRobot(const QString& nameOrPath) {
