@@ -16,6 +16,7 @@ add_library(rrr_kinematics STATIC
   thesis_acceleration.cpp
   workspace.cpp
   calibration.cpp
+  calibration_design.cpp
 )
 add_library(rrr::kinematics ALIAS rrr_kinematics)
 target_include_directories(rrr_kinematics PUBLIC ${PROJECT_SOURCE_DIR}/core)

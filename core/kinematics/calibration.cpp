@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace rrr {
 
@@ -48,8 +49,13 @@ Robot toRobot(const Robot& like, const Params& p) {
     return Robot(like.name(), like.units(), base, crank, link, platform);
 }
 
-// Residuals and their Jacobian over the full parameter vector (in robot units and radians).
-void evaluate(const Params& p, const std::vector<CalibrationSample>& samples, Eigen::VectorXd& e, Eigen::MatrixXd* jac) {
+// Whitening of each sample's three residuals (see the header); empty for none.
+using Weights = std::vector<Eigen::Matrix3d>;
+
+// Residuals and their Jacobian over the full parameter vector (in robot units and radians),
+// whitened by `weights` when given.
+void evaluate(const Params& p, const std::vector<CalibrationSample>& samples, Eigen::VectorXd& e, Eigen::MatrixXd* jac,
+              const Weights& weights = {}) {
     const auto n = static_cast<Eigen::Index>(samples.size());
     e.resize(3 * n);
     if (jac) jac->setZero(3 * n, kCalibrationParameters);
@@ -78,7 +84,51 @@ void evaluate(const Params& p, const std::vector<CalibrationSample>& samples, Ei
             J(row, platformIx(i)) = c * nrm.x() + sn * nrm.y();
             J(row, platformIx(i) + 1) = -sn * nrm.x() + c * nrm.y();
         }
+        if (weights.empty()) continue;
+        const Eigen::Matrix3d& w = weights[static_cast<std::size_t>(s)];
+        e.segment<3>(3 * s) = w * e.segment<3>(3 * s);
+        if (jac) jac->middleRows<3>(3 * s) = w * jac->middleRows<3>(3 * s);
     }
+}
+
+// W = L⁻¹ with L·Lᵀ = J_p·Σ·J_pᵀ of one sample at parameters p [1/robot units]; nullopt when
+// the factor fails.
+std::optional<Eigen::Matrix3d> whiteningOf(const Params& p, const CalibrationSample& smp, const Eigen::Matrix3d& covariance, double size) {
+    const double c = std::cos(smp.measured.phi), sn = std::sin(smp.measured.phi);
+    Eigen::Matrix3d jp;
+    for (int i = 0; i < 3; ++i) {
+        const double th = smp.commanded.theta[i] + p[offsetIx(i)];
+        const Vec2 tip = Vec2(p[baseIx(i)], p[baseIx(i) + 1]) + p[crankIx(i)] * Vec2(std::cos(th), std::sin(th));
+        const Vec2 b(p[platformIx(i)], p[platformIx(i) + 1]);
+        const Vec2 rb(c * b.x() - sn * b.y(), sn * b.x() + c * b.y());
+        const Vec2 d = Vec2(smp.measured.x, smp.measured.y) + rb - tip;
+        const Vec2 nrm = d.norm() > 0 ? Vec2(d.normalized()) : Vec2(1, 0);
+        // ∂B/∂φ = R(φ)·J·b, J the quarter turn.
+        jp.row(i) << nrm.x(), nrm.y(), nrm.dot(Vec2(-rb.y(), rb.x()));
+    }
+    // A floor far below any camera's noise keeps the factor defined for exact samples.
+    const double floor = 1e-9 * size;
+    const Eigen::Matrix3d cov = jp * covariance * jp.transpose() + floor * floor * Eigen::Matrix3d::Identity();
+    const Eigen::LLT<Eigen::Matrix3d> llt(cov);
+    if (llt.info() != Eigen::Success) return std::nullopt;
+    return Eigen::Matrix3d(llt.matrixL().solve(Eigen::Matrix3d::Identity()));
+}
+
+// The whitening of every sample at parameters p, scaled by one common factor so that the
+// whitened residuals stay near robot units. Empty when a sample has no covariance.
+Weights whitening(const Params& p, const std::vector<CalibrationSample>& samples, double size) {
+    Weights out;
+    double meanScale = 0;
+    for (const CalibrationSample& smp : samples) {
+        if (!smp.covariance) return {};
+        const auto w = whiteningOf(p, smp, *smp.covariance, size);
+        if (!w) return {};
+        meanScale += std::cbrt(std::abs(w->determinant()));
+        out.push_back(*w);
+    }
+    meanScale /= static_cast<double>(out.size());
+    for (Eigen::Matrix3d& w : out) w /= meanScale;
+    return out;
 }
 
 // Column scale: lengths in units of the robot's size, angles as they are, so that the
@@ -91,9 +141,10 @@ Params columnScale(double size) {
 
 // The free (identified) parameters in scaled form, for Eigen's Levenberg–Marquardt.
 struct Functor : Eigen::DenseFunctor<double> {
-    Functor(const std::vector<CalibrationSample>& s, const Params& fixedAt, const std::vector<int>& free, const Params& scale, double size)
+    Functor(const std::vector<CalibrationSample>& s, const Params& fixedAt, const std::vector<int>& free, const Params& scale, double size,
+            Weights w = {})
         : Eigen::DenseFunctor<double>(static_cast<int>(free.size()), static_cast<int>(3 * s.size())),
-          samples(s), base(fixedAt), freeIx(free), colScale(scale), invSize(1.0 / size) {}
+          samples(s), base(fixedAt), freeIx(free), colScale(scale), invSize(1.0 / size), weights(std::move(w)) {}
     Params full(const InputType& x) const {
         Params p = base;
         for (std::size_t k = 0; k < freeIx.size(); ++k) p[freeIx[k]] = x[static_cast<Eigen::Index>(k)] * colScale[freeIx[k]];
@@ -101,14 +152,14 @@ struct Functor : Eigen::DenseFunctor<double> {
     }
     int operator()(const InputType& x, ValueType& fvec) const {
         Eigen::VectorXd e;
-        evaluate(full(x), samples, e, nullptr);
+        evaluate(full(x), samples, e, nullptr, weights);
         fvec = e * invSize;
         return 0;
     }
     int df(const InputType& x, JacobianType& fjac) const {
         Eigen::VectorXd e;
         Eigen::MatrixXd J;
-        evaluate(full(x), samples, e, &J);
+        evaluate(full(x), samples, e, &J, weights);
         fjac.resize(J.rows(), static_cast<Eigen::Index>(freeIx.size()));
         for (std::size_t k = 0; k < freeIx.size(); ++k)
             fjac.col(static_cast<Eigen::Index>(k)) = J.col(freeIx[k]) * (colScale[freeIx[k]] * invSize);
@@ -119,7 +170,19 @@ struct Functor : Eigen::DenseFunctor<double> {
     std::vector<int> freeIx;
     Params colScale;
     double invSize;
+    Weights weights;
 };
+
+// Levenberg–Marquardt from x (the free parameters, scaled) in place; returns the iterations.
+int minimise(const Functor& f, Eigen::VectorXd& x) {
+    Functor copy = f;
+    Eigen::LevenbergMarquardt<Functor> lm(copy);
+    lm.setXtol(1e-14);
+    lm.setFtol(1e-14);
+    lm.setMaxfev(2000);
+    lm.minimize(x);
+    return static_cast<int>(lm.iterations());
+}
 
 double rms(const Eigen::VectorXd& e) { return e.size() ? std::sqrt(e.squaredNorm() / static_cast<double>(e.size())) : 0.0; }
 
@@ -133,6 +196,20 @@ std::string paramName(int k) {
 }
 
 }  // namespace
+
+Eigen::Matrix<double, 3, kCalibrationParameters> whitenedJacobian(const Robot& robot, const CalibrationSample& sample,
+                                                                  const Eigen::Matrix3d& covariance) {
+    const Params p = fromRobot(robot);
+    Eigen::VectorXd e;
+    Eigen::MatrixXd J;
+    evaluate(p, {sample}, e, &J);
+    const double size = robot.size();
+    const Params scale = columnScale(size);
+    const Eigen::Matrix3d w = whiteningOf(p, sample, covariance, size).value_or(Eigen::Matrix3d::Zero());
+    Eigen::Matrix<double, 3, kCalibrationParameters> g = w * J;
+    for (int k = 0; k < kCalibrationParameters; ++k) g.col(k) *= scale[k];
+    return g;
+}
 
 PoseErrorStats poseErrors(const Robot& robot, const std::array<double, 3>& offsets, const std::vector<CalibrationSample>& samples) {
     PoseErrorStats st;
@@ -199,16 +276,20 @@ RobotCalibration calibrateRobot(const Robot& nominal, const std::vector<Calibrat
     for (int k = 0; k < out.rank; ++k) freeIx.push_back(static_cast<int>(qr.colsPermutation().indices()[k]));
     std::sort(freeIx.begin(), freeIx.end());
 
-    Functor f(samples, start, freeIx, scale, size);
+    const Functor f(samples, start, freeIx, scale, size);
     Eigen::VectorXd x(static_cast<Eigen::Index>(freeIx.size()));
     for (std::size_t k = 0; k < freeIx.size(); ++k) x[static_cast<Eigen::Index>(k)] = start[freeIx[k]] / scale[freeIx[k]];
-    Eigen::LevenbergMarquardt<Functor> lm(f);
-    lm.setXtol(1e-14);
-    lm.setFtol(1e-14);
-    lm.setMaxfev(2000);
-    lm.minimize(x);
-    out.iterations = static_cast<int>(lm.iterations());
-    const Params solved = f.full(x);
+    out.iterations = minimise(f, x);
+    Params solved = f.full(x);
+    // The weighted fit, its weights taken at the unweighted solution, then once more at its own.
+    for (int pass = 0; pass < 2 && solved.allFinite(); ++pass) {
+        Weights w = whitening(solved, samples, size);
+        if (w.empty()) break;
+        const Functor fw(samples, start, freeIx, scale, size, std::move(w));
+        out.iterations += minimise(fw, x);
+        solved = fw.full(x);
+        out.weighted = true;
+    }
 
     evaluate(solved, samples, e, &J);
     out.residualAfter = rms(e);

@@ -74,8 +74,18 @@ PlatformFit fitPlatform(const CameraSetup& setup, const CameraPose& camera, cons
     fit.error.rms = std::sqrt(sum / static_cast<double>(n));
     fit.error.max = worst;
     fit.error.rmsPx = std::sqrt(sumPx / static_cast<double>(n));
-    fit.error.sigmaX = fit.error.sigmaY = sigma / std::sqrt(static_cast<double>(n));
-    fit.error.sigmaPhi = spread > 0 ? sigma / std::sqrt(spread) : 0.0;
+    const double sigmaCentroid = sigma / std::sqrt(static_cast<double>(n));
+    const double sigmaPhi = spread > 0 ? sigma / std::sqrt(spread) : 0.0;
+    const Eigen::Vector2d g = rot * Eigen::Vector2d(-qMean.y(), qMean.x());
+    Eigen::Matrix3d& cov = fit.error.covariance;
+    cov.setZero();
+    cov.topLeftCorner<2, 2>() = sigmaCentroid * sigmaCentroid * Eigen::Matrix2d::Identity() + sigmaPhi * sigmaPhi * g * g.transpose();
+    cov.block<2, 1>(0, 2) = -sigmaPhi * sigmaPhi * g;
+    cov.block<1, 2>(2, 0) = -sigmaPhi * sigmaPhi * g.transpose();
+    cov(2, 2) = sigmaPhi * sigmaPhi;
+    fit.error.sigmaX = std::sqrt(cov(0, 0));
+    fit.error.sigmaY = std::sqrt(cov(1, 1));
+    fit.error.sigmaPhi = sigmaPhi;
     fit.ok = std::isfinite(fit.pose.x) && std::isfinite(fit.pose.y) && std::isfinite(fit.pose.phi);
     return fit;
 }

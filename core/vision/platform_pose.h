@@ -4,13 +4,17 @@
 //! Each platform marker corner's ray is cut with the plane at the marker's height (so markers
 //! above the base plane need no other correction), and the platform frame is fitted to those
 //! points by least squares (2-D Procrustes). The residuals give the error estimate:
-//! σ² = Σ|r_k|² / (2N − 3) for N corners; σx = σy = σ/√N and σφ = σ/√Σ|q_k − q̄|² with q_k
-//! the corners in the platform frame (the covariance of the rigid fit).
+//! σ² = Σ|r_k|² / (2N − 3) for N corners; the corners' centroid is known to σ/√N in x and y,
+//! φ to σφ = σ/√Σ|q_k − q̄|² with q_k the corners in the platform frame, independently; P lies
+//! R(φ)·q̄ from the centroid, so P = p̄ − R(φ)·q̄ gets cov(P) = σ²/N·I + σφ²·g·gᵀ and
+//! cov(P, φ) = −σφ²·g with g = ∂(R(φ)·q̄)/∂φ (the covariance of the rigid fit).
 
 #include "camera_setup.h"
 #include "kinematics/types.h"
 #include "markers.h"
 #include "projection.h"
+
+#include <Eigen/Core>
 
 #include <vector>
 
@@ -23,6 +27,9 @@ struct PoseError {
     double sigmaX = 0.0;    //!< standard deviation estimates of the pose [robot units]
     double sigmaY = 0.0;
     double sigmaPhi = 0.0;  //!< [rad]
+    //! Covariance of (x, y, φ) [robot units², robot units·rad, rad²]; its diagonal is the
+    //! square of the three σ above.
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
 struct PlatformFit {

@@ -28,14 +28,19 @@ std::array<double, kCalibrationParameters> truthOf(const testing::RealRobot& rea
 
 // Worst parameter error over three perturbed robots, each identified from 30 poses with
 // `noisePx` of corner noise, as a length (offsets through their crank) [mm].
-double worstRecovery(double noisePx, unsigned seed) {
+double worstRecovery(double noisePx, unsigned seed, bool designed = false) {
     std::mt19937 rng(seed);
     const Robot nominal = presetRobot("prototype");
+    const CameraSetup setup = testing::sceneSetup();
+    const CameraPose cam = testing::tiltedCamera(degToRad(15), 0.5);
+    static const CalibrationDesign design = testing::prototypeDesign(setup, cam, 30);
     double worstAll = 0;
     for (int trial = 0; trial < 3; ++trial) {
         const testing::RealRobot real = testing::perturbedPrototype(rng);
-        const auto samples = testing::cameraSamples(real, 30, noisePx, rng);
-        EXPECT_EQ(samples.size(), 30u);
+        const auto samples = designed ? testing::designedSamples(real, design, noisePx, rng, setup, cam)
+                                      : testing::cameraSamples(real, 30, noisePx, rng);
+        // A designed pose the real robot cannot reach near the nominal one is left out.
+        EXPECT_GE(samples.size(), designed ? 28u : 30u);
         const RobotCalibration cal = calibrateRobot(nominal, samples);
         EXPECT_TRUE(cal.ok) << cal.message;
         if (!cal.ok) return 1e9;
@@ -43,17 +48,20 @@ double worstRecovery(double noisePx, unsigned seed) {
         EXPECT_TRUE(std::isfinite(cal.condition));
         const auto truth = truthOf(real);
         double worst = 0;
+        std::string worstName;
         for (int k = 0; k < kCalibrationParameters; ++k) {
             const auto& p = cal.parameters[static_cast<std::size_t>(k)];
             EXPECT_TRUE(p.identified) << p.name;
-            worst = std::max(worst, lengthError(p, truth[static_cast<std::size_t>(k)], real.robot.crank(k % 3)));
+            const double err = lengthError(p, truth[static_cast<std::size_t>(k)], real.robot.crank(k % 3));
+            if (err > worst) worstName = p.name;
+            worst = std::max(worst, err);
         }
         EXPECT_LT(cal.after.rmsPosition, cal.before.rmsPosition / 5);
         EXPECT_LT(cal.residualAfter, cal.residualBefore / 5);
         EXPECT_EQ(cal.after.unsolved, 0);
-        std::printf("%.2f px, trial %d: worst parameter error %.4f mm (%.4f %% of size), cond %.1f, pose rms %.3f -> %.4f mm, "
+        std::printf("%.2f px, trial %d, %zu samples: worst parameter error %.4f mm (%s, %.4f %% of size), cond %.1f, pose rms %.3f -> %.4f mm, "
                     "%.4f -> %.5f deg\n",
-                    noisePx, trial, worst, 100 * worst / nominal.size(), cal.condition, cal.before.rmsPosition,
+                    noisePx, trial, samples.size(), worst, worstName.c_str(), 100 * worst / nominal.size(), cal.condition, cal.before.rmsPosition,
                     cal.after.rmsPosition, radToDeg(cal.before.rmsPhi), radToDeg(cal.after.rmsPhi));
         worstAll = std::max(worstAll, worst);
     }
@@ -61,13 +69,21 @@ double worstRecovery(double noisePx, unsigned seed) {
 }
 
 TEST(RobotCalibration, RecoversPerturbedGeometryFromThirtyNoisyPoses) {
+    // The spec: 30 poses at 0.3 px of corner noise recover every parameter to 0.05 % of the
+    // robot's size. The poses are designCalibrationPoses' for the nominal prototype (the real
+    // one is sent its cranks) and every sample is weighted by its measured pose covariance.
     const double size = presetRobot("prototype").size();
-    // Bounds as measured, not the 0.05 % wanted: 30 poses at 0.3 px of corner noise give
-    // 0.16 % at worst with GCC and 0.24 % with clang (the detected corners differ in their last
-    // bits, and the platform angle's noise, about 0.1° per frame through 30 mm markers,
-    // dominates); at 0.1 px (what the detector shows on rendered frames) 0.052 % and 0.079 %.
-    EXPECT_LE(worstRecovery(0.1, 7), 1e-3 * size);
-    EXPECT_LE(worstRecovery(0.3, 7), 3e-3 * size);
+    for (unsigned seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 10u, 11u, 12u}) {
+        EXPECT_LE(worstRecovery(0.3, seed, true), 5e-4 * size) << "seed " << seed;
+        EXPECT_LE(worstRecovery(0.1, seed, true), 2e-4 * size) << "seed " << seed;
+    }
+}
+
+TEST(RobotCalibration, RandomPosesWeightedByTheirCovariance) {
+    // Random poses (not designed) identify too, only less well: the design is what brings
+    // the worst parameter under the spec.
+    const double size = presetRobot("prototype").size();
+    EXPECT_LE(worstRecovery(0.3, 7), 2e-3 * size);
 }
 
 TEST(RobotCalibration, ConstantPhiLeavesJointsUnidentified) {
