@@ -1,0 +1,118 @@
+#include "calibration_collector.h"
+
+#include "drive/motor_settings.h"
+
+#include <QPointer>
+
+namespace rrr::drive {
+
+CalibrationSample CollectedSample::sample() const {
+    CalibrationSample s;
+    for (int i = 0; i < 3; ++i) s.commanded.theta[i] = degToRad(commanded[i]);
+    s.measured = reading.pose;
+    s.covariance = reading.covariance;
+    return s;
+}
+
+CalibrationCollector::CalibrationCollector(MachineController* controller, PoseCamera* camera, QObject* parent)
+    : QObject(parent), m_controller(controller), m_camera(camera) {
+    connect(m_controller, &MachineController::motionFinished, this, &CalibrationCollector::onMotionFinished);
+}
+
+Refused CalibrationCollector::start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s) {
+    if (running()) return Refusal{Refusal::Reason::Busy, QStringLiteral("a collection is already running")};
+    if (poses.empty()) return Refusal{Refusal::Reason::BadRequest, QStringLiteral("no poses to visit")};
+    if (const Refused r = m_controller->mayRunPath()) return r;
+    if (!m_controller->presentConfiguration(robot, poses.front().pose, mode))
+        return Refusal{Refusal::Reason::PathRefused, QStringLiteral("the machine's cranks do not assemble the robot in working mode %1 (set zero first)")
+                                                         .arg(QString::fromStdString(mode.toString()))};
+    m_hub = *m_controller->presentConfiguration(robot, poses.front().pose, mode);
+    m_robot = robot;
+    m_mode = mode;
+    m_poses = std::move(poses);
+    m_speed = speed_deg_s;
+    m_index = 0;
+    m_cancel = false;
+    m_atHub = true;
+    m_samples.clear();
+    ++m_generation;
+    next();
+    return std::nullopt;
+}
+
+void CalibrationCollector::cancel() {
+    if (running()) m_cancel = true;
+}
+
+void CalibrationCollector::next() {
+    if (m_cancel) return finish(CollectEnd::Cancelled, "cancelled");
+    if (m_index >= static_cast<int>(m_poses.size())) return finish(CollectEnd::Done, {});
+    const CalibrationPose& target = m_poses[static_cast<std::size_t>(m_index)];
+    const std::optional<Configuration> present = m_controller->presentConfiguration(*m_robot, target.pose, m_mode);
+    if (!present)
+        return finish(CollectEnd::MoveRefused, "the machine's cranks no longer assemble the robot in working mode " + m_mode.toString());
+    m_phase = Phase::Moving;
+    m_toHub = false;
+    Refused r = m_controller->moveAlong(*m_robot, present->pose, target.cranks, m_speed);
+    // A straight crank move between two poses may cross a singularity where one through the
+    // start configuration does not: go back there first.
+    if (r && r->reason == Refusal::Reason::PathRefused && !m_atHub) {
+        r = m_controller->moveAlong(*m_robot, present->pose, Cranks{m_hub.angles.crank}, m_speed);
+        m_toHub = !r;
+    }
+    if (r) {
+        const bool lost = r->reason == Refusal::Reason::NotConnected || r->reason == Refusal::Reason::NotZeroed;
+        finish(lost ? CollectEnd::MachineLost : CollectEnd::MoveRefused, "move refused: " + r->text.toStdString());
+    }
+}
+
+void CalibrationCollector::onMotionFinished(const MotionOutcome& outcome) {
+    if (m_phase != Phase::Moving) return;
+    if (outcome.end == MotionEnd::Lost) return finish(CollectEnd::MachineLost, "machine lost: " + outcome.detail.toStdString());
+    if (!outcome.done()) return finish(CollectEnd::MoveFailed, "the move did not reach its target: " + outcome.detail.toStdString());
+    if (m_toHub) {
+        m_atHub = true;
+        return next();
+    }
+    m_atHub = false;
+    Machine* m = m_controller->machine();
+    // Done means idle at the target steps; checked again here, the sample depends on it.
+    const Steps target = m_controller->commandedSteps();
+    if (m->state() != MachineState::Idle || m->position() != target)
+        return finish(CollectEnd::MoveFailed, "the machine does not report Idle at the target steps");
+    CollectedSample s;
+    s.pose = m_index;
+    s.commanded = m_controller->commanded();
+    s.steps = m->position();
+    m_samples.push_back(s);
+    m_phase = Phase::Measuring;
+    const int pose = m_index;
+    const unsigned generation = m_generation;
+    QPointer<CalibrationCollector> self(this);
+    m_camera->measure([self, pose, generation](const PoseReading& reading) {
+        if (self && self->m_generation == generation) self->onReading(pose, reading);
+    });
+}
+
+void CalibrationCollector::onReading(int pose, const PoseReading& reading) {
+    if (m_phase != Phase::Measuring || pose != m_index) return;
+    if (!reading.ok) {
+        m_samples.pop_back();
+        return finish(CollectEnd::MeasureFailed, "no measurement: " + (reading.message.empty() ? std::string("no reason given") : reading.message));
+    }
+    m_samples.back().reading = reading;
+    emit progress(m_index, static_cast<int>(m_poses.size()));
+    ++m_index;
+    next();
+}
+
+void CalibrationCollector::finish(CollectEnd end, const std::string& detail) {
+    m_phase = Phase::Idle;
+    CollectOutcome o;
+    o.end = end;
+    o.pose = end == CollectEnd::Done ? -1 : m_index;
+    o.detail = detail;
+    emit finished(o);
+}
+
+}  // namespace rrr::drive

@@ -1,0 +1,183 @@
+// The calibration collector on the simulated machine: designed poses visited with checked
+// moves, a camera asked once the machine is idle at each target, failures named by pose.
+#include "drive/calibration_collector.h"
+#include "drive/machine_session.h"
+
+#include "io/robot_file.h"
+#include "kinematics/forward.h"
+#include "kinematics/inverse.h"
+#include "motion/crank_move.h"
+
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace rrr;
+using namespace rrr::drive;
+
+namespace {
+
+struct Bench {
+    MachineSession session{nullptr, false};
+    MachineController controller{&session, std::nullopt};
+    Bench() {
+        MotorSet motors = session.motors();
+        for (auto& m : motors) {
+            m.maxSpeed_deg_s = 720;
+            m.accel_deg_s2 = 7200;
+        }
+        EXPECT_FALSE(session.setMotors(motors));
+        session.machine()->connectMachine();
+        EXPECT_TRUE(QTest::qWaitFor([&] { return session.machine()->isConnected(); }, 5000));
+        QSignalSpy zero(&controller, &MachineController::zeroFinished);
+        EXPECT_FALSE(controller.setZero(MachineController::homeCranks()));
+        EXPECT_TRUE(zero.size() == 1 || zero.wait(2000));
+    }
+};
+
+// A camera that sees the robot exactly: the assembly nearest `hint` at the reported cranks.
+// It fails at pose `failAt` (counting measurements), and records the steps it saw.
+struct ExactCamera : PoseCamera {
+    ExactCamera(const MachineSession& s, const Robot& r) : session(s), robot(r) {}
+    void measure(std::function<void(const PoseReading&)> done) override {
+        PoseReading out;
+        const int index = calls++;
+        seenSteps.push_back(session.machine()->position());
+        if (index == failAt) {
+            out.message = "platform markers not found: 10, 11, 12";
+            return done(out);
+        }
+        const FkResult fk = solveForward(robot, session.cranksFor(session.machine()->position()));
+        double best = 1e300;
+        for (const FkSolution& sol : fk.solutions) {
+            const double d = std::hypot(sol.pose.x - hint.x, sol.pose.y - hint.y) + robot.size() * std::abs(wrapPi(sol.pose.phi - hint.phi));
+            if (d < best) {
+                best = d;
+                out.pose = sol.pose;
+            }
+        }
+        out.ok = !fk.solutions.empty();
+        out.covariance = Eigen::Vector3d(0.01, 0.01, 1e-6).asDiagonal();
+        done(out);
+    }
+    const MachineSession& session;
+    Robot robot;
+    Pose hint;
+    int calls = 0, failAt = -1;
+    std::vector<Steps> seenSteps;
+};
+
+std::vector<CalibrationPose> someDesign(const Robot& robot, int count) {
+    CalibrationDesignOptions o;
+    o.count = count;
+    o.gridXY = 9;
+    o.gridPhi = 8;
+    o.phiMin = degToRad(90);
+    o.phiMax = degToRad(210);
+    // Only poses a checked move reaches from the home cranks, where the machine starts.
+    const auto home = solveForward(robot, Cranks{{degToRad(9), degToRad(115), degToRad(235)}});
+    auto plus = std::find_if(home.solutions.begin(), home.solutions.end(), [](const FkSolution& s) { return s.mode.toString() == "+++"; });
+    EXPECT_NE(plus, home.solutions.end());
+    const Configuration start{plus->pose, plus->angles};
+    o.admissible = [&](const Pose& p) {
+        const IkModeResult ik = solveInverse(robot, p, WorkingMode{{1, 1, 1}});
+        Cranks to;
+        for (int i = 0; i < 3; ++i) to.theta[i] = start.angles.crank[i] + wrapPi(ik.solution.angles.crank[i] - start.angles.crank[i]);
+        return checkCrankMove(robot, start, to, CrankLimits{}).status == MoveStatus::Ok;
+    };
+    const CalibrationDesign d = designCalibrationPoses(robot, WorkingMode{{1, 1, 1}}, o);
+    EXPECT_TRUE(d.ok) << d.message;
+    return d.poses;
+}
+
+}  // namespace
+
+TEST(CalibrationCollector, VisitsEveryPoseAndMeasuresAtItsTarget) {
+    Bench b;
+    const Robot robot = presetRobot("thesis");
+    const auto poses = someDesign(robot, 8);
+    ASSERT_EQ(poses.size(), 8u);
+    ExactCamera cam(b.session, robot);
+    CalibrationCollector collector(&b.controller, &cam);
+    // The camera's hint follows the pose being visited.
+    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
+        if (pose + 1 < static_cast<int>(poses.size())) cam.hint = poses[static_cast<std::size_t>(pose + 1)].pose;
+    });
+    cam.hint = poses[0].pose;
+    QSignalSpy done(&collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 20000));
+    const auto outcome = done[0][0].value<CollectOutcome>();
+    EXPECT_EQ(outcome.end, CollectEnd::Done) << outcome.detail;
+    ASSERT_EQ(collector.samples().size(), poses.size());
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        const CollectedSample& s = collector.samples()[k];
+        EXPECT_EQ(s.pose, static_cast<int>(k));
+        // Measured where the machine stood when idle at the target steps.
+        EXPECT_EQ(s.steps, cam.seenSteps[k]);
+        EXPECT_EQ(s.steps, stepsFor(b.session.motors(), s.commanded));
+        const CalibrationSample cs = s.sample();
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(wrapPi(cs.commanded.theta[i] - poses[k].cranks.theta[i]), 0.0, degToRad(0.2));
+        // The exact camera sees the designed pose, up to the motors' step rounding (0.3° of
+        // crank at most, some units of platform motion near the edge of the workspace).
+        EXPECT_NEAR(s.reading.pose.x, poses[k].pose.x, 0.01 * robot.size());
+        EXPECT_NEAR(s.reading.pose.y, poses[k].pose.y, 0.01 * robot.size());
+        EXPECT_NEAR(wrapPi(s.reading.pose.phi - poses[k].pose.phi), 0.0, degToRad(1.0));
+    }
+}
+
+TEST(CalibrationCollector, AFailedMeasurementStopsAtItsPose) {
+    Bench b;
+    const Robot robot = presetRobot("thesis");
+    const auto poses = someDesign(robot, 8);
+    ExactCamera cam(b.session, robot);
+    cam.hint = poses[0].pose;
+    cam.failAt = 3;
+    CalibrationCollector collector(&b.controller, &cam);
+    QSignalSpy done(&collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 20000));
+    const auto outcome = done[0][0].value<CollectOutcome>();
+    EXPECT_EQ(outcome.end, CollectEnd::MeasureFailed);
+    EXPECT_EQ(outcome.pose, 3);
+    EXPECT_EQ(outcome.detail, "no measurement: platform markers not found: 10, 11, 12");
+    EXPECT_EQ(collector.samples().size(), 3u);
+    EXPECT_FALSE(collector.running());
+    EXPECT_FALSE(b.controller.busy());
+}
+
+TEST(CalibrationCollector, ALostMachineStopsAtItsPose) {
+    Bench b;
+    const Robot robot = presetRobot("thesis");
+    const auto poses = someDesign(robot, 8);
+    ExactCamera cam(b.session, robot);
+    cam.hint = poses[0].pose;
+    CalibrationCollector collector(&b.controller, &cam);
+    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
+        if (pose == 1) b.session.machine()->disconnectMachine();
+    });
+    QSignalSpy done(&collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 20000));
+    const auto outcome = done[0][0].value<CollectOutcome>();
+    EXPECT_TRUE(outcome.end == CollectEnd::MachineLost || outcome.end == CollectEnd::MoveRefused) << outcome.detail;
+    EXPECT_EQ(outcome.pose, 2);
+    EXPECT_EQ(collector.samples().size(), 2u);
+}
+
+TEST(CalibrationCollector, RefusesWhenTheCranksDoNotAssemble) {
+    Bench b;
+    QSignalSpy zero(&b.controller, &MachineController::zeroFinished);
+    ASSERT_FALSE(b.controller.setZero({0, 0, 0}));
+    ASSERT_TRUE(zero.size() == 1 || zero.wait(2000));
+    const Robot robot = presetRobot("thesis");
+    ExactCamera cam(b.session, robot);
+    CalibrationCollector collector(&b.controller, &cam);
+    const auto r = collector.start(robot, WorkingMode{{1, 1, 1}}, someDesign(robot, 8), 360);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->text.toStdString(), "the machine's cranks do not assemble the robot in working mode +++ (set zero first)");
+    EXPECT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, {}, 360) == std::nullopt);
+}
