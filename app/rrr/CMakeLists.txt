@@ -10,6 +10,7 @@ add_executable(rrr
   run_commands.cpp
   camera_commands.cpp
   calibrate_commands.cpp
+  calibrate_collect.cpp
 )
 target_link_libraries(rrr PRIVATE rrr::kinematics rrr::io rrr::motion rrr::drive rrr::vision nlohmann_json::nlohmann_json Qt6::Core Qt6::Gui)
 rrr_target_warnings(rrr)

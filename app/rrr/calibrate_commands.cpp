@@ -1,12 +1,15 @@
 // rrr calibrate: the robot's real geometry identified from samples (commanded cranks,
 // measured poses), written as a robot file (core/kinematics/calibration).
 #include "args.h"
+#include "calibrate_samples.h"
 #include "commands.h"
 
 #include "io/robot_file.h"
 #include "kinematics/calibration.h"
 
 #include <nlohmann/json.hpp>
+
+#include <Eigen/Core>
 
 #include <cmath>
 #include <cstdio>
@@ -25,15 +28,18 @@ std::string fixed(double v, int decimals) {
     return buf;
 }
 
-// Samples CSV: header t1,t3,t5,x,y,phi; cranks as commanded [deg], pose as measured
-// [robot units, deg]. Blank lines and lines starting with # are skipped.
+}  // namespace
+
+// Samples CSV: header t1,t3,t5,x,y,phi, optionally followed by sx,sy,sphi; cranks as
+// commanded [deg], pose as measured [robot units, deg], its standard deviations [robot units,
+// deg]. Blank lines and lines starting with # are skipped.
 std::vector<CalibrationSample> readSamples(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw UsageError("--samples: cannot open " + cli::quoted(path));
     std::vector<CalibrationSample> out;
     std::string line;
     int lineNo = 0;
-    bool header = false;
+    std::size_t columns = 0;
     while (std::getline(in, line)) {
         ++lineNo;
         if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -41,24 +47,53 @@ std::vector<CalibrationSample> readSamples(const std::string& path) {
         std::string compact;
         for (char c : line)
             if (c != ' ' && c != '\t') compact += c;
-        if (!header) {
-            if (compact != "t1,t3,t5,x,y,phi")
-                throw UsageError("--samples: line " + std::to_string(lineNo) + ": the header must be t1,t3,t5,x,y,phi, got " + cli::quoted(line));
-            header = true;
+        if (columns == 0) {
+            if (compact == "t1,t3,t5,x,y,phi") columns = 6;
+            else if (compact == "t1,t3,t5,x,y,phi,sx,sy,sphi") columns = 9;
+            else
+                throw UsageError("--samples: line " + std::to_string(lineNo) +
+                                 ": the header must be t1,t3,t5,x,y,phi (and optionally ,sx,sy,sphi), got " + cli::quoted(line));
             continue;
         }
         if (out.size() >= 100000) throw UsageError("--samples: more than 100000 samples");
         const std::string where = "--samples: line " + std::to_string(lineNo);
-        const std::vector<double> v = parseNumbers(compact, 6, where);
+        const std::vector<double> v = parseNumbers(compact, columns, where);
         CalibrationSample s;
         for (int i = 0; i < 3; ++i) s.commanded.theta[i] = degToRad(checkMagnitude(v[i], kMaxAngleDeg, where, "1e6°"));
         s.measured = Pose{checkMagnitude(v[3], 1e12, where, "1e12"), checkMagnitude(v[4], 1e12, where, "1e12"),
                           degToRad(checkMagnitude(v[5], kMaxAngleDeg, where, "1e6°"))};
+        if (columns == 9) {
+            const double sx = v[6], sy = v[7], sphi = degToRad(v[8]);
+            if (!(sx > 0 && sy > 0 && sphi > 0 && sx < 1e12 && sy < 1e12 && v[8] < 360))
+                throw UsageError(where + ": sx, sy and sphi must be positive (and sphi below 360°)");
+            s.covariance = Eigen::Vector3d(sx * sx, sy * sy, sphi * sphi).asDiagonal();
+        }
         out.push_back(s);
     }
-    if (!header) throw UsageError("--samples: " + cli::quoted(path) + " is empty (header t1,t3,t5,x,y,phi expected)");
+    if (columns == 0) throw UsageError("--samples: " + cli::quoted(path) + " is empty (header t1,t3,t5,x,y,phi expected)");
     return out;
 }
+
+void writeSamples(const std::string& path, const std::vector<CalibrationSample>& samples, const std::string& comment) {
+    auto deg = [](double rad) { return fixed(radToDeg(rad), 6); };
+    std::string text = "# " + comment + "\nt1,t3,t5,x,y,phi,sx,sy,sphi\n";
+    for (const CalibrationSample& s : samples) {
+        const Eigen::Matrix3d c = s.covariance.value_or(Eigen::Matrix3d::Zero());
+        text += deg(s.commanded.theta[0]) + "," + deg(s.commanded.theta[1]) + "," + deg(s.commanded.theta[2]) + "," +
+                fixed(s.measured.x, 6) + "," + fixed(s.measured.y, 6) + "," + deg(s.measured.phi) + "," + fixed(std::sqrt(c(0, 0)), 6) +
+                "," + fixed(std::sqrt(c(1, 1)), 6) + "," + fixed(radToDeg(std::sqrt(c(2, 2))), 8) + "\n";
+    }
+    {
+        std::ofstream f(path, std::ios::binary | std::ios::trunc);
+        f << text;
+        f.close();
+        if (!f) throw UsageError("--out: cannot write " + cli::quoted(path));
+    }
+    // Read back: the file must hold as many samples as were collected.
+    if (readSamples(path).size() != samples.size()) throw std::runtime_error("the written samples file does not read back");
+}
+
+namespace {
 
 json statsJson(const PoseErrorStats& s) {
     return {{"rms_position", s.rmsPosition}, {"max_position", s.maxPosition}, {"rms_phi", radToDeg(s.rmsPhi)},
@@ -68,6 +103,7 @@ json statsJson(const PoseErrorStats& s) {
 }  // namespace
 
 int runCalibrate(const ArgList& args) {
+    if (!args.empty() && args[0] == "collect") return runCalibrateCollect(ArgList(args.begin() + 1, args.end()));
     const Args a(args, {"robot", "samples", "out"}, {"json"});
     const Robot nominal = resolveRobot(a.optional("robot").value_or("thesis"));
     const auto samples = readSamples(a.required("samples"));

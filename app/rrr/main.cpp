@@ -60,6 +60,9 @@ point NAME instead of P).
                    camera intrinsics from ChArUco pictures, reprojection error
   calibrate        --robot R --samples S.csv --out calibrated.json [--json]
                    geometry identified from samples (t1,t3,t5,x,y,phi in degrees)
+  calibrate collect  --simulated|--port P|--parport DEV --setup S.json --camera SRC --grid N
+                   --out samples.csv [--robot R] [--mode M] [--speed DEG_S] [--set-zero T|home]
+                   designed poses visited and measured in frames of SRC (folder, video, camera)
 
 Exit status: 0 solved / done, 2 bad input, 3 no solution / refused / failed check / move or run aborted,
 4 machine or position lost, 1 internal error.

@@ -1,0 +1,172 @@
+// rrr calibrate collect: calibration samples taken automatically on a machine: designed poses
+// visited with checked moves, each measured in a frame of the camera source once the machine
+// stands at its target (core/kinematics/calibration_design, core/drive/calibration_collector).
+#include "calibrate_samples.h"
+#include "machine_link.h"
+
+#include "drive/calibration_collector.h"
+#include "io/robot_file.h"
+#include "vision/camera_setup.h"
+#include "vision/measure.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+namespace rrr::cli {
+
+namespace {
+
+// Frames from a folder of pictures (one per pose, in name order), a video file (one frame per
+// pose) or a camera (index or /dev/videoN: a fresh frame per pose).
+class FrameCamera : public drive::PoseCamera {
+public:
+    FrameCamera(const vision::CameraSetup& setup, const std::string& source) : m_setup(setup) {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        if (fs::is_directory(source, ec)) {
+            for (const auto& e : fs::directory_iterator(source, ec)) {
+                std::string ext = e.path().extension().string();
+                std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff"))
+                    m_files.push_back(e.path().string());
+            }
+            std::sort(m_files.begin(), m_files.end());
+            if (m_files.empty()) throw UsageError("--camera: no pictures in " + quoted(source));
+            return;
+        }
+        const bool index = !source.empty() && std::all_of(source.begin(), source.end(), [](char c) { return c >= '0' && c <= '9'; });
+        m_live = index || source.rfind("/dev/video", 0) == 0;
+        if (index) m_capture.open(std::stoi(source.substr(0, 6)));
+        else m_capture.open(source);
+        if (!m_capture.isOpened()) throw UsageError("--camera: cannot open " + quoted(source));
+    }
+    void measure(std::function<void(const drive::PoseReading&)> done) override {
+        drive::PoseReading r;
+        cv::Mat frame;
+        const int n = m_frames++;
+        if (!m_files.empty()) {
+            if (n >= static_cast<int>(m_files.size())) r.message = "no picture left in the folder for this pose";
+            else if ((frame = cv::imread(m_files[static_cast<std::size_t>(n)], cv::IMREAD_GRAYSCALE)).empty())
+                r.message = "cannot read " + m_files[static_cast<std::size_t>(n)];
+        } else {
+            // A live camera buffers a few frames: drop those taken while the machine moved.
+            for (int k = 0; m_live && k < 5; ++k) m_capture.grab();
+            if (!m_capture.read(frame) || frame.empty()) r.message = "the camera source gave no frame";
+        }
+        if (!frame.empty()) {
+            if (frame.channels() == 3) cv::cvtColor(frame, frame, cv::COLOR_BGR2GRAY);
+            const vision::Measurement m = vision::measureImage(m_setup, frame);
+            r.ok = m.status == vision::MeasureStatus::Ok;
+            r.message = m.message;
+            if (r.ok) {
+                r.pose = m.platform.pose;
+                r.covariance = m.platform.error.covariance;
+            }
+        }
+        done(r);
+    }
+
+private:
+    vision::CameraSetup m_setup;
+    std::vector<std::string> m_files;
+    cv::VideoCapture m_capture;
+    bool m_live = false;
+    int m_frames = 0;
+};
+
+}  // namespace
+
+int runCalibrateCollect(const std::vector<std::string>& args) {
+    g_prefix = "rrr calibrate collect";
+    const Args a(args, {"robot", "port", "baud", "parport", "setup", "camera", "grid", "out", "mode", "speed", "set-zero"},
+                 {"simulated", "keep-dtr", "json"});
+    const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
+    const WorkingMode mode = parseMode(a.optional("mode").value_or("+++"));
+    const long count = a.integer("grid");
+    if (count < kMinCalibrationSamples || count > 1000) throw UsageError("--grid: expected 7..1000 poses, got " + quoted(a.required("grid")));
+    const std::string& out = a.required("out");
+    vision::CameraSetup setup;
+    try {
+        setup = vision::loadSetupFile(a.required("setup"));
+    } catch (const vision::SetupError& e) {
+        throw UsageError(std::string("--setup: ") + e.what());
+    }
+    FrameCamera camera(setup, a.required("camera"));
+    std::optional<drive::CrankDegrees> zero;
+    if (a.has("set-zero")) {
+        if (a.required("set-zero") == "home") zero = drive::MachineController::homeCranks();
+        else {
+            const auto v = a.bounded("set-zero", 3, kMaxAngleDeg, "1e6 degrees");
+            zero = drive::CrankDegrees{v[0], v[1], v[2]};
+        }
+    }
+
+    ensureApplication();
+    Link link;
+    chooseBackend(a, link);
+    if (!connectMachine(link)) return refuse(a.has("json"), "machine not available", kMachineLost);
+    drive::Machine* m = link.session.machine();
+    drive::MachineController& c = link.controller;
+    auto stop = [&](const std::string& why, int code) {
+        settle();
+        m->disconnectMachine();
+        return refuse(a.has("json"), why, code);
+    };
+    if (zero) {
+        bool finished = false, ok = false;
+        QObject::connect(&c, &drive::MachineController::zeroFinished, [&](bool z, const QString&) { finished = true, ok = z; });
+        if (const auto r = c.setZero(*zero)) return stop("set zero refused: " + r->text.toStdString(), kNoSolution);
+        if (!runUntil([&] { return finished; }, 5000) || !ok) return stop("set zero failed", kMachineLost);
+    }
+    const drive::MotorSet& motors = link.session.motors();
+    double speed = motors[0].maxSpeed_deg_s;
+    for (const auto& mo : motors) speed = std::min(speed, mo.maxSpeed_deg_s);
+    if (a.has("speed")) {
+        speed = a.number("speed");
+        if (!(speed >= 0.1 && speed <= 10000)) throw UsageError("--speed: expected a crank speed from 0.1 to 10000 deg/s");
+    }
+
+    // Poses within the motors' soft limits.
+    CalibrationDesignOptions o;
+    o.count = static_cast<int>(count);
+    for (std::size_t i = 0; i < 3; ++i)
+        if (motors[i].softLimits) o.crankLimits[i] = std::array<double, 2>{degToRad(motors[i].minDeg), degToRad(motors[i].maxDeg)};
+    const CalibrationDesign design = designCalibrationPoses(robot, mode, o);
+    if (!design.ok) return stop("no poses to visit: " + design.message, kNoSolution);
+
+    drive::CalibrationCollector collector(&c, &camera);
+    std::optional<drive::CollectOutcome> outcome;
+    QObject::connect(&collector, &drive::CalibrationCollector::finished, [&](const drive::CollectOutcome& o2) { outcome = o2; });
+    QObject::connect(&collector, &drive::CalibrationCollector::progress, [](int pose, int poses) {
+        std::cerr << g_prefix << ": pose " << pose + 1 << " of " << poses << " measured\n";
+    });
+    if (const auto r = collector.start(robot, mode, design.poses, speed)) return stop("refused: " + r->text.toStdString(), kNoSolution);
+    // Each move has the machine's own deadline; this bound only keeps the command from waiting for ever.
+    if (!runUntil([&] { return outcome.has_value(); }, 600000)) {
+        c.emergencyStop();
+        return stop("the collection did not finish within 600 s", kMachineLost);
+    }
+    std::vector<CalibrationSample> samples;
+    for (const auto& s : collector.samples()) samples.push_back(s.sample());
+    if (outcome->end != drive::CollectEnd::Done) {
+        const int code = outcome->end == drive::CollectEnd::MachineLost ? kMachineLost : kNoSolution;
+        return stop("stopped at pose " + std::to_string(outcome->pose + 1) + " of " + std::to_string(design.poses.size()) + ": " +
+                        outcome->detail + " (" + std::to_string(samples.size()) + " samples taken, nothing written)",
+                    code);
+    }
+    writeSamples(out, samples, std::to_string(samples.size()) + " samples of " + robot.name() + " in working mode " + mode.toString());
+    if (a.has("json"))
+        std::cout << nlohmann::json{{"status", "ok"}, {"samples", samples.size()}, {"file", out}}.dump(2) << "\n";
+    else
+        std::cout << samples.size() << " samples written to " << printable(out) << "\n";
+    settle();
+    m->disconnectMachine();
+    return kOk;
+}
+
+}  // namespace rrr::cli
