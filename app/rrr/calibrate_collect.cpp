@@ -5,16 +5,24 @@
 #include "machine_link.h"
 
 #include "drive/calibration_collector.h"
+#include "drive/path_limits.h"
 #include "io/robot_file.h"
 #include "vision/camera_setup.h"
 #include "vision/measure.h"
+#include "vision/view_check.h"
+
+#include "kinematics/inverse.h"
+#include "motion/crank_move.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 
 namespace rrr::cli {
@@ -45,11 +53,31 @@ public:
         else m_capture.open(source);
         if (!m_capture.isOpened()) throw UsageError("--camera: cannot open " + quoted(source));
     }
+    //! The camera's pose over the base plane, from the first frame (which is kept for the first
+    //! measurement); nullopt, with why, when the base markers do not give it.
+    std::optional<vision::CameraPose> cameraPose(std::string& why) {
+        cv::Mat frame;
+        if (!m_files.empty()) frame = cv::imread(m_files.front(), cv::IMREAD_GRAYSCALE);
+        else if (m_capture.read(frame) && !frame.empty()) m_pending = frame.clone();
+        if (frame.empty()) {
+            why = "the camera source gave no frame";
+            return std::nullopt;
+        }
+        if (frame.channels() == 3) cv::cvtColor(frame, frame, cv::COLOR_BGR2GRAY);
+        const vision::Measurement m = vision::measureImage(m_setup, frame);
+        if (m.status == vision::MeasureStatus::WrongImageSize || m.status == vision::MeasureStatus::NoBasePlane) {
+            why = m.message;
+            return std::nullopt;
+        }
+        return m.base.pose;
+    }
     void measure(std::function<void(const drive::PoseReading&)> done) override {
         drive::PoseReading r;
         cv::Mat frame;
         const int n = m_frames++;
-        if (!m_files.empty()) {
+        if (!m_pending.empty() && n == 0 && !m_live) {
+            frame = m_pending;
+        } else if (!m_files.empty()) {
             if (n >= static_cast<int>(m_files.size())) r.message = "no picture left in the folder for this pose";
             else if ((frame = cv::imread(m_files[static_cast<std::size_t>(n)], cv::IMREAD_GRAYSCALE)).empty())
                 r.message = "cannot read " + m_files[static_cast<std::size_t>(n)];
@@ -77,19 +105,42 @@ private:
     cv::VideoCapture m_capture;
     bool m_live = false;
     int m_frames = 0;
+    cv::Mat m_pending;  //!< a video's first frame, read for the camera pose
 };
+
+// The planned poses: pose,x,y,phi,t1,t3,t5 [robot units, degrees], read back.
+void writePlan(const std::string& path, const CalibrationDesign& design) {
+    std::string text = "pose,x,y,phi,t1,t3,t5\n";
+    char line[256];
+    for (std::size_t k = 0; k < design.poses.size(); ++k) {
+        const CalibrationPose& p = design.poses[k];
+        std::snprintf(line, sizeof line, "%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", k + 1, p.pose.x, p.pose.y, radToDeg(p.pose.phi),
+                      radToDeg(p.cranks.theta[0]), radToDeg(p.cranks.theta[1]), radToDeg(p.cranks.theta[2]));
+        text += line;
+    }
+    {
+        std::ofstream f(path, std::ios::binary | std::ios::trunc);
+        f << text;
+        f.close();
+        if (!f) throw UsageError("--plan: cannot write " + quoted(path));
+    }
+    std::ifstream back(path, std::ios::binary);
+    const std::string read((std::istreambuf_iterator<char>(back)), std::istreambuf_iterator<char>());
+    if (read != text) throw std::runtime_error("the written plan does not read back");
+}
 
 }  // namespace
 
 int runCalibrateCollect(const std::vector<std::string>& args) {
     g_prefix = "rrr calibrate collect";
-    const Args a(args, {"robot", "port", "baud", "parport", "setup", "camera", "grid", "out", "mode", "speed", "set-zero"},
-                 {"simulated", "keep-dtr", "json"});
+    const Args a(args, {"robot", "port", "baud", "parport", "setup", "camera", "grid", "out", "mode", "speed", "set-zero", "plan"},
+                 {"simulated", "keep-dtr", "json", "plan-only"});
+    if (a.has("plan-only") && !a.has("plan")) throw UsageError("--plan-only needs --plan FILE");
     const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
     const WorkingMode mode = parseMode(a.optional("mode").value_or("+++"));
     const long count = a.integer("grid");
     if (count < kMinCalibrationSamples || count > 1000) throw UsageError("--grid: expected 7..1000 poses, got " + quoted(a.required("grid")));
-    const std::string& out = a.required("out");
+    const std::string out = a.has("plan-only") ? std::string() : a.required("out");
     vision::CameraSetup setup;
     try {
         setup = vision::loadSetupFile(a.required("setup"));
@@ -136,8 +187,32 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     o.count = static_cast<int>(count);
     for (std::size_t i = 0; i < 3; ++i)
         if (motors[i].softLimits) o.crankLimits[i] = std::array<double, 2>{degToRad(motors[i].minDeg), degToRad(motors[i].maxDeg)};
+    // Only poses where the camera sees every platform marker, with room for the real robot's
+    // error, and that a checked move reaches from where the machine stands.
+    std::string why;
+    const auto cameraPose = camera.cameraPose(why);
+    if (!cameraPose) return stop("the first frame gives no camera pose: " + why, kNoSolution);
+    const Cranks start = link.session.cranksFor(m->position());
+    const drive::CrankDegrees startDeg = c.commanded();
+    const CrankLimits limits = crankLimitsOf(motors);
+    const std::optional<Configuration> present = c.presentConfiguration(robot, Pose{}, mode);
+    if (!present) return stop("the machine's cranks do not assemble the robot in working mode " + mode.toString() + " (set zero first)", kNoSolution);
+    o.admissible = [&](const Pose& p) {
+        if (!vision::platformInView(setup, *cameraPose, p, 40)) return false;
+        const IkModeResult ik = solveInverse(robot, p, mode);
+        Cranks to;
+        for (int i = 0; i < 3; ++i) to.theta[i] = degToRad(startDeg[i]) + wrapPi(ik.solution.angles.crank[i] - start.theta[i]);
+        return checkCrankMove(robot, *present, to, limits).status == MoveStatus::Ok;
+    };
     const CalibrationDesign design = designCalibrationPoses(robot, mode, o);
     if (!design.ok) return stop("no poses to visit: " + design.message, kNoSolution);
+    if (a.has("plan")) writePlan(a.required("plan"), design);
+    if (a.has("plan-only")) {
+        settle();
+        m->disconnectMachine();
+        std::cout << design.poses.size() << " poses planned in " << printable(a.required("plan")) << "\n";
+        return kOk;
+    }
 
     drive::CalibrationCollector collector(&c, &camera);
     std::optional<drive::CollectOutcome> outcome;

@@ -11,6 +11,7 @@ add_library(rrr_vision STATIC
   synthetic.cpp
   sheet.cpp
   camera_calibration.cpp
+  view_check.cpp
 )
 add_library(rrr::vision ALIAS rrr_vision)
 target_include_directories(rrr_vision PUBLIC ${PROJECT_SOURCE_DIR}/core)

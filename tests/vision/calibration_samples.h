@@ -13,6 +13,7 @@
 #include "vision/base_plane.h"
 #include "vision/marker_geometry.h"
 #include "vision/platform_pose.h"
+#include "vision/view_check.h"
 
 #include <algorithm>
 #include <optional>
@@ -49,13 +50,7 @@ struct Visit {
 
 //! Whether every platform marker of the setup is `margin` pixels inside the camera's image at `pose`.
 inline bool markersInView(const CameraSetup& setup, const CameraPose& cam, const Pose& pose, double margin = 10) {
-    for (const auto& m : setup.platformMarkers) {
-        const auto corners = platformCorners(m, pose);
-        for (const auto& px : projectPoints(setup.camera, cam, {corners.begin(), corners.end()}))
-            if (!(px.x() > margin && px.y() > margin && px.x() < setup.camera.width - margin && px.y() < setup.camera.height - margin))
-                return false;
-    }
-    return true;
+    return platformInView(setup, cam, pose, margin);
 }
 
 //! The samples a camera gives of `visits`: every marker corner projected with `noisePx` of

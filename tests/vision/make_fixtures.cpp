@@ -6,18 +6,68 @@
 //   charuco/view*.png      a 7x5 board (30 mm squares, 22 mm markers), 16 views
 //   samples.csv            30 calibration samples of a perturbed prototype, 0.1 px noise
 // Usage: make_fixtures DIR
+//    or: make_fixtures --collect-frames PLAN.csv DIR
+//   writes DIR/pose_NNN.png, the frame of each planned pose (`rrr calibrate collect --plan`) as
+//   a perturbed prototype (DIR/truth.json, crank offsets in DIR/offsets.txt [deg]) stands
+//   when sent its cranks, seen as frame.png is.
 #include "calibration_samples.h"
 #include "charuco_images.h"
 #include "scene.h"
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <filesystem>
+#include <sstream>
+#include <string>
 #include <fstream>
 #include <iostream>
 
+namespace {
+
+int collectFrames(const std::string& plan, const std::filesystem::path& dir) {
+    using namespace rrr::vision;
+    std::ifstream in(plan);
+    std::string line;
+    std::vector<rrr::CalibrationPose> poses;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+        if (v.size() != 7) return 1;
+        poses.push_back({{v[1], v[2], rrr::degToRad(v[3])}, {{rrr::degToRad(v[4]), rrr::degToRad(v[5]), rrr::degToRad(v[6])}}});
+    }
+    if (poses.empty()) return 1;
+    std::filesystem::create_directories(dir);
+    std::mt19937 rng(42);
+    const auto real = testing::perturbedPrototype(rng);
+    const CameraSetup setup = testing::sceneSetup();
+    const SyntheticCamera synth(setup.camera);
+    const CameraPose cam = testing::tiltedCamera(rrr::degToRad(20), 0.7);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+        const auto truth = testing::realPose(real, poses[k].cranks, poses[k].pose);
+        if (!truth) {
+            std::cerr << "make_fixtures: the perturbed robot does not assemble near planned pose " << k + 1 << "\n";
+            return 1;
+        }
+        char name[32];
+        std::snprintf(name, sizeof name, "pose_%03zu.png", k + 1);
+        RenderOptions options;
+        options.seed = static_cast<unsigned>(k + 1);
+        if (!cv::imwrite((dir / name).string(), synth.render(cam, sceneTextures(setup, *truth), options))) return 1;
+    }
+    std::ofstream(dir / "truth.json") << rrr::robotToJson(real.robot);
+    std::ofstream(dir / "offsets.txt") << rrr::radToDeg(real.offsets[0]) << " " << rrr::radToDeg(real.offsets[1]) << " "
+                                       << rrr::radToDeg(real.offsets[2]) << "\n";
+    return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     using namespace rrr::vision;
+    if (argc == 4 && std::string(argv[1]) == "--collect-frames") return collectFrames(argv[2], argv[3]);
     if (argc != 2) {
         std::cerr << "usage: make_fixtures DIR\n";
         return 2;
