@@ -138,6 +138,7 @@ int runCalibrate(const ArgList& args) {
                           {"samples", samples.size()},
                           {"rank", cal.rank},
                           {"condition", cal.condition},
+                          {"weighted", cal.weighted},
                           {"parameters", params},
                           {"crank_offsets", {radToDeg(cal.crankOffsets[0]), radToDeg(cal.crankOffsets[1]), radToDeg(cal.crankOffsets[2])}},
                           {"residual", {{"before", cal.residualBefore}, {"after", cal.residualAfter}}},
@@ -149,7 +150,8 @@ int runCalibrate(const ArgList& args) {
     }
     const std::string u = printable(nominal.units());
     std::cout << samples.size() << " samples; " << cal.rank << " of " << kCalibrationParameters
-              << " parameters identified (condition " << fixed(cal.condition, 1) << ")\n";
+              << " parameters identified (condition " << fixed(cal.condition, 1) << ")"
+              << (cal.weighted ? "; weighted by the samples' pose covariance" : "") << "\n";
     for (const auto& p : cal.parameters) {
         const double nom = p.angle ? radToDeg(p.nominal) : p.nominal, now = p.angle ? radToDeg(p.calibrated) : p.calibrated;
         char line[160];
