@@ -15,6 +15,7 @@
 
 #include <array>
 #include <functional>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,7 @@ struct CalibrationDesignOptions {
     int gridXY = 21;                 //!< candidates along x and along y over the reachable box
     int gridPhi = 24;                //!< candidate orientations over a full turn
     //! Orientations tried [rad]: [phiMin, phiMax]; the default is a full turn.
-    double phiMin = -3.141592653589793, phiMax = 3.141592653589793;
+    double phiMin = -std::numbers::pi, phiMax = std::numbers::pi;
     //! Expected measurement noise of a pose (the design's weights): x, y [robot units], φ [rad].
     double sigmaPosition = 0.1, sigmaPhi = 0.002;
     //! A further test a pose must pass (the camera sees its markers, the work table…); none

@@ -1,6 +1,9 @@
 // The calibration collector on the simulated machine: designed poses visited with checked
 // moves, a camera asked once the machine is idle at each target, failures named by pose.
+#include "grbl_emulator.h"
+
 #include "drive/calibration_collector.h"
+#include "drive/grbl_machine.h"
 #include "drive/machine_session.h"
 
 #include "io/robot_file.h"
@@ -10,10 +13,12 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
 using namespace rrr;
 using namespace rrr::drive;
@@ -23,13 +28,24 @@ namespace {
 struct Bench {
     MachineSession session{nullptr, false};
     MachineController controller{&session, std::nullopt};
-    Bench() {
+    std::unique_ptr<rrr::test::GrblEmulator> emu;
+    //! The simulated machine, or GRBL on the emulator's pty when `grbl`.
+    explicit Bench(bool grbl = false) {
         MotorSet motors = session.motors();
         for (auto& m : motors) {
             m.maxSpeed_deg_s = 720;
             m.accel_deg_s2 = 7200;
         }
         EXPECT_FALSE(session.setMotors(motors));
+        if (grbl) {
+            rrr::test::GrblEmulator::Options eo;
+            eo.bannerOnStart = true;
+            emu = std::make_unique<rrr::test::GrblEmulator>(eo);
+            GrblOptions go;
+            go.bannerWait_ms = 150;
+            go.answerTimeout_ms = 1000;
+            session.useMachine(std::make_unique<GrblMachine>(QString::fromStdString(emu->slavePath()), go, session.motors()), Backend::Grbl);
+        }
         session.machine()->connectMachine();
         EXPECT_TRUE(QTest::qWaitFor([&] { return session.machine()->isConnected(); }, 5000));
         QSignalSpy zero(&controller, &MachineController::zeroFinished);
@@ -164,6 +180,48 @@ TEST(CalibrationCollector, ALostMachineStopsAtItsPose) {
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 20000));
     const auto outcome = done[0][0].value<CollectOutcome>();
     EXPECT_TRUE(outcome.end == CollectEnd::MachineLost || outcome.end == CollectEnd::MoveRefused) << outcome.detail;
+    EXPECT_EQ(outcome.pose, 2);
+    EXPECT_EQ(collector.samples().size(), 2u);
+}
+
+TEST(CalibrationCollector, RunsOnTheGrblEmulator) {
+    Bench b(true);
+    ASSERT_TRUE(b.session.machine()->isConnected());
+    const Robot robot = presetRobot("thesis");
+    const auto poses = someDesign(robot, 8);
+    ExactCamera cam(b.session, robot);
+    cam.hint = poses[0].pose;
+    CalibrationCollector collector(&b.controller, &cam);
+    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
+        if (pose + 1 < static_cast<int>(poses.size())) cam.hint = poses[static_cast<std::size_t>(pose + 1)].pose;
+    });
+    QSignalSpy done(&collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 60000));
+    auto outcome = done[0][0].value<CollectOutcome>();
+    EXPECT_EQ(outcome.end, CollectEnd::Done) << outcome.detail;
+    ASSERT_EQ(collector.samples().size(), poses.size());
+    for (std::size_t k = 0; k < poses.size(); ++k) EXPECT_EQ(collector.samples()[k].steps, cam.seenSteps[k]);
+
+}
+
+TEST(CalibrationCollector, StopsWhenGrblIsUnplugged) {
+    Bench b(true);
+    ASSERT_TRUE(b.session.machine()->isConnected());
+    const Robot robot = presetRobot("thesis");
+    const auto poses = someDesign(robot, 8);
+    ExactCamera cam(b.session, robot);
+    cam.hint = poses[0].pose;
+    CalibrationCollector collector(&b.controller, &cam);
+    // The cable is pulled during the third move.
+    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
+        if (pose == 1) QTimer::singleShot(20, [&] { b.emu->unplug(); });
+    });
+    QSignalSpy done(&collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 60000));
+    const auto outcome = done[0][0].value<CollectOutcome>();
+    EXPECT_EQ(outcome.end, CollectEnd::MachineLost) << outcome.detail;
     EXPECT_EQ(outcome.pose, 2);
     EXPECT_EQ(collector.samples().size(), 2u);
 }
