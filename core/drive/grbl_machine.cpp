@@ -64,6 +64,10 @@ GrblMachine::GrblMachine(const QString& portPath, const GrblOptions& options, co
 
 GrblMachine::~GrblMachine() { m_link.close(); }
 
+bool GrblMachine::isRunTag(int tag) {
+    return tag == static_cast<int>(Tag::RunLine) || tag == static_cast<int>(Tag::RunPen) || tag == static_cast<int>(Tag::RunDwell);
+}
+
 QString GrblMachine::description() const { return tr("GRBL on %1").arg(m_path); }
 
 QString GrblMachine::stateKey() const { return QStringLiteral("grbl:") + m_path; }
@@ -108,6 +112,7 @@ void GrblMachine::disconnectMachine() {
 
 void GrblMachine::dropMotionState() {
     m_motion = Motion::None;
+    m_heldMove.clear();
     m_runEnd.reset();
     if (m_configLeft > 0) {
         m_configLeft = 0;
@@ -128,6 +133,8 @@ void GrblMachine::lose(const QString& why) {
     m_link.close();
     m_linkPhase = LinkPhase::Closed;
     const QString text = connecting ? tr("Cannot connect: %1").arg(why) : tr("Machine lost: %1").arg(why);
+    // GRBL keeps its spindle enable as it was: known up stays up, anything else is unknown.
+    if (penDown() != false) forgetPen();
     dropMotionState();
     finishMotion(MotionEnd::Lost, text);
     if (m_stop != Stop::None) {
@@ -200,10 +207,14 @@ void GrblMachine::onLine(const QByteArray& line) {
 
 void GrblMachine::onAlarm(int code) {
     const QString text = tr("Alarm %1: %2").arg(code).arg(grbl::alarmText(code));
+    // GRBL 1.1 raises limit, abort and homing alarms through its reset (mc_reset), which
+    // turns the spindle enable off; after a probe alarm (4, 5) or one it does not know the
+    // pen is not known.
+    if (code == 4 || code == 5 || code < 1 || code > 9) forgetPen();
+    else if (penDown().value_or(false)) setPen(false);
     setState(MachineState::Alarm);
     // GRBL dropped its planner: nothing of a run or move may follow (it would be refused anyway).
-    m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::RunLine) || l.tag == static_cast<int>(Tag::RunPen) ||
-                                             l.tag == static_cast<int>(Tag::MoveSync); });
+    m_link.dropQueued([](const GrblLink::Line& l) { return isRunTag(l.tag) || l.tag == static_cast<int>(Tag::MoveSync); });
     m_motion = Motion::None;
     m_runEnd.reset();
     finishMotion(MotionEnd::Aborted, text);
@@ -336,6 +347,35 @@ void GrblMachine::onAnswer(const GrblLink::Line& line, bool ok, int code) {
                     knot);
         }
         break;
+    case Tag::RunDwell:
+        // The pen's settle dwell after the last pen line acknowledged.
+        if (!ok && isMoving() && m_kind == Kind::Run && m_motion != Motion::RunStopping) {
+            const int knot = m_penAcked > 0 ? m_penLines[m_penAcked - 1].second : 0;
+            stopRun(MotionEnd::Aborted, tr("GRBL refused the pen's settle dwell at run segment %1: %2").arg(knot).arg(errorMessage), knot);
+        }
+        break;
+    case Tag::PenUp:
+    case Tag::PenSettle:
+        if (!isMoving() || m_kind != Kind::Move || m_motion != Motion::PenLift) break;
+        if (!ok) {
+            m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::PenSettle); });
+            m_motion = Motion::None;
+            m_heldMove.clear();
+            finishMotion(MotionEnd::Aborted, tr("GRBL refused to lift the pen before the move, so nothing moved: %1").arg(errorMessage));
+            break;
+        }
+        if (static_cast<Tag>(line.tag) == Tag::PenUp) setPen(false);
+        // The move goes out once the pen is up and (when there is a dwell) has settled.
+        if (static_cast<Tag>(line.tag) == Tag::PenSettle || settleLine().isEmpty()) {
+            const QByteArray move = m_heldMove;
+            m_heldMove.clear();
+            m_motion = Motion::Sent;
+            if (auto why = sendMove(move)) {
+                m_motion = Motion::None;
+                finishMotion(MotionEnd::Aborted, *why);
+            }
+        }
+        break;
     case Tag::MoveSync:
         // G4 P0 is acknowledged only once the planner has run empty; the move is done
         // when a report then shows Idle at the target.
@@ -457,8 +497,8 @@ void GrblMachine::onStatus(const grbl::StatusReport& report) {
 
     if (!isMoving()) return;
     if (m_kind == Kind::Run) trackRun(steps);
-    if (m_motion == Motion::None || m_motion == Motion::Sent || m_motion == Motion::SentCancelled ||
-        m_motion == Motion::RunStopping)
+    if (m_motion == Motion::None || m_motion == Motion::PenLift || m_motion == Motion::Sent ||
+        m_motion == Motion::SentCancelled || m_motion == Motion::RunStopping)
         return;
     // A move or run is over only after its G4 P0 answer; a jog once GRBL leaves Jog.
     if (m_motion == Motion::Running && (m_kind == Kind::Move || m_kind == Kind::Run)) return;
@@ -480,7 +520,9 @@ void GrblMachine::onStatus(const grbl::StatusReport& report) {
 }
 
 void GrblMachine::superviseMotion() {
-    if (!isMoving() || m_motion == Motion::Sent || m_motion == Motion::SentCancelled || m_motion == Motion::RunStopping) return;
+    if (!isMoving() || m_motion == Motion::PenLift || m_motion == Motion::Sent || m_motion == Motion::SentCancelled ||
+        m_motion == Motion::RunStopping)
+        return;
     if (state() != MachineState::Run && state() != MachineState::Jog) return;
     if (!m_lastProgress.isValid() || m_lastProgress.elapsed() < m_stallLimit_ms) return;
     const QString why = position() == target()
@@ -496,7 +538,11 @@ void GrblMachine::motionOverdue(const QString& why) {
         return;
     }
     // Stop it for real: a stuck or late move must not go on behind the user's back.
-    m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::Move) || l.tag == static_cast<int>(Tag::MoveSync) || l.tag == static_cast<int>(Tag::Jog); });
+    m_link.dropQueued([](const GrblLink::Line& l) {
+        return l.tag == static_cast<int>(Tag::Move) || l.tag == static_cast<int>(Tag::MoveSync) || l.tag == static_cast<int>(Tag::Jog) ||
+               l.tag == static_cast<int>(Tag::PenUp) || l.tag == static_cast<int>(Tag::PenSettle);
+    });
+    m_heldMove.clear();
     writeRealtime(grbl::kJogCancel);
     writeRealtime(grbl::kFeedHold);
     m_motion = Motion::None;
@@ -536,14 +582,43 @@ void GrblMachine::beginMotion(const Steps& target, double speed_deg_s) {
     m_stallLimit_ms = static_cast<int>(std::min(600000.0, std::max<double>(m_options.stallTimeout_ms, slowest_ms)));
 }
 
-std::optional<QString> GrblMachine::startMove(const Steps& target, double speed_deg_s) {
+QByteArray GrblMachine::settleLine() const {
+    const double s = std::clamp(m_options.penSettle_s, 0.0, kMaxPenSettle_s);
+    if (!(s > 0.0)) return {};
+    return "G4 P" + grbl::number(s, 3);
+}
+
+std::optional<QString> GrblMachine::startMove(const Steps& target, double speed_deg_s, PenTravel pen) {
     if (m_linkPhase != LinkPhase::Up) return tr("the controller is not ready");
     std::array<double, 3> deg{};
     for (int i = 0; i < 3; ++i) deg[i] = motors()[i].grblUnitsOf(target[i]);
     const QByteArray line = "G90 G1" + axisWords(deg) + " F" + grbl::number(feedFor(target, speed_deg_s), 3);
-    if (auto why = queue(line, Tag::Move)) return why;
     m_kind = Kind::Move;
+    if (pen == PenTravel::Up) {
+        // M5 waits for the planner like every spindle command; the move is held back until
+        // GRBL has taken it (and the dwell), so a refused M5 moves nothing.
+        if (auto why = queue("M5", Tag::PenUp)) return why;
+        const QByteArray settle = settleLine();
+        if (!settle.isEmpty()) {
+            if (auto why = queue(settle, Tag::PenSettle)) {
+                m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::PenUp); });
+                return why;
+            }
+        }
+        beginMotion(target, speed_deg_s);
+        m_motion = Motion::PenLift;
+        m_heldMove = line;
+        return std::nullopt;
+    }
     beginMotion(target, speed_deg_s);
+    return sendMove(line);
+}
+
+std::optional<QString> GrblMachine::sendMove(const QByteArray& line) {
+    if (auto why = queue(line, Tag::Move)) {
+        m_motion = Motion::None;
+        return why;
+    }
     if (auto why = queue("G4 P0", Tag::MoveSync)) {
         // Cannot happen for a five-character line on an open port; never leave G1 alone.
         m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::Move); });
@@ -582,10 +657,13 @@ std::optional<QString> GrblMachine::startRun(const CrankRun& run) {
     lines.reserve(run.knots.size() + 1);
     lines.emplace_back("G90", Tag::RunLine);
     // The pen (the spindle enable) before each segment that needs it changed, and up at the
-    // end; M3 and M5 wait for the planner to run empty, so the pen moves at rest.
+    // end; M3 and M5 wait for the planner to run empty, so the pen moves at rest, and the
+    // dwell behind each holds the motion until it has settled.
+    const QByteArray settle = settleLine();
     auto pen = [&](bool down, int knot) {
         lines.emplace_back(down ? "M3" : "M5", Tag::RunPen);
         pens.emplace_back(down, knot);
+        if (!settle.isEmpty()) lines.emplace_back(settle, Tag::RunDwell);
     };
     double longest_s = 0.0;
     for (int k = 1; k <= run.segments(); ++k) {
@@ -612,12 +690,12 @@ std::optional<QString> GrblMachine::startRun(const CrankRun& run) {
     if (run.pen) pen(false, run.segments());
     for (const auto& [l, tag] : lines) {
         if (auto why = queue(l, tag)) {
-            m_link.dropQueued([](const GrblLink::Line& q) { return q.tag == static_cast<int>(Tag::RunLine) || q.tag == static_cast<int>(Tag::RunPen); });
+            m_link.dropQueued([](const GrblLink::Line& q) { return isRunTag(q.tag); });
             return why;
         }
     }
     if (auto why = queue("G4 P0", Tag::MoveSync)) {
-        m_link.dropQueued([](const GrblLink::Line& q) { return q.tag == static_cast<int>(Tag::RunLine) || q.tag == static_cast<int>(Tag::RunPen); });
+        m_link.dropQueued([](const GrblLink::Line& q) { return isRunTag(q.tag); });
         writeRealtime(grbl::kFeedHold);
         return why;
     }
@@ -657,8 +735,7 @@ void GrblMachine::trackRun(const Steps& steps) {
 }
 
 void GrblMachine::stopRun(MotionEnd end, const QString& detail, int knot) {
-    m_link.dropQueued([](const GrblLink::Line& l) { return l.tag == static_cast<int>(Tag::RunLine) || l.tag == static_cast<int>(Tag::RunPen) ||
-                                             l.tag == static_cast<int>(Tag::MoveSync); });
+    m_link.dropQueued([](const GrblLink::Line& l) { return isRunTag(l.tag) || l.tag == static_cast<int>(Tag::MoveSync); });
     m_runEnd = RunEnd{end, detail, knot};
     m_motion = Motion::RunStopping;
     writeRealtime(grbl::kFeedHold);

@@ -28,7 +28,16 @@ struct GrblOptions {
     //! Keep DTR up when the port closes (clear HUPCL), so that later opens do not reboot
     //! an Arduino; the first open after plugging in still does.
     bool keepDtr = false;
+    //! After each M3 / M5 the motion waits this long at rest (a `G4 P` dwell queued behind
+    //! the M-code) for the pen's electromagnet to pull in or let go [s], 0 to 5. 0.15 s:
+    //! a small solenoid or magnet moves in 20–50 ms and the pen then bounces for a few
+    //! tens of ms more; three times that keeps the first and last millimetre of a stroke
+    //! clean and costs little (the pen changes only where the path stops anyway).
+    double penSettle_s = 0.15;
 };
+
+//! The largest pen settle time the drive takes [s].
+constexpr double kMaxPenSettle_s = 5.0;
 
 //! The GRBL backend: character-counting streaming (GrblLink), status polling, motion
 //! supervision (a move is done only when GRBL is Idle at its target), loss detection.
@@ -55,6 +64,7 @@ public:
     void setZero(const Steps& position) override;
     void configure() override;
     void cancelRun() override;
+    double penSettle_s() const override { return m_options.penSettle_s; }
 
     //! The banner at connect came without our reset and the first report was at zero: the
     //! board has just booted (an Arduino reboots when its port opens) and its position is
@@ -68,7 +78,9 @@ public:
     void sendCommand(const QByteArray& line);
 
 protected:
-    std::optional<QString> startMove(const Steps& target, double speed_deg_s) override;
+    //! PenTravel::Up sends M5 and the settle dwell first; the move goes out once GRBL has
+    //! acknowledged them (an error there ends the move before anything turns).
+    std::optional<QString> startMove(const Steps& target, double speed_deg_s, PenTravel pen) override;
     std::optional<QString> startJog(const Steps& target, double speed_deg_s, bool continuous) override;
     //! Streams the run as `G1` lines (absolute crank degrees, feed per segment) with
     //! character counting, then `G4 P0`: done when GRBL is idle at the last knot.
@@ -77,13 +89,14 @@ protected:
 
 private:
     //! What a queued line is, so that its answer is understood.
-    enum class Tag { Plain, Move, MoveSync, Jog, Setting, SetZero, Home, Unlock, Offsets, RunLine, RunPen };
+    enum class Tag { Plain, Move, MoveSync, Jog, Setting, SetZero, Home, Unlock, Offsets, RunLine, RunPen, RunDwell, PenUp, PenSettle };
     //! Where the connection is. Positions are reported only once the work offsets are
     //! known (`$#`, or a report carrying WCO): MPos alone is not the crank angle.
     enum class LinkPhase { Closed, AwaitBanner, AwaitBannerAfterReset, AwaitFirstStatus, AwaitOffsets, Up };
     //! Where the motion in progress is (one state machine instead of flags).
     enum class Motion {
         None,
+        PenLift,         //!< M5 and its dwell sent before a travel move, which waits in m_heldMove
         Sent,            //!< motion line queued or sent, not acknowledged
         SentCancelled,   //!< a cancel came before the jog was acknowledged
         Running,         //!< acknowledged; moving (jog) or waiting for G4 P0 (move)
@@ -94,6 +107,8 @@ private:
     //! The E-stop sequence.
     enum class Stop { None, Holding, Resetting };
 
+    //! The lines of a run (dropped together when it stops).
+    static bool isRunTag(int tag);
     std::optional<QString> queue(const QByteArray& text, Tag tag, bool sync = false);
     void writeRealtime(char byte);
     void onAnswer(const GrblLink::Line& line, bool ok, int code);
@@ -115,6 +130,10 @@ private:
     QString runLineText(int knot) const;
     QByteArray axisWords(const std::array<double, 3>& deg) const;
     double feedFor(const Steps& target, double speed_deg_s) const;
+    //! `G4 P<settle>`, or empty when the pen needs no settling.
+    QByteArray settleLine() const;
+    //! Queues the move's G1 and G4 P0 (after the pen went up, for a travel move).
+    std::optional<QString> sendMove(const QByteArray& line);
 
     QString m_path;
     GrblOptions m_options;
@@ -141,6 +160,8 @@ private:
     //! M3 or M5 once its planner has run empty: the pen then moves at rest).
     std::vector<std::pair<bool, int>> m_penLines;
     std::size_t m_penAcked = 0;
+    //! A travel move's line, sent once the pen is up.
+    QByteArray m_heldMove;
     struct RunEnd {
         MotionEnd end;
         QString detail;

@@ -68,7 +68,7 @@ namespace {
 enum MotionKind { kMove, kStepJog, kHeldJog };
 }  // namespace
 
-Refused Machine::begin(const Steps& target, double speed_deg_s, int kind) {
+Refused Machine::begin(const Steps& target, double speed_deg_s, int kind, PenTravel pen) {
     using R = Refusal::Reason;
     if (!std::isfinite(speed_deg_s) || speed_deg_s <= 0.0) return Refusal{R::BadRequest, tr("the speed must be a positive number")};
     if (auto why = notReady()) return why;
@@ -77,20 +77,23 @@ Refused Machine::begin(const Steps& target, double speed_deg_s, int kind) {
     m_moving = true;
     m_target = target;
     const Steps from = m_position;
-    const std::optional<QString> refused = kind == kMove ? startMove(target, speed_deg_s)
+    const std::optional<QString> refused = kind == kMove ? startMove(target, speed_deg_s, pen)
                                                          : startJog(target, speed_deg_s, kind == kHeldJog);
     if (refused) {
         m_moving = false;
         return Refusal{R::Controller, *refused};
     }
     // The backend may have finished at once (a zero-length move): then there is no deadline.
-    if (m_moving) m_deadline.start(deadlineFor(from, target, speed_deg_s, m_motors));
+    if (m_moving) {
+        const int settle_ms = pen == PenTravel::Up ? static_cast<int>(std::ceil(penSettle_s() * 1500.0)) : 0;
+        m_deadline.start(deadlineFor(from, target, speed_deg_s, m_motors) + settle_ms);
+    }
     return std::nullopt;
 }
 
-Refused Machine::moveTo(const Steps& target, double speed_deg_s) { return begin(target, speed_deg_s, kMove); }
+Refused Machine::moveTo(const Steps& target, double speed_deg_s, PenTravel pen) { return begin(target, speed_deg_s, kMove, pen); }
 
-Refused Machine::jogTo(const Steps& target, double speed_deg_s) { return begin(target, speed_deg_s, kStepJog); }
+Refused Machine::jogTo(const Steps& target, double speed_deg_s) { return begin(target, speed_deg_s, kStepJog, PenTravel::Keep); }
 
 Refused Machine::jogContinuous(int motor, int direction, double speed_deg_s) {
     using R = Refusal::Reason;
@@ -107,7 +110,7 @@ Refused Machine::jogContinuous(int motor, int direction, double speed_deg_s) {
         // Without limits a held key still ends after one crank turn.
         target[motor] += direction * static_cast<std::int64_t>(std::llround(360.0 * m.stepsPerDegree()));
     }
-    return begin(target, speed_deg_s, kHeldJog);
+    return begin(target, speed_deg_s, kHeldJog, PenTravel::Keep);
 }
 
 std::optional<QString> Machine::startRun(const CrankRun&) { return tr("this machine cannot run a trajectory"); }
@@ -134,7 +137,12 @@ Refused Machine::runTrajectory(const CrankRun& run) {
         return Refusal{R::Controller, *refused};
     }
     // The timing holds on the machine, so half as much again is late; a hold pauses this.
-    if (m_moving) m_deadline.start(static_cast<int>(std::min(24.0 * 3600.0, run.duration() * 1.5 + 5.0) * 1000.0));
+    // Each pen change adds its settle time at rest (and the lift at the end).
+    int penMoves = 0;
+    if (run.pen)
+        for (int k = 0; k < run.segments(); ++k) penMoves += k == 0 || run.penAfter(k) != run.penAfter(k - 1) ? 1 : 0;
+    const double busy_s = run.duration() + (run.pen ? penMoves + 1 : 0) * penSettle_s();
+    if (m_moving) m_deadline.start(static_cast<int>(std::min(24.0 * 3600.0, busy_s * 1.5 + 5.0) * 1000.0));
     return std::nullopt;
 }
 
@@ -168,6 +176,8 @@ void Machine::setPen(bool down) {
     m_pen = down;
     emit penChanged(down);
 }
+
+void Machine::forgetPen() { m_pen.reset(); }
 
 void Machine::finishMotion(MotionEnd end, const QString& detail, int runKnot) {
     if (!m_moving) return;

@@ -22,6 +22,12 @@ enum class MachineState { Disconnected, Connecting, Idle, Run, Jog, Hold, Alarm,
 //! User-facing name of a state ("Idle", "Disconnected", ...).
 QString stateName(MachineState state);
 
+//! What a move does with the pen.
+enum class PenTravel {
+    Keep,  //!< leaves it as it is (jogs, manual moves)
+    Up,    //!< lifts it and waits for it to settle before the motors turn: a travel move
+};
+
 //! The drive interface every backend implements; positions in absolute motor steps.
 class Machine : public QObject {
     Q_OBJECT
@@ -53,8 +59,10 @@ public:
     //! Coordinated move of all three motors to absolute `target`; the lead motor runs at
     //! `speed_deg_s` (each motor also within its own limits). Refused (sends nothing) when
     //! not ready or outside a soft limit; otherwise motionFinished ends it, Done only when
-    //! the machine reports it is at `target`.
-    [[nodiscard]] Refused moveTo(const Steps& target, double speed_deg_s);
+    //! the machine reports it is at `target`. With PenTravel::Up the pen is lifted (and has
+    //! settled) before the motors turn; a machine that refuses to lift it ends the move
+    //! Aborted without moving.
+    [[nodiscard]] Refused moveTo(const Steps& target, double speed_deg_s, PenTravel pen = PenTravel::Keep);
     //! Incremental jog to an absolute target (a step-size jog), same checks as moveTo.
     [[nodiscard]] Refused jogTo(const Steps& target, double speed_deg_s);
     //! Continuous jog of one motor (0..2) in `direction` (±1) until cancelJog(), stopping
@@ -69,8 +77,14 @@ public:
     //! The run in progress, if any.
     const CrankRun& run() const { return m_run; }
     //! The pen (GRBL's spindle enable, a parallel-port pin), as the machine last set it and
-    //! confirmed; nullopt before a run has worked it.
+    //! confirmed; nullopt before anything has worked it, and again once the machine can no
+    //! longer be told (link lost, port failed) while the pen was not known to be up.
     std::optional<bool> penDown() const { return m_pen; }
+    //! The machine has a pen output (GRBL's spindle enable; the parallel port when a pen
+    //! pin is set up; the simulation).
+    virtual bool hasPen() const { return true; }
+    //! How long the motion waits at rest after the pen moved, for it to settle [s].
+    virtual double penSettle_s() const { return 0.0; }
     //! Stops a run short (decelerating, nothing left to resume); it ends Cancelled once the
     //! machine has stopped.
     virtual void cancelRun() {}
@@ -133,7 +147,7 @@ signals:
 
 protected:
     //! Sends the move; a text when the controller cannot take it (nothing was sent).
-    virtual std::optional<QString> startMove(const Steps& target, double speed_deg_s) = 0;
+    virtual std::optional<QString> startMove(const Steps& target, double speed_deg_s, PenTravel pen) = 0;
     //! `continuous` jogs head for a soft limit and end with cancelJog().
     virtual std::optional<QString> startJog(const Steps& target, double speed_deg_s, bool continuous) = 0;
     //! Sends the run (run() holds it); a text when the backend cannot (nothing was sent).
@@ -145,6 +159,8 @@ protected:
     void setPosition(const Steps& steps);
     //! The pen is now down (or up): penChanged when that is news.
     void setPen(bool down);
+    //! The pen's state can no longer be known (the machine cannot be told any more).
+    void forgetPen();
     //! Ends the motion in progress, if any, and stops its deadline. For a run, `runKnot`
     //! -1 names the last knot reached.
     void finishMotion(MotionEnd end, const QString& detail = {}, int runKnot = -1);
@@ -156,7 +172,7 @@ protected:
     double leadSpeedSteps(const Steps& target, double speed_deg_s) const;
 
 private:
-    [[nodiscard]] Refused begin(const Steps& target, double speed_deg_s, int kind);
+    [[nodiscard]] Refused begin(const Steps& target, double speed_deg_s, int kind, PenTravel pen);
 
     MotorSet m_motors;
     MachineState m_state = MachineState::Disconnected;

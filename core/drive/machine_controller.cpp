@@ -264,7 +264,7 @@ void MachineController::releaseHeldJog() {
     machine()->cancelJog();
 }
 
-Refused MachineController::startMove(const CrankDegrees& deg, double speed_deg_s, bool absolute) {
+Refused MachineController::startMove(const CrankDegrees& deg, double speed_deg_s, bool absolute, PenTravel pen) {
     if (!isFiniteDegrees(deg)) return Refusal{Refusal::Reason::BadRequest, tr("the target angles must be finite")};
     if (!validSpeed(speed_deg_s)) return Refusal{Refusal::Reason::BadRequest, tr("the speed must be a positive number")};
     if (auto why = mayMove(absolute)) return why;
@@ -276,7 +276,7 @@ Refused MachineController::startMove(const CrankDegrees& deg, double speed_deg_s
         emit motionFinished(MotionOutcome{MotionEnd::Done, {}});
         return std::nullopt;
     }
-    if (auto why = machine()->moveTo(target, speed_deg_s)) return why;
+    if (auto why = machine()->moveTo(target, speed_deg_s, pen)) return why;
     m_request = Request::Move;
     setCommanded(deg);
     return std::nullopt;
@@ -442,7 +442,8 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
         for (const MotorSettings& m : m_session->motors()) speed = std::min(speed, m.maxSpeed_deg_s);
     }
     endFollow();
-    if (auto why = startMove(knot0.deg, speed, true)) return why;
+    // The travel to the start draws nothing: the pen goes up first.
+    if (auto why = startMove(knot0.deg, speed, true, PenTravel::Up)) return why;
     m_request = Request::RunApproach;
     m_run = std::move(plan);
     m_run->last = progressAt(0, RunProgress::Phase::Approach);
@@ -501,6 +502,13 @@ void MachineController::finishRun(const MotionOutcome& outcome) {
         QString where = tr("path segment %1").arg(at.pathSegment + 1);
         if (at.sourceLine > 0) where += tr(", line %1").arg(at.sourceLine);
         o.detail = tr("%1 (at %2, %3 s into the run)").arg(o.detail, where).arg(at.t_s, 0, 'f', 2);
+    }
+    // A run that did not end well must leave the pen up; when the machine cannot say so,
+    // the user has to know before touching the paper.
+    const std::optional<bool> pen = machine()->penDown();
+    if (!o.done() && machine()->hasPen() && pen != false) {
+        o.penUnknown = true;
+        o.detail += pen ? tr("; the pen is still down") : tr("; the pen's state is not known (the machine could not be told to lift it)");
     }
     m_run.reset();
     emit runFinished(o, at);

@@ -114,11 +114,14 @@ public:
     //! Runs a timed path (samples from motion/trajectory.h, in the path's working mode):
     //! refused while the E-stop is latched, the machine is not zeroed or busy, or when a
     //! sample is unsolved. When the machine is not at the path's first point, a move there
-    //! comes first, checked as moveAlong() and required to arrive at the path's first pose;
+    //! comes first, checked as moveAlong() and required to arrive at the path's first pose,
+    //! with the pen up (lifted and settled before the motors turn, on every backend);
     //! then the trajectory runs in joint space (each motor on the turn nearest its commanded
     //! angle, kept along the run). runProgress reports it and runFinished ends it exactly
     //! once; Done only when the machine is idle at the last sample's steps, and then the
-    //! commanded angles are the last sample's cranks.
+    //! commanded angles are the last sample's cranks. Every run ends with the pen up: one
+    //! that ends otherwise while the machine cannot confirm it (link lost, port failed)
+    //! says so in the outcome (MotionOutcome::penUnknown).
     [[nodiscard]] Refused runPath(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
                                   const RunOptions& options = {});
     //! Why runPath() would be refused now whatever the path (E-stop, not connected, not
@@ -175,7 +178,7 @@ private:
     enum class Request { None, StepJog, HeldJog, Move, RunApproach, Run };
     [[nodiscard]] Refused mayMove(bool absolute) const;
     [[nodiscard]] Refused startStepJog(int motor, double newCommanded, double speed_deg_s);
-    [[nodiscard]] Refused startMove(const CrankDegrees& deg, double speed_deg_s, bool absolute);
+    [[nodiscard]] Refused startMove(const CrankDegrees& deg, double speed_deg_s, bool absolute, PenTravel pen = PenTravel::Keep);
     //! Soft limits as crank-angle limits [rad] for the move checks.
     std::array<std::array<double, 3>, 2> crankLimits() const;
     void attach();

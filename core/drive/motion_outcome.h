@@ -25,6 +25,8 @@ struct MotionOutcome {
     //! A trajectory run: the knot it ended at (the line GRBL refused, the last one reached
     //! for other ends); -1 for moves and jogs.
     int runKnot = -1;
+    //! A path run ended without the machine confirming the pen up (it may still be down).
+    bool penUnknown = false;
 
     bool done() const { return end == MotionEnd::Done; }
 };

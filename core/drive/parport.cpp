@@ -88,6 +88,8 @@ std::optional<std::string> PpdevOutput::open(const std::string& device) {
     }
     m_fd = fd;
     m_claimed = true;
+    m_device = device;
+    m_failure.reset();
     return std::nullopt;
 }
 
@@ -102,13 +104,18 @@ void PpdevOutput::close() {
 void PpdevOutput::writeData(std::uint8_t value) {
     if (m_fd < 0) return;
     unsigned char v = value;
-    ::ioctl(m_fd, PPWDATA, &v);
+    if (::ioctl(m_fd, PPWDATA, &v) != 0) noteFailure("PPWDATA");
 }
 
 void PpdevOutput::writeControl(std::uint8_t value) {
     if (m_fd < 0) return;
     unsigned char v = static_cast<unsigned char>((value & 0x0F) ^ kControlHardwareInvert);
-    ::ioctl(m_fd, PPWCONTROL, &v);
+    if (::ioctl(m_fd, PPWCONTROL, &v) != 0) noteFailure("PPWCONTROL");
+}
+
+void PpdevOutput::noteFailure(const char* step) {
+    // The first failure says it: a port that went away fails every write after it.
+    if (!m_failure) m_failure = explainParportError(m_device, errno, step);
 }
 
 namespace {

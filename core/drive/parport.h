@@ -35,6 +35,9 @@ public:
     //! Control register C0..C3 as levels on the pins (the hardware inversion of C0, C1
     //! and C3 is undone by the implementation).
     virtual void writeControl(std::uint8_t value) = 0;
+    //! Why the port stopped taking writes (the device went away, a write failed), or
+    //! nullopt while every write has gone out.
+    virtual std::optional<std::string> failure() const { return std::nullopt; }
 };
 
 //! Linux ppdev (/dev/parportN): PPEXCL then PPCLAIM, PPWDATA / PPWCONTROL, release on close.
@@ -46,10 +49,15 @@ public:
     bool isOpen() const override { return m_fd >= 0; }
     void writeData(std::uint8_t value) override;
     void writeControl(std::uint8_t value) override;
+    std::optional<std::string> failure() const override { return m_failure; }
 
 private:
+    void noteFailure(const char* step);
+
     int m_fd = -1;
     bool m_claimed = false;
+    std::string m_device;
+    std::optional<std::string> m_failure;
 };
 
 //! Words for an errno from opening or claiming a parallel port.

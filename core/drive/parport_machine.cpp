@@ -43,17 +43,18 @@ void ParportMachine::disconnectMachine() {
     setState(MachineState::Disconnected);
 }
 
-std::optional<QString> ParportMachine::begin(const Steps& target, double speed_deg_s, MachineState running) {
+std::optional<QString> ParportMachine::begin(const Steps& target, double speed_deg_s, MachineState running, bool penUp) {
     m_stopRequested = false;
     m_heldTarget = target;
     m_heldSpeed = speed_deg_s;
-    if (!m_generator.move(target, leadSpeedSteps(target, speed_deg_s), motors())) return tr("the step generator is busy");
+    if (auto why = m_generator.portFailure()) return tr("the parallel port failed: %1").arg(QString::fromStdString(*why));
+    if (!m_generator.move(target, leadSpeedSteps(target, speed_deg_s), motors(), penUp)) return tr("the step generator is busy");
     setState(running);
     return std::nullopt;
 }
 
-std::optional<QString> ParportMachine::startMove(const Steps& target, double speed_deg_s) {
-    return begin(target, speed_deg_s, MachineState::Run);
+std::optional<QString> ParportMachine::startMove(const Steps& target, double speed_deg_s, PenTravel pen) {
+    return begin(target, speed_deg_s, MachineState::Run, pen == PenTravel::Up);
 }
 
 std::optional<QString> ParportMachine::startJog(const Steps& target, double speed_deg_s, bool /*continuous*/) {
@@ -72,6 +73,7 @@ std::optional<QString> ParportMachine::startRun(const CrankRun& run) {
     }
     m_stopRequested = false;
     m_runHeld = false;
+    if (auto why = m_generator.portFailure()) return tr("the parallel port failed: %1").arg(QString::fromStdString(*why));
     if (!m_generator.runTrajectory(std::move(knots), motors())) return tr("the step generator is busy");
     m_running = true;
     setState(MachineState::Run);
@@ -98,7 +100,28 @@ bool ParportMachine::restorePosition(const Steps& steps) {
     return true;
 }
 
+void ParportMachine::portFailed(const std::string& detail) {
+    const QString why = tr("the parallel port failed (%1): the motors' position and the pen are not known; "
+                           "check the port, reconnect and set zero")
+                            .arg(QString::fromStdString(detail));
+    m_poll.stop();
+    m_generator.stop();
+    m_holding = false;
+    m_running = false;
+    m_runHeld = false;
+    m_estopPending = false;
+    forgetPen();
+    finishMotion(MotionEnd::Lost, why);
+    emit positionLost(why);
+    setState(MachineState::Disconnected);
+    emit error(why);
+}
+
 void ParportMachine::poll() {
+    if (auto failure = m_generator.portFailure()) {
+        portFailed(*failure);
+        return;
+    }
     setPosition(m_generator.position());
     if (m_generator.pen() >= 0) setPen(m_generator.pen() == 1);
     const std::uint64_t finished = m_generator.finishedMoves();

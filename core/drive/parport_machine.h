@@ -39,10 +39,13 @@ public:
     //! Timing of the step edges so far.
     JitterStats jitter() const { return m_generator.jitter(); }
     const ParportConfig& config() const { return m_config; }
+    bool hasPen() const override { return m_config.pen.has_value(); }
+    double penSettle_s() const override { return m_config.pen ? static_cast<double>(m_config.penSettle_ns) * 1e-9 : 0.0; }
 
 protected:
     QString stateKey() const override;
-    std::optional<QString> startMove(const Steps& target, double speed_deg_s) override;
+    //! PenTravel::Up: the generator lifts the pen and waits for it to settle first.
+    std::optional<QString> startMove(const Steps& target, double speed_deg_s, PenTravel pen) override;
     std::optional<QString> startJog(const Steps& target, double speed_deg_s, bool continuous) override;
     //! Hands the knots to the step generator, which makes each segment's steps in its time;
     //! hold and resume slow the run to a stop along its path and start it again there.
@@ -51,7 +54,9 @@ protected:
 
 private:
     void poll();
-    std::optional<QString> begin(const Steps& target, double speed_deg_s, MachineState running);
+    std::optional<QString> begin(const Steps& target, double speed_deg_s, MachineState running, bool penUp = false);
+    //! The port stopped taking writes: the motion ends Lost, the machine disconnects.
+    void portFailed(const std::string& why);
 
     ParportConfig m_config;
     StepGenerator m_generator;

@@ -24,6 +24,8 @@ void SimulatedMachine::connectMachine() {
 }
 
 void SimulatedMachine::disconnectMachine() {
+    // Nothing draws on a machine that is not driven.
+    if (penDown().value_or(false)) setPen(false);
     m_timer.stop();
     m_running = false;
     m_move.reset();
@@ -45,7 +47,8 @@ void SimulatedMachine::start(const Steps& target, double speed_deg_s, MachineSta
     tick();
 }
 
-std::optional<QString> SimulatedMachine::startMove(const Steps& target, double speed_deg_s) {
+std::optional<QString> SimulatedMachine::startMove(const Steps& target, double speed_deg_s, PenTravel pen) {
+    if (pen == PenTravel::Up) setPen(false);
     start(target, speed_deg_s, MachineState::Run);
     return std::nullopt;
 }
@@ -92,6 +95,19 @@ void SimulatedMachine::tickRun() {
     for (int i = 0; i < 3; ++i) p[i] = a.steps[i] + std::llround(f * static_cast<double>(b.steps[i] - a.steps[i]));
     setPosition(p);
     reachKnot(static_cast<int>(after - knots.begin()) - 1);
+}
+
+void SimulatedMachine::motionOverdue(const QString& why) {
+    if (!m_running) {
+        Machine::motionOverdue(why);
+        return;
+    }
+    if (run().pen) setPen(false);
+    m_running = false;
+    m_holding = false;
+    m_timer.stop();
+    setState(MachineState::Idle);
+    finishMotion(MotionEnd::Aborted, why);
 }
 
 void SimulatedMachine::cancelRun() {
@@ -197,6 +213,8 @@ void SimulatedMachine::resume() {
 void SimulatedMachine::reset() {
     if (!isConnected()) return;
     const bool busy = isMoving() || m_holding;
+    // As on GRBL, a reset turns the pen's output off.
+    if (penDown().value_or(false)) setPen(false);
     m_running = false;
     m_move.reset();
     m_timer.stop();

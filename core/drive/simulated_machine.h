@@ -33,10 +33,13 @@ public:
     void cancelRun() override;
 
 protected:
-    std::optional<QString> startMove(const Steps& target, double speed_deg_s) override;
+    //! PenTravel::Up lifts the simulated pen at once (it needs no settling).
+    std::optional<QString> startMove(const Steps& target, double speed_deg_s, PenTravel pen) override;
     std::optional<QString> startJog(const Steps& target, double speed_deg_s, bool continuous) override;
     //! Follows the knots in real time, linearly between them; a hold pauses the clock.
     std::optional<QString> startRun(const CrankRun& run) override;
+    //! A late run stops where it is, the pen lifted.
+    void motionOverdue(const QString& why) override;
 
 private:
     void start(const Steps& target, double speed_deg_s, MachineState running);

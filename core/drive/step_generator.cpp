@@ -89,6 +89,11 @@ std::optional<std::string> StepGenerator::start() {
     m_quit = false;
     m_halt = false;
     m_cancel = false;
+    m_failed = false;
+    {
+        std::lock_guard lock(m_mutex);
+        m_failure.clear();
+    }
     m_writtenData = m_writtenControl = 0xFF;
     m_data = m_control = 0;
     m_dirLevel = {-1, -1, -1};
@@ -120,20 +125,20 @@ std::string StepGenerator::realtimeNote() const {
     return m_realtimeNote;
 }
 
-bool StepGenerator::move(const Steps& target, double leadSpeed_steps_s, const MotorSet& motors) {
+bool StepGenerator::move(const Steps& target, double leadSpeed_steps_s, const MotorSet& motors, bool penUp) {
     std::lock_guard lock(m_mutex);
-    if (!isRunning() || m_busy.load() || m_request) return false;
+    if (!isRunning() || m_busy.load() || m_request || m_failed.load()) return false;
     m_cancel = false;
     m_halt = false;
     m_busy = true;
-    m_request = Request{target, leadSpeed_steps_s, motors, {}};
+    m_request = Request{target, leadSpeed_steps_s, motors, {}, penUp};
     m_wake.notify_all();
     return true;
 }
 
 bool StepGenerator::runTrajectory(std::vector<StepKnot> knots, const MotorSet& motors) {
     std::lock_guard lock(m_mutex);
-    if (!isRunning() || m_busy.load() || m_request || knots.size() < 2) return false;
+    if (!isRunning() || m_busy.load() || m_request || knots.size() < 2 || m_failed.load()) return false;
     m_cancel = false;
     m_halt = false;
     m_holdRun = false;
@@ -158,6 +163,12 @@ bool StepGenerator::setPosition(const Steps& steps) {
     if (m_busy.load() || m_request) return false;
     for (int i = 0; i < 3; ++i) m_pos[i].store(steps[i]);
     return true;
+}
+
+std::optional<std::string> StepGenerator::portFailure() const {
+    if (!m_failed.load()) return std::nullopt;
+    std::lock_guard lock(m_mutex);
+    return m_failure;
 }
 
 Steps StepGenerator::position() const {
@@ -279,6 +290,17 @@ void StepGenerator::flush() {
         m_out->writeControl(m_control);
         m_writtenControl = m_control;
     }
+    if (!m_failed.load()) {
+        if (auto why = m_out->failure()) {
+            // Nothing the port shows can be trusted now, the pen's level included.
+            {
+                std::lock_guard lock(m_mutex);
+                m_failure = *why;
+            }
+            m_penState = -1;
+            m_failed = true;
+        }
+    }
 }
 
 void StepGenerator::setPen(bool down) {
@@ -305,6 +327,17 @@ void StepGenerator::writePhase(int motor) {
 }
 
 void StepGenerator::execute(const Request& req) {
+    m_lastHalted = false;
+    if (req.penUp && m_config.pen && m_penState.load() != 0) {
+        // A travel move: the pen up and settled before anything turns.
+        setPen(false);
+        flush();
+        // A halt or cancel while it settles ends the move before any step.
+        if (!waitUntil(monotonicNs() + m_config.penSettle_ns, true) || m_failed.load()) {
+            m_lastHalted = m_halt.load();
+            return;
+        }
+    }
     const Steps start = position();
     CoordinatedMove mv(start, req.target, req.speed, req.motors);
     const bool stepDir = m_config.mode == DriveMode::StepDir;
@@ -349,9 +382,8 @@ void StepGenerator::execute(const Request& req) {
     };
     for (int i = 0; i < 3; ++i) schedule(i);
     bool cancelled = false;
-    m_lastHalted = false;
     for (;;) {
-        if (m_halt.load()) {
+        if (m_halt.load() || m_failed.load()) {
             idleOutputs();
             flush();
             m_lastHalted = true;
@@ -511,7 +543,7 @@ void StepGenerator::executeRun(const Request& req) {
     bool stopping = false;
     m_lastHalted = false;
     for (;;) {
-        if (m_halt.load()) {
+        if (m_halt.load() || m_failed.load()) {
             idleOutputs();
             flush();
             m_lastHalted = true;

@@ -88,8 +88,10 @@ public:
     bool realtime() const { return m_realtime.load(); }
     std::string realtimeNote() const;
 
-    //! Starts a move to absolute `target`; false when still busy with the last one.
-    bool move(const Steps& target, double leadSpeed_steps_s, const MotorSet& motors);
+    //! Starts a move to absolute `target`; false when still busy with the last one (or the
+    //! port failed). `penUp`: the pen is lifted first and the motors wait penSettle_ns
+    //! (when it was not known to be up already).
+    bool move(const Steps& target, double leadSpeed_steps_s, const MotorSet& motors, bool penUp = false);
     //! Starts a trajectory run: between consecutive knots each motor makes its steps evenly
     //! in the segment's time, step j of n at (j − ½)/n of it, so the three motors stay
     //! coordinated and every knot is reached at its time. knots[0] is the start (the
@@ -104,8 +106,11 @@ public:
     bool runHeld() const { return m_runHeld.load(); }
     //! Knots of the run in progress (or the last run) reached so far.
     int runKnot() const { return m_runKnot.load(); }
-    //! The pen output: 1 down, 0 up, −1 never set (or no pen pin).
+    //! The pen output: 1 down, 0 up, −1 never set, no pen pin, or unknown (the port failed).
     int pen() const { return m_penState.load(); }
+    //! Why the port stopped taking writes: the move in progress was dropped at once and no
+    //! other is taken. nullopt while the port works.
+    std::optional<std::string> portFailure() const;
     //! Decelerating stop of the current move; a run slows to a stop along its path and ends.
     void cancel();
     //! Stop now: the step outputs are cleared at once, the move dropped.
@@ -128,6 +133,7 @@ private:
         double speed = 0.0;
         MotorSet motors{};
         std::vector<StepKnot> knots;  //!< a trajectory run when not empty
+        bool penUp = false;           //!< a move: lift the pen first
     };
     void run();
     void execute(const Request& request);
@@ -155,6 +161,8 @@ private:
     std::atomic<bool> m_halt{false};
     std::atomic<bool> m_realtime{false};
     std::atomic<bool> m_lastHalted{false};
+    std::atomic<bool> m_failed{false};
+    std::string m_failure;  // guarded by m_mutex
     std::atomic<bool> m_holdRun{false};
     std::atomic<bool> m_runHeld{false};
     std::atomic<int> m_runKnot{0};

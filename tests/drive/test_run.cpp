@@ -917,6 +917,7 @@ TEST(ControllerRun, SimulatedMachineReportsThePen) {
     ASSERT_FALSE(b.controller.runPath(tp.robot, *tp.path, tp.samples));
     ASSERT_TRUE(b.ended());
     EXPECT_EQ(b.ends[0].first.end, MotionEnd::Done) << b.ends[0].first.detail.toStdString();
-    EXPECT_EQ(pens, (std::vector<bool>{true, false}));
+    // Up for the travel to the start, down for the drawing, up at the end.
+    EXPECT_EQ(pens, (std::vector<bool>{false, true, false}));
     EXPECT_EQ(b.session.machine()->penDown(), false);
 }
