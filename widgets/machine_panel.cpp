@@ -405,7 +405,7 @@ void MachinePanel::toggleConnection() {
             showMessage(tr("Choose a serial port or type its path"), true);
             return;
         }
-        drive::GrblOptions options;
+        drive::GrblOptions options = m_session->grblOptions();
         options.baud = m_baud->currentData().toInt();
         options.keepDtr = m_keepDtr->isChecked();
         m_session->useGrbl(path, options);

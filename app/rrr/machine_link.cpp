@@ -57,8 +57,15 @@ void chooseBackend(const Args& a, Link& link) {
     if (given != 1) throw UsageError("give exactly one of --port PATH, --parport DEV or --simulated");
     if (a.has("baud") && !a.has("port")) throw UsageError("--baud applies only to --port");
     if (a.has("keep-dtr") && !a.has("port")) throw UsageError("--keep-dtr applies only to --port");
+    if (a.has("pen-settle") && !a.has("port")) throw UsageError("--pen-settle applies only to --port (the parallel port has its own)");
     if (a.has("port")) {
-        drive::GrblOptions options;
+        drive::GrblOptions options = link.session.grblOptions();
+        if (a.has("pen-settle")) {
+            const double s = a.number("pen-settle");
+            if (!(s >= 0.0 && s <= drive::kMaxPenSettle_s))
+                throw UsageError("--pen-settle: expected 0 to 5 s, got " + cli::quoted(a.required("pen-settle")));
+            options.penSettle_s = s;
+        }
         if (a.has("baud")) {
             const long baud = a.integer("baud");
             if (baud < 300 || baud > 4000000) throw UsageError("--baud: expected 300..4000000, got " + std::to_string(baud));

@@ -48,7 +48,8 @@ point NAME instead of P).
              moves; done only when the machine reports Idle at the target
   run        --port PATH [--baud N] [--keep-dtr] | --parport DEV | --simulated
              --file F [--robot R] [--mode M] [--timing optimal|feed] [--feed F]
-             [--speed-scale 0.01..1 (1)] [--segment-ms 5..1000 (20)] [--json]
+             [--speed-scale 0.01..1 (1)] [--segment-ms 5..1000 (20)]
+             [--pen-settle S (GRBL, 0..5; stored setting, 0.15)] [--json]
              times the path within the motors' limits, checks it, moves (checked) to
              its start and runs it; done only when Idle at the last point's steps
   camera measure   --image F --setup S.json [--json]

@@ -15,6 +15,7 @@ add_library(rrr_drive STATIC
   step_generator.cpp
   parport_machine.cpp
   parport_settings.cpp
+  grbl_settings.cpp
   machine_session.cpp
   machine_memory.cpp
   machine_controller.cpp

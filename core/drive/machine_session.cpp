@@ -14,6 +14,7 @@ MachineSession::MachineSession(QObject* parent, bool persist) : QObject(parent),
         QSettings settings;
         m_motors = loadMotorSettings(settings);
         m_parport = loadParportConfig(settings);
+        m_grbl = loadGrblSettings(settings);
     }
     useSimulated();
 }
@@ -81,6 +82,21 @@ std::optional<QString> MachineSession::setParportConfig(const ParportConfig& con
         saveParportConfig(settings, m_parport);
     }
     return std::nullopt;
+}
+
+std::optional<QString> MachineSession::setGrblSettings(const GrblSettings& grbl) {
+    if (auto why = grbl.validate()) return why;
+    m_grbl = grbl;
+    if (m_persist) {
+        QSettings settings;
+        saveGrblSettings(settings, m_grbl);
+    }
+    return std::nullopt;
+}
+
+GrblOptions MachineSession::grblOptions(GrblOptions options) const {
+    options.penSettle_s = m_grbl.penSettle_s;
+    return options;
 }
 
 std::optional<Cranks> MachineSession::reportedCranks() const {

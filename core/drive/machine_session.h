@@ -3,6 +3,7 @@
 //! the motor settings (persisted with QSettings), and gives positions as crank angles.
 
 #include "drive/grbl_machine.h"
+#include "drive/grbl_settings.h"
 #include "drive/machine.h"
 #include "drive/step_generator.h"
 
@@ -47,6 +48,14 @@ public:
     //! Validates and stores; the next useParport() takes it.
     std::optional<QString> setParportConfig(const ParportConfig& config);
 
+    //! The GRBL backend's stored settings (persisted like the motors); callers of
+    //! useGrbl() put them in its options.
+    const GrblSettings& grblSettings() const { return m_grbl; }
+    //! Validates and stores; the next useGrbl() takes it.
+    std::optional<QString> setGrblSettings(const GrblSettings& grbl);
+    //! GRBL options with the stored settings in them.
+    GrblOptions grblOptions(GrblOptions options = {}) const;
+
     //! Reported crank angles [rad] while connected.
     std::optional<Cranks> reportedCranks() const;
     //! Crank angles [rad] of motor positions.
@@ -70,6 +79,7 @@ private:
     Backend m_backend = Backend::Simulated;
     MotorSet m_motors;
     ParportConfig m_parport;
+    GrblSettings m_grbl;
     bool m_persist = true;
 };
 

@@ -4,7 +4,8 @@ target_include_directories(rrr_drive_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rrr_drive_testkit PUBLIC rrr::drive PRIVATE util)
 rrr_target_warnings(rrr_drive_testkit)
 
-add_executable(test_drive test_main.cpp test_motion.cpp test_grbl.cpp test_parport.cpp test_controller.cpp test_grbl_link.cpp test_run.cpp)
+add_executable(test_drive test_main.cpp test_motion.cpp test_grbl.cpp test_parport.cpp test_controller.cpp test_grbl_link.cpp test_run.cpp
+               test_pen_runs.cpp)
 target_link_libraries(test_drive PRIVATE rrr_drive_testkit rrr::drive rrr::io Qt6::Test GTest::gtest)
 rrr_target_warnings(test_drive)
 gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60

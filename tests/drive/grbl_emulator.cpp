@@ -168,6 +168,8 @@ void GrblEmulator::rebootLocked(bool keepPosition) {
     m_planner.clear();
     m_rx.clear();
     m_pendingAlarm = 0;
+    m_dwellUntil = 0;
+    spindleOff();
     m_absolute = true;
     m_feed = 0.0;
     m_wcoCounter = 0;
@@ -242,6 +244,33 @@ void GrblEmulator::armFault(Fault fault, int delay_ms) {
     m_armed = fault;
     m_armDelay_ms = std::max(0, delay_ms);
     m_fireAt = 0;
+    m_armOnSpindle = false;
+}
+
+void GrblEmulator::armFaultOnSpindle(Fault fault, int delay_ms) {
+    std::lock_guard lock(m_mutex);
+    m_armed = fault;
+    m_armDelay_ms = std::max(0, delay_ms);
+    m_fireAt = 0;
+    m_armOnSpindle = true;
+}
+
+void GrblEmulator::armOnSpindle(std::int64_t now) {
+    if (m_armed == Fault::None || !m_armOnSpindle || m_fireAt != 0) return;
+    m_fireAt = now + std::max<std::int64_t>(1, static_cast<std::int64_t>(m_armDelay_ms) * 1000000);
+    m_armOnSpindle = false;
+}
+
+std::vector<double> GrblEmulator::dwells() const {
+    std::lock_guard lock(m_mutex);
+    return m_dwells;
+}
+
+void GrblEmulator::spindleOff() {
+    // GRBL's reset (a soft reset, an alarm's mc_reset, a reboot) turns the spindle off.
+    if (!m_spindle) return;
+    m_spindle = false;
+    m_spindleEvents.push_back({false, m_steps, m_motionLines, nowNs(), 0});
 }
 
 void GrblEmulator::activate(Fault fault, std::int64_t now) {
@@ -489,9 +518,15 @@ void GrblEmulator::run() {
         }
         if (m_pendingAlarm) {
             stopMotion();
+            m_dwellUntil = 0;
+            spindleOff();
             m_state = State::Alarm;
             send(cat({"ALARM:", std::to_string(m_pendingAlarm), "\r\n"}));
             m_pendingAlarm = 0;
+        }
+        if (m_dwellUntil != 0 && nowNs() >= m_dwellUntil) {
+            m_dwellUntil = 0;
+            send("ok\r\n");
         }
         advance(nowNs());
         processLines();
@@ -576,9 +611,9 @@ void GrblEmulator::softReset() {
     if (m_spindle) {
         // A reset turns the spindle off where the motors stopped.
         advance(nowNs());
-        m_spindle = false;
-        m_spindleEvents.push_back({false, m_steps, m_motionLines});
+        spindleOff();
     }
+    m_dwellUntil = 0;
     stopMotion();
     m_planner.clear();
     m_rx.clear();
@@ -669,6 +704,7 @@ void GrblEmulator::startNextBlock(std::int64_t now) {
     m_t0 = now;
     m_moving = true;
     m_state = m_current.jog ? State::Jog : State::Run;
+    if (!m_spindleEvents.empty() && m_spindleEvents.back().nextMotion_ns == 0) m_spindleEvents.back().nextMotion_ns = now;
 }
 
 void GrblEmulator::advance(std::int64_t now) {
@@ -703,7 +739,7 @@ void GrblEmulator::advance(std::int64_t now) {
 
 void GrblEmulator::noteMotion(std::int64_t now) {
     ++m_motionLines;
-    if (m_armed != Fault::None && m_fireAt == 0)
+    if (m_armed != Fault::None && m_fireAt == 0 && !m_armOnSpindle)
         m_fireAt = now + std::max<std::int64_t>(1, static_cast<std::int64_t>(m_armDelay_ms) * 1000000);
 }
 
@@ -736,8 +772,11 @@ bool GrblEmulator::execute(const std::string& raw) {
     }
     const bool motion = line.rfind("$J=", 0) == 0 || line.rfind("G1", 0) == 0 || line.rfind("G90 G1", 0) == 0;
     if (motion && static_cast<int>(m_planner.size()) >= m_options.plannerBlocks) return false;
+    // A dwell in progress holds every line behind it.
+    if (m_dwellUntil != 0) return false;
     const bool dwellAcked = m_fault == Fault::Stuck && m_options.stuckAcksDwell;
-    if (line == "G4 P0" && (m_moving || !m_planner.empty()) && m_state != State::Alarm && !dwellAcked) return false;
+    // G4 waits for the planner to run empty, as GRBL's dwell synchronises.
+    if (line.rfind("G4 ", 0) == 0 && (m_moving || !m_planner.empty()) && m_state != State::Alarm && !dwellAcked) return false;
     // M3 / M5 synchronise with the planner as GRBL's spindle commands do: they run once the
     // motion before them has ended.
     const bool spindle = line == "M3" || line == "M5" || line.rfind("M3 ", 0) == 0 || line.rfind("M5 ", 0) == 0;
@@ -836,8 +875,11 @@ bool GrblEmulator::execute(const std::string& raw) {
     }
     if (m_state == State::Alarm || m_state == State::Jog) return reply(9), true;
     if (spindle) {
+        if (m_fault == Fault::ErrorOnSpindle && line[1] == '3') return reply(m_options.spindleErrorCode), true;
+        const bool was = m_spindle;
         m_spindle = line[1] == '3';
-        m_spindleEvents.push_back({m_spindle, m_steps, m_motionLines});
+        m_spindleEvents.push_back({m_spindle, m_steps, m_motionLines, nowNs(), 0});
+        if (m_spindle && !was) armOnSpindle(nowNs());
         return reply(0), true;
     }
     Words w = parseWords(line);
@@ -856,7 +898,15 @@ bool GrblEmulator::execute(const std::string& raw) {
         default: return reply(20), true;
         }
     }
-    if (g4) return reply(0), true;  // the planner is empty here (see above)
+    if (g4) {
+        // The planner is empty here (see above); the answer comes once the dwell is over.
+        const double p = w.values.count('P') ? w.values['P'] : 0.0;
+        if (!(p >= 0.0) || !std::isfinite(p)) return reply(3), true;
+        if (p == 0.0) return reply(0), true;
+        m_dwells.push_back(p);
+        m_dwellUntil = nowNs() + std::max<std::int64_t>(1, static_cast<std::int64_t>(p * 1e9 / m_options.timeScale));
+        return true;
+    }
     static const char axes[3] = {'X', 'Y', 'Z'};
     if (g10) {
         if (w.values['L'] != 20 || w.values['P'] != 1) return reply(20), true;

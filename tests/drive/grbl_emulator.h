@@ -31,6 +31,7 @@ public:
         HugeStatus,    //!< status coordinates written as `hugeNumber` (see hugeField, hugeAxis)
         ErrorOnMotion, //!< motion lines answered `error:<motionErrorCode>`, nothing moves
         AckWithoutMotion, //!< motion lines answered `ok`, nothing moves: Idle where it was
+        ErrorOnSpindle, //!< M3 answered `error:<spindleErrorCode>` (a build without spindle control)
         //! Run or Jog for ever: the motors stop where they are (or, stuckReachesTarget, at the
         //! target) and the state never returns to Idle; jog cancel and feed hold are ignored,
         //! a soft reset ends it (the fault stays for the next motion).
@@ -91,6 +92,8 @@ public:
         int hugeAxis = -1;
         //! ErrorOnMotion: the code (15: jog target exceeds machine travel).
         int motionErrorCode = 15;
+        //! ErrorOnSpindle: the code (20: unsupported command).
+        int spindleErrorCode = 20;
         //! Stuck: reach the target, yet still report Run/Jog; acknowledge G4 P0 anyway (a
         //! real dwell waits for the planner to run empty, so by default it never comes).
         bool stuckReachesTarget = false;
@@ -138,6 +141,9 @@ public:
     //! Arms `fault` to fire `delay_ms` after the next motion line arrives (e.g. mid-move);
     //! replaces an armed fault that has not fired yet.
     void armFault(Fault fault, int delay_ms);
+    //! Arms `fault` to fire `delay_ms` after the next M3 is carried out (the pen just went
+    //! down); replaces an armed fault that has not fired yet.
+    void armFaultOnSpindle(Fault fault, int delay_ms);
 
     // Observations (thread-safe).
     std::array<std::int64_t, 3> positionSteps() const;
@@ -179,13 +185,19 @@ public:
     //! reset or a '$' command that ends a program). A driver that keeps the planner fed
     //! scores 0.
     int plannerStarvations() const;
-    //! A change of the spindle enable (M3 on, M5 or a reset off), in order with the motion:
-    //! where the motors were and how many motion lines had come before it.
+    //! A change of the spindle enable (M3 on; M5, a reset, an alarm or a reboot off), in
+    //! order with the motion: where the motors were, how many motion lines had come before
+    //! it, when it happened and when the motors next started to move [monotonic ns; 0: not
+    //! yet].
     struct SpindleEvent {
         bool on = false;
         std::array<std::int64_t, 3> steps{};
         int motionLines = 0;
+        std::int64_t t_ns = 0;
+        std::int64_t nextMotion_ns = 0;
     };
+    //! Dwells (`G4 P<s>` with s > 0) carried out: their length [s] as asked.
+    std::vector<double> dwells() const;
     std::vector<SpindleEvent> spindleEvents() const;
     bool spindleOn() const;
 
@@ -214,6 +226,8 @@ private:
     void advance(std::int64_t now);
     void startNextBlock(std::int64_t now);
     void stopMotion();
+    void spindleOff();
+    void armOnSpindle(std::int64_t now);
     void send(const std::string& text);
     void sendStatus();
     void softReset();
@@ -260,7 +274,10 @@ private:
     Fault m_fault = Fault::None;
     Fault m_armed = Fault::None;
     int m_armDelay_ms = 0;
-    std::int64_t m_fireAt = 0;  // 0: the armed fault waits for a motion line
+    std::int64_t m_fireAt = 0;  // 0: the armed fault waits for a motion line (or an M3)
+    bool m_armOnSpindle = false;
+    std::int64_t m_dwellUntil = 0;  // a G4 P dwell in progress: its "ok" then
+    std::vector<double> m_dwells;
     int m_faultsFired = 0;
     std::size_t m_bytesReceived = 0;
     std::size_t m_bytesSent = 0;

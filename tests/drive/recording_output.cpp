@@ -16,16 +16,23 @@ void RecordingOutput::close() {
     m_log->open = false;
 }
 
-void RecordingOutput::writeData(std::uint8_t value) {
+bool RecordingOutput::record(bool control, std::uint8_t value) {
     const std::int64_t t = drive::monotonicNs();
     std::lock_guard lock(m_log->mutex);
-    m_log->writes.push_back({t, false, value});
+    if (m_log->failAfterWrites >= 0 && static_cast<long>(m_log->writes.size()) >= m_log->failAfterWrites) m_log->failed = true;
+    if (m_log->failed) return false;
+    m_log->writes.push_back({t, control, value});
+    return true;
 }
 
-void RecordingOutput::writeControl(std::uint8_t value) {
-    const std::int64_t t = drive::monotonicNs();
+void RecordingOutput::writeData(std::uint8_t value) { record(false, value); }
+
+void RecordingOutput::writeControl(std::uint8_t value) { record(true, value); }
+
+std::optional<std::string> RecordingOutput::failure() const {
     std::lock_guard lock(m_log->mutex);
-    m_log->writes.push_back({t, true, value});
+    if (!m_log->failed) return std::nullopt;
+    return m_log->openedDevice + ": PPWDATA failed: No such device (the port went away)";
 }
 
 namespace {

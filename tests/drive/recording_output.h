@@ -28,6 +28,10 @@ public:
         std::vector<PortWrite> writes;
         std::string openedDevice;
         bool open = false;
+        //! Failure injection: after this many writes the device is gone (-1: never); later
+        //! writes are not recorded and failure() says why.
+        long failAfterWrites = -1;
+        bool failed = false;
         std::vector<PortWrite> snapshot() {
             std::lock_guard lock(mutex);
             return writes;
@@ -39,8 +43,11 @@ public:
     bool isOpen() const override { return m_log->open; }
     void writeData(std::uint8_t value) override;
     void writeControl(std::uint8_t value) override;
+    std::optional<std::string> failure() const override;
 
 private:
+    //! Records a write unless the injected failure has come; true when recorded.
+    bool record(bool control, std::uint8_t value);
     std::shared_ptr<Log> m_log;
 };
 

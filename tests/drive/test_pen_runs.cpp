@@ -1,0 +1,352 @@
+// The pen on the machines, through the controller: the move to a run's start travels with
+// the pen up, GRBL waits the pen's settle time after every M3/M5, and hostile controllers
+// (M3 refused, silence, an alarm, a reboot, the cable pulled, a parallel port that goes
+// away) end the run once, saying why and where, with the pen up or said to be unknown.
+#include "grbl_emulator.h"
+#include "recording_output.h"
+
+#include "drive/grbl_machine.h"
+#include "drive/grbl_settings.h"
+#include "drive/machine_controller.h"
+#include "drive/machine_session.h"
+#include "drive/parport_machine.h"
+
+#include "io/robot_file.h"
+#include "motion/gcode.h"
+#include "motion/timing.h"
+#include "motion/trajectory.h"
+
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace rrr::drive;
+using rrr::test::GrblEmulator;
+
+namespace {
+
+// From near the thesis home pose: the pen down for lines 3 and 4, up again on line 5.
+const char* kPenPath = "G0 X0 Y1000 A150\nM3\nG1 X40 F6000\nG1 Y1040\nM5\n";
+// A pen change belongs to the segment it comes before: M3 is reported at line 3's G1.
+constexpr int kFirstDrawnLine = 3;
+
+//! Zero at the home cranks turned a little: the run starts with a move to its first point.
+CrankDegrees offHome() {
+    const CrankDegrees h = MachineController::homeCranks();
+    return {h[0] + 3.0, h[1] + 3.0, h[2] + 3.0};
+}
+
+struct PenBench {
+    rrr::Robot robot = rrr::presetRobot("thesis");
+    std::optional<rrr::Path> path;
+    std::vector<rrr::TrajectorySample> samples;
+    MachineSession session{nullptr, false};
+    MachineController controller{&session, std::nullopt};
+    std::vector<MotionOutcome> ends;
+    std::vector<RunProgress> at;
+
+    PenBench() {
+        MotorSet motors = session.motors();
+        for (auto& m : motors) {
+            m.maxSpeed_deg_s = 60;
+            m.accel_deg_s2 = 600;
+        }
+        EXPECT_FALSE(session.setMotors(motors));
+        QObject::connect(&controller, &MachineController::runFinished, [this](const MotionOutcome& o, const RunProgress& p) {
+            ends.push_back(o);
+            at.push_back(p);
+        });
+        const rrr::PathResult parsed = rrr::parseGcode(kPenPath, rrr::WorkingMode{}, robot.size());
+        EXPECT_TRUE(parsed.path) << parsed.error.text();
+        if (!parsed.path) return;
+        path = *parsed.path;
+        rrr::CrankRateLimits limits;
+        for (int i = 0; i < 3; ++i) {
+            limits.speed[i] = rrr::degToRad(motors[i].maxSpeed_deg_s);
+            limits.accel[i] = rrr::degToRad(motors[i].accel_deg_s2);
+        }
+        rrr::Timing timing = rrr::timeOptimal(robot, *path, limits);
+        EXPECT_EQ(timing.status, rrr::TimingStatus::Ok);
+        samples = rrr::sampleWithinLimits(robot, *path, timing, limits).samples;
+    }
+    Machine* machine() const { return session.machine(); }
+    bool connectGrbl(const GrblEmulator& emu, double settle_s = 0.15) {
+        GrblOptions o;
+        o.bannerWait_ms = 150;
+        o.answerTimeout_ms = 1000;
+        o.penSettle_s = settle_s;
+        session.useGrbl(QString::fromStdString(emu.slavePath()), o);
+        machine()->connectMachine();
+        return QTest::qWaitFor([&] { return machine()->state() == MachineState::Idle; }, 4000);
+    }
+    bool zero(const CrankDegrees& deg) {
+        if (controller.setZero(deg)) return false;
+        return QTest::qWaitFor([&] { return controller.commanded() == deg && !controller.busy(); }, 3000);
+    }
+    Refused run() { return controller.runPath(robot, *path, samples); }
+    //! The run ended, and nothing else ends it afterwards (a second end would be a defect).
+    bool endedOnce(int timeout_ms) {
+        if (!QTest::qWaitFor([&] { return !ends.empty(); }, timeout_ms)) return false;
+        QTest::qWait(400);
+        return ends.size() == 1;
+    }
+    std::string detail() const { return ends.empty() ? std::string() : ends[0].detail.toStdString(); }
+};
+
+GrblEmulator::Options booted() {
+    GrblEmulator::Options o;
+    o.bannerOnStart = true;
+    return o;
+}
+
+//! How many times `text` is in the emulator's log of lines.
+int countLines(const std::vector<std::string>& lines, const std::string& text) {
+    return static_cast<int>(std::count(lines.begin(), lines.end(), text));
+}
+
+}  // namespace
+
+TEST(PenRun, GrblApproachLiftsAPenLeftDownAndEveryPenChangeSettles) {
+    GrblEmulator emu(booted());
+    PenBench b;
+    ASSERT_TRUE(b.connectGrbl(emu, 0.25));
+    ASSERT_TRUE(b.zero(offHome()));
+    // Another program (or a run cut off) left the pen down; the drive does not know it.
+    static_cast<GrblMachine*>(b.machine())->sendCommand("M3");
+    ASSERT_TRUE(QTest::qWaitFor([&] { return emu.spindleOn(); }, 2000));
+    ASSERT_FALSE(b.machine()->penDown().has_value());
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(b.endedOnce(20000));
+    ASSERT_EQ(b.ends[0].end, MotionEnd::Done) << b.detail();
+    EXPECT_FALSE(b.ends[0].penUnknown);
+    const auto events = emu.spindleEvents();
+    // Ours, then: up before the approach's G1, down for line 3, up at the end.
+    ASSERT_EQ(events.size(), 4u);
+    EXPECT_TRUE(events[0].on);
+    EXPECT_FALSE(events[1].on);
+    EXPECT_EQ(events[1].motionLines, 0) << "the pen went up only after a motion line";
+    EXPECT_TRUE(events[2].on);
+    EXPECT_GE(events[2].motionLines, 1) << "the approach moved with the pen down";
+    EXPECT_FALSE(events[3].on);
+    // The motion waits the settle time after each change that motion follows.
+    for (std::size_t k = 1; k < 3; ++k) {
+        ASSERT_GT(events[k].nextMotion_ns, 0) << k;
+        EXPECT_GE(events[k].nextMotion_ns - events[k].t_ns, 250000000) << k;
+    }
+    const auto lines = emu.lines();
+    EXPECT_EQ(countLines(lines, "G4 P0.25"), 3) << "a dwell after the approach's M5, the run's M3 and its M5";
+    EXPECT_EQ(emu.dwells(), (std::vector<double>{0.25, 0.25, 0.25}));
+    EXPECT_EQ(b.machine()->penDown(), false);
+    EXPECT_FALSE(emu.spindleOn());
+}
+
+TEST(PenRun, GrblWithoutSettleSendsNoDwell) {
+    GrblEmulator emu(booted());
+    PenBench b;
+    ASSERT_TRUE(b.connectGrbl(emu, 0.0));
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(b.endedOnce(20000));
+    ASSERT_EQ(b.ends[0].end, MotionEnd::Done) << b.detail();
+    EXPECT_TRUE(emu.dwells().empty());
+    EXPECT_EQ(emu.spindleEvents().size(), 3u);  // up for the approach, down, up
+}
+
+TEST(PenRun, GrblRefusingM3EndsTheRunNamingTheLine) {
+    GrblEmulator::Options o = booted();
+    o.fault = GrblEmulator::Fault::ErrorOnSpindle;
+    GrblEmulator emu(o);
+    PenBench b;
+    ASSERT_TRUE(b.connectGrbl(emu));
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(b.endedOnce(10000));
+    EXPECT_EQ(b.ends[0].end, MotionEnd::Aborted) << b.detail();
+    EXPECT_NE(b.detail().find("M3"), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("error 20"), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("line " + std::to_string(kFirstDrawnLine)), std::string::npos) << b.detail();
+    EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_EQ(b.machine()->penDown(), false);
+    EXPECT_FALSE(emu.spindleOn());
+    // Sane afterwards: connected, nothing running, the next request answered at once.
+    EXPECT_FALSE(b.controller.running());
+    EXPECT_TRUE(b.machine()->isConnected());
+    EXPECT_FALSE(b.controller.busy());
+}
+
+TEST(PenRun, GrblSilentAfterM3IsLostWithThePenUnknown) {
+    GrblEmulator emu(booted());
+    emu.armFaultOnSpindle(GrblEmulator::Fault::Silent, 0);
+    PenBench b;
+    ASSERT_TRUE(b.connectGrbl(emu));
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(b.endedOnce(10000));
+    EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
+    EXPECT_TRUE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_NE(b.detail().find("pen"), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("line "), std::string::npos) << b.detail();
+    EXPECT_FALSE(b.machine()->penDown().has_value());
+    EXPECT_FALSE(b.controller.running());
+    EXPECT_EQ(b.machine()->state(), MachineState::Disconnected);
+}
+
+TEST(PenRun, GrblAlarmWithThePenDownEndsWithThePenUp) {
+    GrblEmulator emu(booted());
+    emu.armFaultOnSpindle(GrblEmulator::Fault::Alarm, 300);
+    PenBench b;
+    ASSERT_TRUE(b.connectGrbl(emu));
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 5000));
+    ASSERT_TRUE(b.endedOnce(10000));
+    EXPECT_EQ(b.ends[0].end, MotionEnd::Aborted) << b.detail();
+    EXPECT_NE(b.detail().find("Alarm 1"), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("line "), std::string::npos) << b.detail();
+    EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_EQ(b.machine()->penDown(), false);
+    EXPECT_FALSE(emu.spindleOn());
+    // A hard-limit alarm loses the position: absolute moves wait for set zero or homing.
+    EXPECT_FALSE(b.controller.zeroed());
+    EXPECT_FALSE(b.controller.running());
+}
+
+TEST(PenRun, GrblRebootMidRunIsLostWithThePenUp) {
+    GrblEmulator emu(booted());
+    emu.armFaultOnSpindle(GrblEmulator::Fault::Reboot, 300);
+    PenBench b;
+    ASSERT_TRUE(b.connectGrbl(emu));
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(b.endedOnce(10000));
+    EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
+    EXPECT_NE(b.detail().find("restarted"), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("line "), std::string::npos) << b.detail();
+    EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_EQ(b.machine()->penDown(), false);
+    EXPECT_FALSE(emu.spindleOn());
+    EXPECT_FALSE(b.controller.zeroed());
+    EXPECT_FALSE(b.controller.running());
+}
+
+TEST(PenRun, GrblCablePulledMidRunIsLostWithThePenUnknown) {
+    GrblEmulator emu(booted());
+    emu.armFaultOnSpindle(GrblEmulator::Fault::Unplug, 300);
+    PenBench b;
+    ASSERT_TRUE(b.connectGrbl(emu));
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(b.endedOnce(10000));
+    EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
+    EXPECT_TRUE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_NE(b.detail().find("not known"), std::string::npos) << b.detail();
+    EXPECT_FALSE(b.machine()->penDown().has_value());
+    EXPECT_EQ(b.machine()->state(), MachineState::Disconnected);
+    EXPECT_FALSE(b.controller.running());
+}
+
+namespace {
+
+ParportConfig penPort() {
+    ParportConfig cfg;
+    cfg.realtime = false;
+    cfg.pen = *parsePin("D6");
+    cfg.penSettle_ns = 50000000;
+    return cfg;
+}
+
+bool penLevel(std::uint8_t data) { return ((data >> 6) & 1) != 0; }
+
+}  // namespace
+
+TEST(PenRun, ParportApproachStepsWithThePenUp) {
+    auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
+    PenBench b;
+    const ParportConfig cfg = penPort();
+    b.session.useMachine(std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
+                         Backend::Parport);
+    b.machine()->connectMachine();
+    ASSERT_EQ(b.machine()->state(), MachineState::Idle);
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    ASSERT_TRUE(b.endedOnce(20000));
+    ASSERT_EQ(b.ends[0].end, MotionEnd::Done) << b.detail();
+    // Every step before the pen first went down (the approach) was made with it up, and the
+    // run drew: the pen went down once and came up again.
+    const auto writes = log->snapshot();
+    const rrr::test::Decoded d = rrr::test::decodeStepDir(writes, cfg);
+    std::int64_t firstDown = -1;
+    int downs = 0;
+    bool pen = false;
+    for (const auto& w : writes) {
+        if (w.control) continue;
+        if (penLevel(w.value) && !pen) {
+            ++downs;
+            if (firstDown < 0) firstDown = w.t_ns;
+        }
+        pen = penLevel(w.value);
+    }
+    EXPECT_EQ(downs, 1);
+    EXPECT_FALSE(pen);
+    ASSERT_GT(firstDown, 0);
+    int approachSteps = 0;
+    for (int i = 0; i < 3; ++i)
+        approachSteps += static_cast<int>(std::count_if(d.stepTimes[i].begin(), d.stepTimes[i].end(), [&](std::int64_t t) { return t < firstDown; }));
+    EXPECT_GT(approachSteps, 0) << "there was no approach to check";
+    EXPECT_EQ(b.machine()->penDown(), false);
+}
+
+TEST(PenRun, ParportDeviceGoneMidRunIsLostWithThePenUnknown) {
+    auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
+    PenBench b;
+    const ParportConfig cfg = penPort();
+    b.session.useMachine(std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
+                         Backend::Parport);
+    b.machine()->connectMachine();
+    ASSERT_EQ(b.machine()->state(), MachineState::Idle);
+    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_FALSE(b.run());
+    // Once the pen is down, the port goes away a few writes later.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 10000));
+    {
+        std::lock_guard lock(log->mutex);
+        log->failAfterWrites = static_cast<long>(log->writes.size()) + 20;
+    }
+    ASSERT_TRUE(b.endedOnce(10000));
+    EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
+    EXPECT_NE(b.detail().find("parallel port failed"), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("line "), std::string::npos) << b.detail();
+    EXPECT_TRUE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_FALSE(b.machine()->penDown().has_value());
+    EXPECT_EQ(b.machine()->state(), MachineState::Disconnected);
+    EXPECT_FALSE(b.controller.zeroed());
+    EXPECT_FALSE(b.controller.running());
+    // Nothing was written once the port had gone.
+    EXPECT_EQ(log->snapshot().size(), static_cast<std::size_t>(log->failAfterWrites));
+}
+
+TEST(GrblSettingsFile, RoundTripAndBadValuesKeepTheDefault) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    QSettings settings(dir.filePath(QStringLiteral("rrr.ini")), QSettings::IniFormat);
+    EXPECT_EQ(loadGrblSettings(settings).penSettle_s, 0.15);
+    saveGrblSettings(settings, GrblSettings{0.4});
+    EXPECT_EQ(loadGrblSettings(settings).penSettle_s, 0.4);
+    for (const QVariant& bad : {QVariant(QStringLiteral("soon")), QVariant(-1.0), QVariant(6.0)}) {
+        settings.setValue(QStringLiteral("drive/grbl/penSettle_s"), bad);
+        EXPECT_EQ(loadGrblSettings(settings).penSettle_s, 0.15) << bad.toString().toStdString();
+    }
+    const auto why = GrblSettings{7.0}.validate();
+    ASSERT_TRUE(why);
+    EXPECT_NE(why->toStdString().find("settle"), std::string::npos);
+    // The session hands the stored value to the GRBL options.
+    MachineSession session(nullptr, false);
+    EXPECT_TRUE(session.setGrblSettings(GrblSettings{9.0}).has_value());
+    EXPECT_FALSE(session.setGrblSettings(GrblSettings{0.3}));
+    EXPECT_EQ(session.grblOptions().penSettle_s, 0.3);
+}
