@@ -60,12 +60,17 @@ ViewTransform ImageExport::transformFor(const RobotModel& model, const ExportOpt
     RobotScene scene(&model);
     scene.options() = options.scene;
     const QRectF area(0, 0, options.size.width(), options.size.height() - captionHeight(model, options));
-    return ViewTransform::fit(scene.robotBounds(), area, 24.0 * uiScale(options.size));
+    QRectF bounds = scene.robotBounds();
+    if (options.path)
+        for (const Vec2& p : options.path->outline()) bounds |= QRectF(p.x(), p.y(), 0.0, 0.0).adjusted(-1e-9, -1e-9, 1e-9, 1e-9);
+    return ViewTransform::fit(bounds, area, 24.0 * uiScale(options.size));
 }
 
 void ImageExport::paint(QPainter& painter, const RobotModel& model, const ExportOptions& options) {
     RobotScene scene(&model);
     scene.options() = options.scene;
+    scene.setPathModel(options.path);
+    scene.setInkModel(options.ink);
     scene.options().message = false;
     const double ui = uiScale(options.size);
     scene.paint(painter, transformFor(model, options), {}, ui);

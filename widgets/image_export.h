@@ -18,6 +18,10 @@ struct ExportOptions {
     bool caption = true;       //!< a strip under the drawing with robot, pose and angles
     QString captionText;       //!< empty: ImageExport::defaultCaption()
     SceneOptions scene;        //!< layers; the inline message is never exported
+    //! A path drawn by the `path` layer and its ink by the `ink` layer (both optional, not
+    //! owned); the picture then holds the whole path too.
+    const PathModel* path = nullptr;
+    const InkModel* ink = nullptr;
 };
 
 class ImageExport {

@@ -89,8 +89,9 @@ std::optional<QString> VideoExport::refusal(const PathModel& path) {
 }
 
 VideoExport::VideoExport(const PathModel& path, const VideoOptions& options)
-    : m_path(path), m_options(options), m_scene(&m_model) {
+    : m_path(path), m_options(options), m_ink(&path, nullptr), m_scene(&m_model) {
     m_scene.setPathModel(&path);
+    m_scene.setInkModel(&m_ink);
     m_scene.options() = options.scene;
     m_scene.options().message = false;
     m_scene.options().machine = false;
@@ -168,6 +169,8 @@ QString VideoExport::caption(double t) const {
 
 void VideoExport::paintFrame(int k) {
     pose(k);
+    // What the pen has drawn by this frame's time; a frame of the end shows the drawing.
+    if (m_scene.options().ink) m_ink.showPathUpTo(frameTime(k));
     QPainter painter(&m_frame);
     m_scene.paint(painter, m_transform, {}, m_ui);
     if (m_captionHeight > 0.0) {

@@ -8,6 +8,7 @@
 //! Frame k shows the trajectory at t = min(k / fps, duration): ⌈duration · fps⌉ + 1 frames,
 //! the first at the start and the last at the end of the path.
 
+#include "ink_model.h"
 #include "path_model.h"
 #include "robot_scene.h"
 
@@ -94,6 +95,8 @@ public:
 
     //! Frame k as painted (for tests and previews); poses the export's own model.
     QImage renderFrame(int k);
+    //! Robot units to frame pixels, the same for every frame (for tests and marks).
+    const ViewTransform& transform() const { return m_transform; }
 
     //! Everything in one go: open, every frame, finish. The written file, or the reason.
     static std::optional<QString> write(const PathModel& path, const VideoOptions& options, const QString& file,
@@ -109,6 +112,8 @@ private:
     const PathModel& m_path;
     VideoOptions m_options;
     RobotModel m_model;
+    //! The path's ink up to each frame's time (the `ink` layer).
+    InkModel m_ink;
     RobotScene m_scene;
     ViewTransform m_transform;
     double m_ui = 1.0;

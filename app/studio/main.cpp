@@ -178,6 +178,32 @@ int main(int argc, char** argv) {
             }
         }
         options.scene = chosenLayers(options.scene);
+        // With a path: the robot where it ends, the path, and all the ink its pen drew.
+        std::optional<rrr::PathModel> path;
+        std::optional<rrr::InkModel> ink;
+        if (args.path) {
+            path.emplace(&model);
+            path->setFile(*args.path);
+            if (path->state() == rrr::PathState::Invalid && !path->path()) {
+                printError(QCoreApplication::translate("main", "--path: %1").arg(path->error()));
+                return 2;
+            }
+            if (const std::optional<QString> refusal = rrr::VideoExport::refusal(*path)) {
+                printError(*refusal);
+                return 3;
+            }
+            const rrr::TrajectorySample& end = path->samples().back();
+            if (!model.setConfiguration(rrr::Configuration{end.pose, end.angles})) {
+                printError(model.issue()->text);
+                return 3;
+            }
+            ink.emplace(&*path, nullptr);
+            ink->showPathUpTo(path->duration());
+            options.path = &*path;
+            options.ink = &*ink;
+            // Without --layers a picture of a path shows what it drew.
+            if (!args.layers) options.scene.ink = true;
+        }
         if (const auto failure = rrr::ImageExport::write(*args.screenshot, model, options)) {
             printError(*failure);
             return 1;
@@ -203,6 +229,8 @@ int main(int argc, char** argv) {
         rrr::VideoOptions options;
         options.size = args.size;
         options.fps = args.fps.value_or(options.fps);
+        // Without --layers the video shows the ink growing as the pen draws.
+        if (!args.layers) options.scene.ink = true;
         options.scene = chosenLayers(options.scene);
         QString written;
         if (const auto failure = rrr::VideoExport::write(path, options, *args.video, &written)) {

@@ -29,6 +29,7 @@ QString studioUsage() {
     return StudioArgs::tr("Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]\n"
               "                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]\n"
               "                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]\n"
+              "                  [--path FILE --screenshot FILE.png|FILE.svg]\n"
               "  --robot R       preset (thesis, prototype) or robot file (.json)\n"
               "  --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees\n"
               "  --cranks T1,T3,T5  crank angles in degrees (direct solve)\n"
@@ -36,7 +37,8 @@ QString studioUsage() {
               "  --screenshot F  render the robot view to F without showing a window, then exit\n"
               "  --size WxH      size of the screenshot in pixels (default 1600x1000; a video's 1280x720)\n"
               "  --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path\n"
-              "  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video\n"
+              "  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video, or for\n"
+              "                  --screenshot: the robot at the path's end with what its pen drew\n"
               "  --video F       render the path's animation to F (.mp4, or .avi: Motion JPEG), then exit\n"
               "  --fps N         frames per second of the video, 1…240 (default 30)\n"
               "  --lang L        language of the interface: en or es\n") +
@@ -187,8 +189,12 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         error = StudioArgs::tr("--video needs --path FILE, the path to animate.");
         return std::nullopt;
     }
-    if (out.path && !out.video) {
-        error = StudioArgs::tr("--path goes with --video (in the window, import a path in the Path dock).");
+    if (out.path && !out.video && !out.screenshot) {
+        error = StudioArgs::tr("--path goes with --video or --screenshot (in the window, import a path in the Path dock).");
+        return std::nullopt;
+    }
+    if (out.path && out.screenshot && (out.pose || out.cranks || out.session)) {
+        error = StudioArgs::tr("--path with --screenshot poses the robot at the path's end: leave out --pose, --cranks and the session.");
         return std::nullopt;
     }
     if (out.fps && !out.video) {

@@ -24,7 +24,9 @@ public:
     std::optional<QString> screenshot;   //!< --screenshot FILE.png|.svg: render and exit
     QSize size{1600, 1000};              //!< --size WxH of the screenshot or the video
     bool sizeGiven = false;              //!< --size was given (a video's default is 1280x720)
-    std::optional<QString> path;         //!< --path FILE: the path animated by --video
+    //! --path FILE: the path animated by --video, or drawn by --screenshot (the robot at its
+    //! end, with all its ink)
+    std::optional<QString> path;
     std::optional<QString> video;        //!< --video FILE.mp4|.avi: render the path's animation and exit
     std::optional<int> fps;              //!< --fps N of the video
     std::optional<QString> language;     //!< --lang en|es

@@ -42,6 +42,12 @@ target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE
 target_include_directories(test_studio_cli SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_studio_cli PRIVATE opencv_core opencv_videoio)
 add_dependencies(test_studio_cli rrr-studio)
+# The ink in the headless video and screenshot of a path, read back.
+rrr_widget_test(test_headless_ink)
+target_compile_definitions(test_headless_ink PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
+target_include_directories(test_headless_ink SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(test_headless_ink PRIVATE opencv_core opencv_videoio)
+add_dependencies(test_headless_ink rrr-studio)
 # It starts rrr-studio some forty times (screenshots, videos, refusals), each a Qt start-up;
 # under the sanitizers that is several minutes.
 set_tests_properties(widgets.test_studio_cli PROPERTIES TIMEOUT 600)

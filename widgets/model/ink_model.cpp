@@ -2,7 +2,7 @@
 
 namespace rrr {
 
-InkModel::InkModel(PathModel* path, PathPlayer* player, QObject* parent) : QObject(parent), m_path(path) {
+InkModel::InkModel(const PathModel* path, PathPlayer* player, QObject* parent) : QObject(parent), m_path(path) {
     if (player) connect(player, &PathPlayer::timeChanged, this, &InkModel::showPathUpTo);
     // A new or changed path has drawn nothing yet.
     connect(path, &PathModel::changed, this, [this] {

@@ -15,8 +15,8 @@ namespace rrr {
 class InkModel : public QObject {
     Q_OBJECT
 public:
-    //! Follows `player`'s time on `path`'s samples; owns neither.
-    InkModel(PathModel* path, PathPlayer* player, QObject* parent = nullptr);
+    //! Follows `player`'s time (none: only showPathUpTo) on `path`'s samples; owns neither.
+    InkModel(const PathModel* path, PathPlayer* player, QObject* parent = nullptr);
 
     const std::vector<InkStroke>& strokes() const { return m_strokes; }
     //! Total length of the strokes [robot units].
@@ -39,7 +39,7 @@ signals:
     void changed();
 
 private:
-    PathModel* m_path;
+    const PathModel* m_path;
     std::vector<InkStroke> m_strokes;
     InkRecorder m_recorder;
     bool m_collecting = false;
