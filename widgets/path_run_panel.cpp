@@ -83,6 +83,12 @@ PathRunPanel::PathRunPanel(PathModel* path, drive::MachineController* controller
     connect(m_controller->session(), &MachineSession::stateChanged, this, &PathRunPanel::updateState);
     connect(m_controller->session(), &MachineSession::machineChanged, this, &PathRunPanel::updateState);
     connect(m_path->robotModel(), &RobotModel::machineCranksChanged, this, &PathRunPanel::machineMoved);
+    // The pen moves at rest: a stroke starts (or ends) exactly where the machine stands.
+    const auto watchPen = [this] {
+        connect(m_controller->machine(), &drive::Machine::penChanged, this, &PathRunPanel::machineMoved, Qt::UniqueConnection);
+    };
+    watchPen();
+    connect(m_controller->session(), &MachineSession::machineChanged, this, watchPen);
     connect(m_path, &PathModel::changed, this, [this] {
         m_followsPath = false;
         updateState();

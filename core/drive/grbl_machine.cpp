@@ -340,7 +340,14 @@ void GrblMachine::onAnswer(const GrblLink::Line& line, bool ok, int code) {
     case Tag::RunPen:
         if (!isMoving() || m_kind != Kind::Run || m_motion == Motion::RunStopping || m_penAcked >= m_penLines.size()) break;
         if (ok) {
-            setPen(m_penLines[m_penAcked++].first);
+            // GRBL runs M3/M5 only once its planner is empty: the motors stand at the pen's
+            // knot, so the stroke starts or ends exactly there, not at the last report.
+            const auto& change = m_penLines[m_penAcked++];
+            if (change.second >= 0 && change.second <= run().segments()) {
+                setPosition(run().knots[static_cast<std::size_t>(change.second)].steps);
+                reachKnot(change.second);
+            }
+            setPen(change.first);
         } else {
             const auto [down, knot] = m_penLines[m_penAcked];
             stopRun(MotionEnd::Aborted, tr("GRBL refused the pen command %1 at run segment %2: %3").arg(down ? "M3" : "M5").arg(knot).arg(errorMessage),

@@ -1,14 +1,17 @@
 // Run on machine (the Path dock's) offscreen, over a MachineController on the simulated
 // machine and on the GRBL emulator: runs to the path's last steps, cancel, an alarm
-// mid-run, the E-stop, and the button's guard (not zeroed, failing path).
+// mid-run, the E-stop, and the button's guard (not zeroed, failing path); the ink a run
+// collects from the machine's reported poses against the path's pen-down stretches.
 #include "grbl_emulator.h"
 
+#include "ink_model.h"
 #include "machine_panel.h"
 #include "path_model.h"
 #include "path_player.h"
 #include "path_run_panel.h"
 #include "robot_model.h"
 
+#include "drive/grbl_machine.h"
 #include "drive/machine_controller.h"
 #include "drive/machine_session.h"
 
@@ -22,6 +25,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace rrr;
@@ -31,6 +35,22 @@ namespace {
 
 // The thesis home pose, then lines 2 to 5: a square of 40 units.
 const char* kSquare = "G0 X0 Y1000 A150\nG1 X40 F6000\nG1 Y1040\nG1 X0\nG1 Y1000\n";
+
+// Two pen-down strokes (lines 3 and 7) joined by a pen-up G0, away from the home pose: the
+// run starts with a long move to (-300, 800).
+const char* kTwoStrokes = "G0 X-300 Y800 A150\nM3\nG1 X300 Y800\nM5\nG0 X300 Y1200\nM3\nG1 X-300 Y1200\nM5\n";
+
+double distanceToPolyline(const Vec2& p, const std::vector<Vec2>& line) {
+    double best = 1e300;
+    for (std::size_t k = 1; k < line.size(); ++k) {
+        const Vec2 a = line[k - 1], d = line[k] - a;
+        const double len2 = d.squaredNorm();
+        const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (a + s * d - p).norm());
+    }
+    if (line.size() == 1) best = (line[0] - p).norm();
+    return best;
+}
 
 drive::GrblOptions quickOptions() {
     drive::GrblOptions o;
@@ -53,6 +73,7 @@ private:
         drive::MachineController controller{&session, std::nullopt};
         MachinePanel machinePanel{&model, &controller};
         PathRunPanel panel{&path, &controller, &player};
+        InkModel ink{&path, &player};
         QTemporaryDir dir;
         explicit Fixture(double speed_deg_s = 60.0) {
             drive::MotorSet motors = session.motors();
@@ -68,6 +89,7 @@ private:
                 rates.accel[i] = degToRad(motors[i].accel_deg_s2);
             }
             path.setRateLimits(rates);
+            panel.setInkModel(&ink);
             machinePanel.show();
             panel.show();
         }
@@ -94,6 +116,42 @@ private:
         bool zeroAtHome() {
             if (controller.setZero(drive::MachineController::homeCranks())) return false;
             return QTest::qWaitFor([&] { return controller.commanded() == drive::MachineController::homeCranks(); }, 3000);
+        }
+        //! How far P moves, at most, for one step of one motor along the path [robot units]:
+        //! the machine's reported poses are that coarse.
+        double stepResolution() const {
+            double perRad = 0.0;
+            const auto& s = path.samples();
+            for (std::size_t k = 1; k < s.size(); ++k) {
+                double dTheta = 0.0;
+                for (int i = 0; i < 3; ++i) dTheta = std::max(dTheta, std::abs(s[k].angles.crank[i] - s[k - 1].angles.crank[i]));
+                const double dP = std::hypot(s[k].pose.x - s[k - 1].pose.x, s[k].pose.y - s[k - 1].pose.y);
+                if (dTheta > 1e-9) perRad = std::max(perRad, dP / dTheta);
+            }
+            double stepRad = 0.0;
+            for (const auto& m : session.motors()) stepRad = std::max(stepRad, degToRad(1.0 / m.stepsPerDegree()));
+            return perRad * stepRad;
+        }
+        //! The ink the run collected has the path's pen-down stretches, and nothing else.
+        void expectTheInkOfThePath(std::size_t minPoses) const {
+            const std::vector<InkStroke> want = inkOf(path.samples());
+            const std::vector<InkStroke>& got = ink.strokes();
+            QCOMPARE(want.size(), std::size_t{2});
+            QCOMPARE(got.size(), want.size());
+            // Three motors, each rounded to its step, and the reports between knots.
+            const double tol = 3.0 * stepResolution();
+            qInfo("ink tolerance %.2f units; strokes of %zu and %zu reported poses", tol, got[0].points.size(), got[1].points.size());
+            QVERIFY(tol > 0.0 && tol < 20.0);
+            for (std::size_t k = 0; k < want.size(); ++k) {
+                QVERIFY(got[k].points.size() >= minPoses);
+                for (const Vec2& p : got[k].points)
+                    QVERIFY2(distanceToPolyline(p, want[k].points) <= tol,
+                             qPrintable(QStringLiteral("stroke %1: (%2, %3) is %4 from the path's stroke")
+                                            .arg(k).arg(p.x()).arg(p.y()).arg(distanceToPolyline(p, want[k].points))));
+                // The whole stretch was drawn, end to end.
+                QVERIFY((got[k].points.front() - want[k].points.front()).norm() <= tol);
+                QVERIFY((got[k].points.back() - want[k].points.back()).norm() <= tol);
+            }
         }
         QString message() const { return panel.messageLabel()->isVisible() ? panel.messageLabel()->text() : QString(); }
         bool ended(int timeout_ms) {
@@ -217,6 +275,46 @@ private slots:
         f.panel.run();
         QVERIFY2(f.message().startsWith("Run refused"), qPrintable(f.message()));
         QVERIFY(!f.machine()->isMoving());
+    }
+
+    void inkOfARunOnTheSimulatedMachine() {
+        Fixture f;
+        QVERIFY(f.loadGcode(kTwoStrokes));
+        QVERIFY(f.connectSimulated());
+        QVERIFY(f.zeroAtHome());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.runButton()->isEnabled(), 2000);
+        f.panel.runButton()->click();
+        QVERIFY(f.controller.running());
+        QVERIFY(f.ended(30000));
+        QVERIFY2(f.message().startsWith("Run done"), qPrintable(f.message()));
+        f.expectAtTheLastPoint();
+        // The long move to (-300, 800) drew nothing: the first stroke starts there.
+        f.expectTheInkOfThePath(20);
+    }
+
+    void inkOfARunOnGrblWithThePenLeftDown() {
+        test::GrblEmulator::Options eo;
+        eo.bannerOnStart = true;
+        test::GrblEmulator emu(eo);
+        Fixture f;
+        QVERIFY(f.loadGcode(kTwoStrokes));
+        QVERIFY(f.connectGrbl(emu.slavePath()));
+        QVERIFY(f.zeroAtHome());
+        // Left down by someone else: the travel to the start must lift it.
+        static_cast<drive::GrblMachine*>(f.machine())->sendCommand("M3");
+        QTRY_VERIFY_WITH_TIMEOUT(emu.spindleOn(), 2000);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel.runButton()->isEnabled(), 2000);
+        f.panel.runButton()->click();
+        QVERIFY(f.controller.running());
+        QVERIFY(f.ended(40000));
+        QVERIFY2(f.message().startsWith("Run done"), qPrintable(f.message()));
+        // GRBL reports five times a second: fewer poses, the ends exact (the pen moves at rest).
+        f.expectTheInkOfThePath(3);
+        // On the controller too: the spindle went off before the first motion line.
+        const auto events = emu.spindleEvents();
+        QVERIFY(events.size() >= 2);
+        QVERIFY(!events[1].on);
+        QCOMPARE(events[1].motionLines, 0);
     }
 
     void runsOnGrblAfterSetZero() {
