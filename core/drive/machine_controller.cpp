@@ -507,8 +507,13 @@ void MachineController::finishRun(const MotionOutcome& outcome) {
     // the user has to know before touching the paper.
     const std::optional<bool> pen = machine()->penDown();
     if (!o.done() && machine()->hasPen() && pen != false) {
-        o.penUnknown = true;
-        o.detail += pen ? tr("; the pen is still down") : tr("; the pen's state is not known (the machine could not be told to lift it)");
+        if (m_estopping && pen == true) {
+            // The E-stop's reset (GRBL's soft reset, the port's idle outputs) lifts it next.
+            o.detail += tr("; the pen goes up with the E-stop");
+        } else {
+            o.penUnknown = true;
+            o.detail += pen ? tr("; the pen is still down") : tr("; the pen's state is not known (the machine could not be told to lift it)");
+        }
     }
     m_run.reset();
     emit runFinished(o, at);
@@ -618,7 +623,9 @@ void MachineController::emergencyStop() {
         emit followChanged(false, tr("emergency stop"));
     }
     m_heldRestart.reset();
+    m_estopping = true;
     machine()->emergencyStop();
+    m_estopping = false;
     if (!m_estop) {
         m_estop = true;
         emit estopChanged(true);

@@ -200,6 +200,7 @@ private:
     MachineSession* m_session;
     std::optional<MachineMemoryStore> m_memory;
     bool m_estop = false;
+    bool m_estopping = false;  //!< inside emergencyStop(): a run ending now ends by it
     bool m_zeroed = true;
     bool m_connected = false;
     CrankDegrees m_commanded{};

@@ -250,6 +250,30 @@ TEST(PenRun, GrblCablePulledMidRunIsLostWithThePenUnknown) {
     EXPECT_FALSE(b.controller.running());
 }
 
+TEST(PenRun, GrblCancelAndEstopWithThePenDownEndWithItUp) {
+    for (const bool estop : {false, true}) {
+        GrblEmulator emu(booted());
+        PenBench b;
+        ASSERT_TRUE(b.connectGrbl(emu));
+        ASSERT_TRUE(b.zero(offHome()));
+        ASSERT_FALSE(b.run());
+        ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 5000)) << estop;
+        QTest::qWait(100);
+        if (estop) b.controller.emergencyStop();
+        else b.controller.cancelRun();
+        ASSERT_TRUE(b.endedOnce(10000)) << estop;
+        EXPECT_EQ(b.ends[0].end, estop ? MotionEnd::Stopped : MotionEnd::Cancelled) << b.detail();
+        EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
+        if (estop) {
+            EXPECT_NE(b.detail().find("the pen goes up with the E-stop"), std::string::npos) << b.detail();
+        }
+        ASSERT_TRUE(QTest::qWaitFor([&] { return !emu.spindleOn(); }, 3000)) << estop;
+        EXPECT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == false; }, 3000)) << estop;
+        EXPECT_FALSE(b.controller.running());
+        EXPECT_TRUE(b.machine()->isConnected());
+    }
+}
+
 namespace {
 
 ParportConfig penPort() {
@@ -349,4 +373,31 @@ TEST(GrblSettingsFile, RoundTripAndBadValuesKeepTheDefault) {
     EXPECT_TRUE(session.setGrblSettings(GrblSettings{9.0}).has_value());
     EXPECT_FALSE(session.setGrblSettings(GrblSettings{0.3}));
     EXPECT_EQ(session.grblOptions().penSettle_s, 0.3);
+}
+
+TEST(PenRun, ParportCancelAndEstopWithThePenDownEndWithItUp) {
+    for (const bool estop : {false, true}) {
+        auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
+        PenBench b;
+        const ParportConfig cfg = penPort();
+        b.session.useMachine(
+            std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
+            Backend::Parport);
+        b.machine()->connectMachine();
+        ASSERT_TRUE(b.zero(offHome()));
+        ASSERT_FALSE(b.run());
+        ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 10000)) << estop;
+        QTest::qWait(100);
+        if (estop) b.controller.emergencyStop();
+        else b.controller.cancelRun();
+        ASSERT_TRUE(b.endedOnce(10000)) << estop;
+        EXPECT_EQ(b.ends[0].end, estop ? MotionEnd::Stopped : MotionEnd::Cancelled) << b.detail();
+        EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
+        EXPECT_EQ(b.machine()->penDown(), false);
+        // The pin itself: low (up) in the last data write.
+        const auto writes = log->snapshot();
+        const auto last = std::find_if(writes.rbegin(), writes.rend(), [](const rrr::test::PortWrite& w) { return !w.control; });
+        ASSERT_NE(last, writes.rend());
+        EXPECT_FALSE(penLevel(last->value)) << estop;
+    }
 }
