@@ -109,9 +109,12 @@ void ParportMachine::portFailed(const std::string& detail) {
     m_holding = false;
     m_running = false;
     m_runHeld = false;
-    m_estopPending = false;
     forgetPen();
     finishMotion(MotionEnd::Lost, why);
+    if (m_estopPending) {
+        m_estopPending = false;
+        emit emergencyStopFinished(false, why);
+    }
     emit positionLost(why);
     setState(MachineState::Disconnected);
     emit error(why);
