@@ -8,8 +8,14 @@ add_executable(test_drive test_main.cpp test_motion.cpp test_grbl.cpp test_parpo
                test_pen_runs.cpp test_collector.cpp)
 target_link_libraries(test_drive PRIVATE rrr_drive_testkit rrr::drive rrr::io Qt6::Test GTest::gtest)
 rrr_target_warnings(test_drive)
-gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60
+# Runs in real time (trajectories streamed to the emulator, step pulses timed, pen dwells)
+# measure deadlines and an emulator planner that must never run dry: they get the machine to
+# themselves, as a real run would, and the rest run in parallel.
+set(_rrr_real_time "GrblRun.*:ParportRun.*:PenRun.*:StepGenerator.*")
+gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60 TEST_FILTER "-${_rrr_real_time}"
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60 TEST_FILTER "${_rrr_real_time}"
+  PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120 RUN_SERIAL TRUE)
 
 # The emulator's misbehaving modes at the raw pty level (no driver involved).
 add_executable(test_emulator test_emulator.cpp)
@@ -43,5 +49,7 @@ if(EXISTS ${_rrr_cli}/args.cpp AND EXISTS ${_rrr_cli}/machine_commands.cpp)
   target_link_libraries(test_cli_machine PRIVATE rrr_drive_testkit rrr::drive rrr::io rrr::motion rrr::kinematics
                         nlohmann_json::nlohmann_json GTest::gtest)
   rrr_target_warnings(test_cli_machine)
-  gtest_discover_tests(test_cli_machine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(test_cli_machine DISCOVERY_TIMEOUT 60 TEST_FILTER "-CliRun.*" PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(test_cli_machine DISCOVERY_TIMEOUT 60 TEST_FILTER "CliRun.*"
+    PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
