@@ -80,6 +80,267 @@
     </message>
 </context>
 <context>
+    <name>rrr::CameraFeed</name>
+    <message>
+        <source>Stop the camera before choosing another setup file.</source>
+        <translation>Stop the camera before choosing another setup file.</translation>
+    </message>
+    <message>
+        <source>Cannot use the camera setup “%1”:
+%2</source>
+        <translation>Cannot use the camera setup “%1”:
+%2</translation>
+    </message>
+    <message>
+        <source>The camera is already running.</source>
+        <translation>The camera is already running.</translation>
+    </message>
+    <message>
+        <source>Choose a camera setup file first: it says where the markers are.</source>
+        <translation>Choose a camera setup file first: it says where the markers are.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraImageView</name>
+    <message>
+        <source>No frame: choose a setup and a source, then Start.</source>
+        <translation>No frame: choose a setup and a source, then Start.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraPanel</name>
+    <message>
+        <source>camera and markers (JSON)</source>
+        <translation>camera and markers (JSON)</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Choose…</translation>
+    </message>
+    <message>
+        <source>Setup:</source>
+        <translation>Setup:</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Camera</translation>
+    </message>
+    <message>
+        <source>Video file</source>
+        <translation>Video file</translation>
+    </message>
+    <message>
+        <source>Image folder</source>
+        <translation>Image folder</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>Source:</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>Location:</source>
+        <translation>Location:</translation>
+    </message>
+    <message>
+        <source>Loop (files and folders)</source>
+        <translation>Loop (files and folders)</translation>
+    </message>
+    <message>
+        <source>Start a video or folder again from its first frame at its end</source>
+        <translation>Start a video or folder again from its first frame at its end</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stop</translation>
+    </message>
+    <message>
+        <source>Set zero from camera</source>
+        <translation>Set zero from camera</translation>
+    </message>
+    <message>
+        <source>Zero set from the camera: the machine is at %1°, %2°, %3°</source>
+        <translation>Zero set from the camera: the machine is at %1°, %2°, %3°</translation>
+    </message>
+    <message>
+        <source>Set zero from camera failed: %1</source>
+        <translation>Set zero from camera failed: %1</translation>
+    </message>
+    <message>
+        <source>0, 1, … or /dev/video0</source>
+        <translation>0, 1, … or /dev/video0</translation>
+    </message>
+    <message>
+        <source>a video file</source>
+        <translation>a video file</translation>
+    </message>
+    <message>
+        <source>a folder of images</source>
+        <translation>a folder of images</translation>
+    </message>
+    <message>
+        <source>Camera setup</source>
+        <translation>Camera setup</translation>
+    </message>
+    <message>
+        <source>Camera setup (*.json);;All files (*)</source>
+        <translation>Camera setup (*.json);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)</source>
+        <translation>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)</translation>
+    </message>
+    <message>
+        <source>There is no machine.</source>
+        <translation>There is no machine.</translation>
+    </message>
+    <message>
+        <source>Setting zero from the camera…</source>
+        <translation>Setting zero from the camera…</translation>
+    </message>
+    <message>
+        <source>Set zero from camera refused: %1</source>
+        <translation>Set zero from camera refused: %1</translation>
+    </message>
+    <message>
+        <source>Measured pose: —</source>
+        <translation>Measured pose: —</translation>
+    </message>
+    <message>
+        <source>Measured pose: x = %1, y = %2, φ = %3</source>
+        <translation>Measured pose: x = %1, y = %2, φ = %3</translation>
+    </message>
+    <message>
+        <source>Error estimate: corners RMS %1 (%2 px), largest %3; σ x %4, y %5, φ %6°</source>
+        <translation>Error estimate: corners RMS %1 (%2 px), largest %3; σ x %4, y %5, φ %6°</translation>
+    </message>
+    <message>
+        <source>Measured pose: — (not measured in this frame)</source>
+        <translation>Measured pose: — (not measured in this frame)</translation>
+    </message>
+    <message>
+        <source>Frame %1: %2 frames/s measured, %3 skipped by the display</source>
+        <translation>Frame %1: %2 frames/s measured, %3 skipped by the display</translation>
+    </message>
+    <message>
+        <source>Choose a camera setup file first</source>
+        <translation>Choose a camera setup file first</translation>
+    </message>
+    <message>
+        <source>Not started.</source>
+        <translation>Not started.</translation>
+    </message>
+    <message>
+        <source>Choose a setup file, then a source.</source>
+        <translation>Choose a setup file, then a source.</translation>
+    </message>
+    <message>
+        <source>Opening the source…</source>
+        <translation>Opening the source…</translation>
+    </message>
+    <message>
+        <source>Running: %1.</source>
+        <translation>Running: %1.</translation>
+    </message>
+    <message>
+        <source>Paused: %1.</source>
+        <translation>Paused: %1.</translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation>Stopped.</translation>
+    </message>
+    <message>
+        <source>Ended: %1.</source>
+        <translation>Ended: %1.</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Failed: %1</translation>
+    </message>
+    <message>
+        <source>All markers seen.</source>
+        <translation>All markers seen.</translation>
+    </message>
+    <message>
+        <source>base %1</source>
+        <translation>base %1</translation>
+    </message>
+    <message>
+        <source>platform %1</source>
+        <translation>platform %1</translation>
+    </message>
+    <message>
+        <source>Markers not seen: %1.</source>
+        <translation>Markers not seen: %1.</translation>
+    </message>
+    <message>
+        <source>Not now: %1</source>
+        <translation>Not now: %1</translation>
+    </message>
+    <message>
+        <source>Solve the measured pose in the model&apos;s working mode (%1) and declare those cranks the machine&apos;s present position</source>
+        <translation>Solve the measured pose in the model&apos;s working mode (%1) and declare those cranks the machine&apos;s present position</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraWorker</name>
+    <message>
+        <source>the camera stopped: %1</source>
+        <translation>the camera stopped: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraZero</name>
+    <message>
+        <source>(%1, %2, %3°)</source>
+        <translation>(%1, %2, %3°)</translation>
+    </message>
+    <message>
+        <source>the measured pose %1 is out of reach in working mode %2</source>
+        <translation>the measured pose %1 is out of reach in working mode %2</translation>
+    </message>
+    <message>
+        <source>: B%1 lies %2 beyond the reach of chain %1</source>
+        <translation>: B%1 lies %2 beyond the reach of chain %1</translation>
+    </message>
+    <message>
+        <source>: B%1 lies %2 too close to A%1 for chain %1</source>
+        <translation>: B%1 lies %2 too close to A%1 for chain %1</translation>
+    </message>
+    <message>
+        <source>the measured pose %1 cannot be solved</source>
+        <translation>the measured pose %1 cannot be solved</translation>
+    </message>
+    <message>
+        <source>connect a machine first</source>
+        <translation>connect a machine first</translation>
+    </message>
+    <message>
+        <source>the latest frame has no measurement (see the camera&apos;s status)</source>
+        <translation>the latest frame has no measurement (see the camera&apos;s status)</translation>
+    </message>
+    <message>
+        <source>there is no camera measurement: start the camera</source>
+        <translation>there is no camera measurement: start the camera</translation>
+    </message>
+    <message>
+        <source>the measurement is older than %1 s</source>
+        <translation>the measurement is older than %1 s</translation>
+    </message>
+</context>
+<context>
     <name>rrr::DirectPanel</name>
     <message>
         <source>Crank angles</source>
@@ -2170,6 +2431,10 @@
         <source>Ink (pen down)</source>
         <translation>Ink (pen down)</translation>
     </message>
+    <message>
+        <source>Platform seen by the camera</source>
+        <translation>Platform seen by the camera</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotView</name>
@@ -2670,6 +2935,21 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <source>GRBL refused the pen command %1 at run segment %2: %3</source>
         <translation>GRBL refused the pen command %1 at run segment %2: %3</translation>
     </message>
+    <message>
+        <source>GRBL refused the pen&apos;s settle dwell at run segment %1: %2</source>
+        <translation>GRBL refused the pen&apos;s settle dwell at run segment %1: %2</translation>
+    </message>
+    <message>
+        <source>GRBL refused to lift the pen before the move, so nothing moved: %1</source>
+        <translation>GRBL refused to lift the pen before the move, so nothing moved: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::GrblSettings</name>
+    <message>
+        <source>the pen&apos;s settle time must be 0 to %1 s</source>
+        <translation>the pen&apos;s settle time must be 0 to %1 s</translation>
+    </message>
 </context>
 <context>
     <name>rrr::drive::Machine</name>
@@ -2912,6 +3192,18 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
         <source>%1 (at %2, %3 s into the run)</source>
         <translation>%1 (at %2, %3 s into the run)</translation>
     </message>
+    <message>
+        <source>; the pen goes up with the E-stop</source>
+        <translation>; the pen goes up with the E-stop</translation>
+    </message>
+    <message>
+        <source>; the pen is still down</source>
+        <translation>; the pen is still down</translation>
+    </message>
+    <message>
+        <source>; the pen&apos;s state is not known (the machine could not be told to lift it)</source>
+        <translation>; the pen&apos;s state is not known (the machine could not be told to lift it)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::drive::MachineMemoryStore</name>
@@ -3067,6 +3359,14 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>the step generator stopped short of the run&apos;s end</source>
         <translation>the step generator stopped short of the run&apos;s end</translation>
+    </message>
+    <message>
+        <source>the parallel port failed: %1</source>
+        <translation>the parallel port failed: %1</translation>
+    </message>
+    <message>
+        <source>the parallel port failed (%1): the motors&apos; position and the pen are not known; check the port, reconnect and set zero</source>
+        <translation>the parallel port failed (%1): the motors&apos; position and the pen are not known; check the port, reconnect and set zero</translation>
     </message>
 </context>
 <context>
@@ -3834,6 +4134,26 @@ The robot is shown as it was instead.</translation>
         <source> &amp;nbsp; %1 = (%2, %3) %4</source>
         <translation> &amp;nbsp; %1 = (%2, %3) %4</translation>
     </message>
+    <message>
+        <source>Camera</source>
+        <translation>Camera</translation>
+    </message>
+    <message>
+        <source>&amp;Camera: measured platform</source>
+        <translation>&amp;Camera: measured platform</translation>
+    </message>
+    <message>
+        <source>Machine − camera: Δx %1, Δy %2 %3, Δφ %4°</source>
+        <translation>Machine − camera: Δx %1, Δy %2 %3, Δφ %4°</translation>
+    </message>
+    <message>
+        <source>Model − camera: Δx %1, Δy %2 %3, Δφ %4°</source>
+        <translation>Model − camera: Δx %1, Δy %2 %3, Δφ %4°</translation>
+    </message>
+    <message>
+        <source>The measurement is not recent</source>
+        <translation>The measurement is not recent</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -3920,10 +4240,6 @@ The robot is shown as it was instead.</translation>
         <translation>--video needs --path FILE, the path to animate.</translation>
     </message>
     <message>
-        <source>--path goes with --video (in the window, import a path in the Path dock).</source>
-        <translation>--path goes with --video (in the window, import a path in the Path dock).</translation>
-    </message>
-    <message>
         <source>--fps applies to --video.</source>
         <translation>--fps applies to --video.</translation>
     </message>
@@ -3939,6 +4255,7 @@ The robot is shown as it was instead.</translation>
         <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
                   [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
+                  [--path FILE --screenshot FILE.png|FILE.svg]
   --robot R       preset (thesis, prototype) or robot file (.json)
   --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
   --cranks T1,T3,T5  crank angles in degrees (direct solve)
@@ -3946,7 +4263,8 @@ The robot is shown as it was instead.</translation>
   --screenshot F  render the robot view to F without showing a window, then exit
   --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
   --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path
-  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video, or for
+                  --screenshot: the robot at the path&apos;s end with what its pen drew
   --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
   --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
@@ -3954,6 +4272,7 @@ The robot is shown as it was instead.</translation>
         <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
                   [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
+                  [--path FILE --screenshot FILE.png|FILE.svg]
   --robot R       preset (thesis, prototype) or robot file (.json)
   --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
   --cranks T1,T3,T5  crank angles in degrees (direct solve)
@@ -3961,11 +4280,20 @@ The robot is shown as it was instead.</translation>
   --screenshot F  render the robot view to F without showing a window, then exit
   --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
   --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path
-  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video, or for
+                  --screenshot: the robot at the path&apos;s end with what its pen drew
   --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
   --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
 </translation>
+    </message>
+    <message>
+        <source>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</source>
+        <translation>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</translation>
+    </message>
+    <message>
+        <source>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</source>
+        <translation>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</translation>
     </message>
 </context>
 </TS>

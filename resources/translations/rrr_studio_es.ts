@@ -80,6 +80,267 @@
     </message>
 </context>
 <context>
+    <name>rrr::CameraFeed</name>
+    <message>
+        <source>Stop the camera before choosing another setup file.</source>
+        <translation>Pare la cámara antes de elegir otro archivo de configuración.</translation>
+    </message>
+    <message>
+        <source>Cannot use the camera setup “%1”:
+%2</source>
+        <translation>No se puede usar la configuración de cámara «%1»:
+%2</translation>
+    </message>
+    <message>
+        <source>The camera is already running.</source>
+        <translation>La cámara ya está en marcha.</translation>
+    </message>
+    <message>
+        <source>Choose a camera setup file first: it says where the markers are.</source>
+        <translation>Elija primero un archivo de configuración de cámara: dice dónde están los marcadores.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraImageView</name>
+    <message>
+        <source>No frame: choose a setup and a source, then Start.</source>
+        <translation>Sin imagen: elija una configuración y una fuente, luego Iniciar.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraPanel</name>
+    <message>
+        <source>camera and markers (JSON)</source>
+        <translation>cámara y marcadores (JSON)</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Elegir…</translation>
+    </message>
+    <message>
+        <source>Setup:</source>
+        <translation>Configuración:</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Cámara</translation>
+    </message>
+    <message>
+        <source>Video file</source>
+        <translation>Archivo de video</translation>
+    </message>
+    <message>
+        <source>Image folder</source>
+        <translation>Carpeta de imágenes</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>Fuente:</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Examinar…</translation>
+    </message>
+    <message>
+        <source>Location:</source>
+        <translation>Ubicación:</translation>
+    </message>
+    <message>
+        <source>Loop (files and folders)</source>
+        <translation>Repetir (archivos y carpetas)</translation>
+    </message>
+    <message>
+        <source>Start a video or folder again from its first frame at its end</source>
+        <translation>Volver a empezar un video o una carpeta desde su primer cuadro al llegar al final</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Iniciar</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Parar</translation>
+    </message>
+    <message>
+        <source>Set zero from camera</source>
+        <translation>Fijar cero desde la cámara</translation>
+    </message>
+    <message>
+        <source>Zero set from the camera: the machine is at %1°, %2°, %3°</source>
+        <translation>Cero fijado desde la cámara: la máquina está en %1°, %2°, %3°</translation>
+    </message>
+    <message>
+        <source>Set zero from camera failed: %1</source>
+        <translation>Falló fijar cero desde la cámara: %1</translation>
+    </message>
+    <message>
+        <source>0, 1, … or /dev/video0</source>
+        <translation>0, 1, … o /dev/video0</translation>
+    </message>
+    <message>
+        <source>a video file</source>
+        <translation>un archivo de video</translation>
+    </message>
+    <message>
+        <source>a folder of images</source>
+        <translation>una carpeta de imágenes</translation>
+    </message>
+    <message>
+        <source>Camera setup</source>
+        <translation>Configuración de cámara</translation>
+    </message>
+    <message>
+        <source>Camera setup (*.json);;All files (*)</source>
+        <translation>Configuración de cámara (*.json);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)</source>
+        <translation>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>There is no machine.</source>
+        <translation>No hay máquina.</translation>
+    </message>
+    <message>
+        <source>Setting zero from the camera…</source>
+        <translation>Fijando cero desde la cámara…</translation>
+    </message>
+    <message>
+        <source>Set zero from camera refused: %1</source>
+        <translation>Fijar cero desde la cámara rechazado: %1</translation>
+    </message>
+    <message>
+        <source>Measured pose: —</source>
+        <translation>Pose medida: —</translation>
+    </message>
+    <message>
+        <source>Measured pose: x = %1, y = %2, φ = %3</source>
+        <translation>Pose medida: x = %1, y = %2, φ = %3</translation>
+    </message>
+    <message>
+        <source>Error estimate: corners RMS %1 (%2 px), largest %3; σ x %4, y %5, φ %6°</source>
+        <translation>Error estimado: esquinas RMS %1 (%2 px), máximo %3; σ x %4, y %5, φ %6°</translation>
+    </message>
+    <message>
+        <source>Measured pose: — (not measured in this frame)</source>
+        <translation>Pose medida: — (no medida en este cuadro)</translation>
+    </message>
+    <message>
+        <source>Frame %1: %2 frames/s measured, %3 skipped by the display</source>
+        <translation>Cuadro %1: %2 cuadros/s medidos, %3 omitidos por la pantalla</translation>
+    </message>
+    <message>
+        <source>Choose a camera setup file first</source>
+        <translation>Elija primero un archivo de configuración de cámara</translation>
+    </message>
+    <message>
+        <source>Not started.</source>
+        <translation>Sin iniciar.</translation>
+    </message>
+    <message>
+        <source>Choose a setup file, then a source.</source>
+        <translation>Elija un archivo de configuración y luego una fuente.</translation>
+    </message>
+    <message>
+        <source>Opening the source…</source>
+        <translation>Abriendo la fuente…</translation>
+    </message>
+    <message>
+        <source>Running: %1.</source>
+        <translation>En marcha: %1.</translation>
+    </message>
+    <message>
+        <source>Paused: %1.</source>
+        <translation>En pausa: %1.</translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation>Parada.</translation>
+    </message>
+    <message>
+        <source>Ended: %1.</source>
+        <translation>Terminada: %1.</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Falló: %1</translation>
+    </message>
+    <message>
+        <source>All markers seen.</source>
+        <translation>Se ven todos los marcadores.</translation>
+    </message>
+    <message>
+        <source>base %1</source>
+        <translation>base %1</translation>
+    </message>
+    <message>
+        <source>platform %1</source>
+        <translation>plataforma %1</translation>
+    </message>
+    <message>
+        <source>Markers not seen: %1.</source>
+        <translation>Marcadores no vistos: %1.</translation>
+    </message>
+    <message>
+        <source>Not now: %1</source>
+        <translation>Ahora no: %1</translation>
+    </message>
+    <message>
+        <source>Solve the measured pose in the model&apos;s working mode (%1) and declare those cranks the machine&apos;s present position</source>
+        <translation>Resolver la pose medida en el modo de trabajo del modelo (%1) y declarar esas manivelas la posición actual de la máquina</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraWorker</name>
+    <message>
+        <source>the camera stopped: %1</source>
+        <translation>la cámara se detuvo: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraZero</name>
+    <message>
+        <source>(%1, %2, %3°)</source>
+        <translation>(%1, %2, %3°)</translation>
+    </message>
+    <message>
+        <source>the measured pose %1 is out of reach in working mode %2</source>
+        <translation>la pose medida %1 está fuera de alcance en el modo de trabajo %2</translation>
+    </message>
+    <message>
+        <source>: B%1 lies %2 beyond the reach of chain %1</source>
+        <translation>: B%1 queda %2 más allá del alcance de la cadena %1</translation>
+    </message>
+    <message>
+        <source>: B%1 lies %2 too close to A%1 for chain %1</source>
+        <translation>: B%1 queda %2 demasiado cerca de A%1 para la cadena %1</translation>
+    </message>
+    <message>
+        <source>the measured pose %1 cannot be solved</source>
+        <translation>la pose medida %1 no se puede resolver</translation>
+    </message>
+    <message>
+        <source>connect a machine first</source>
+        <translation>conecte primero una máquina</translation>
+    </message>
+    <message>
+        <source>the latest frame has no measurement (see the camera&apos;s status)</source>
+        <translation>el último cuadro no tiene medida (vea el estado de la cámara)</translation>
+    </message>
+    <message>
+        <source>there is no camera measurement: start the camera</source>
+        <translation>no hay medida de la cámara: inicie la cámara</translation>
+    </message>
+    <message>
+        <source>the measurement is older than %1 s</source>
+        <translation>la medida tiene más de %1 s</translation>
+    </message>
+</context>
+<context>
     <name>rrr::DirectPanel</name>
     <message>
         <source>Crank angles</source>
@@ -2170,6 +2431,10 @@
         <source>Ink (pen down)</source>
         <translation>Tinta (pluma abajo)</translation>
     </message>
+    <message>
+        <source>Platform seen by the camera</source>
+        <translation>Plataforma vista por la cámara</translation>
+    </message>
 </context>
 <context>
     <name>rrr::RobotView</name>
@@ -2670,6 +2935,21 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <source>GRBL refused the pen command %1 at run segment %2: %3</source>
         <translation>GRBL rechazó la orden de pluma %1 en el segmento %2 de la ejecución: %3</translation>
     </message>
+    <message>
+        <source>GRBL refused the pen&apos;s settle dwell at run segment %1: %2</source>
+        <translation>GRBL rechazó la espera de asentamiento de la pluma en el segmento %1 de la trayectoria: %2</translation>
+    </message>
+    <message>
+        <source>GRBL refused to lift the pen before the move, so nothing moved: %1</source>
+        <translation>GRBL rechazó levantar la pluma antes del movimiento, así que nada se movió: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::GrblSettings</name>
+    <message>
+        <source>the pen&apos;s settle time must be 0 to %1 s</source>
+        <translation>el tiempo de asentamiento de la pluma debe ser de 0 a %1 s</translation>
+    </message>
 </context>
 <context>
     <name>rrr::drive::Machine</name>
@@ -2912,6 +3192,18 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
         <source>%1 (at %2, %3 s into the run)</source>
         <translation>%1 (en el %2, a %3 s de la ejecución)</translation>
     </message>
+    <message>
+        <source>; the pen goes up with the E-stop</source>
+        <translation>; la pluma sube con el paro de emergencia</translation>
+    </message>
+    <message>
+        <source>; the pen is still down</source>
+        <translation>; la pluma sigue abajo</translation>
+    </message>
+    <message>
+        <source>; the pen&apos;s state is not known (the machine could not be told to lift it)</source>
+        <translation>; no se sabe el estado de la pluma (no se pudo ordenar a la máquina que la levantara)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::drive::MachineMemoryStore</name>
@@ -3067,6 +3359,14 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>the step generator stopped short of the run&apos;s end</source>
         <translation>el generador de pasos se detuvo antes del final de la ejecución</translation>
+    </message>
+    <message>
+        <source>the parallel port failed: %1</source>
+        <translation>el puerto paralelo falló: %1</translation>
+    </message>
+    <message>
+        <source>the parallel port failed (%1): the motors&apos; position and the pen are not known; check the port, reconnect and set zero</source>
+        <translation>el puerto paralelo falló (%1): no se conocen la posición de los motores ni la pluma; revise el puerto, reconecte y fije el cero</translation>
     </message>
 </context>
 <context>
@@ -3834,6 +4134,26 @@ En su lugar se muestra el robot como estaba.</translation>
         <source> &amp;nbsp; %1 = (%2, %3) %4</source>
         <translation> &amp;nbsp; %1 = (%2, %3) %4</translation>
     </message>
+    <message>
+        <source>Camera</source>
+        <translation>Cámara</translation>
+    </message>
+    <message>
+        <source>&amp;Camera: measured platform</source>
+        <translation>&amp;Cámara: plataforma medida</translation>
+    </message>
+    <message>
+        <source>Machine − camera: Δx %1, Δy %2 %3, Δφ %4°</source>
+        <translation>Máquina − cámara: Δx %1, Δy %2 %3, Δφ %4°</translation>
+    </message>
+    <message>
+        <source>Model − camera: Δx %1, Δy %2 %3, Δφ %4°</source>
+        <translation>Modelo − cámara: Δx %1, Δy %2 %3, Δφ %4°</translation>
+    </message>
+    <message>
+        <source>The measurement is not recent</source>
+        <translation>La medida no es reciente</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -3920,10 +4240,6 @@ En su lugar se muestra el robot como estaba.</translation>
         <translation>--video necesita --path ARCHIVO, la trayectoria que animar.</translation>
     </message>
     <message>
-        <source>--path goes with --video (in the window, import a path in the Path dock).</source>
-        <translation>--path va con --video (en la ventana, importe una trayectoria en el panel Trayectoria).</translation>
-    </message>
-    <message>
         <source>--fps applies to --video.</source>
         <translation>--fps se aplica a --video.</translation>
     </message>
@@ -3939,6 +4255,7 @@ En su lugar se muestra el robot como estaba.</translation>
         <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
                   [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
+                  [--path FILE --screenshot FILE.png|FILE.svg]
   --robot R       preset (thesis, prototype) or robot file (.json)
   --pose X,Y,PHI  platform pose: P in robot units, PHI (θ_pot) in degrees
   --cranks T1,T3,T5  crank angles in degrees (direct solve)
@@ -3946,7 +4263,8 @@ En su lugar se muestra el robot como estaba.</translation>
   --screenshot F  render the robot view to F without showing a window, then exit
   --size WxH      size of the screenshot in pixels (default 1600x1000; a video&apos;s 1280x720)
   --layers L      layers drawn, e.g. grid,legend,ghosts,workspace,trace,ink,path
-  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video
+  --path F        path file (.gcode, .nc, .ngc, .csv, .json) for --video, or for
+                  --screenshot: the robot at the path&apos;s end with what its pen drew
   --video F       render the path&apos;s animation to F (.mp4, or .avi: Motion JPEG), then exit
   --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
@@ -3954,6 +4272,7 @@ En su lugar se muestra el robot como estaba.</translation>
         <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                  [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
                  [--path ARCHIVO --video ARCHIVO.mp4|ARCHIVO.avi [--size AxA] [--fps N]]
+                 [--path ARCHIVO --screenshot ARCHIVO.png|ARCHIVO.svg]
   --robot R       robot predefinido (thesis, prototype) o archivo de robot (.json)
   --pose X,Y,PHI  posición de la plataforma: P en unidades del robot, PHI (θ_pot) en grados
   --cranks T1,T3,T5  ángulos de las manivelas en grados (problema directo)
@@ -3961,11 +4280,20 @@ En su lugar se muestra el robot como estaba.</translation>
   --screenshot F  dibuja la vista del robot en F sin mostrar ventana y termina
   --size AxA      tamaño de la captura en píxeles (1600x1000 si no se indica; el de un video, 1280x720)
   --layers L      capas dibujadas, p. ej. grid,legend,ghosts,workspace,trace,ink,path (cuadrícula, leyenda, otros modos, espacio de trabajo, rastro, tinta, trayectoria)
-  --path F        archivo de trayectoria (.gcode, .nc, .ngc, .csv, .json) para --video
+  --path F        archivo de trayectoria (.gcode, .nc, .ngc, .csv, .json) para --video, o para
+                  --screenshot: el robot al final de la trayectoria con lo que dibujó su pluma
   --video F       anima la trayectoria en F (.mp4, o .avi: Motion JPEG) y termina
   --fps N         cuadros por segundo del video, 1…240 (30 si no se indica)
   --lang L        idioma de la interfaz: en o es
 </translation>
+    </message>
+    <message>
+        <source>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</source>
+        <translation>--path va con --video o --screenshot (en la ventana, importe una trayectoria en el panel Trayectoria).</translation>
+    </message>
+    <message>
+        <source>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</source>
+        <translation>--path con --screenshot pone el robot al final de la trayectoria: omita --pose, --cranks y la sesión.</translation>
     </message>
 </context>
 </TS>
