@@ -210,52 +210,75 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
     const double tol = 1e-9 * L;
     bool degraded = false;
     int nearContinuum = 0;  // candidates closing within the tolerance next to a continuum
-    // Polishes the assemblies next to the angle φ and keeps those that close.
+    // Polishes the assembly next to a start and keeps it if it closes.
+    auto tryStart = [&](Pose pose) {
+        detail::newtonPolish(robot, frame, pose, 50);
+        // Wrapped before the residual is taken: near a continuum of assemblies Newton can
+        // end millions of turns away, and there wrapping moves φ by 1e-9 rad or more.
+        pose.phi = wrapTwoPi(pose.phi);
+        FkSolution sol = detail::completeForward(robot, pose, frame);
+        if (!(sol.residual <= tol)) return;  // not an assembly: a spurious root
+        if (sol.measure.typeII < kContinuumCloseness) ++nearContinuum;
+        // The same assembly from another candidate: keep the better polished of the two (a
+        // candidate far from it, e.g. at a near double root, can end Newton's iterations
+        // within the tolerance but short of the precision the other reached).
+        bool duplicate = false;
+        for (FkSolution& o : result.solutions) {
+            const double dp = std::hypot(o.pose.x - sol.pose.x, o.pose.y - sol.pose.y);
+            if (dp <= 1e-7 * L && std::abs(wrapPi(o.pose.phi - sol.pose.phi)) <= 1e-7) {
+                duplicate = true;
+                if (sol.residual < o.residual) o = sol;
+            }
+        }
+        if (duplicate) return;
+        if (result.solutions.size() < 6) {
+            result.solutions.push_back(sol);
+            return;
+        }
+        // Six already: more candidates pass the tolerance only near a continuum of
+        // assemblies (base and platform nearly similar), where a cluster of them closes to
+        // within rounding, e.g. 1e-11·L or better, all along a curve of poses. Every point
+        // of such a curve is a type II singularity (the platform moves with the cranks
+        // held), so keep the six farthest from it: a well-conditioned assembly beside the
+        // cluster is then never pushed out by it.
+        FkSolution* worst = &result.solutions[0];
+        for (FkSolution& o : result.solutions)
+            if (o.measure.typeII < worst->measure.typeII) worst = &o;
+        if (sol.measure.typeII > worst->measure.typeII) *worst = sol;
+    };
+    // The assemblies next to the angle φ: the linear system's w, or two (candidatesW).
     auto tryAngle = [&](double phi) {
         Vec2 ws[3];
         double s, c;
         fastSinCos(phi, s, c);
         const int nw = candidatesW(el, c, s, ws);
         for (int q = 0; q < nw; ++q) {
-            const Vec2 b0 = (tips[0] + ws[q]) * L;
-            const Vec2 P = b0 - rotate(robot.platform(0), c, s);
-            Pose pose{P.x(), P.y(), phi};
-            detail::newtonPolish(robot, frame, pose, 50);
-            // Wrapped before the residual is taken: near a continuum of assemblies Newton can
-            // end millions of turns away, and there wrapping moves φ by 1e-9 rad or more.
-            pose.phi = wrapTwoPi(pose.phi);
-            FkSolution sol = detail::completeForward(robot, pose, frame);
-            if (!(sol.residual <= tol)) continue;  // not an assembly: a spurious root
-            if (sol.measure.typeII < kContinuumCloseness) ++nearContinuum;
-            // The same assembly from another candidate: keep the better polished of the two (a
-            // candidate far from it, e.g. at a near double root, can end Newton's iterations
-            // within the tolerance but short of the precision the other reached).
-            bool duplicate = false;
-            for (FkSolution& o : result.solutions) {
-                const double dp = std::hypot(o.pose.x - sol.pose.x, o.pose.y - sol.pose.y);
-                if (dp <= 1e-7 * L && std::abs(wrapPi(o.pose.phi - sol.pose.phi)) <= 1e-7) {
-                    duplicate = true;
-                    if (sol.residual < o.residual) o = sol;
-                }
-            }
-            if (duplicate) continue;
-            if (result.solutions.size() < 6) {
-                result.solutions.push_back(sol);
-                continue;
-            }
-            // Six already: more candidates pass the tolerance only near a continuum of
-            // assemblies (base and platform nearly similar), where a cluster of them closes to
-            // within rounding, e.g. 1e-11·L or better, all along a curve of poses. Every point
-            // of such a curve is a type II singularity (the platform moves with the cranks
-            // held), so keep the six farthest from it: a well-conditioned assembly beside the
-            // cluster is then never pushed out by it.
-            FkSolution* worst = &result.solutions[0];
-            for (FkSolution& o : result.solutions)
-                if (o.measure.typeII < worst->measure.typeII) worst = &o;
-            if (sol.measure.typeII > worst->measure.typeII) *worst = sol;
+            const Vec2 P = (tips[0] + ws[q]) * L - rotate(robot.platform(0), c, s);
+            tryStart(Pose{P.x(), P.y(), phi});
         }
     };
-    for (int r = 0; r < nRoots; ++r) tryAngle(phi0 + 2.0 * std::atan(roots[r]));
+    // Two assemblies whose angles are closer than f's rounding can separate, e.g. 2e-7 rad
+    // apart with positions 1.5e-5 sizes apart: a short link whose circle two long chains cross
+    // nearly in parallel. The polynomial gives one candidate between them, and the linear
+    // system one w there: Newton finds one of the two. At a shared φ, though, P of both lies
+    // on every chain's circle of P (centre C_j − R(φ)·b_j, radius l_j), so the two crossings
+    // of any two of those circles are the pair, and Newton starts next to each from them.
+    auto tryCrossings = [&](double phi) {
+        double s, c;
+        fastSinCos(phi, s, c);
+        Vec2 centre[3];
+        for (int j = 0; j < 3; ++j) centre[j] = frame.tips[j] - rotate(robot.platform(j), c, s);
+        for (int j = 0; j < 3; ++j) {
+            const int k = (j + 1) % 3;
+            for (const Vec2& P : crossingsOrNearest(centre[j], robot.link(j), centre[k], robot.link(k)))
+                tryStart(Pose{P.x(), P.y(), phi});
+        }
+    };
+    for (int r = 0; r < nRoots; ++r) {
+        const double phi = phi0 + 2.0 * std::atan(roots[r]);
+        tryAngle(phi);
+        if (possiblyDoubleRoot(poly, degree, roots[r], 3e-13 * scale)) tryCrossings(phi);
+    }
     // Two or more assemblies at a type II singularity: a continuum of assemblies, or nearly
     // one. There f(φ) is small over a whole range of φ and its roots, found to the rounding of
     // its coefficients, can miss an isolated assembly beside the continuum; starting Newton

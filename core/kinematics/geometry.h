@@ -4,6 +4,8 @@
 #include "fast_math.h"
 #include "types.h"
 
+#include <array>
+
 namespace rrr {
 
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -28,5 +30,10 @@ struct CircleIntersection {
 //! Intersection of circle (c0, r0) with circle (c1, r1). Tangency within a relative
 //! tolerance of 1e-12 of the radii gives one point.
 CircleIntersection intersectCircles(const Vec2& c0, double r0, const Vec2& c1, double r1);
+
+//! The two crossings of circle (c0, r0) with circle (c1, r1), as starts for an iteration:
+//! where the circles just miss each other, both are the point of the first circle's line of
+//! centres that lies where the chord would be. Concentric circles: c0 twice.
+std::array<Vec2, 2> crossingsOrNearest(const Vec2& c0, double r0, const Vec2& c1, double r1);
 
 }  // namespace rrr

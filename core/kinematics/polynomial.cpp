@@ -159,6 +159,23 @@ int rootsFixed(const double* a, double* roots, double coefficientError) {
 
 }  // namespace
 
+bool possiblyDoubleRoot(const double* a, int n, double t, double coefficientError) {
+    const double at = std::abs(t);
+    double p = a[n], dp = 0.0, d2p = 0.0, absSum = std::abs(a[n]), powers = 1.0;
+    for (int i = n - 1; i >= 0; --i) {
+        d2p = d2p * t + dp;
+        dp = dp * t + p;
+        p = p * t + a[i];
+        absSum = absSum * at + std::abs(a[i]);
+        powers = powers * at + 1.0;
+    }
+    d2p *= 2.0;
+    const double error = kHornerRounding * n * absSum + coefficientError * powers;
+    // The pair's discriminant p′² − 2·p·p″ changes sign within |p| ± error; a factor 4 of room
+    // for the quadratic being only the start of the Taylor series.
+    return dp * dp <= 8.0 * std::abs(d2p) * (std::abs(p) + error);
+}
+
 int realPolynomialRoots(const double* a, int n, double* roots, double coefficientError) {
     static_assert(kMaxPolyDegree == 8, "one case per degree below");
     switch (n) {

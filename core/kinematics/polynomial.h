@@ -25,6 +25,13 @@ constexpr int kMaxRootCandidates = 3 * kMaxPolyDegree;
 //! within it counts as a root too, whichever side of zero rounding put it on.
 int realPolynomialRoots(const double* a, int n, double* roots, double coefficientError = 0.0);
 
+//! Whether the root t could be a double root, or one of two roots too close for the
+//! coefficients' error to tell apart: moving p(t) by its error bound would make the local
+//! quadratic p(t) + p′(t)·s + ½p″(t)·s² gain or lose its pair of real roots. A caller that
+//! needs every root of such a pair (each may stand for a different solution) must then find
+//! them another way than from the polynomial.
+bool possiblyDoubleRoot(const double* a, int n, double t, double coefficientError = 0.0);
+
 //! Value of the polynomial at t (Horner).
 double evalPolynomial(const double* a, int n, double t);
 

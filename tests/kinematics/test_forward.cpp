@@ -413,6 +413,33 @@ TEST(Forward, ParallelogramChainsGiveBothAssembliesAtTheSharedAngle) {
     }
 }
 
+// Found by fuzz_solvers: a link of 0.046 beside links of 600–1000, and two long links nearly
+// parallel. The inverse solution at (0, 0, 0) and a second assembly 0.024 away have angles
+// 2e-7 rad apart, closer than f's rounding can separate: the root finder gives the point
+// between them, from which Newton found only the second assembly, so the pose itself was
+// missing, away from any singularity (type II closeness 0.06).
+TEST(Forward, TwoAssembliesCloserInAngleThanRoundingAreBothFound) {
+    const Robot robot("near double root", "units",
+                      {Vec2(0, 0.0457763671875), Vec2(996.09375, 753.8909912109375), Vec2(-996.09375, 0)},
+                      {798.8433837890625, 609.4207763671875, 996.1395263671875},
+                      {0.0457763671875, 798.8433837890625, 612.5335693359375},
+                      {Vec2(9.2010498046875, 798.797607421875), Vec2(612.48779296875, 585.9375), Vec2(0, 0)});
+    const Pose pose{0, 0, 0};
+    const IkModeResult ik = solveInverse(robot, pose, WorkingMode::fromIndex(0));
+    ASSERT_EQ(ik.status, Status::Ok);
+    const Cranks cranks{ik.solution.angles.crank};
+    const FkResult fk = solveForward(robot, cranks);
+    expectClosedAndFinite(robot, fk, cranks);
+    ASSERT_EQ(fk.solutions.size(), 2u);
+    std::vector<double> gaps;
+    for (const FkSolution& f : fk.solutions)
+        gaps.push_back(std::hypot(f.pose.x - pose.x, f.pose.y - pose.y) +
+                       robot.size() * std::abs(wrapPi(f.pose.phi - pose.phi)));
+    std::sort(gaps.begin(), gaps.end());
+    EXPECT_LT(gaps[0], 1e-6);  // the pose, to the conditioning of this pair
+    EXPECT_GT(gaps[1], 1e-2);  // and the other assembly, 0.024 away
+}
+
 // The same on seeded random robots: a ground joint placed so that two chains form a
 // parallelogram at a reachable pose.
 TEST(Forward, ParallelogramChainsOnRandomRobots) {

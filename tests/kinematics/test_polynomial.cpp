@@ -69,6 +69,22 @@ TEST(Polynomial, CoefficientErrorKeepsANearDoubleRoot) {
     EXPECT_NEAR(out[2], 3, 1e-12);
 }
 
+// t(t − 1e-7)(t − 2)(t + 3)(t − 5): with exact coefficients the roots 0 and 1e-7 are two,
+// but p between them only reaches 7.5e-14, so an error of 1e-12 in each coefficient could
+// merge them, or make them complex; the other roots stay simple either way.
+TEST(Polynomial, APairCloserThanTheCoefficientErrorIsPossiblyDouble) {
+    const std::vector<double> p = fromRoots({0, 1e-7, 2, -3, 5});
+    for (const double close : {0.0, 1e-7}) {
+        EXPECT_FALSE(possiblyDoubleRoot(p.data(), int(p.size()) - 1, close)) << close;
+        EXPECT_TRUE(possiblyDoubleRoot(p.data(), int(p.size()) - 1, close, 1e-12)) << close;
+    }
+    for (const double simple : {2.0, -3.0, 5.0}) {
+        EXPECT_FALSE(possiblyDoubleRoot(p.data(), int(p.size()) - 1, simple, 1e-12)) << simple;
+    }
+    const std::vector<double> twice = fromRoots({1, 1, 4});
+    EXPECT_TRUE(possiblyDoubleRoot(twice.data(), int(twice.size()) - 1, 1.0));
+}
+
 TEST(Polynomial, ComplexPairsGiveNoRoot) {
     // (t² + 1)(t² + 0.01)(t − 3)(t + 5)
     std::vector<double> p = fromRoots({3, -5});
