@@ -1,6 +1,7 @@
 # Pure C++ + Eigen: no Qt, no I/O.
 add_library(rrr_kinematics STATIC
   types.cpp
+  cpu_features.cpp
   robot.cpp
   tool_point.cpp
   geometry.cpp

@@ -1,5 +1,6 @@
 #include "inverse.h"
 
+#include "cpu_features.h"
 #include "geometry.h"
 
 #include <algorithm>
@@ -206,16 +207,11 @@ RRR_SIMD_INLINE IkResult solveAll(const Robot& robot, const Pose& pose) {
 [[gnu::target("avx2,fma")]] IkResult solveAllAvx2(const Robot& robot, const Pose& pose) {
     return solveAll<D4>(robot, pose);
 }
-bool cpuHasAvx2() {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-}
 #endif
 
 bool useAvx2() {
 #ifdef RRR_HAVE_AVX2_KERNEL
-    static const bool has = cpuHasAvx2();
-    return has;
+    return detail::cpuHasAvx2();
 #else
     return false;
 #endif

@@ -1,6 +1,7 @@
 #include "inverse_batch.h"
 
 #include "chain_rates.h"
+#include "cpu_features.h"
 #include "fast_math.h"
 
 #include <algorithm>
@@ -223,13 +224,6 @@ RRR_SIMD_INLINE void solveAll(const Robot& robot, const PoseArrays& poses, const
                                                                           const WorkingMode& mode, const IkBatchOutput& out) {
     solveAll<D8, D4>(robot, poses, mode, out);
 }
-bool cpuHas(detail::BatchKernel kernel) {
-    __builtin_cpu_init();
-    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    if (kernel == detail::BatchKernel::Avx2) return avx2;
-    return avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("avx512vl");
-}
 #endif
 
 }  // namespace
@@ -275,7 +269,7 @@ namespace detail {
 bool kernelAvailable(BatchKernel kernel) {
     if (kernel == BatchKernel::Scalar) return true;
 #ifdef RRR_HAVE_VECTOR_BATCH
-    return cpuHas(kernel);
+    return kernel == BatchKernel::Avx2 ? cpuHasAvx2() : cpuHasAvx512();
 #else
     return false;
 #endif
