@@ -126,12 +126,17 @@ bool validMeasure(const SingularityMeasure& m) {
            m.typeIChain < 3;
 }
 
-//! Whether two inverse solutions of one pose have the same crank tips, but for rounding;
-//! true near type I, where the tips move as the square root of the rounding.
+//! Whether two inverse solutions of one pose have the same crank tips, but for rounding:
+//! within 1e-9 of the magnitude, or of what the chains' conditioning makes of the residuals
+//! (an error e at B moves a tip by about e / closeness to type I, as in checkForward; with a
+//! link 2e4 times shorter than its crank, folded, 3e-4 of closeness is all rounding leaves).
+//! True right at type I, where the tips move as the square root of the rounding.
 bool sameTips(const Robot& robot, const IkSolution& a, const IkSolution& b, double mag) {
-    if (std::min(a.measure.typeI, b.measure.typeI) < 1e-4) return true;
+    const double closeness = std::min(a.measure.typeI, b.measure.typeI);
+    if (closeness < 1e-4) return true;
+    const double tol = std::max(1e-9 * mag, 10.0 * (a.residual + b.residual + 1e-12 * mag) / closeness);
     for (int i = 0; i < 3; ++i)
-        if (!((robot.crankTip(i, a.angles.crank[i]) - robot.crankTip(i, b.angles.crank[i])).norm() <= 1e-9 * mag))
+        if (!((robot.crankTip(i, a.angles.crank[i]) - robot.crankTip(i, b.angles.crank[i])).norm() <= tol))
             return false;
     return true;
 }
