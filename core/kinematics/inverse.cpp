@@ -91,6 +91,12 @@ RRR_SIMD_INLINE bool setupGroup(const Robot& robot, double px, double py, double
             simd::lane(ch.dY, k) = 0.0;
             simd::lane(ch.scale, k) = 1.0;
             simd::lane(ch.k, k) = t.crank[i];
+        } else {
+            // Crank along ±(B_i − A_i), as long as the crank: k·|B_i − A_i| = crank·d².
+            // k itself, from crank² − link², keeps only the rounding of the table's lengths
+            // when the two nearly cancel: folded at 1e-10 sizes, that made the crank and
+            // link vectors 1e-5 too long (their angles stayed right, the residual did not).
+            simd::lane(ch.k, k) = std::copysign(t.crank[i] * dist, simd::lane(ch.k, k));
         }
     }
     return reachable;

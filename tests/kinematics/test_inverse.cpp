@@ -183,6 +183,25 @@ TEST_P(InverseKernels, FoldedChainOnTheInnerLimitIsDegradedTypeOne) {
     EXPECT_NEAR(u.unreachable[0].excess, -1e-3, 1e-9);
 }
 
+TEST_P(InverseKernels, FoldedChainWithCrankAndLinkAlmostEqualHasARoundingResidual) {
+    // Crank 800, link 800 + 1.6e-7 (1e-10 of the size): folded, B_1 stands 1.6e-7 from A_1.
+    // Here one ppm short of the fold, inside the rounding slack: the chain counts as folded.
+    // crank² − link² keeps only the rounding of the lengths there, and a crank vector taken
+    // from it came out 1e-6 too long: the angles were right, the residual 1e-6 of the size.
+    const double gap = 1.6e-7;
+    const Robot robot("folded", "u", {Vec2(0, 0), Vec2(200, -800), Vec2(100, 950)}, {800, 500, 500},
+                      {800 + gap, 500, 500}, {Vec2(0, 0), Vec2(200, 0), Vec2(100, 150)});
+    const Pose pose{gap * (1 - 1e-6), 0, 0};
+    for (const WorkingMode& mode : {*WorkingMode::parse("+++"), *WorkingMode::parse("-++")}) {
+        SCOPED_TRACE(mode.toString());
+        const IkModeResult r = solve(robot, pose, mode);
+        ASSERT_EQ(r.status, Status::Degraded);
+        EXPECT_EQ(r.solution.measure.typeIChain, 0);
+        EXPECT_LT(r.solution.residual, 1e-12 * robot.size());
+        EXPECT_LT(test::closureError(robot, pose, r.solution.angles.crank), 1e-12 * robot.size());
+    }
+}
+
 TEST(InverseBuilds, AvxAndScalarBuildsGiveTheSameAnswers) {
     if (!detail::kernelAvailable(InverseKernel::Avx2)) GTEST_SKIP() << "this CPU cannot run the AVX2 build";
     test::RandomRobots rnd(12);
