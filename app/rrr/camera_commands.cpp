@@ -4,8 +4,10 @@
 #include "commands.h"
 
 #include "vision/camera_calibration.h"
+#include "vision/camera_file.h"
 #include "vision/measure.h"
 #include "vision/sheet.h"
+#include "vision/sheet_check.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -14,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 
@@ -122,26 +123,6 @@ int measure(const ArgList& args) {
     return kOk;
 }
 
-// A PNG is read back and every marker it should hold looked for; a PDF is read back whole.
-void verifyWritten(const std::vector<std::string>& files, const Sheet& sheet) {
-    for (std::size_t i = 0; i < files.size(); ++i) {
-        const std::string& f = files[i];
-        if (f.size() >= 4 && (f.substr(f.size() - 4) == ".png" || f.substr(f.size() - 4) == ".PNG")) {
-            const cv::Mat back = cv::imread(f, cv::IMREAD_GRAYSCALE);
-            if (back.empty()) throw std::runtime_error("'" + f + "' was written but cannot be read back");
-            std::set<int> found;
-            for (const auto& d : detectMarkers(back)) found.insert(d.id);
-            for (int id : sheet.pages[i].markerIds)
-                if (!found.count(id)) throw std::runtime_error("marker " + std::to_string(id) + " is not found in '" + f + "' read back");
-        } else {
-            std::ifstream in(f, std::ios::binary);
-            std::string head(8, '\0');
-            in.read(head.data(), 8);
-            if (!in || head.rfind("%PDF-", 0) != 0) throw std::runtime_error("'" + f + "' was written but does not read back as a PDF");
-        }
-    }
-}
-
 int sheet(const ArgList& args) {
     const Args a(args, {"setup", "out", "dpi", "unit-mm", "board", "square", "marker"}, {"json"});
     const std::string& out = a.required("out");
@@ -178,7 +159,7 @@ int sheet(const ArgList& args) {
     } catch (const std::runtime_error& e) {
         throw UsageError(std::string("--out: ") + e.what());
     }
-    verifyWritten(files, s);
+    verifySheet(files, s, dpi);
     if (a.has("json")) {
         std::cout << json{{"files", files}, {"pages", s.pages.size()}, {"width_mm", s.widthMm}, {"height_mm", s.heightMm},
                           {"dpi", ext == ".png" ? json(dpi) : json(nullptr)}}
@@ -235,21 +216,9 @@ int calibrate(const ArgList& args) {
                            {"board", std::to_string(cols) + "x" + std::to_string(rows)},
                            {"square", spec.square},
                            {"marker", spec.marker}}}};
-    {
-        std::ofstream f(out, std::ios::binary | std::ios::trunc);
-        f << cameraToJson(cal.camera, report.dump());
-        f.close();
-        if (!f) throw UsageError("--out: cannot write " + quoted(out));
-    }
-    // Read back: the camera section must parse and hold what was computed.
-    CameraModel back;
-    try {
-        back = loadCameraFile(out);
-    } catch (const SetupError& e) {
-        throw std::runtime_error(std::string("the written camera file does not read back: ") + e.what());
-    }
-    if (!(back.matrix - cal.camera.matrix).isZero(1e-9 * cal.camera.matrix.norm()) || back.width != cal.camera.width)
-        throw std::runtime_error("the written camera file does not read back as computed");
+    const CameraWrite written = writeCameraFile(out, cal.camera, report.dump());
+    if (written.status == CameraWriteStatus::CannotWrite) throw UsageError("--out: cannot write " + quoted(out));
+    if (written.status != CameraWriteStatus::Written) throw std::runtime_error(written.message);
     if (a.has("json")) {
         json doc = json::parse(cameraToJson(cal.camera, report.dump()));
         doc["status"] = "ok";

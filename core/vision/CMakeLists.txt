@@ -2,6 +2,7 @@
 find_package(OpenCV 4.5 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco videoio)
 add_library(rrr_vision STATIC
   camera_setup.cpp
+  camera_file.cpp
   marker_geometry.cpp
   markers.cpp
   projection.cpp
@@ -10,6 +11,7 @@ add_library(rrr_vision STATIC
   measure.cpp
   synthetic.cpp
   sheet.cpp
+  sheet_check.cpp
   camera_calibration.cpp
   frame_source.cpp
   view_check.cpp

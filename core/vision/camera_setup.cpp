@@ -97,21 +97,23 @@ CameraModel camera(const json& obj, const std::string& field) {
     return cam;
 }
 
-json parseStrict(const std::string& text) {
+// `Json` is json, or ordered_json where the members' order is kept (a file rewritten in part).
+template <class Json = json>
+Json parseStrict(const std::string& text) {
     // A key given twice is kept once by the parser, silently; in a setup file it is a mistake.
     std::vector<std::set<std::string>> keys;
-    const json::parser_callback_t noDuplicates = [&](int, json::parse_event_t event, json& parsed) {
-        if (event == json::parse_event_t::object_start) keys.emplace_back();
-        else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-        else if (event == json::parse_event_t::key && !keys.empty()) {
-            const std::string key = parsed.get<std::string>();
+    const typename Json::parser_callback_t noDuplicates = [&](int, typename Json::parse_event_t event, Json& parsed) {
+        if (event == Json::parse_event_t::object_start) keys.emplace_back();
+        else if (event == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+        else if (event == Json::parse_event_t::key && !keys.empty()) {
+            const std::string key = parsed.template get<std::string>();
             if (!keys.back().insert(key).second) throw SetupError(keyField(key), "given twice");
         }
         return true;
     };
     try {
-        return json::parse(text, noDuplicates);
-    } catch (const json::exception& e) {
+        return Json::parse(text, noDuplicates);
+    } catch (const typename Json::exception& e) {
         std::string why = e.what();
         if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
             why = why.substr(why.find("] ") + 2);
@@ -204,6 +206,21 @@ std::string cameraToJson(const CameraModel& camera, const std::string& extraJson
         for (auto it = extra.begin(); it != extra.end(); ++it) doc[it.key()] = it.value();
     }
     return doc.dump(2) + "\n";
+}
+
+std::string withCameraSection(const std::string& existingJsonText, const CameraModel& camera) {
+    using ordered = nlohmann::ordered_json;
+    const ordered section = ordered::parse(cameraJson(camera).dump());
+    if (existingJsonText.find_first_not_of(" \t\r\n") == std::string::npos) return ordered{{"camera", section}}.dump(2) + "\n";
+    ordered doc = parseStrict<ordered>(existingJsonText);
+    if (!doc.is_object()) throw SetupError("file", "must be a JSON object");
+    if (doc.contains("camera")) {
+        doc["camera"] = section;  // in its place
+        return doc.dump(2) + "\n";
+    }
+    ordered out{{"camera", section}};  // first, as the README shows it
+    for (auto it = doc.begin(); it != doc.end(); ++it) out[it.key()] = it.value();
+    return out.dump(2) + "\n";
 }
 
 std::string readSmallFile(const std::string& path) {

@@ -68,6 +68,11 @@ std::string setupToJson(const CameraSetup& setup);
 //! JSON of {"camera": {...}}, plus `extra` members (an object) when given.
 std::string cameraToJson(const CameraModel& camera, const std::string& extraJsonObject = {});
 
+//! A setup (or camera) file's text with its "camera" section set to `camera` and every other
+//! member kept as it was, in its place; {"camera": ...} alone when `existingJsonText` is
+//! blank. Throws SetupError when the text is not a JSON object or gives a key twice.
+std::string withCameraSection(const std::string& existingJsonText, const CameraModel& camera);
+
 //! Reads a file (at most 1 MiB, regular file) and parses it; errors name "file" or the field,
 //! with the path appended.
 CameraSetup loadSetupFile(const std::string& path);

@@ -55,3 +55,42 @@ TEST(CameraCalibration, MixedSizesAreRefused) {
 
 }  // namespace
 }  // namespace rrr::vision
+
+namespace rrr::vision {
+namespace {
+
+TEST(CameraCalibration, ProgressCountsEveryPictureAndCancels) {
+    const auto views = testing::charucoViews(testing::sceneCamera(), 7, 5, 30, 22, 4);
+    std::vector<int> seen;
+    const CameraCalibration cal = calibrateCharuco(views, {7, 5, 30, 22}, [&](int done, int total) {
+        EXPECT_EQ(total, 4);
+        seen.push_back(done);
+        return true;
+    });
+    ASSERT_TRUE(cal.ok) << cal.message;
+    EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4, 4}));
+    for (const auto& img : cal.images) {
+        EXPECT_GE(img.markers, 4) << img.name;  // the corners found need markers beside them
+        EXPECT_LE(img.markers, 17) << img.name;
+    }
+    for (double s : cal.sigmaIntrinsics) EXPECT_GT(s, 0.0);
+
+    const CameraCalibration stopped = calibrateCharuco(views, {7, 5, 30, 22}, [](int done, int) { return done < 2; });
+    EXPECT_FALSE(stopped.ok);
+    EXPECT_TRUE(stopped.cancelled);
+    EXPECT_EQ(stopped.images.size(), 2u);
+}
+
+TEST(CameraCalibration, BadBoardIsNamed) {
+    EXPECT_EQ(charucoBoardProblem(kDefaultCharucoBoard), std::nullopt);
+    EXPECT_NE(charucoBoardProblem({2, 5, 30, 22})->find("board:"), std::string::npos);
+    EXPECT_NE(charucoBoardProblem({11, 11, 30, 20})->find("needs 60 markers"), std::string::npos);
+    EXPECT_NE(charucoBoardProblem({7, 5, 30, 30})->find("marker:"), std::string::npos);
+    EXPECT_NE(charucoBoardProblem({7, 5, 0, 0})->find("square:"), std::string::npos);
+    const CameraCalibration cal = calibrateCharuco({}, {7, 5, 20, 22});
+    EXPECT_FALSE(cal.ok);
+    EXPECT_NE(cal.message.find("marker:"), std::string::npos) << cal.message;
+}
+
+}  // namespace
+}  // namespace rrr::vision
