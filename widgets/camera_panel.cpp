@@ -1,7 +1,9 @@
 #include "camera_panel.h"
 
+#include "camera_calibration_dialog.h"
 #include "camera_image.h"
 #include "camera_zero.h"
+#include "marker_sheet_dialog.h"
 #include "panel_util.h"
 #include "robot_model.h"
 
@@ -117,6 +119,17 @@ CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineCont
             }
         });
     }
+    auto* tools = new QHBoxLayout;
+    m_calibrate = new QPushButton(tr("Calibrate camera…"), this);
+    m_calibrate->setObjectName(QStringLiteral("cameraCalibrate"));
+    m_sheets = new QPushButton(tr("Print marker sheets…"), this);
+    m_sheets->setObjectName(QStringLiteral("cameraSheets"));
+    tools->addWidget(m_calibrate);
+    tools->addWidget(m_sheets);
+    tools->addStretch();
+    column->addLayout(tools);
+    connect(m_calibrate, &QPushButton::clicked, this, &CameraPanel::showCalibrationDialog);
+    connect(m_sheets, &QPushButton::clicked, this, &CameraPanel::showSheetDialog);
     m_message = panel::messageLabel(this, QStringLiteral("cameraMessage"));
     column->addWidget(m_message);
 
@@ -173,6 +186,30 @@ std::optional<QString> CameraPanel::openSetup(const QString& path) {
     showMessage({}, false);
     updateState();
     return std::nullopt;
+}
+
+std::optional<QString> CameraPanel::reloadSetup(const QString& path) {
+    const bool wasActive = m_feed->active();
+    if (wasActive) m_feed->stop();
+    if (std::optional<QString> why = openSetup(path)) return why;
+    return wasActive ? start() : std::nullopt;
+}
+
+CameraCalibrationDialog* CameraPanel::showCalibrationDialog() {
+    if (!m_calibrationDialog)
+        m_calibrationDialog = new CameraCalibrationDialog(m_feed, [this](const QString& path) { return reloadSetup(path); }, this);
+    m_calibrationDialog->show();
+    m_calibrationDialog->raise();
+    m_calibrationDialog->activateWindow();
+    return m_calibrationDialog;
+}
+
+MarkerSheetDialog* CameraPanel::showSheetDialog() {
+    if (!m_sheetDialog) m_sheetDialog = new MarkerSheetDialog(m_feed, m_model, this);
+    m_sheetDialog->show();
+    m_sheetDialog->raise();
+    m_sheetDialog->activateWindow();
+    return m_sheetDialog;
 }
 
 void CameraPanel::chooseSetup() {

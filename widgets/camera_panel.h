@@ -16,7 +16,9 @@ class QPushButton;
 
 namespace rrr {
 
+class CameraCalibrationDialog;
 class CameraImageView;
+class MarkerSheetDialog;
 class RobotModel;
 namespace drive {
 class MachineController;
@@ -38,6 +40,12 @@ public:
     //! Set zero from camera; the reason when refused (also shown).
     std::optional<QString> setZeroFromCamera();
 
+    //! Loads a setup file, stopping the feed for it and starting it again if it was running.
+    std::optional<QString> reloadSetup(const QString& path);
+    //! Opens (and keeps) the camera calibration and marker sheet dialogs.
+    CameraCalibrationDialog* showCalibrationDialog();
+    MarkerSheetDialog* showSheetDialog();
+
     CameraFeed* feed() const { return m_feed; }
     CameraImageView* imageView() const { return m_image; }
     QLabel* poseLabel() const { return m_pose; }
@@ -50,6 +58,8 @@ public:
     QPushButton* pauseButton() const { return m_pause; }
     QPushButton* stopButton() const { return m_stop; }
     QCheckBox* loopBox() const { return m_loop; }
+    QPushButton* calibrateButton() const { return m_calibrate; }
+    QPushButton* sheetButton() const { return m_sheets; }
 
 private:
     void chooseSetup();
@@ -79,6 +89,10 @@ private:
     QPushButton* m_zero = nullptr;
     QLabel* m_message = nullptr;
     bool m_zeroPending = false;
+    QPushButton* m_calibrate = nullptr;
+    QPushButton* m_sheets = nullptr;
+    CameraCalibrationDialog* m_calibrationDialog = nullptr;
+    MarkerSheetDialog* m_sheetDialog = nullptr;
 };
 
 }  // namespace rrr

@@ -339,6 +339,13 @@ void MainWindow::buildActions(const QString& language) {
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->setObjectName(QStringLiteral("toolsMenu"));
+    QAction* calibrateCamera = tools->addAction(tr("&Calibrate camera…"), m_cameraPanel, &CameraPanel::showCalibrationDialog);
+    calibrateCamera->setObjectName(QStringLiteral("calibrateCamera"));
+    QAction* sheets = tools->addAction(tr("&Print marker sheets…"), m_cameraPanel, &CameraPanel::showSheetDialog);
+    sheets->setObjectName(QStringLiteral("printMarkerSheets"));
+
     QMenu* lang = menuBar()->addMenu(tr("&Language"));
     auto* langs = new QActionGroup(this);
     for (const auto& [code, label] : {std::pair{QStringLiteral("en"), QStringLiteral("English")},

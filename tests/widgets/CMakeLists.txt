@@ -96,3 +96,11 @@ add_dependencies(test_studio_session_cli rrr-studio)
 rrr_widget_test(test_camera_dock ${RRR_MAIN_WINDOW_SOURCES})
 target_include_directories(test_camera_dock PRIVATE ${PROJECT_SOURCE_DIR}/app/studio ${PROJECT_SOURCE_DIR}/tests/vision)
 target_compile_definitions(test_camera_dock PRIVATE RRR_VERSION="${PROJECT_VERSION}")
+
+# The Camera dock's calibration and marker sheet dialogs, on ChArUco pictures rendered by the
+# test (tests/vision/charuco_images.h).
+rrr_widget_test(test_camera_tools ${RRR_MAIN_WINDOW_SOURCES})
+target_include_directories(test_camera_tools PRIVATE ${PROJECT_SOURCE_DIR}/app/studio ${PROJECT_SOURCE_DIR}/tests/vision)
+target_compile_definitions(test_camera_tools PRIVATE RRR_VERSION="${PROJECT_VERSION}")
+target_link_libraries(test_camera_tools PRIVATE nlohmann_json::nlohmann_json)
+set_tests_properties(widgets.test_camera_tools PROPERTIES TIMEOUT 300)
