@@ -11,14 +11,17 @@
 #include "charuco_images.h"
 #include "marker_sheet_dialog.h"
 #include "robot_model.h"
+#include "scene_video.h"
 
 #include "vision/camera_file.h"
 #include "vision/markers.h"
 #include "vision/sheet.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -79,6 +82,7 @@ private slots:
     void calibratesAndWritesTheSetup();
     void badFoldersAndTooFewViewsSaySo();
     void cancelStopsTheRun();
+    void savesFramesAndReloadsARunningFeed();
     void printsTheSetupsMarkers();
     void printsTheBoardAndRefusesBadInput();
 
@@ -292,6 +296,48 @@ void TestCameraTools::cancelStopsTheRun() {
     // A run in hand when the window goes: the job waits for its thread (no crash, no leak).
     QTest::mouseClick(d->calibrateButton(), Qt::LeftButton);
     QVERIFY(d->job()->running());
+}
+
+void TestCameraTools::savesFramesAndReloadsARunningFeed() {
+    const QString video = m_dir.filePath(QStringLiteral("scene.avi"));
+    QVERIFY(vision::testing::writeSceneVideo(video.toStdString(), vision::testing::sceneSetup(), std::vector<Pose>(3, Pose{0, 200, 0})));
+    const QString setup = m_dir.filePath(QStringLiteral("running.json"));
+    QVERIFY(QFile::copy(m_setup, setup));
+    RobotModel model;
+    QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
+    CameraFeed feed;
+    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    w.show();
+    CameraPanel* panel = w.cameraPanel();
+    QCOMPARE(panel->openSetup(setup), std::nullopt);
+    panel->setSource(vision::SourceKind::Video, video);
+    panel->loopBox()->setChecked(true);
+    CameraCalibrationDialog* d = panel->showCalibrationDialog();
+    const QString folder = m_dir.filePath(QStringLiteral("grabbed"));
+    d->folderEdit()->setText(folder);
+    QVERIFY(!d->saveFrameButton()->isEnabled());  // no frame yet
+    QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(feed.latest().has_value(), 20000);
+    QTRY_VERIFY(d->saveFrameButton()->isEnabled());
+    QTest::mouseClick(d->saveFrameButton(), Qt::LeftButton);
+    QTest::mouseClick(d->saveFrameButton(), Qt::LeftButton);
+    QVERIFY2(d->messageLabel()->text().startsWith(QStringLiteral("Saved charuco-002.png (1280×720 px); 2 pictures")),
+             qPrintable(d->messageLabel()->text()));
+    QCOMPARE(cv::imread(QDir(folder).filePath(QStringLiteral("charuco-001.png")).toStdString()).cols, 1280);
+
+    // Calibrated, written into the setup the running feed measures with, reloaded: the feed
+    // stops for it and runs again with the new camera.
+    calibrate(d, m_shots, {7, 5, 30, 22});
+    QVERIFY(d->camera());
+    d->setSetupChooser([&](const QString&) { return setup; });
+    QTest::mouseClick(d->writeButton(), Qt::LeftButton);
+    QVERIFY(feed.active());
+    QTest::mouseClick(d->reloadButton(), Qt::LeftButton);
+    QVERIFY2(d->messageLabel()->text().contains(QStringLiteral("measures with running.json now")), qPrintable(d->messageLabel()->text()));
+    QVERIFY(vision::sameCamera(feed.setup()->camera, *d->camera()));
+    QVERIFY(feed.active());
+    QTRY_COMPARE_WITH_TIMEOUT(feed.phase(), CameraFeed::Phase::Running, 20000);
+    feed.stop();
 }
 
 void TestCameraTools::printsTheSetupsMarkers() {
