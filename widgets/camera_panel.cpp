@@ -206,6 +206,8 @@ CameraCalibrationDialog* CameraPanel::showCalibrationDialog() {
 
 MarkerSheetDialog* CameraPanel::showSheetDialog() {
     if (!m_sheetDialog) m_sheetDialog = new MarkerSheetDialog(m_feed, m_model, this);
+    else if (m_feed->hasSetup() && m_sheetDialog->setupEdit()->text() != m_feed->setupPath())
+        static_cast<void>(m_sheetDialog->openSetup(m_feed->setupPath()));  // the dock's setup, as it is now
     m_sheetDialog->show();
     m_sheetDialog->raise();
     m_sheetDialog->activateWindow();

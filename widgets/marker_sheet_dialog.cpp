@@ -67,16 +67,10 @@ MarkerSheetDialog::MarkerSheetDialog(CameraFeed* feed, const RobotModel* model, 
     m_mmPerUnit->setDecimals(4);
     m_mmPerUnit->setSuffix(tr(" mm"));
     m_mmPerUnit->setToolTip(tr("How long one robot unit is on paper: a marker of size s is printed s × this"));
-    const QString units = panel::unitsName(m_model->robot());
-    const std::optional<double> mm = millimetresPerUnit(QString::fromStdString(m_model->robot().units()));
-    m_mmPerUnit->setValue(mm.value_or(1.0));
     form->addRow(tr("One robot unit:"), m_mmPerUnit);
     m_unitsHint = new QLabel(this);
     m_unitsHint->setObjectName(QStringLiteral("sheetUnitsHint"));
     m_unitsHint->setWordWrap(true);
-    m_unitsHint->setText(mm ? tr("The robot is in %1.").arg(units)
-                            : tr("The robot's units are “%1”: give how many millimetres one of them is.").arg(units));
-    if (!mm) m_unitsHint->setStyleSheet(QStringLiteral("color: #b45309;"));
     form->addRow(QString(), m_unitsHint);
 
     m_board = new CharucoBoardFields(QStringLiteral("sheetBoard"), this);
@@ -149,7 +143,18 @@ MarkerSheetDialog::MarkerSheetDialog(CameraFeed* feed, const RobotModel* model, 
                           .filePath(QStringLiteral("markers.pdf")));
     rowsOf(m_board, false);
     rowsOf(m_dpi, false);
+    connect(m_model, &RobotModel::robotChanged, this, &MarkerSheetDialog::updateUnits);
+    updateUnits();
     updateFields();
+}
+
+void MarkerSheetDialog::updateUnits() {
+    const QString units = panel::unitsName(m_model->robot());
+    const std::optional<double> mm = millimetresPerUnit(QString::fromStdString(m_model->robot().units()));
+    m_mmPerUnit->setValue(mm.value_or(1.0));
+    m_unitsHint->setText(mm ? tr("The robot is in %1.").arg(units)
+                            : tr("The robot's units are “%1”: give how many millimetres one of them is.").arg(units));
+    m_unitsHint->setStyleSheet(mm ? QString() : QStringLiteral("color: #b45309;"));
 }
 
 MarkerSheetDialog::~MarkerSheetDialog() {

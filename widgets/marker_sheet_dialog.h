@@ -76,6 +76,7 @@ private:
     void chooseSetup();
     void browse();
     void updateFields();
+    void updateUnits();
     void fixExtension();
     void showMessage(const QString& text, bool error);
     void end();

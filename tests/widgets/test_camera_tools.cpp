@@ -420,6 +420,11 @@ void TestCameraTools::printsTheBoardAndRefusesBadInput() {
     auto* d = w.findChild<MarkerSheetDialog*>(QStringLiteral("markerSheetDialog"));
     QVERIFY(d && d->isVisible());
     QVERIFY2(d->unitsHint()->text().contains(QStringLiteral("give how many millimetres")), qPrintable(d->unitsHint()->text()));
+    // Another robot, other units.
+    d->mmPerUnitSpin()->setValue(3.0);
+    QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
+    QCOMPARE(d->unitsHint()->text(), QStringLiteral("The robot is in mm."));
+    QCOMPARE(d->mmPerUnitSpin()->value(), 1.0);
 
     d->whatBox()->setCurrentIndex(d->whatBox()->findData(static_cast<int>(MarkerSheetDialog::What::Board)));
     d->boardFields()->colsSpin()->setValue(6);
