@@ -81,6 +81,12 @@ CalibrationRun CameraCalibrationJob::work(QString folder, vision::CharucoBoardSp
         report(done < usable ? Stage::Searching : Stage::Solving, done, usable);
         return !m_cancel;
     });
+    if (m_cancel && run.calibration.status == vision::CalibrationStatus::Ok) {
+        // Cancelled during the solve: its result is dropped, as the user asked.
+        run.calibration.ok = false;
+        run.calibration.cancelled = true;
+        run.calibration.status = vision::CalibrationStatus::Cancelled;
+    }
     return run;
 }
 
