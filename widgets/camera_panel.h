@@ -41,7 +41,7 @@ public:
     std::optional<QString> setZeroFromCamera();
 
     //! Loads a setup file, stopping the feed for it and starting it again if it was running.
-    std::optional<QString> reloadSetup(const QString& path);
+    [[nodiscard]] std::optional<QString> reloadSetup(const QString& path);
     //! Opens (and keeps) the camera calibration and marker sheet dialogs.
     CameraCalibrationDialog* showCalibrationDialog();
     MarkerSheetDialog* showSheetDialog();

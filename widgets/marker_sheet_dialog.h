@@ -40,10 +40,10 @@ public:
     ~MarkerSheetDialog() override;
 
     //! Loads the setup whose markers are printed; the reason when refused (also shown).
-    std::optional<QString> openSetup(const QString& path);
+    [[nodiscard]] std::optional<QString> openSetup(const QString& path);
     //! Writes what is chosen to the output file; the reason when it cannot start (also shown).
     //! The outcome comes with finished().
-    std::optional<QString> write();
+    [[nodiscard]] std::optional<QString> write();
     bool writing() const { return m_thread != nullptr; }
 
     //! The last files written and read back, and what the read-back found.
