@@ -1,6 +1,6 @@
 // The calibration collector on the simulated machine: designed poses visited with checked
 // moves, a camera asked once the machine is idle at each target, failures named by pose.
-#include "grbl_emulator.h"
+#include "controller_bench.h"
 
 #include "drive/calibration_collector.h"
 #include "drive/grbl_machine.h"
@@ -25,32 +25,17 @@ using namespace rrr::drive;
 
 namespace {
 
-struct Bench {
-    MachineSession session{nullptr, false};
-    MachineController controller{&session, std::nullopt};
+//! The collector's machine at 720 °/s and 7200 °/s², zeroed at the home cranks.
+struct Bench : rrr::test::ControllerBench {
     std::unique_ptr<rrr::test::GrblEmulator> emu;
     //! The simulated machine, or GRBL on the emulator's pty when `grbl`.
-    explicit Bench(bool grbl = false) {
-        MotorSet motors = session.motors();
-        for (auto& m : motors) {
-            m.maxSpeed_deg_s = 720;
-            m.accel_deg_s2 = 7200;
-        }
-        EXPECT_FALSE(session.setMotors(motors));
-        if (grbl) {
-            rrr::test::GrblEmulator::Options eo;
-            eo.bannerOnStart = true;
-            emu = std::make_unique<rrr::test::GrblEmulator>(eo);
-            GrblOptions go;
-            go.bannerWait_ms = 150;
-            go.answerTimeout_ms = 1000;
-            session.useMachine(std::make_unique<GrblMachine>(QString::fromStdString(emu->slavePath()), go, session.motors()), Backend::Grbl);
-        }
-        session.machine()->connectMachine();
+    explicit Bench(bool grbl = false) : Bench(grbl ? std::make_unique<rrr::test::GrblEmulator>(rrr::test::bootedGrbl()) : nullptr) {}
+    //! GRBL on `emulator` (the simulated machine when null).
+    explicit Bench(std::unique_ptr<rrr::test::GrblEmulator> emulator) : ControllerBench(720, 7200), emu(std::move(emulator)) {
+        if (emu) EXPECT_TRUE(connectGrbl(*emu));
+        else session.machine()->connectMachine();
         EXPECT_TRUE(QTest::qWaitFor([&] { return session.machine()->isConnected(); }, 5000));
-        QSignalSpy zero(&controller, &MachineController::zeroFinished);
-        EXPECT_FALSE(controller.setZero(MachineController::homeCranks()));
-        EXPECT_TRUE(zero.size() == 1 || zero.wait(2000));
+        EXPECT_TRUE(zero(MachineController::homeCranks()));
     }
 };
 

@@ -2,8 +2,7 @@
 // the pen up, GRBL waits the pen's settle time after every M3/M5, and hostile controllers
 // (M3 refused, silence, an alarm, a reboot, the cable pulled, a parallel port that goes
 // away) end the run once, saying why and where, with the pen up or said to be unknown.
-#include "grbl_emulator.h"
-#include "recording_output.h"
+#include "controller_bench.h"
 
 #include "drive/grbl_machine.h"
 #include "drive/grbl_settings.h"
@@ -41,22 +40,15 @@ CrankDegrees offHome() {
     return {h[0] + 3.0, h[1] + 3.0, h[2] + 3.0};
 }
 
-struct PenBench {
+//! A run of kPenPath on the controller, at 60 °/s and 600 °/s² per motor.
+struct PenBench : rrr::test::ControllerBench {
     rrr::Robot robot = rrr::presetRobot("thesis");
     std::optional<rrr::Path> path;
     std::vector<rrr::TrajectorySample> samples;
-    MachineSession session{nullptr, false};
-    MachineController controller{&session, std::nullopt};
     std::vector<MotionOutcome> ends;
     std::vector<RunProgress> at;
 
-    PenBench() {
-        MotorSet motors = session.motors();
-        for (auto& m : motors) {
-            m.maxSpeed_deg_s = 60;
-            m.accel_deg_s2 = 600;
-        }
-        EXPECT_FALSE(session.setMotors(motors));
+    PenBench() : ControllerBench(60, 600) {
         QObject::connect(&controller, &MachineController::runFinished, [this](const MotionOutcome& o, const RunProgress& p) {
             ends.push_back(o);
             at.push_back(p);
@@ -65,6 +57,7 @@ struct PenBench {
         EXPECT_TRUE(parsed.path) << parsed.error.text();
         if (!parsed.path) return;
         path = *parsed.path;
+        const MotorSet& motors = session.motors();
         rrr::CrankRateLimits limits;
         for (int i = 0; i < 3; ++i) {
             limits.speed[i] = rrr::degToRad(motors[i].maxSpeed_deg_s);
@@ -74,21 +67,16 @@ struct PenBench {
         EXPECT_EQ(timing.status, rrr::TimingStatus::Ok);
         samples = rrr::sampleWithinLimits(robot, *path, timing, limits).samples;
     }
-    Machine* machine() const { return session.machine(); }
     bool connectGrbl(const GrblEmulator& emu, double settle_s = 0.15) {
-        GrblOptions o;
-        o.bannerWait_ms = 150;
-        o.answerTimeout_ms = 1000;
-        o.penSettle_s = settle_s;
-        session.useGrbl(QString::fromStdString(emu.slavePath()), o);
-        machine()->connectMachine();
-        return QTest::qWaitFor([&] { return machine()->state() == MachineState::Idle; }, 4000);
+        return ControllerBench::connectGrbl(emu, rrr::test::quickGrbl(settle_s));
     }
-    bool zero(const CrankDegrees& deg) {
-        if (controller.setZero(deg)) return false;
-        return QTest::qWaitFor([&] { return controller.commanded() == deg && !controller.busy(); }, 3000);
+    //! Connected to GRBL on `emu` and zeroed off home: the run starts with an approach.
+    bool readyOnGrbl(const GrblEmulator& emu, double settle_s = 0.15) { return connectGrbl(emu, settle_s) && zero(offHome()); }
+    //! The same on a recording parallel port with the pen on D6.
+    bool readyOnParport(const ParportConfig& config, const std::shared_ptr<rrr::test::RecordingOutput::Log>& log) {
+        return connectParport(config, log) && zero(offHome());
     }
-    Refused run() { return controller.runPath(robot, *path, samples); }
+    Refused run(const RunOptions& options = {}) { return controller.runPath(robot, *path, samples, options); }
     //! The run ended, and nothing else ends it afterwards (a second end would be a defect).
     bool endedOnce(int timeout_ms) {
         if (!QTest::qWaitFor([&] { return !ends.empty(); }, timeout_ms)) return false;
@@ -98,11 +86,7 @@ struct PenBench {
     std::string detail() const { return ends.empty() ? std::string() : ends[0].detail.toStdString(); }
 };
 
-GrblEmulator::Options booted() {
-    GrblEmulator::Options o;
-    o.bannerOnStart = true;
-    return o;
-}
+GrblEmulator::Options booted() { return rrr::test::bootedGrbl(); }
 
 //! How many times `text` is in the emulator's log of lines.
 int countLines(const std::vector<std::string>& lines, const std::string& text) {
@@ -114,8 +98,7 @@ int countLines(const std::vector<std::string>& lines, const std::string& text) {
 TEST(PenRun, GrblApproachLiftsAPenLeftDownAndEveryPenChangeSettles) {
     GrblEmulator emu(booted());
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu, 0.25));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu, 0.25));
     // Another program (or a run cut off) left the pen down; the drive does not know it.
     static_cast<GrblMachine*>(b.machine())->sendCommand("M3");
     ASSERT_TRUE(QTest::qWaitFor([&] { return emu.spindleOn(); }, 2000));
@@ -148,8 +131,7 @@ TEST(PenRun, GrblApproachLiftsAPenLeftDownAndEveryPenChangeSettles) {
 TEST(PenRun, GrblWithoutSettleSendsNoDwell) {
     GrblEmulator emu(booted());
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu, 0.0));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu, 0.0));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(20000));
     ASSERT_EQ(b.ends[0].end, MotionEnd::Done) << b.detail();
@@ -162,8 +144,7 @@ TEST(PenRun, GrblRefusingM3EndsTheRunNamingTheLine) {
     o.fault = GrblEmulator::Fault::ErrorOnSpindle;
     GrblEmulator emu(o);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Aborted) << b.detail();
@@ -183,8 +164,7 @@ TEST(PenRun, GrblSilentAfterM3IsLostWithThePenUnknown) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Silent, 0);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
@@ -200,8 +180,7 @@ TEST(PenRun, GrblAlarmWithThePenDownEndsWithThePenUp) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Alarm, 300);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 5000));
     ASSERT_TRUE(b.endedOnce(10000));
@@ -220,8 +199,7 @@ TEST(PenRun, GrblRebootMidRunIsLostWithThePenUp) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Reboot, 300);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
@@ -238,8 +216,7 @@ TEST(PenRun, GrblCablePulledMidRunIsLostWithThePenUnknown) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Unplug, 300);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
@@ -254,8 +231,7 @@ TEST(PenRun, GrblCancelAndEstopWithThePenDownEndWithItUp) {
     for (const bool estop : {false, true}) {
         GrblEmulator emu(booted());
         PenBench b;
-        ASSERT_TRUE(b.connectGrbl(emu));
-        ASSERT_TRUE(b.zero(offHome()));
+        ASSERT_TRUE(b.readyOnGrbl(emu));
         ASSERT_FALSE(b.run());
         ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 5000)) << estop;
         QTest::qWait(100);
@@ -292,11 +268,7 @@ TEST(PenRun, ParportApproachStepsWithThePenUp) {
     auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
     PenBench b;
     const ParportConfig cfg = penPort();
-    b.session.useMachine(std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
-                         Backend::Parport);
-    b.machine()->connectMachine();
-    ASSERT_EQ(b.machine()->state(), MachineState::Idle);
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnParport(cfg, log));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(20000));
     ASSERT_EQ(b.ends[0].end, MotionEnd::Done) << b.detail();
@@ -329,11 +301,7 @@ TEST(PenRun, ParportDeviceGoneMidRunIsLostWithThePenUnknown) {
     auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
     PenBench b;
     const ParportConfig cfg = penPort();
-    b.session.useMachine(std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
-                         Backend::Parport);
-    b.machine()->connectMachine();
-    ASSERT_EQ(b.machine()->state(), MachineState::Idle);
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnParport(cfg, log));
     ASSERT_FALSE(b.run());
     // Once the pen is down, the port goes away a few writes later.
     ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 10000));
@@ -380,11 +348,7 @@ TEST(PenRun, ParportCancelAndEstopWithThePenDownEndWithItUp) {
         auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
         PenBench b;
         const ParportConfig cfg = penPort();
-        b.session.useMachine(
-            std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
-            Backend::Parport);
-        b.machine()->connectMachine();
-        ASSERT_TRUE(b.zero(offHome()));
+        ASSERT_TRUE(b.readyOnParport(cfg, log));
         ASSERT_FALSE(b.run());
         ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 10000)) << estop;
         QTest::qWait(100);
@@ -401,3 +365,4 @@ TEST(PenRun, ParportCancelAndEstopWithThePenDownEndWithItUp) {
         EXPECT_FALSE(penLevel(last->value)) << estop;
     }
 }
+
