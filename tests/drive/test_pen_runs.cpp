@@ -15,6 +15,7 @@
 #include "motion/timing.h"
 #include "motion/trajectory.h"
 
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
@@ -23,6 +24,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <ostream>
 
 using namespace rrr::drive;
 using rrr::test::GrblEmulator;
@@ -366,3 +370,161 @@ TEST(PenRun, ParportCancelAndEstopWithThePenDownEndWithItUp) {
     }
 }
 
+// Hostile controllers during the pen-up move to the run's start: whatever the controller
+// does there, the trajectory never starts, the user is told why within a bounded time, and
+// the drive says where the machine is (connected and at a known position, or declared lost)
+// and where the pen is.
+namespace {
+
+using F = GrblEmulator::Fault;
+
+struct ApproachFault {
+    const char* name;
+    //! Makes the emulator misbehave, armed to fire during the approach's motion.
+    std::function<void(GrblEmulator::Options&)> misbehave;
+    MotionEnd end;
+    std::vector<std::string> said;  //!< one of these is in the outcome's detail
+    //! Afterwards: still connected, and the position still known (zeroed).
+    bool connected;
+    bool zeroed;
+};
+
+void PrintTo(const ApproachFault& f, std::ostream* os) { *os << f.name; }
+
+//! The status report text for a coordinate of `steps` motor steps (the default motors).
+std::string grblUnitsOfSteps(double steps) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", steps / MotorSettings{}.stepsPerDegree());
+    return buf;
+}
+
+// A slow approach (about a second at 2 °/s), so that the faults fire in its middle.
+constexpr double kSlowApproach_deg_s = 2.0;
+constexpr int kFaultAfter_ms = 300;
+
+class PenRunApproach : public ::testing::TestWithParam<ApproachFault> {};
+
+}  // namespace
+
+TEST_P(PenRunApproach, HostileControllerNeverStartsTheRun) {
+    const ApproachFault& c = GetParam();
+    GrblEmulator::Options o = booted();
+    c.misbehave(o);
+    GrblEmulator emu(o);
+    PenBench b;
+    ASSERT_TRUE(b.readyOnGrbl(emu));
+    const int motionBefore = emu.motionLineCount();
+    RunOptions slow;
+    slow.approachSpeed_deg_s = kSlowApproach_deg_s;
+    QElapsedTimer clock;
+    clock.start();
+    ASSERT_FALSE(b.run(slow));
+    ASSERT_TRUE(b.endedOnce(8000)) << c.name;
+    // Bounded: the approach (about a second), then at most the answer timeout and a stop.
+    EXPECT_LT(clock.elapsed(), 5000) << c.name;
+    EXPECT_EQ(b.ends[0].end, c.end) << b.detail();
+    bool named = false;
+    for (const std::string& s : c.said) named |= b.detail().find(s) != std::string::npos;
+    EXPECT_TRUE(named) << b.detail();
+    EXPECT_NE(b.detail().find("the move to the path's start"), std::string::npos) << b.detail();
+    EXPECT_EQ(b.at[0].phase, RunProgress::Phase::Finished);
+    EXPECT_EQ(b.at[0].t_s, 0.0) << "the run did not start";
+    // Not a line of the run reached the controller: the approach's G1 was the only motion,
+    // and the pen never went down.
+    EXPECT_EQ(emu.motionLineCount(), motionBefore + 1) << c.name;
+    const auto lines = emu.lines();
+    EXPECT_EQ(countLines(lines, "M3"), 0) << c.name;
+    for (const auto& e : emu.spindleEvents()) EXPECT_FALSE(e.on) << c.name;
+    // The pen went up before the approach moved, and the driver knows it.
+    EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_EQ(b.machine()->penDown(), false) << c.name;
+    EXPECT_FALSE(b.controller.running());
+    EXPECT_FALSE(b.controller.busy());
+    EXPECT_EQ(b.machine()->isConnected(), c.connected) << c.name;
+    if (c.connected) {
+        EXPECT_EQ(b.controller.zeroed(), c.zeroed) << c.name;
+        if (c.zeroed) {
+            // The position kept is the one reported (where the approach started: nothing
+            // moved), not the approach's target.
+            EXPECT_EQ(b.controller.commandedSteps(), b.machine()->position());
+            EXPECT_EQ(b.machine()->position(), stepsFor(b.session.motors(), offHome()));
+        } else {
+            // Declared unknown: no absolute move or run until set zero or homing.
+            const Refused again = b.run();
+            ASSERT_TRUE(again);
+            EXPECT_TRUE(again->reason == Refusal::Reason::NotZeroed || again->reason == Refusal::Reason::Alarm) << again->text.toStdString();
+        }
+    } else {
+        EXPECT_EQ(b.machine()->state(), MachineState::Disconnected);
+        EXPECT_TRUE(b.run()) << "a run on a lost machine";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hostile, PenRunApproach,
+    ::testing::Values(
+        ApproachFault{"garbage_lines",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Garbage;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"not GRBL", "no valid answer"}, false, false},
+        ApproachFault{"garbage_without_line_ends",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Garbage;
+                          o.garbageNewlines = false;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"without line ends", "no valid answer"}, false, false},
+        ApproachFault{"malformed_status",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::MalformedStatus;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"huge_1e300",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::HugeStatus;
+                          o.hugeNumber = "1e300";
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"nan",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::HugeStatus;
+                          o.hugeNumber = "nan";
+                          o.hugeAxis = 1;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"huge_99999999999_steps",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::HugeStatus;
+                          o.hugeNumber = grblUnitsOfSteps(99999999999.0);
+                          o.hugeField = GrblEmulator::HugeField::WPos;
+                          o.hugeAxis = 0;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"ack_without_motion", [](GrblEmulator::Options& o) { o.fault = F::AckWithoutMotion; }, MotionEnd::Aborted,
+                      {"did not move there"}, true, true},
+        ApproachFault{"alarm",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Alarm;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Aborted, {"Alarm 1: hard limit"}, true, false},
+        ApproachFault{"reset_banner",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Reboot;
+                          o.rebootKeepsPosition = true;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"restarted"}, true, false},
+        ApproachFault{"cable_pulled",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Unplug;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"cable pulled"}, false, false}),
+    [](const ::testing::TestParamInfo<ApproachFault>& info) { return std::string(info.param.name); });
