@@ -69,6 +69,9 @@ void CalibrationCollector::next() {
 void CalibrationCollector::onMotionFinished(const MotionOutcome& outcome) {
     if (m_phase != Phase::Moving) return;
     if (outcome.end == MotionEnd::Lost) return finish(CollectEnd::MachineLost, "machine lost: " + outcome.detail.toStdString());
+    // An alarm that loses the position (a hard limit) ends the move: no pose is known now.
+    if (!m_controller->zeroed())
+        return finish(CollectEnd::MachineLost, "the machine's position was lost: " + outcome.detail.toStdString());
     if (!outcome.done()) return finish(CollectEnd::MoveFailed, "the move did not reach its target: " + outcome.detail.toStdString());
     if (m_toHub) {
         m_atHub = true;

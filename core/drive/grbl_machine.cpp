@@ -217,10 +217,11 @@ void GrblMachine::onAlarm(int code) {
     m_link.dropQueued([](const GrblLink::Line& l) { return isRunTag(l.tag) || l.tag == static_cast<int>(Tag::MoveSync); });
     m_motion = Motion::None;
     m_runEnd.reset();
-    finishMotion(MotionEnd::Aborted, text);
-    // Hard limit and abort during motion: GRBL itself says the position is lost.
+    // Hard limit and abort during motion: GRBL itself says the position is lost. Said before
+    // the motion ends, so that whoever hears of the end knows the position is gone.
     const bool ownStop = m_stop != Stop::None;
     if ((code == 1 || code == 3) && !ownStop) emit positionLost(text);
+    finishMotion(MotionEnd::Aborted, text);
     emit error(text);
 }
 

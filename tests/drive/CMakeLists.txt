@@ -11,7 +11,7 @@ rrr_target_warnings(test_drive)
 # Runs in real time (trajectories streamed to the emulator, step pulses timed, pen dwells)
 # measure deadlines and an emulator planner that must never run dry: they get the machine to
 # themselves, as a real run would, and the rest run in parallel.
-set(_rrr_real_time "GrblRun.*:ParportRun.*:PenRun.*:*/PenRunApproach.*:StepGenerator.*")
+set(_rrr_real_time "GrblRun.*:ParportRun.*:PenRun.*:*/PenRunApproach.*:*/CollectorHostile.*:StepGenerator.*")
 gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60 TEST_FILTER "-${_rrr_real_time}"
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60 TEST_FILTER "${_rrr_real_time}"

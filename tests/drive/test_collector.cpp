@@ -11,6 +11,7 @@
 #include "kinematics/inverse.h"
 #include "motion/crank_move.h"
 
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
@@ -18,7 +19,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <memory>
+#include <ostream>
 
 using namespace rrr;
 using namespace rrr::drive;
@@ -224,3 +227,116 @@ TEST(CalibrationCollector, RefusesWhenTheCranksDoNotAssemble) {
     EXPECT_EQ(r->text.toStdString(), "the machine's cranks do not assemble the robot in working mode +++ (set zero first)");
     EXPECT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, {}, 360) == std::nullopt);
 }
+
+// Hostile controllers during an automatic collection on the GRBL emulator: the controller
+// starts misbehaving as the move to the third pose begins. The collection ends once, at that
+// pose, saying why; the two samples measured before are kept, and no measurement is taken
+// at a pose the machine did not reach.
+namespace {
+
+using F = rrr::test::GrblEmulator::Fault;
+
+struct CollectFault {
+    const char* name;
+    rrr::test::GrblEmulator::Options options;
+    //! What happens as the move to the third pose is sent.
+    std::function<void(rrr::test::GrblEmulator&)> misbehave;
+    CollectEnd end;
+    std::vector<std::string> said;  //!< one of these is in the outcome's detail
+    bool connected;                 //!< still connected afterwards
+};
+
+void PrintTo(const CollectFault& f, std::ostream* os) { *os << f.name; }
+
+rrr::test::GrblEmulator::Options hugeStatus(const std::string& number) {
+    rrr::test::GrblEmulator::Options o = rrr::test::bootedGrbl();
+    o.hugeNumber = number;
+    return o;
+}
+
+rrr::test::GrblEmulator::Options garbageWithoutLineEnds() {
+    rrr::test::GrblEmulator::Options o = rrr::test::bootedGrbl();
+    o.garbageNewlines = false;
+    return o;
+}
+
+//! Now, for a fault that lasts.
+std::function<void(rrr::test::GrblEmulator&)> from(F fault) {
+    return [fault](rrr::test::GrblEmulator& emu) { emu.setFault(fault); };
+}
+//! In the middle of the move, for one that acts once.
+std::function<void(rrr::test::GrblEmulator&)> midMove(F fault) {
+    return [fault](rrr::test::GrblEmulator& emu) { emu.armFault(fault, 20); };
+}
+
+class CollectorHostile : public ::testing::TestWithParam<CollectFault> {};
+
+}  // namespace
+
+TEST_P(CollectorHostile, EndsAtThePoseKeepingTheSamplesBefore) {
+    const CollectFault& c = GetParam();
+    Bench b(std::make_unique<rrr::test::GrblEmulator>(c.options));
+    ASSERT_TRUE(b.session.machine()->isConnected());
+    const Robot robot = presetRobot("thesis");
+    const auto poses = someDesign(robot, 8);
+    ExactCamera cam(b.session, robot);
+    cam.hint = poses[0].pose;
+    CalibrationCollector collector(&b.controller, &cam);
+    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
+        if (pose + 1 < static_cast<int>(poses.size())) cam.hint = poses[static_cast<std::size_t>(pose + 1)].pose;
+        if (pose == 1) c.misbehave(*b.emu);
+    });
+    QSignalSpy done(&collector, &CalibrationCollector::finished);
+    QElapsedTimer clock;
+    clock.start();
+    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 15000)) << c.name;
+    EXPECT_LT(clock.elapsed(), 10000) << c.name;
+    QTest::qWait(300);
+    ASSERT_EQ(done.size(), 1) << "the collection ended more than once";
+    const auto outcome = done[0][0].value<CollectOutcome>();
+    EXPECT_EQ(outcome.end, c.end) << outcome.detail;
+    EXPECT_EQ(outcome.pose, 2) << outcome.detail;
+    bool named = false;
+    for (const std::string& s : c.said) named |= outcome.detail.find(s) != std::string::npos;
+    EXPECT_TRUE(named) << outcome.detail;
+    // The two poses measured before are kept, as measured; nothing was measured after.
+    ASSERT_EQ(collector.samples().size(), 2u);
+    EXPECT_EQ(cam.calls, 2) << "a measurement at a pose the machine did not reach";
+    for (std::size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(collector.samples()[k].pose, static_cast<int>(k));
+        EXPECT_EQ(collector.samples()[k].steps, cam.seenSteps[k]);
+        EXPECT_TRUE(collector.samples()[k].reading.ok);
+    }
+    EXPECT_FALSE(collector.running());
+    EXPECT_FALSE(b.controller.busy());
+    EXPECT_EQ(b.session.machine()->isConnected(), c.connected) << c.name;
+    if (c.end == CollectEnd::MachineLost && c.connected) {
+        EXPECT_FALSE(b.controller.zeroed()) << "the position should be declared unknown";
+    }
+    if (c.end == CollectEnd::MoveFailed) {
+        // Still where the machine reports it, and that is known.
+        EXPECT_TRUE(b.controller.zeroed());
+        EXPECT_EQ(b.controller.commandedSteps(), b.session.machine()->position());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Grbl, CollectorHostile,
+    ::testing::Values(
+        CollectFault{"ack_without_motion", rrr::test::bootedGrbl(), from(F::AckWithoutMotion), CollectEnd::MoveFailed,
+                     {"did not move there"}, true},
+        CollectFault{"garbage_lines", rrr::test::bootedGrbl(), from(F::Garbage), CollectEnd::MachineLost,
+                     {"not GRBL", "no valid answer"}, false},
+        CollectFault{"garbage_without_line_ends", garbageWithoutLineEnds(), from(F::Garbage), CollectEnd::MachineLost,
+                     {"without line ends", "no valid answer"}, false},
+        CollectFault{"malformed_status", rrr::test::bootedGrbl(), from(F::MalformedStatus), CollectEnd::MachineLost,
+                     {"unreadable status reports"}, false},
+        CollectFault{"huge_1e300", hugeStatus("1e300"), from(F::HugeStatus), CollectEnd::MachineLost, {"unreadable status reports"}, false},
+        CollectFault{"nan", hugeStatus("nan"), from(F::HugeStatus), CollectEnd::MachineLost, {"unreadable status reports"}, false},
+        CollectFault{"huge_99999999999", hugeStatus("99999999999"), from(F::HugeStatus), CollectEnd::MachineLost,
+                     {"unreadable status reports"}, false},
+        CollectFault{"alarm", rrr::test::bootedGrbl(), midMove(F::Alarm), CollectEnd::MachineLost, {"Alarm 1: hard limit"}, true},
+        CollectFault{"reset_banner", rrr::test::bootedGrbl(), midMove(F::Reboot), CollectEnd::MachineLost, {"restarted"}, true},
+        CollectFault{"cable_pulled", rrr::test::bootedGrbl(), midMove(F::Unplug), CollectEnd::MachineLost, {"cable pulled"}, false}),
+    [](const ::testing::TestParamInfo<CollectFault>& info) { return std::string(info.param.name); });
