@@ -54,7 +54,7 @@ GrblMachine::GrblMachine(const QString& portPath, const GrblOptions& options, co
                 const RunEnd e = m_runEnd.value_or(RunEnd{MotionEnd::Aborted, {}, -1});
                 m_runEnd.reset();
                 m_motion = Motion::None;
-                finishMotion(MotionEnd::Aborted, e.detail + tr(" (feed hold and soft reset sent, but GRBL did not restart)"), e.knot);
+                finishMotion(MotionEnd::Aborted, e.detail + tr(" (feed hold and soft reset sent, but GRBL did not restart)"), e.knot, e.penChange);
                 return;
             }
             emit emergencyStopFinished(false, tr("jog cancel, feed hold and soft reset sent, but GRBL did not restart"));
@@ -253,7 +253,7 @@ void GrblMachine::onBanner() {
         } else if (m_motion == Motion::RunStopping && m_runEnd) {
             const RunEnd e = *m_runEnd;
             dropMotionState();
-            finishMotion(e.end, e.detail, e.knot);
+            finishMotion(e.end, e.detail, e.knot, e.penChange);
         } else {
             dropMotionState();
             finishMotion(MotionEnd::Stopped, tr("controller reset"));
@@ -352,14 +352,14 @@ void GrblMachine::onAnswer(const GrblLink::Line& line, bool ok, int code) {
         } else {
             const auto [down, knot] = m_penLines[m_penAcked];
             stopRun(MotionEnd::Aborted, tr("GRBL refused the pen command %1 at run segment %2: %3").arg(down ? "M3" : "M5").arg(knot).arg(errorMessage),
-                    knot);
+                    knot, true);
         }
         break;
     case Tag::RunDwell:
         // The pen's settle dwell after the last pen line acknowledged.
         if (!ok && isMoving() && m_kind == Kind::Run && m_motion != Motion::RunStopping) {
             const int knot = m_penAcked > 0 ? m_penLines[m_penAcked - 1].second : 0;
-            stopRun(MotionEnd::Aborted, tr("GRBL refused the pen's settle dwell at run segment %1: %2").arg(knot).arg(errorMessage), knot);
+            stopRun(MotionEnd::Aborted, tr("GRBL refused the pen's settle dwell at run segment %1: %2").arg(knot).arg(errorMessage), knot, true);
         }
         break;
     case Tag::PenUp:
@@ -742,9 +742,9 @@ void GrblMachine::trackRun(const Steps& steps) {
     reachKnot(best);
 }
 
-void GrblMachine::stopRun(MotionEnd end, const QString& detail, int knot) {
+void GrblMachine::stopRun(MotionEnd end, const QString& detail, int knot, bool penChange) {
     m_link.dropQueued([](const GrblLink::Line& l) { return isRunTag(l.tag) || l.tag == static_cast<int>(Tag::MoveSync); });
-    m_runEnd = RunEnd{end, detail, knot};
+    m_runEnd = RunEnd{end, detail, knot, penChange};
     m_motion = Motion::RunStopping;
     writeRealtime(grbl::kFeedHold);
     writeRealtime(grbl::kStatusQuery);

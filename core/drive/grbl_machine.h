@@ -125,7 +125,7 @@ private:
     void beginMotion(const Steps& target, double speed_deg_s);
     //! Stops the run with feed hold then soft reset (nothing can resume); it ends with
     //! `end` once GRBL has restarted.
-    void stopRun(MotionEnd end, const QString& detail, int knot);
+    void stopRun(MotionEnd end, const QString& detail, int knot, bool penChange = false);
     void trackRun(const Steps& steps);
     QString runLineText(int knot) const;
     QByteArray axisWords(const std::array<double, 3>& deg) const;
@@ -166,6 +166,7 @@ private:
         MotionEnd end;
         QString detail;
         int knot;
+        bool penChange = false;  //!< at the pen command before segment knot + 1
     };
     std::optional<RunEnd> m_runEnd;
     bool m_resetExpected = false;

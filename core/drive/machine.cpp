@@ -179,7 +179,7 @@ void Machine::setPen(bool down) {
 
 void Machine::forgetPen() { m_pen.reset(); }
 
-void Machine::finishMotion(MotionEnd end, const QString& detail, int runKnot) {
+void Machine::finishMotion(MotionEnd end, const QString& detail, int runKnot, bool penChange) {
     if (!m_moving) return;
     m_moving = false;
     m_deadline.stop();
@@ -190,7 +190,7 @@ void Machine::finishMotion(MotionEnd end, const QString& detail, int runKnot) {
     }
     if (m_run.segments() > 0 && runKnot < 0) runKnot = end == MotionEnd::Done ? m_run.segments() : m_runReached;
     m_run = {};
-    emit motionFinished(MotionOutcome{end, detail, runKnot});
+    emit motionFinished(MotionOutcome{end, detail, runKnot, false, penChange && runKnot >= 0});
 }
 
 void Machine::reachKnot(int knot) {

@@ -162,8 +162,9 @@ protected:
     //! The pen's state can no longer be known (the machine cannot be told any more).
     void forgetPen();
     //! Ends the motion in progress, if any, and stops its deadline. For a run, `runKnot`
-    //! -1 names the last knot reached.
-    void finishMotion(MotionEnd end, const QString& detail = {}, int runKnot = -1);
+    //! -1 names the last knot reached; `penChange`: it ended at the pen command before the
+    //! segment after that knot (MotionOutcome::penChange).
+    void finishMotion(MotionEnd end, const QString& detail = {}, int runKnot = -1, bool penChange = false);
     //! The run has reached `knot`: runProgress when it is further than before.
     void reachKnot(int knot);
     //! The last knot reached in the run in progress.

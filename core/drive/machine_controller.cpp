@@ -398,7 +398,10 @@ Refused MachineController::runPath(const Robot& robot, const Path& path, const s
         plan.sampleSegment.push_back(s.segment);
         pens.push_back(s.penDown);
     }
-    for (const Segment& seg : path.segments()) plan.segmentLine.push_back(seg.sourceLine);
+    for (const Segment& seg : path.segments()) {
+        plan.segmentLine.push_back(seg.sourceLine);
+        plan.segmentPenLine.push_back(seg.penLine);
+    }
     plan.run = resampleRun(t, deg, m_session->motors(), options.segment_s, pens);
     if (plan.run.knots.empty()) return Refusal{R::BadRequest, tr("the trajectory's samples are not finite or not in time order")};
     if (plan.run.segments() < 1) return Refusal{R::BadRequest, tr("the path moves no motor by a step")};
@@ -497,6 +500,12 @@ void MachineController::finishRun(const MotionOutcome& outcome) {
     RunProgress at = started ? progressAt(outcome.runKnot >= 0 ? outcome.runKnot : m_run->last.segment, RunProgress::Phase::Finished)
                              : m_run->last;
     at.phase = RunProgress::Phase::Finished;
+    const int penLine = started && outcome.penChange ? penLineAfter(outcome.runKnot) : 0;
+    if (penLine > 0) {
+        // Ended at the pen command before the next segment: that command's line was refused.
+        at.sourceLine = penLine;
+        at.pathSegment = m_run->sampleSegment[static_cast<std::size_t>(m_run->run.knots[static_cast<std::size_t>(outcome.runKnot + 1)].sample)];
+    }
     MotionOutcome o = outcome;
     if (!o.done() && started) {
         QString where = tr("path segment %1").arg(at.pathSegment + 1);
@@ -517,6 +526,16 @@ void MachineController::finishRun(const MotionOutcome& outcome) {
     }
     m_run.reset();
     emit runFinished(o, at);
+}
+
+int MachineController::penLineAfter(int knot) const {
+    const CrankRun& run = m_run->run;
+    // The pen lifted after the last segment has no line of its own.
+    if (knot < 0 || knot >= run.segments()) return 0;
+    const int sample = run.knots[static_cast<std::size_t>(knot + 1)].sample;
+    const int segment = m_run->sampleSegment[static_cast<std::size_t>(sample)];
+    if (segment < 0 || segment >= static_cast<int>(m_run->segmentPenLine.size())) return 0;
+    return m_run->segmentPenLine[static_cast<std::size_t>(segment)];
 }
 
 void MachineController::cancelRun() {

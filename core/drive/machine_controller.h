@@ -196,6 +196,8 @@ private:
     void onRunProgress(int knot);
     RunProgress progressAt(int knot, RunProgress::Phase phase) const;
     void finishRun(const MotionOutcome& outcome);
+    //! The source line of the pen command before the run segment after `knot`, 0 when none.
+    int penLineAfter(int knot) const;
 
     MachineSession* m_session;
     std::optional<MachineMemoryStore> m_memory;
@@ -226,6 +228,7 @@ private:
         CrankRun run;
         std::vector<int> sampleSegment;  //!< path segment of each sample
         std::vector<int> segmentLine;    //!< source line of each path segment
+        std::vector<int> segmentPenLine; //!< source line of the pen command of each path segment
         bool cancelled = false;
         RunProgress last;
     };

@@ -27,6 +27,9 @@ struct MotionOutcome {
     int runKnot = -1;
     //! A path run ended without the machine confirming the pen up (it may still be down).
     bool penUnknown = false;
+    //! A run ended at the pen command (M3/M5 and its settle) before segment runKnot + 1, not
+    //! at a motion line: the run names the source line of that pen command.
+    bool penChange = false;
 
     bool done() const { return end == MotionEnd::Done; }
 };

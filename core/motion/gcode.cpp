@@ -151,6 +151,7 @@ public:
         if (b.pen) {
             m_pen = b.pen->value == 3.0 ? Pen::Down : Pen::Up;
             m_penCommands = true;
+            m_penLine = lineNo;
         }
         const bool axes = b['X'] || b['Y'] || b['A'];
         const bool arcWords = b['I'] || b['J'] || b['R'];
@@ -191,6 +192,7 @@ public:
         }
         seg.feed = m_motion == 0 ? kInf : m_feed;
         seg.sourceLine = lineNo;
+        seg.penLine = m_motion == 0 ? lineNo : m_penLine;
         m_pens.push_back(m_motion == 0 ? Pen::Up : m_pen);
         if (m_path.segments().size() >= m_options.maxSegments)
             return Failure{at.column, text::cat({"more than ", std::to_string(m_options.maxSegments), " segments"})};
@@ -265,6 +267,7 @@ private:
     std::vector<Pen> m_pens;
     Pen m_pen = Pen::Unset;
     bool m_penCommands = false;
+    int m_penLine = 0;  // the line of the pen command in effect
     double m_scale;
     GcodeOptions m_options;
     Pose m_at;

@@ -36,6 +36,9 @@ struct Segment {
     //! The pen is down (drawing) along this segment; G-code travels (G0) and the stretches
     //! after M5 have it up. Shapes and waypoints draw.
     bool penDown = true;
+    //! The source line that set penDown: the M3/M5 (or Z word) in effect, or the G0 itself
+    //! (a travel lifts the pen); 0 when none (no pen command, shapes, waypoints).
+    int penLine = 0;
 };
 
 //! A pose on the path with dq/ds and d²q/ds², q = (x, y, φ).

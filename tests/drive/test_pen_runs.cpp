@@ -35,8 +35,8 @@ namespace {
 
 // From near the thesis home pose: the pen down for lines 3 and 4, up again on line 5.
 const char* kPenPath = "G0 X0 Y1000 A150\nM3\nG1 X40 F6000\nG1 Y1040\nM5\n";
-// A pen change belongs to the segment it comes before: M3 is reported at line 3's G1.
-constexpr int kFirstDrawnLine = 3;
+// The pen goes down on line 2 (M3), before line 3's G1 draws: a refused M3 names line 2.
+constexpr int kPenDownLine = 2;
 
 //! Zero at the home cranks turned a little: the run starts with a move to its first point.
 CrankDegrees offHome() {
@@ -154,7 +154,9 @@ TEST(PenRun, GrblRefusingM3EndsTheRunNamingTheLine) {
     EXPECT_EQ(b.ends[0].end, MotionEnd::Aborted) << b.detail();
     EXPECT_NE(b.detail().find("M3"), std::string::npos) << b.detail();
     EXPECT_NE(b.detail().find("error 20"), std::string::npos) << b.detail();
-    EXPECT_NE(b.detail().find("line " + std::to_string(kFirstDrawnLine)), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("line " + std::to_string(kPenDownLine)), std::string::npos) << b.detail();
+    EXPECT_EQ(b.detail().find("line 3"), std::string::npos) << "named the G1 after the refused M3: " << b.detail();
+    EXPECT_EQ(b.at[0].sourceLine, kPenDownLine);
     EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
     EXPECT_EQ(b.machine()->penDown(), false);
     EXPECT_FALSE(emu.spindleOn());

@@ -226,3 +226,21 @@ TEST(Gcode, PenUpAndDown) {
     EXPECT_FALSE(zr.path->segments()[1].penDown);
     EXPECT_TRUE(zr.path->segments()[2].penDown);
 }
+
+TEST(Gcode, EachSegmentNamesTheLineThatSetItsPen) {
+    // The M3/M5 in effect, a G0's own line (it lifts the pen), 0 before any pen command.
+    const PathResult r = parseGcode("G0 X0 Y0\nG1 X10\nM3 S1000\nG1 Y10\nG0 X20\nG1 X30\nG1 X40 M5\nG1 X50 M3\n", WorkingMode{}, kScale);
+    ASSERT_TRUE(r.path) << r.error.text();
+    const auto& segs = r.path->segments();
+    ASSERT_EQ(segs.size(), 6u);
+    const int want[] = {0, 3, 5, 3, 7, 8};
+    for (std::size_t k = 0; k < segs.size(); ++k) EXPECT_EQ(segs[k].penLine, want[k]) << "segment " << k << " line " << segs[k].sourceLine;
+    GcodeOptions z;
+    z.penFromZ = true;
+    const PathResult zr = parseGcode("G0 X0 Y0 Z5\nG1 Z0\nG1 X10\nG1 Z2\nG1 Y10\nG1 Z-0.5 X20\n", WorkingMode{}, kScale, z);
+    ASSERT_TRUE(zr.path) << zr.error.text();
+    ASSERT_EQ(zr.path->segments().size(), 3u);
+    EXPECT_EQ(zr.path->segments()[0].penLine, 2);
+    EXPECT_EQ(zr.path->segments()[1].penLine, 4);
+    EXPECT_EQ(zr.path->segments()[2].penLine, 6);
+}
