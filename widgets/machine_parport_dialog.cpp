@@ -156,8 +156,8 @@ void MachineParportDialog::tryAccept() {
         }
     }
     c.penSettle_ns = static_cast<std::int64_t>(m_penSettle->value()) * 1000000;
-    if (auto why = c.validate()) {
-        m_error->setText(QString::fromStdString(*why));
+    if (auto why = drive::validateParport(c)) {
+        m_error->setText(*why);
         return;
     }
     m_result = c;

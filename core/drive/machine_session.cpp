@@ -74,7 +74,7 @@ std::optional<QString> MachineSession::setMotors(const MotorSet& motors) {
 }
 
 std::optional<QString> MachineSession::setParportConfig(const ParportConfig& config) {
-    if (auto why = config.validate()) return QString::fromStdString(*why);
+    if (auto why = validateParport(config)) return why;
     if (config.device.empty()) return tr("no parallel port device given");
     m_parport = config;
     if (m_persist) {

@@ -1,5 +1,6 @@
 #include "drive/parport_settings.h"
 
+#include <QCoreApplication>
 #include <QSettings>
 #include <QStringList>
 
@@ -17,6 +18,36 @@ QString driveModeName(DriveMode mode) {
 std::optional<DriveMode> parseDriveMode(const QString& text) {
     for (DriveMode m : {DriveMode::StepDir, DriveMode::FullStep, DriveMode::HalfStep})
         if (text.trimmed().compare(driveModeName(m), Qt::CaseInsensitive) == 0) return m;
+    return std::nullopt;
+}
+
+QString parportProblemText(const ParportProblem& p) {
+    // Spelled out for lupdate: the context is the one looked up at run time.
+    using K = ParportProblem::Kind;
+    switch (p.kind) {
+    case K::NegativeTiming: return QCoreApplication::translate("rrr::drive::ParportConfig", "step timings must not be negative");
+    case K::LongTiming: return QCoreApplication::translate("rrr::drive::ParportConfig", "step timings must be at most 10 ms");
+    case K::PenSettle: return QCoreApplication::translate("rrr::drive::ParportConfig", "the pen's settle time must be 0 to 5 s");
+    case K::NoSuchPin:
+    case K::PinTwice: break;
+    }
+    QString what;
+    switch (p.role) {
+    case ParportProblem::Role::Step: what = QCoreApplication::translate("rrr::drive::ParportConfig", "M%1 step").arg(p.motor); break;
+    case ParportProblem::Role::Direction:
+        what = QCoreApplication::translate("rrr::drive::ParportConfig", "M%1 direction").arg(p.motor);
+        break;
+    case ParportProblem::Role::Phase:
+        what = QCoreApplication::translate("rrr::drive::ParportConfig", "M%1 phase %2").arg(p.motor).arg(p.phase);
+        break;
+    case ParportProblem::Role::Pen: what = QCoreApplication::translate("rrr::drive::ParportConfig", "pen"); break;
+    }
+    if (p.kind == K::NoSuchPin) return QCoreApplication::translate("rrr::drive::ParportConfig", "%1: no such pin").arg(what);
+    return QCoreApplication::translate("rrr::drive::ParportConfig", "%1: pin %2 is used twice").arg(what, QString::fromStdString(p.pin));
+}
+
+std::optional<QString> validateParport(const ParportConfig& config) {
+    if (const std::optional<ParportProblem> p = config.problem()) return parportProblemText(*p);
     return std::nullopt;
 }
 

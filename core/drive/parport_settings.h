@@ -16,6 +16,11 @@ namespace rrr::drive {
 ParportConfig loadParportConfig(QSettings& settings);
 void saveParportConfig(QSettings& settings, const ParportConfig& config);
 
+//! The problem in the user's language (context "rrr::drive::ParportConfig").
+QString parportProblemText(const ParportProblem& problem);
+//! ParportConfig::validate(), translated.
+std::optional<QString> validateParport(const ParportConfig& config);
+
 //! "step-dir", "full-step", "half-step".
 QString driveModeName(DriveMode mode);
 std::optional<DriveMode> parseDriveMode(const QString& text);

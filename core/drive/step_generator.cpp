@@ -43,34 +43,62 @@ const std::array<std::uint8_t, 8>& halfStepSequence() {
     return seq;
 }
 
-std::optional<std::string> ParportConfig::validate() const {
-    if (stepLength_ns < 0 || stepSpace_ns < 0 || dirSetup_ns < 0 || dirHold_ns < 0)
-        return "step timings must not be negative";
+std::optional<ParportProblem> ParportConfig::problem() const {
+    using K = ParportProblem::Kind;
+    using R = ParportProblem::Role;
+    const auto timing = [](K kind) {
+        ParportProblem p;
+        p.kind = kind;
+        return p;
+    };
+    if (stepLength_ns < 0 || stepSpace_ns < 0 || dirSetup_ns < 0 || dirHold_ns < 0) return timing(K::NegativeTiming);
     if (stepLength_ns > 10000000 || stepSpace_ns > 10000000 || dirSetup_ns > 10000000 || dirHold_ns > 10000000)
-        return "step timings must be at most 10 ms";
-    if (penSettle_ns < 0 || penSettle_ns > 5000000000LL) return "the pen's settle time must be 0 to 5 s";
+        return timing(K::LongTiming);
+    if (penSettle_ns < 0 || penSettle_ns > 5000000000LL) return timing(K::PenSettle);
     std::set<std::pair<int, int>> used;
-    auto take = [&](const Pin& p, const std::string& what) -> std::optional<std::string> {
-        if (p.bit < 0 || p.bit > (p.port == Pin::Port::Data ? 7 : 3)) return what + ": no such pin";
+    auto take = [&](const Pin& p, R role, int motor, int phase) -> std::optional<ParportProblem> {
+        if (p.bit < 0 || p.bit > (p.port == Pin::Port::Data ? 7 : 3)) return ParportProblem{K::NoSuchPin, role, motor, phase, {}};
         if (!used.insert({static_cast<int>(p.port), p.bit}).second)
-            return what + ": pin " + pinName(Pin{p.port, p.bit, false}) + " is used twice";
+            return ParportProblem{K::PinTwice, role, motor, phase, pinName(Pin{p.port, p.bit, false})};
         return std::nullopt;
     };
     for (int i = 0; i < 3; ++i) {
-        // Built with append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
-        std::string m("M");
-        m.append(std::to_string(i + 1));
         if (mode == DriveMode::StepDir) {
-            if (auto e = take(step[i], m + " step")) return e;
-            if (auto e = take(dir[i], m + " direction")) return e;
+            if (auto e = take(step[i], R::Step, i + 1, 0)) return e;
+            if (auto e = take(dir[i], R::Direction, i + 1, 0)) return e;
         } else {
             for (int k = 0; k < 4; ++k)
-                if (auto e = take(phase[i][k], m + " phase " + std::to_string(k + 1))) return e;
+                if (auto e = take(phase[i][k], R::Phase, i + 1, k + 1)) return e;
         }
     }
     if (pen)
-        if (auto e = take(*pen, "pen")) return e;
+        if (auto e = take(*pen, R::Pen, 0, 0)) return e;
     return std::nullopt;
+}
+
+std::optional<std::string> ParportConfig::validate() const {
+    const std::optional<ParportProblem> p = problem();
+    if (!p) return std::nullopt;
+    using K = ParportProblem::Kind;
+    switch (p->kind) {
+    case K::NegativeTiming: return "step timings must not be negative";
+    case K::LongTiming: return "step timings must be at most 10 ms";
+    case K::PenSettle: return "the pen's settle time must be 0 to 5 s";
+    case K::NoSuchPin:
+    case K::PinTwice: break;
+    }
+    // Built with append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+    std::string what;
+    switch (p->role) {
+    case ParportProblem::Role::Step: what.append("M").append(std::to_string(p->motor)).append(" step"); break;
+    case ParportProblem::Role::Direction: what.append("M").append(std::to_string(p->motor)).append(" direction"); break;
+    case ParportProblem::Role::Phase:
+        what.append("M").append(std::to_string(p->motor)).append(" phase ").append(std::to_string(p->phase));
+        break;
+    case ParportProblem::Role::Pen: what = "pen"; break;
+    }
+    if (p->kind == K::NoSuchPin) return what.append(": no such pin");
+    return what.append(": pin ").append(p->pin).append(" is used twice");
 }
 
 StepGenerator::StepGenerator(std::unique_ptr<ParportOutput> output, const ParportConfig& config)

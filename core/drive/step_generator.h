@@ -26,6 +26,25 @@ enum class DriveMode {
     HalfStep,  //!< four phase pins per motor, one and two coils alternately
 };
 
+//! What is wrong with a ParportConfig, in parts, so that a Qt caller can word it in the
+//! user's language.
+struct ParportProblem {
+    enum class Kind {
+        NegativeTiming,  //!< a step timing below 0
+        LongTiming,      //!< a step timing above 10 ms
+        PenSettle,       //!< the pen's settle time outside 0..5 s
+        NoSuchPin,       //!< a bit the port does not have
+        PinTwice,        //!< one pin given two jobs
+    };
+    //! The output a pin problem is about.
+    enum class Role { Step, Direction, Phase, Pen };
+    Kind kind = Kind::NegativeTiming;
+    Role role = Role::Step;
+    int motor = 0;    //!< 1..3 (Step, Direction, Phase)
+    int phase = 0;    //!< 1..4 (Phase)
+    std::string pin;  //!< the pin's name, for PinTwice
+};
+
 //! Pin assignment and timing, like LinuxCNC's StepConf.
 struct ParportConfig {
     std::string device = "/dev/parport0";
@@ -48,8 +67,11 @@ struct ParportConfig {
     std::optional<Pin> pen;
     std::int64_t penSettle_ns = 150000000;  //!< at rest after the pen moved, before motion resumes
 
-    //! The first problem (pin used twice, negative time), or nullopt.
+    //! The first problem (pin used twice, negative time), or nullopt; its text in English
+    //! (parportProblemText() in drive/parport_settings.h gives it translated).
     std::optional<std::string> validate() const;
+    //! The first problem as a value, or nullopt.
+    std::optional<ParportProblem> problem() const;
 };
 
 //! Coil patterns (bits A1, A2, B1, B2) of the bipolar sequences, forward order.

@@ -1,6 +1,7 @@
 // Parallel port: the step generator against a recording port, decoded back into steps.
 #include "recording_output.h"
 
+#include "drive/machine_session.h"
 #include "drive/parport.h"
 #include "drive/parport_machine.h"
 #include "drive/parport_settings.h"
@@ -9,6 +10,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTranslator>
 
 #include <gtest/gtest.h>
 
@@ -315,4 +317,55 @@ TEST(ParportSettings, RoundTripAndBadValues) {
     EXPECT_EQ(parseDriveMode("Full-Step"), DriveMode::FullStep);
     EXPECT_FALSE(parseDriveMode("microstep"));
     s.clear();
+}
+
+namespace {
+
+//! A translator that marks every text of one context, to see which texts go through it.
+class MarkingTranslator : public QTranslator {
+public:
+    QString translate(const char* context, const char* source, const char*, int) const override {
+        if (QLatin1String(context) != QLatin1String("rrr::drive::ParportConfig")) return {};
+        return QStringLiteral("«") + QString::fromUtf8(source) + QStringLiteral("»");
+    }
+    bool isEmpty() const override { return false; }
+};
+
+}  // namespace
+
+TEST(ParportSettings, ProblemsReachTheUserTranslated) {
+    ParportConfig c;
+    c.mode = DriveMode::StepDir;
+    c.dir[2] = c.step[0];
+    // Untranslated, the words of validate().
+    ASSERT_TRUE(c.validate());
+    ASSERT_TRUE(validateParport(c));
+    EXPECT_EQ(validateParport(c)->toStdString(), *c.validate());
+    EXPECT_EQ(*c.validate(), "M3 direction: pin " + pinName(Pin{c.step[0].port, c.step[0].bit, false}) + " is used twice");
+    MarkingTranslator marks;
+    ASSERT_TRUE(QCoreApplication::installTranslator(&marks));
+    const QString twice = *validateParport(c);
+    ParportConfig phases;
+    phases.mode = DriveMode::HalfStep;
+    phases.phase[1][3] = phases.phase[0][0];
+    const QString phase = *validateParport(phases);
+    ParportConfig pen;
+    pen.mode = DriveMode::StepDir;
+    pen.pen = pen.step[1];
+    const QString penText = *validateParport(pen);
+    ParportConfig late;
+    late.penSettle_ns = 6000000000LL;
+    const QString settle = *validateParport(late);
+    QCoreApplication::removeTranslator(&marks);
+    // Every part of the message went through the translator, the pin's name put in.
+    const std::string step1 = pinName(Pin{c.step[0].port, c.step[0].bit, false});
+    EXPECT_EQ(twice.toStdString(), "««M3 direction»: pin " + step1 + " is used twice»");
+    EXPECT_EQ(phase.toStdString(), "««M2 phase 4»: pin " + pinName(Pin{phases.phase[0][0].port, phases.phase[0][0].bit, false}) + " is used twice»");
+    EXPECT_EQ(penText.toStdString(), "««pen»: pin " + pinName(Pin{pen.step[1].port, pen.step[1].bit, false}) + " is used twice»");
+    EXPECT_EQ(settle.toStdString(), "«the pen's settle time must be 0 to 5 s»");
+    // The session refuses with the same words.
+    MachineSession session(nullptr, false);
+    const auto why = session.setParportConfig(c);
+    ASSERT_TRUE(why);
+    EXPECT_EQ(*why, validateParport(c));
 }
