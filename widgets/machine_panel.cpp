@@ -203,6 +203,20 @@ QWidget* MachinePanel::buildConnection() {
     m_keepDtr->setChecked(QSettings().value(QStringLiteral("drive/grbl/keepDtr"), false).toBool());
     connect(m_keepDtr, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue(QStringLiteral("drive/grbl/keepDtr"), on); });
     serialLayout->addWidget(m_keepDtr, 2, 0, 1, 3);
+    m_penSettle = new QDoubleSpinBox(serial);
+    m_penSettle->setObjectName(QStringLiteral("machinePenSettle"));
+    m_penSettle->setRange(0.0, drive::kMaxPenSettle_s);
+    m_penSettle->setDecimals(2);
+    m_penSettle->setSingleStep(0.05);
+    m_penSettle->setSuffix(tr(" s"));
+    m_penSettle->setToolTip(tr("After each pen down (M3) or up (M5) the motion waits this long for the pen's "
+                               "electromagnet to settle (0 to 5 s; the next connection uses it)"));
+    m_penSettle->setValue(m_session->grblSettings().penSettle_s);
+    connect(m_penSettle, &QDoubleSpinBox::valueChanged, this, [this](double s) {
+        if (auto why = m_session->setGrblSettings(drive::GrblSettings{s})) showMessage(*why, true);
+    });
+    serialLayout->addWidget(new QLabel(tr("Pen settle"), serial), 3, 0);
+    serialLayout->addWidget(m_penSettle, 3, 1);
     m_backendPages->addWidget(serial);
     auto* par = new QWidget(m_backendPages);
     auto* parLayout = new QHBoxLayout(par);

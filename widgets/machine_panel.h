@@ -48,6 +48,8 @@ public:
     QComboBox* baudBox() const { return m_baud; }
     //! Keep DTR up (clear HUPCL), so that an Arduino is not rebooted by every reconnect.
     QCheckBox* keepDtrCheck() const { return m_keepDtr; }
+    //! GRBL: the pen's settle time after each M3/M5 [s] (drive/grbl/penSettle_s), 0 to 5.
+    QDoubleSpinBox* penSettleSpin() const { return m_penSettle; }
     //! Parallel port device path.
     QLineEdit* parportEdit() const { return m_parport; }
     //! Connect / Disconnect.
@@ -144,6 +146,7 @@ private:
     QPushButton* m_refresh = nullptr;
     QComboBox* m_baud = nullptr;
     QCheckBox* m_keepDtr = nullptr;
+    QDoubleSpinBox* m_penSettle = nullptr;
     QLineEdit* m_parport = nullptr;
     QPushButton* m_connect = nullptr;
     QLabel* m_state = nullptr;

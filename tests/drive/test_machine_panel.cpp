@@ -657,6 +657,34 @@ private slots:
         f.panel.keepDtrCheck()->setChecked(false);
     }
 
+    void penSettleIsKeptAndTakenByTheNextConnection() {
+        test::GrblEmulator::Options eo;
+        eo.bannerOnStart = true;
+        test::GrblEmulator emu(eo);
+        Fixture f;
+        QDoubleSpinBox* settle = f.panel.penSettleSpin();
+        QVERIFY(settle);
+        QCOMPARE(settle->value(), 0.15);
+        QCOMPARE(settle->minimum(), 0.0);
+        QCOMPARE(settle->maximum(), 5.0);
+        settle->setValue(0.4);
+        QCOMPARE(f.session.grblSettings().penSettle_s, 0.4);
+        // Out of range is not taken: the box stops at 5 s, the session refuses more.
+        settle->setValue(9.0);
+        QCOMPARE(settle->value(), 5.0);
+        QVERIFY(f.session.setGrblSettings(drive::GrblSettings{9.0}).has_value());
+        QCOMPARE(f.session.grblSettings().penSettle_s, 5.0);
+        settle->setValue(0.4);
+        f.panel.backendBox()->setCurrentIndex(1);
+        f.panel.portBox()->setEditText(QString::fromStdString(emu.slavePath()));
+        f.panel.connectButton()->click();
+        QTRY_COMPARE_WITH_TIMEOUT(f.machine()->state(), MachineState::Idle, 4000);
+        QCOMPARE(f.machine()->penSettle_s(), 0.4);
+        // A panel made later (the window rebuilt for another language) shows the session's value.
+        MachinePanel again(&f.model, &f.controller);
+        QCOMPARE(again.penSettleSpin()->value(), 0.4);
+    }
+
     void lostGrblMachineIsShown() {
         test::GrblEmulator::Options eo;
         eo.bannerOnStart = true;
