@@ -1,5 +1,7 @@
 #include "view_hint.h"
 
+#include "robot_model.h"
+
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -16,16 +18,15 @@ constexpr int kMargin_px = 10;
 
 bool ViewHint::dismissed() { return QSettings().value(kKey, false).toBool(); }
 
-ViewHint::ViewHint(QWidget* view) : QFrame(view) {
+ViewHint::ViewHint(QWidget* view, const RobotModel* model) : QFrame(view) {
     setObjectName(QStringLiteral("viewHint"));
     setFrameShape(QFrame::StyledPanel);
     setAutoFillBackground(true);
     setStyleSheet(QStringLiteral("#viewHint { background: rgba(255, 255, 240, 235); border: 1px solid #b8b8a0; border-radius: 4px; }"));
     auto* row = new QHBoxLayout(this);
     row->setContentsMargins(8, 4, 4, 4);
-    m_label = new QLabel(tr("Drag <b>P</b> to move the platform, the <b>round handle</b> to turn it, a "
-                            "<b>crank tip</b> to turn that crank. Wheel: zoom; Shift+wheel: turn."),
-                         this);
+    m_label = new QLabel(this);
+    say(QStringLiteral("P"));
     m_label->setObjectName(QStringLiteral("viewHintText"));
     m_label->setWordWrap(true);
     m_close = new QToolButton(this);
@@ -36,9 +37,23 @@ ViewHint::ViewHint(QWidget* view) : QFrame(view) {
     row->addWidget(m_label, 1);
     row->addWidget(m_close, 0, Qt::AlignTop);
     connect(m_close, &QToolButton::clicked, this, &ViewHint::dismiss);
+    if (model) {
+        // The view's handle is the chosen tool point: the hint names that one.
+        const auto follow = [this, model] { say(QString::fromStdString(model->tool())); };
+        follow();
+        connect(model, &RobotModel::toolChanged, this, follow);
+    }
     view->installEventFilter(this);
     place();
     setVisible(!dismissed());
+}
+
+void ViewHint::say(const QString& tool) {
+    const QString what = tool == QLatin1String("P") ? tr("<b>P</b>") : tr("the tool point <b>%1</b>").arg(tool.toHtmlEscaped());
+    m_label->setText(tr("Drag %1 to move the platform, the <b>round handle</b> to turn it, a "
+                        "<b>crank tip</b> to turn that crank. Wheel: zoom; Shift+wheel: turn.")
+                         .arg(what));
+    if (parentWidget()) place();
 }
 
 void ViewHint::dismiss() {

@@ -212,7 +212,7 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     connect(m_camera, &CameraFeed::frameChanged, this, measured);
     connect(m_camera, &CameraFeed::freshnessChanged, this, &MainWindow::updateCameraStatus);
     connect(m_model, &RobotModel::machineCranksChanged, this, &MainWindow::updateCameraStatus);
-    new ViewHint(m_view);
+    new ViewHint(m_view, m_model);
 
     m_poseLabel = new QLabel(this);
     m_poseLabel->setTextFormat(Qt::RichText);  // θ<sub>pot</sub>: an underscore gets clipped

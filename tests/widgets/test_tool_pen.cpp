@@ -12,6 +12,7 @@
 #include "path_player.h"
 #include "robot_view.h"
 #include "session_document.h"
+#include "view_hint.h"
 
 #include "io/robot_file.h"
 #include "io/session_file.h"
@@ -84,6 +85,20 @@ private slots:
     void cleanup() {
         delete m_model;
         m_model = nullptr;
+    }
+
+    void viewHintNamesTheChosenTool() {
+        QWidget view;
+        view.resize(600, 400);
+        ViewHint hint(&view, m_model);
+        QVERIFY2(hint.label()->text().startsWith(QStringLiteral("Drag <b>P</b> ")), qPrintable(hint.label()->text()));
+        QVERIFY(m_model->setTool(kTool));
+        const QString text = hint.label()->text();
+        QVERIFY2(text.startsWith(QStringLiteral("Drag the tool point <b>vb6</b> to move the platform")), qPrintable(text));
+        QVERIFY(!text.contains(QStringLiteral("<b>P</b>")));
+        QVERIFY(text.contains(QStringLiteral("round handle")) && text.contains(QStringLiteral("crank tip")));
+        QVERIFY(m_model->setTool("P"));
+        QVERIFY(hint.label()->text().startsWith(QStringLiteral("Drag <b>P</b> ")));
     }
 
     void toolChooserChangesFieldsAndCranks() {
