@@ -147,8 +147,15 @@ int main(int argc, char** argv) {
         }
         return ok || !headless;
     };
+    // A tool the robot does not have is a bad argument (as `rrr path --tool`): status 2.
+    if (args.tool && !model.setTool(args.tool->toStdString())) {
+        const QString why = QCoreApplication::translate("main", "--tool: %1").arg(model.issue()->text);
+        printError(why);
+        if (headless) return 2;
+        refusals << why;
+    }
     if (args.mode && !accepted(model.setWorkingMode(*args.mode))) return 3;
-    if (args.pose && !accepted(model.setPose(*args.pose))) return 3;
+    if (args.pose && !accepted(model.setToolPose(*args.pose))) return 3;
     if (args.cranks && !accepted(model.setCranks(*args.cranks))) return 3;
 
     // The layers named by --layers on, the others off; `scene` keeps the rest.
@@ -312,7 +319,8 @@ int main(int argc, char** argv) {
         } else {
             // As in a screenshot run, the command line's pose wins over the session's.
             if (args.mode) static_cast<void>(model.setWorkingMode(*args.mode));
-            if (args.pose) static_cast<void>(model.setPose(*args.pose));
+            if (args.tool) static_cast<void>(model.setTool(args.tool->toStdString()));
+            if (args.pose) static_cast<void>(model.setToolPose(*args.pose));
             if (args.cranks) static_cast<void>(model.setCranks(*args.cranks));
         }
     }

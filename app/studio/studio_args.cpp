@@ -26,7 +26,7 @@ std::optional<std::array<double, 3>> triple(const QString& text) {
 }  // namespace
 
 QString studioUsage() {
-    return StudioArgs::tr("Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]\n"
+    return StudioArgs::tr("Usage: rrr-studio [--robot NAME|FILE] [--tool NAME] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]\n"
               "                  [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]\n"
               "                  [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]\n"
               "                  [--path FILE --screenshot FILE.png|FILE.svg]\n"
@@ -42,6 +42,7 @@ QString studioUsage() {
               "  --video F       render the path's animation to F (.mp4, or .avi: Motion JPEG), then exit\n"
               "  --fps N         frames per second of the video, 1…240 (default 30)\n"
               "  --lang L        language of the interface: en or es\n") +
+           StudioArgs::tr("  --tool NAME     tool point of the robot file (default P): --pose and --path are the tool's\n") +
            StudioArgs::tr("  FILE.rrr        a saved session to open: its robot, pose, path, layers and view\n");
 }
 
@@ -55,7 +56,7 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         }
         // Qt's own options (-platform, -style, …) are consumed by QApplication before us.
         static const QStringList withValue{"--robot", "--pose", "--cranks", "--mode", "--screenshot", "--size",
-                                           "--lang", "--layers", "--path", "--video", "--fps"};
+                                           "--lang", "--layers", "--path", "--video", "--fps", "--tool"};
         // A session file: the one positional argument.
         if (!arg.startsWith(QLatin1Char('-')) && arg.endsWith(QLatin1String(".rrr"), Qt::CaseInsensitive)) {
             if (out.session) {
@@ -87,6 +88,12 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
                 return std::nullopt;
             }
             out.robot = value;
+        } else if (name == QLatin1String("--tool")) {
+            if (value.trimmed().isEmpty()) {
+                error = StudioArgs::tr("--tool needs a tool point's name (P, or one the robot file names).");
+                return std::nullopt;
+            }
+            out.tool = value.trimmed();
         } else if (name == QLatin1String("--pose")) {
             const auto v = triple(value);
             if (!v) {

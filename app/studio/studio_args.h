@@ -21,6 +21,9 @@ public:
     std::optional<Pose> pose;            //!< --pose X,Y,PHI (PHI in degrees at the boundary, radians here)
     std::optional<Cranks> cranks;        //!< --cranks T1,T3,T5 (degrees there, radians here)
     std::optional<WorkingMode> mode;     //!< --mode +-+
+    //! --tool NAME: the tool point (P or one the robot file names) that --pose, --path and the
+    //! inverse panel work at; checked against the robot once it is loaded
+    std::optional<QString> tool;
     std::optional<QString> screenshot;   //!< --screenshot FILE.png|.svg: render and exit
     QSize size{1600, 1000};              //!< --size WxH of the screenshot or the video
     bool sizeGiven = false;              //!< --size was given (a video's default is 1280x720)

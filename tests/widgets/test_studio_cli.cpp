@@ -79,6 +79,7 @@ private slots:
     void badArguments();
     void videoOfAPath();
     void videoOfAFailingPath();
+    void videoAtATool();
     void videoBadArguments_data();
     void videoBadArguments();
 
@@ -283,6 +284,34 @@ void TestStudioCli::videoOfAFailingPath() {
     QVERIFY(!QFile::exists(out));
 }
 
+void TestStudioCli::videoAtATool() {
+    // A line and a turn of the prototype's, fast enough that the motors' limits time them:
+    // turning about P and about the tool moves the cranks differently, so the timing tells
+    // which point drew it.
+    const QString path = writeFile(m_home, QStringLiteral("proto.gcode"), "G0 X-20 Y240\nG1 X20 Y240 F60000\nG91 G1 A20\n");
+    rrr::RobotModel robot;
+    QVERIFY(!robot.loadRobot(QStringLiteral("prototype")));
+    rrr::PathModel atP(&robot);
+    atP.setFile(path);
+    QVERIFY2(atP.state() == rrr::PathState::Ok, qPrintable(atP.error()));
+    const int framesAtP = static_cast<int>(std::ceil(atP.duration() * 10 - 1e-9)) + 1;
+    QVERIFY(robot.setTool("vb6"));
+    rrr::PathModel atTool(&robot);
+    atTool.setFile(path);
+    QCOMPARE(atTool.state(), rrr::PathState::Ok);
+    const int frames = static_cast<int>(std::ceil(atTool.duration() * 10 - 1e-9)) + 1;
+    QVERIFY2(frames != framesAtP, qPrintable(QStringLiteral("the test path times the same at P (%1 s) and at the tool (%2 s)")
+                                                 .arg(atP.duration()).arg(atTool.duration())));
+    const QString out = m_home.filePath(QStringLiteral("tool.avi"));
+    const Run r = studio({"--robot", "prototype", "--tool", "vb6", "--path", path, "--video", out, "--size", "160x120", "--fps", "10"},
+                         m_home);
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains(QStringLiteral("%1 frames").arg(frames)), qPrintable(r.out));
+    cv::VideoCapture back(QFile::encodeName(out).toStdString());
+    QVERIFY(back.isOpened());
+    QCOMPARE(static_cast<int>(back.get(cv::CAP_PROP_FRAME_COUNT)), frames);
+}
+
 void TestStudioCli::videoBadArguments_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("mentions");
@@ -303,6 +332,9 @@ void TestStudioCli::videoBadArguments_data() {
     QTest::newRow("no folder") << QStringList{"--path", path, "--video", m_home.filePath("no/such/bad.mp4")} << "folder";
     QTest::newRow("missing file") << QStringList{"--path", m_home.filePath("none.gcode"), "--video", mp4} << "--path";
     QTest::newRow("bad gcode") << QStringList{"--path", bad, "--video", mp4} << "line 2";
+    QTest::newRow("unknown tool") << QStringList{"--robot", "prototype", "--tool", "brush", "--path", path, "--video", mp4}
+                                  << "no tool point “brush” (it has P, vb6)";
+    QTest::newRow("empty tool") << QStringList{"--tool", "", "--path", path, "--video", mp4} << "--tool";
 }
 
 void TestStudioCli::videoBadArguments() {
