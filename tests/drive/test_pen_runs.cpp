@@ -2,8 +2,7 @@
 // the pen up, GRBL waits the pen's settle time after every M3/M5, and hostile controllers
 // (M3 refused, silence, an alarm, a reboot, the cable pulled, a parallel port that goes
 // away) end the run once, saying why and where, with the pen up or said to be unknown.
-#include "grbl_emulator.h"
-#include "recording_output.h"
+#include "controller_bench.h"
 
 #include "drive/grbl_machine.h"
 #include "drive/grbl_settings.h"
@@ -16,6 +15,7 @@
 #include "motion/timing.h"
 #include "motion/trajectory.h"
 
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
@@ -24,6 +24,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <ostream>
 
 using namespace rrr::drive;
 using rrr::test::GrblEmulator;
@@ -32,8 +35,8 @@ namespace {
 
 // From near the thesis home pose: the pen down for lines 3 and 4, up again on line 5.
 const char* kPenPath = "G0 X0 Y1000 A150\nM3\nG1 X40 F6000\nG1 Y1040\nM5\n";
-// A pen change belongs to the segment it comes before: M3 is reported at line 3's G1.
-constexpr int kFirstDrawnLine = 3;
+// The pen goes down on line 2 (M3), before line 3's G1 draws: a refused M3 names line 2.
+constexpr int kPenDownLine = 2;
 
 //! Zero at the home cranks turned a little: the run starts with a move to its first point.
 CrankDegrees offHome() {
@@ -41,22 +44,15 @@ CrankDegrees offHome() {
     return {h[0] + 3.0, h[1] + 3.0, h[2] + 3.0};
 }
 
-struct PenBench {
+//! A run of kPenPath on the controller, at 60 °/s and 600 °/s² per motor.
+struct PenBench : rrr::test::ControllerBench {
     rrr::Robot robot = rrr::presetRobot("thesis");
     std::optional<rrr::Path> path;
     std::vector<rrr::TrajectorySample> samples;
-    MachineSession session{nullptr, false};
-    MachineController controller{&session, std::nullopt};
     std::vector<MotionOutcome> ends;
     std::vector<RunProgress> at;
 
-    PenBench() {
-        MotorSet motors = session.motors();
-        for (auto& m : motors) {
-            m.maxSpeed_deg_s = 60;
-            m.accel_deg_s2 = 600;
-        }
-        EXPECT_FALSE(session.setMotors(motors));
+    PenBench() : ControllerBench(60, 600) {
         QObject::connect(&controller, &MachineController::runFinished, [this](const MotionOutcome& o, const RunProgress& p) {
             ends.push_back(o);
             at.push_back(p);
@@ -65,6 +61,7 @@ struct PenBench {
         EXPECT_TRUE(parsed.path) << parsed.error.text();
         if (!parsed.path) return;
         path = *parsed.path;
+        const MotorSet& motors = session.motors();
         rrr::CrankRateLimits limits;
         for (int i = 0; i < 3; ++i) {
             limits.speed[i] = rrr::degToRad(motors[i].maxSpeed_deg_s);
@@ -74,21 +71,16 @@ struct PenBench {
         EXPECT_EQ(timing.status, rrr::TimingStatus::Ok);
         samples = rrr::sampleWithinLimits(robot, *path, timing, limits).samples;
     }
-    Machine* machine() const { return session.machine(); }
     bool connectGrbl(const GrblEmulator& emu, double settle_s = 0.15) {
-        GrblOptions o;
-        o.bannerWait_ms = 150;
-        o.answerTimeout_ms = 1000;
-        o.penSettle_s = settle_s;
-        session.useGrbl(QString::fromStdString(emu.slavePath()), o);
-        machine()->connectMachine();
-        return QTest::qWaitFor([&] { return machine()->state() == MachineState::Idle; }, 4000);
+        return ControllerBench::connectGrbl(emu, rrr::test::quickGrbl(settle_s));
     }
-    bool zero(const CrankDegrees& deg) {
-        if (controller.setZero(deg)) return false;
-        return QTest::qWaitFor([&] { return controller.commanded() == deg && !controller.busy(); }, 3000);
+    //! Connected to GRBL on `emu` and zeroed off home: the run starts with an approach.
+    bool readyOnGrbl(const GrblEmulator& emu, double settle_s = 0.15) { return connectGrbl(emu, settle_s) && zero(offHome()); }
+    //! The same on a recording parallel port with the pen on D6.
+    bool readyOnParport(const ParportConfig& config, const std::shared_ptr<rrr::test::RecordingOutput::Log>& log) {
+        return connectParport(config, log) && zero(offHome());
     }
-    Refused run() { return controller.runPath(robot, *path, samples); }
+    Refused run(const RunOptions& options = {}) { return controller.runPath(robot, *path, samples, options); }
     //! The run ended, and nothing else ends it afterwards (a second end would be a defect).
     bool endedOnce(int timeout_ms) {
         if (!QTest::qWaitFor([&] { return !ends.empty(); }, timeout_ms)) return false;
@@ -98,11 +90,7 @@ struct PenBench {
     std::string detail() const { return ends.empty() ? std::string() : ends[0].detail.toStdString(); }
 };
 
-GrblEmulator::Options booted() {
-    GrblEmulator::Options o;
-    o.bannerOnStart = true;
-    return o;
-}
+GrblEmulator::Options booted() { return rrr::test::bootedGrbl(); }
 
 //! How many times `text` is in the emulator's log of lines.
 int countLines(const std::vector<std::string>& lines, const std::string& text) {
@@ -114,8 +102,7 @@ int countLines(const std::vector<std::string>& lines, const std::string& text) {
 TEST(PenRun, GrblApproachLiftsAPenLeftDownAndEveryPenChangeSettles) {
     GrblEmulator emu(booted());
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu, 0.25));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu, 0.25));
     // Another program (or a run cut off) left the pen down; the drive does not know it.
     static_cast<GrblMachine*>(b.machine())->sendCommand("M3");
     ASSERT_TRUE(QTest::qWaitFor([&] { return emu.spindleOn(); }, 2000));
@@ -148,8 +135,7 @@ TEST(PenRun, GrblApproachLiftsAPenLeftDownAndEveryPenChangeSettles) {
 TEST(PenRun, GrblWithoutSettleSendsNoDwell) {
     GrblEmulator emu(booted());
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu, 0.0));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu, 0.0));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(20000));
     ASSERT_EQ(b.ends[0].end, MotionEnd::Done) << b.detail();
@@ -162,14 +148,15 @@ TEST(PenRun, GrblRefusingM3EndsTheRunNamingTheLine) {
     o.fault = GrblEmulator::Fault::ErrorOnSpindle;
     GrblEmulator emu(o);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Aborted) << b.detail();
     EXPECT_NE(b.detail().find("M3"), std::string::npos) << b.detail();
     EXPECT_NE(b.detail().find("error 20"), std::string::npos) << b.detail();
-    EXPECT_NE(b.detail().find("line " + std::to_string(kFirstDrawnLine)), std::string::npos) << b.detail();
+    EXPECT_NE(b.detail().find("line " + std::to_string(kPenDownLine)), std::string::npos) << b.detail();
+    EXPECT_EQ(b.detail().find("line 3"), std::string::npos) << "named the G1 after the refused M3: " << b.detail();
+    EXPECT_EQ(b.at[0].sourceLine, kPenDownLine);
     EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
     EXPECT_EQ(b.machine()->penDown(), false);
     EXPECT_FALSE(emu.spindleOn());
@@ -183,8 +170,7 @@ TEST(PenRun, GrblSilentAfterM3IsLostWithThePenUnknown) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Silent, 0);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
@@ -200,8 +186,7 @@ TEST(PenRun, GrblAlarmWithThePenDownEndsWithThePenUp) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Alarm, 300);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 5000));
     ASSERT_TRUE(b.endedOnce(10000));
@@ -220,8 +205,7 @@ TEST(PenRun, GrblRebootMidRunIsLostWithThePenUp) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Reboot, 300);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
@@ -238,8 +222,7 @@ TEST(PenRun, GrblCablePulledMidRunIsLostWithThePenUnknown) {
     GrblEmulator emu(booted());
     emu.armFaultOnSpindle(GrblEmulator::Fault::Unplug, 300);
     PenBench b;
-    ASSERT_TRUE(b.connectGrbl(emu));
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnGrbl(emu));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
@@ -254,8 +237,7 @@ TEST(PenRun, GrblCancelAndEstopWithThePenDownEndWithItUp) {
     for (const bool estop : {false, true}) {
         GrblEmulator emu(booted());
         PenBench b;
-        ASSERT_TRUE(b.connectGrbl(emu));
-        ASSERT_TRUE(b.zero(offHome()));
+        ASSERT_TRUE(b.readyOnGrbl(emu));
         ASSERT_FALSE(b.run());
         ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 5000)) << estop;
         QTest::qWait(100);
@@ -292,11 +274,7 @@ TEST(PenRun, ParportApproachStepsWithThePenUp) {
     auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
     PenBench b;
     const ParportConfig cfg = penPort();
-    b.session.useMachine(std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
-                         Backend::Parport);
-    b.machine()->connectMachine();
-    ASSERT_EQ(b.machine()->state(), MachineState::Idle);
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnParport(cfg, log));
     ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(20000));
     ASSERT_EQ(b.ends[0].end, MotionEnd::Done) << b.detail();
@@ -329,11 +307,7 @@ TEST(PenRun, ParportDeviceGoneMidRunIsLostWithThePenUnknown) {
     auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
     PenBench b;
     const ParportConfig cfg = penPort();
-    b.session.useMachine(std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
-                         Backend::Parport);
-    b.machine()->connectMachine();
-    ASSERT_EQ(b.machine()->state(), MachineState::Idle);
-    ASSERT_TRUE(b.zero(offHome()));
+    ASSERT_TRUE(b.readyOnParport(cfg, log));
     ASSERT_FALSE(b.run());
     // Once the pen is down, the port goes away a few writes later.
     ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 10000));
@@ -380,11 +354,7 @@ TEST(PenRun, ParportCancelAndEstopWithThePenDownEndWithItUp) {
         auto log = std::make_shared<rrr::test::RecordingOutput::Log>();
         PenBench b;
         const ParportConfig cfg = penPort();
-        b.session.useMachine(
-            std::make_unique<ParportMachine>(cfg, b.session.motors(), std::make_unique<rrr::test::RecordingOutput>(log)),
-            Backend::Parport);
-        b.machine()->connectMachine();
-        ASSERT_TRUE(b.zero(offHome()));
+        ASSERT_TRUE(b.readyOnParport(cfg, log));
         ASSERT_FALSE(b.run());
         ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 10000)) << estop;
         QTest::qWait(100);
@@ -401,3 +371,162 @@ TEST(PenRun, ParportCancelAndEstopWithThePenDownEndWithItUp) {
         EXPECT_FALSE(penLevel(last->value)) << estop;
     }
 }
+
+// Hostile controllers during the pen-up move to the run's start: whatever the controller
+// does there, the trajectory never starts, the user is told why within a bounded time, and
+// the drive says where the machine is (connected and at a known position, or declared lost)
+// and where the pen is.
+namespace {
+
+using F = GrblEmulator::Fault;
+
+struct ApproachFault {
+    const char* name;
+    //! Makes the emulator misbehave, armed to fire during the approach's motion.
+    std::function<void(GrblEmulator::Options&)> misbehave;
+    MotionEnd end;
+    std::vector<std::string> said;  //!< one of these is in the outcome's detail
+    //! Afterwards: still connected, and the position still known (zeroed).
+    bool connected;
+    bool zeroed;
+};
+
+void PrintTo(const ApproachFault& f, std::ostream* os) { *os << f.name; }
+
+//! The status report text for a coordinate of `steps` motor steps (the default motors).
+std::string grblUnitsOfSteps(double steps) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", steps / MotorSettings{}.stepsPerDegree());
+    return buf;
+}
+
+// A slow approach (about a second at 2 °/s), so that the faults fire in its middle.
+constexpr double kSlowApproach_deg_s = 2.0;
+constexpr int kFaultAfter_ms = 300;
+
+class PenRunApproach : public ::testing::TestWithParam<ApproachFault> {};
+
+}  // namespace
+
+TEST_P(PenRunApproach, HostileControllerNeverStartsTheRun) {
+    const ApproachFault& c = GetParam();
+    GrblEmulator::Options o = booted();
+    c.misbehave(o);
+    GrblEmulator emu(o);
+    PenBench b;
+    ASSERT_TRUE(b.readyOnGrbl(emu));
+    const int motionBefore = emu.motionLineCount();
+    RunOptions slow;
+    slow.approachSpeed_deg_s = kSlowApproach_deg_s;
+    QElapsedTimer clock;
+    clock.start();
+    ASSERT_FALSE(b.run(slow));
+    ASSERT_TRUE(b.endedOnce(8000)) << c.name;
+    // Bounded: the approach (about a second), then at most the answer timeout and a stop.
+    EXPECT_LT(clock.elapsed(), 5000) << c.name;
+    EXPECT_EQ(b.ends[0].end, c.end) << b.detail();
+    bool named = false;
+    for (const std::string& s : c.said) named |= b.detail().find(s) != std::string::npos;
+    EXPECT_TRUE(named) << b.detail();
+    EXPECT_NE(b.detail().find("the move to the path's start"), std::string::npos) << b.detail();
+    EXPECT_EQ(b.at[0].phase, RunProgress::Phase::Finished);
+    EXPECT_EQ(b.at[0].t_s, 0.0) << "the run did not start";
+    // Not a line of the run reached the controller: the approach's G1 was the only motion,
+    // and the pen never went down.
+    EXPECT_EQ(emu.motionLineCount(), motionBefore + 1) << c.name;
+    const auto lines = emu.lines();
+    EXPECT_EQ(countLines(lines, "M3"), 0) << c.name;
+    for (const auto& e : emu.spindleEvents()) EXPECT_FALSE(e.on) << c.name;
+    // The pen went up before the approach moved, and the driver knows it.
+    EXPECT_FALSE(b.ends[0].penUnknown) << b.detail();
+    EXPECT_EQ(b.machine()->penDown(), false) << c.name;
+    EXPECT_FALSE(b.controller.running());
+    EXPECT_FALSE(b.controller.busy());
+    EXPECT_EQ(b.machine()->isConnected(), c.connected) << c.name;
+    if (c.connected) {
+        EXPECT_EQ(b.controller.zeroed(), c.zeroed) << c.name;
+        if (c.zeroed) {
+            // The position kept is the one reported (where the approach started: nothing
+            // moved), not the approach's target.
+            EXPECT_EQ(b.controller.commandedSteps(), b.machine()->position());
+            EXPECT_EQ(b.machine()->position(), stepsFor(b.session.motors(), offHome()));
+        } else {
+            // Declared unknown: no absolute move or run until set zero or homing.
+            const Refused again = b.run();
+            ASSERT_TRUE(again);
+            EXPECT_TRUE(again->reason == Refusal::Reason::NotZeroed || again->reason == Refusal::Reason::Alarm) << again->text.toStdString();
+        }
+    } else {
+        EXPECT_EQ(b.machine()->state(), MachineState::Disconnected);
+        EXPECT_TRUE(b.run()) << "a run on a lost machine";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hostile, PenRunApproach,
+    ::testing::Values(
+        ApproachFault{"garbage_lines",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Garbage;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"not GRBL", "no valid answer"}, false, false},
+        ApproachFault{"garbage_without_line_ends",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Garbage;
+                          o.garbageNewlines = false;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"without line ends", "no valid answer"}, false, false},
+        ApproachFault{"malformed_status",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::MalformedStatus;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"huge_1e300",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::HugeStatus;
+                          o.hugeNumber = "1e300";
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"nan",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::HugeStatus;
+                          o.hugeNumber = "nan";
+                          o.hugeAxis = 1;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"huge_99999999999_steps",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::HugeStatus;
+                          o.hugeNumber = grblUnitsOfSteps(99999999999.0);
+                          o.hugeField = GrblEmulator::HugeField::WPos;
+                          o.hugeAxis = 0;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"unreadable status reports"}, false, false},
+        ApproachFault{"ack_without_motion", [](GrblEmulator::Options& o) { o.fault = F::AckWithoutMotion; }, MotionEnd::Aborted,
+                      {"did not move there"}, true, true},
+        ApproachFault{"alarm",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Alarm;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Aborted, {"Alarm 1: hard limit"}, true, false},
+        ApproachFault{"reset_banner",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Reboot;
+                          o.rebootKeepsPosition = true;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"restarted"}, true, false},
+        ApproachFault{"cable_pulled",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Unplug;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"cable pulled"}, false, false}),
+    [](const ::testing::TestParamInfo<ApproachFault>& info) { return std::string(info.param.name); });
