@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <limits>
 
 namespace rrr {
 
@@ -80,6 +81,23 @@ struct Eliminated {
         const double a = nx * nx + ny * ny, b = l0sq * L.det * L.det;
         if (scale) *scale = a + b;
         return a - b;
+    }
+    // A bound on the rounding error of f at any φ where |N|² + l0²·det² ≤ scale. The
+    // error is that of the terms f is made of, not of f: e_j, k_j and N are differences of
+    // terms as large as |g_j| + |d_j| and its square, which cancel when chains of very different
+    // sizes meet (chains 1e-4 of the size beside one as long as it: f is then 1e-6, its terms
+    // about 1). Relative to scale alone, such a sample's error is underrated a thousandfold.
+    double sampleError(double scale) const {
+        constexpr double eps = std::numeric_limits<double>::epsilon();
+        double me[3], mk[3];
+        for (int j = 1; j < 3; ++j) {
+            me[j] = 2.0 * (g[j].norm() + d[j].norm());  // bounds |m_j| = 2|e_j|
+            mk[j] = lsq[j] + l0sq + 0.25 * me[j] * me[j];
+        }
+        const double errN = 8.0 * eps * (mk[1] * me[2] + mk[2] * me[1]);
+        const double errDet = 8.0 * eps * me[1] * me[2];
+        const double root = std::sqrt(scale), l0 = std::sqrt(l0sq);
+        return 2.0 * root * (errN + l0 * errDet) + errN * errN + l0sq * errDet * errDet + 4.0 * eps * scale;
     }
 };
 
@@ -199,13 +217,15 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
     while (degree > 0 && std::abs(poly[degree]) <= 1e-15 * std::abs(samples[jMax])) --degree;
     // The samples are exact to rounding only, and so are the cranks' tips: f is known to about
     // 1e-13·scale (a generous bound on the error of a sample times the interpolation's
-    // Lebesgue constant). Where two assemblies share φ (a double root of f), that error
-    // decides whether the pair is two close real roots or two complex ones, e.g. between θ and
-    // θ + 360° for the same crank. The polynomial's value at t is f·(1+t²)³, and
-    // (1+t²)³ ≤ 3·Σ|t|^i, so 3e-13·scale per coefficient covers it: the critical point between
-    // such a pair is then a candidate either way, and Newton finds both assemblies from it.
+    // Lebesgue constant), or to 3·sampleError where its terms cancel more. Where two
+    // assemblies share φ (a double root of f), that error decides whether the pair is two
+    // close real roots or two complex ones, e.g. between θ and θ + 360° for the same crank.
+    // The polynomial's value at t is f·(1+t²)³, and (1+t²)³ ≤ 3·Σ|t|^i, so three times that
+    // per coefficient covers it: the critical point between such a pair is then a candidate
+    // either way, and Newton finds both assemblies from it.
+    const double coefficientError = std::max(3e-13 * scale, 9.0 * el.sampleError(scale));
     double roots[kMaxRootCandidates];
-    const int nRoots = degree > 0 ? realPolynomialRoots(poly, degree, roots, 3e-13 * scale) : 0;
+    const int nRoots = degree > 0 ? realPolynomialRoots(poly, degree, roots, coefficientError) : 0;
 
     const double tol = 1e-9 * L;
     bool degraded = false;
@@ -277,7 +297,7 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
     for (int r = 0; r < nRoots; ++r) {
         const double phi = phi0 + 2.0 * std::atan(roots[r]);
         tryAngle(phi);
-        if (possiblyDoubleRoot(poly, degree, roots[r], 3e-13 * scale)) tryCrossings(phi);
+        if (possiblyDoubleRoot(poly, degree, roots[r], coefficientError)) tryCrossings(phi);
     }
     // Two or more assemblies at a type II singularity: a continuum of assemblies, or nearly
     // one. There f(φ) is small over a whole range of φ and its roots, found to the rounding of

@@ -440,6 +440,28 @@ TEST(Forward, TwoAssembliesCloserInAngleThanRoundingAreBothFound) {
     EXPECT_GT(gaps[1], 1e-2);  // and the other assembly, 0.024 away
 }
 
+// Found by fuzz_solvers: two chains 1e-4 of the size beside one as long as the robot. f is
+// then 1e-6 while the terms it is computed from are about 1, and its rounding (3.5e-18 at
+// the pose's angle, a tangential root) was three times what 1e-13 of f's own size allowed:
+// the root was not a candidate, and the direct solve found nothing at all.
+TEST(Forward, ChainsOfVeryDifferentSizesKeepTheirRoot) {
+    const double u = 4.57763671875e-05;
+    const Robot robot("multi-scale", "units", {Vec2(0, 0), Vec2(0, -u), Vec2(-u, -u)},
+                      {0.375091552734375, u, u}, {3 * u, 2 * u, 2 * u},
+                      {Vec2(-u, -0.3750457763671875), Vec2(-u, 0), Vec2(0, 0)});
+    const Pose pose{0, 0, 0};
+    const IkModeResult ik = solveInverse(robot, pose, WorkingMode::fromIndex(7));
+    ASSERT_EQ(ik.status, Status::Ok);
+    const Cranks cranks{ik.solution.angles.crank};
+    const FkResult fk = solveForward(robot, cranks);
+    expectClosedAndFinite(robot, fk, cranks);
+    double best = INFINITY;
+    for (const FkSolution& f : fk.solutions)
+        best = std::min(best, std::hypot(f.pose.x - pose.x, f.pose.y - pose.y) +
+                                  robot.size() * std::abs(wrapPi(f.pose.phi - pose.phi)));
+    EXPECT_LT(best, 1e-9 * robot.size());
+}
+
 // The same on seeded random robots: a ground joint placed so that two chains form a
 // parallelogram at a reachable pose.
 TEST(Forward, ParallelogramChainsOnRandomRobots) {
