@@ -5,6 +5,7 @@
 #include "commands.h"
 
 #include "io/robot_file.h"
+#include "io/samples_file.h"
 #include "kinematics/calibration.h"
 
 #include <nlohmann/json.hpp>
@@ -28,69 +29,33 @@ std::string fixed(double v, int decimals) {
     return buf;
 }
 
+// The io layer's message in the command's words: the option, the line, the value's position.
+UsageError samplesUsage(const char* option, const SamplesError& e) {
+    std::string where = std::string(option) + ": ";
+    if (e.line() > 0) {
+        where += "line " + std::to_string(e.line());
+        if (e.column() > 0) where += " (value " + std::to_string(e.column()) + ")";
+        where += ": ";
+    }
+    return UsageError(where + e.problem());
+}
+
 }  // namespace
 
-// Samples CSV: header t1,t3,t5,x,y,phi, optionally followed by sx,sy,sphi; cranks as
-// commanded [deg], pose as measured [robot units, deg], its standard deviations [robot units,
-// deg]. Blank lines and lines starting with # are skipped.
 std::vector<CalibrationSample> readSamples(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UsageError("--samples: cannot open " + cli::quoted(path));
-    std::vector<CalibrationSample> out;
-    std::string line;
-    int lineNo = 0;
-    std::size_t columns = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (line.empty() || line[0] == '#') continue;
-        std::string compact;
-        for (char c : line)
-            if (c != ' ' && c != '\t') compact += c;
-        if (columns == 0) {
-            if (compact == "t1,t3,t5,x,y,phi") columns = 6;
-            else if (compact == "t1,t3,t5,x,y,phi,sx,sy,sphi") columns = 9;
-            else
-                throw UsageError("--samples: line " + std::to_string(lineNo) +
-                                 ": the header must be t1,t3,t5,x,y,phi (and optionally ,sx,sy,sphi), got " + cli::quoted(line));
-            continue;
-        }
-        if (out.size() >= 100000) throw UsageError("--samples: more than 100000 samples");
-        const std::string where = "--samples: line " + std::to_string(lineNo);
-        const std::vector<double> v = parseNumbers(compact, columns, where);
-        CalibrationSample s;
-        for (int i = 0; i < 3; ++i) s.commanded.theta[i] = degToRad(checkMagnitude(v[i], kMaxAngleDeg, where, "1e6°"));
-        s.measured = Pose{checkMagnitude(v[3], 1e12, where, "1e12"), checkMagnitude(v[4], 1e12, where, "1e12"),
-                          degToRad(checkMagnitude(v[5], kMaxAngleDeg, where, "1e6°"))};
-        if (columns == 9) {
-            const double sx = v[6], sy = v[7], sphi = degToRad(v[8]);
-            if (!(sx > 0 && sy > 0 && sphi > 0 && sx < 1e12 && sy < 1e12 && v[8] < 360))
-                throw UsageError(where + ": sx, sy and sphi must be positive (and sphi below 360°)");
-            s.covariance = Eigen::Vector3d(sx * sx, sy * sy, sphi * sphi).asDiagonal();
-        }
-        out.push_back(s);
+    try {
+        return loadSamplesFile(path);
+    } catch (const SamplesError& e) {
+        throw samplesUsage("--samples", e);
     }
-    if (columns == 0) throw UsageError("--samples: " + cli::quoted(path) + " is empty (header t1,t3,t5,x,y,phi expected)");
-    return out;
 }
 
 void writeSamples(const std::string& path, const std::vector<CalibrationSample>& samples, const std::string& comment) {
-    auto deg = [](double rad) { return fixed(radToDeg(rad), 6); };
-    std::string text = "# " + comment + "\nt1,t3,t5,x,y,phi,sx,sy,sphi\n";
-    for (const CalibrationSample& s : samples) {
-        const Eigen::Matrix3d c = s.covariance.value_or(Eigen::Matrix3d::Zero());
-        text += deg(s.commanded.theta[0]) + "," + deg(s.commanded.theta[1]) + "," + deg(s.commanded.theta[2]) + "," +
-                fixed(s.measured.x, 6) + "," + fixed(s.measured.y, 6) + "," + deg(s.measured.phi) + "," + fixed(std::sqrt(c(0, 0)), 6) +
-                "," + fixed(std::sqrt(c(1, 1)), 6) + "," + fixed(radToDeg(std::sqrt(c(2, 2))), 8) + "\n";
+    try {
+        writeSamplesFile(path, samples, comment);
+    } catch (const SamplesError& e) {
+        throw samplesUsage("--out", e);
     }
-    {
-        std::ofstream f(path, std::ios::binary | std::ios::trunc);
-        f << text;
-        f.close();
-        if (!f) throw UsageError("--out: cannot write " + cli::quoted(path));
-    }
-    // Read back: the file must hold as many samples as were collected.
-    if (readSamples(path).size() != samples.size()) throw std::runtime_error("the written samples file does not read back");
 }
 
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
-//! The samples file of `rrr calibrate` (README, Robot calibration): read by the identification,
-//! written by `rrr calibrate collect`.
+//! The samples file of `rrr calibrate` (core/io/samples_file.h) in the command's terms: read by
+//! the identification, written by `rrr calibrate collect`, its problems naming the option.
 
 #include "kinematics/calibration.h"
 
