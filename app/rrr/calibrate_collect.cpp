@@ -5,6 +5,7 @@
 #include "machine_link.h"
 
 #include "drive/calibration_collector.h"
+#include "drive/calibration_plan.h"
 #include "drive/path_limits.h"
 #include "io/robot_file.h"
 #include "vision/camera_setup.h"
@@ -182,29 +183,16 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
         if (!(speed >= 0.1 && speed <= 10000)) throw UsageError("--speed: expected a crank speed from 0.1 to 10000 deg/s");
     }
 
-    // Poses within the motors' soft limits.
-    CalibrationDesignOptions o;
-    o.count = static_cast<int>(count);
-    for (std::size_t i = 0; i < 3; ++i)
-        if (motors[i].softLimits) o.crankLimits[i] = std::array<double, 2>{degToRad(motors[i].minDeg), degToRad(motors[i].maxDeg)};
     // Only poses where the camera sees every platform marker, with room for the real robot's
     // error, and that a checked move reaches from where the machine stands.
     std::string why;
     const auto cameraPose = camera.cameraPose(why);
     if (!cameraPose) return stop("the first frame gives no camera pose: " + why, kNoSolution);
-    const Cranks start = link.session.cranksFor(m->position());
-    const drive::CrankDegrees startDeg = c.commanded();
-    const CrankLimits limits = crankLimitsOf(motors);
-    const std::optional<Configuration> present = c.presentConfiguration(robot, Pose{}, mode);
-    if (!present) return stop("the machine's cranks do not assemble the robot in working mode " + mode.toString() + " (set zero first)", kNoSolution);
-    o.admissible = [&](const Pose& p) {
-        if (!vision::platformInView(setup, *cameraPose, p, 40)) return false;
-        const IkModeResult ik = solveInverse(robot, p, mode);
-        Cranks to;
-        for (int i = 0; i < 3; ++i) to.theta[i] = degToRad(startDeg[i]) + wrapPi(ik.solution.angles.crank[i] - start.theta[i]);
-        return checkCrankMove(robot, *present, to, limits).status == MoveStatus::Ok;
-    };
-    const CalibrationDesign design = designCalibrationPoses(robot, mode, o);
+    const std::optional<CalibrationDesignOptions> o = drive::machineDesignOptions(
+        c, robot, mode, static_cast<int>(count),
+        [&setup, cam = *cameraPose](const Pose& p) { return vision::platformInView(setup, cam, p, 40); }, &why);
+    if (!o) return stop(why, kNoSolution);
+    const CalibrationDesign design = designCalibrationPoses(robot, mode, *o);
     if (!design.ok) return stop("no poses to visit: " + design.message, kNoSolution);
     if (a.has("plan")) writePlan(a.required("plan"), design);
     if (a.has("plan-only")) {

@@ -21,6 +21,7 @@ add_library(rrr_drive STATIC
   machine_controller.cpp
   path_limits.cpp
   calibration_collector.cpp
+  calibration_plan.cpp
 )
 add_library(rrr::drive ALIAS rrr_drive)
 target_include_directories(rrr_drive PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -1,0 +1,24 @@
+#pragma once
+//! Where a machine can take calibration samples: designCalibrationPoses' options for the
+//! machine as it stands — the motors' soft limits, and only poses that a checked crank move
+//! reaches from the present configuration (the collector's way round a refused move goes
+//! through it) — plus whatever further test the caller has (the camera sees the platform).
+//! What `rrr calibrate collect` and the studio's robot calibration both plan with.
+
+#include "drive/machine_controller.h"
+
+#include "kinematics/calibration_design.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace rrr::drive {
+
+//! The options, or nullopt (with `why`) when the machine's commanded cranks do not assemble
+//! the robot in `mode`. The admissibility test holds copies only: it may run on any thread.
+std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineController& controller, const Robot& robot,
+                                                             const WorkingMode& mode, int count,
+                                                             std::function<bool(const Pose&)> alsoAdmissible, std::string* why);
+
+}  // namespace rrr::drive
