@@ -189,8 +189,8 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     const auto cameraPose = camera.cameraPose(why);
     if (!cameraPose) return stop("the first frame gives no camera pose: " + why, kNoSolution);
     const std::optional<CalibrationDesignOptions> o = drive::machineDesignOptions(
-        c, robot, mode, static_cast<int>(count),
-        [&setup, cam = *cameraPose](const Pose& p) { return vision::platformInView(setup, cam, p, 40); }, &why);
+        c, robot, Pose{}, mode, static_cast<int>(count),
+        [&setup, cam = *cameraPose](const Pose& p) { return vision::platformInView(setup, cam, p, 40); }, &why, false);
     if (!o) return stop(why, kNoSolution);
     const CalibrationDesign design = designCalibrationPoses(robot, mode, *o);
     if (!design.ok) return stop("no poses to visit: " + design.message, kNoSolution);

@@ -1,8 +1,9 @@
 #pragma once
 //! Where a machine can take calibration samples: designCalibrationPoses' options for the
 //! machine as it stands — the motors' soft limits, and only poses that a checked crank move
-//! reaches from the present configuration (the collector's way round a refused move goes
-//! through it) — plus whatever further test the caller has (the camera sees the platform).
+//! reaches from the present configuration and comes back from (the collector's way round a
+//! refused move goes through it) — plus whatever further test the caller has (the camera
+//! sees the platform).
 //! What `rrr calibrate collect` and the studio's robot calibration both plan with.
 
 #include "drive/machine_controller.h"
@@ -16,9 +17,14 @@
 namespace rrr::drive {
 
 //! The options, or nullopt (with `why`) when the machine's commanded cranks do not assemble
-//! the robot in `mode`. The admissibility test holds copies only: it may run on any thread.
+//! the robot in `mode`. `hint` picks the assembly they stand in (they may assemble the robot
+//! twice in one working mode): the configuration nearest it. With `endAndBack` a pose is also
+//! required to be where the checked move ends (not another assembly of its cranks) and to
+//! have a checked move back to the start; `rrr calibrate collect` plans without (its
+//! behaviour before the studio had this). The admissibility test holds copies only: it may run on any thread.
 std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineController& controller, const Robot& robot,
-                                                             const WorkingMode& mode, int count,
-                                                             std::function<bool(const Pose&)> alsoAdmissible, std::string* why);
+                                                             const Pose& hint, const WorkingMode& mode, int count,
+                                                             std::function<bool(const Pose&)> alsoAdmissible, std::string* why,
+                                                             bool endAndBack = true);
 
 }  // namespace rrr::drive
