@@ -62,6 +62,9 @@ target_link_libraries(rrr_widgets PRIVATE opencv_core opencv_imgproc opencv_vide
 target_sources(rrr_widgets PRIVATE camera_worker.cpp camera_feed.cpp camera_zero.cpp camera_layer.cpp
   camera_image.cpp camera_panel.cpp)
 target_link_libraries(rrr_widgets PUBLIC rrr::vision)
+# Robot calibration: the camera as the collector's PoseCamera and the samples, collection and
+# identification (QtCore only), and the dialog over them.
+target_sources(rrr_widgets PRIVATE feed_pose_camera.cpp robot_calibrator.cpp robot_calibration_dialog.cpp)
 
 # English and Spanish (the thesis's language); compiled into the library's resources as
 # :/i18n/rrr_studio_<lang>.qm, so the program and the tests both have them.

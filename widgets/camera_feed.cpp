@@ -67,6 +67,7 @@ std::optional<QString> CameraFeed::start(const vision::SourceSpec& spec, bool lo
     });
     m_description.clear();
     m_sourceFrames = -1;
+    m_live = spec.kind == vision::SourceKind::Camera;
     m_taken = 0;
     setPhase(Phase::Starting);
     m_thread->start();

@@ -64,6 +64,8 @@ public:
     //! The open source ("video clip.avi"), its frames (-1 unknown) and declared rate.
     const QString& sourceDescription() const { return m_description; }
     int sourceFrames() const { return m_sourceFrames; }
+    //! The source started last is a camera (frames at its own rate, possibly buffered).
+    bool live() const { return m_live; }
 
     //! The latest frame taken from the worker, if any.
     const std::optional<CameraFrame>& latest() const { return m_latest; }
@@ -94,6 +96,7 @@ private:
     QString m_message;
     QString m_description;
     int m_sourceFrames = -1;
+    bool m_live = false;
     std::optional<CameraFrame> m_latest;
     int m_taken = 0;
     int m_run = 0;  // which start() the worker is of

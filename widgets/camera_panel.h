@@ -50,6 +50,11 @@ public:
     QPushButton* pauseButton() const { return m_pause; }
     QPushButton* stopButton() const { return m_stop; }
     QCheckBox* loopBox() const { return m_loop; }
+    QPushButton* calibrateButton() const { return m_calibrate; }
+
+signals:
+    //! "Calibrate robot…" was clicked: the window opens its robot calibration.
+    void calibrateRobotRequested();
 
 private:
     void chooseSetup();
@@ -78,6 +83,7 @@ private:
     QLabel* m_status = nullptr;
     QPushButton* m_zero = nullptr;
     QLabel* m_message = nullptr;
+    QPushButton* m_calibrate = nullptr;
     bool m_zeroPending = false;
 };
 

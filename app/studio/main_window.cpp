@@ -24,6 +24,7 @@
 #include "path_plots.h"
 #include "path_run_panel.h"
 #include "path_timeline.h"
+#include "robot_calibration_dialog.h"
 #include "robot_model.h"
 #include "robot_view.h"
 
@@ -211,6 +212,7 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     };
     connect(m_camera, &CameraFeed::frameChanged, this, measured);
     connect(m_camera, &CameraFeed::freshnessChanged, this, &MainWindow::updateCameraStatus);
+    connect(m_cameraPanel, &CameraPanel::calibrateRobotRequested, this, &MainWindow::showRobotCalibration);
     connect(m_model, &RobotModel::machineCranksChanged, this, &MainWindow::updateCameraStatus);
     new ViewHint(m_view);
 
@@ -298,6 +300,9 @@ void MainWindow::buildActions(const QString& language) {
     home->setShortcut(QKeySequence(tr("Ctrl+H")));
     QAction* homeCranks = robot->addAction(tr("Home &cranks"), m_direct, &DirectPanel::home);
     homeCranks->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+    robot->addSeparator();
+    QAction* calibrate = robot->addAction(tr("Ca&librate robot…"), this, &MainWindow::showRobotCalibration);
+    calibrate->setObjectName(QStringLiteral("calibrateRobot"));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* fit = view->addAction(icon("fit"), tr("&Fit to robot"), m_view, &RobotView::fitToRobot);
@@ -537,6 +542,18 @@ void MainWindow::updateStatus() {
     m_singularLabel->setStyleSheet(m_model->singularity() == SingularityKind::None
                                        ? QString()
                                        : QStringLiteral("color: #b45309; font-weight: bold;"));
+}
+
+RobotCalibrationDialog* MainWindow::showRobotCalibration() {
+    // One dialog for the window's life: its samples stay when it is closed and opened again.
+    if (!m_calibration) {
+        auto* machine = qobject_cast<MachinePanel*>(m_machine);
+        m_calibration = new RobotCalibrationDialog(m_model, machine ? machine->controller() : nullptr, m_camera, nullptr, this);
+    }
+    m_calibration->show();
+    m_calibration->raise();
+    m_calibration->activateWindow();
+    return m_calibration;
 }
 
 void MainWindow::updateCameraStatus() {

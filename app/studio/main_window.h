@@ -28,6 +28,7 @@ class PathPlayer;
 class PathPlots;
 class PathRunPanel;
 class PathTimeline;
+class RobotCalibrationDialog;
 class RobotModel;
 class RobotView;
 class InversePanel;
@@ -112,6 +113,9 @@ public:
     //! Shows the user manual in the window's language.
     void showManual();
     void showShortcuts();
+    //! Robot → Calibrate robot… (and the Camera dock's button): shows the calibration dialog,
+    //! made on first use and kept, with its samples, for the window's life.
+    RobotCalibrationDialog* showRobotCalibration();
 
 signals:
     //! The user picked another interface language ("en", "es").
@@ -163,6 +167,7 @@ private:
     NamedPosesPanel* m_posesPanel = nullptr;
     QMenu* m_recentMenu = nullptr;
     QString m_sessionPath;
+    RobotCalibrationDialog* m_calibration = nullptr;
 };
 
 }  // namespace rrr::studio

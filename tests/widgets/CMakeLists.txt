@@ -96,3 +96,10 @@ add_dependencies(test_studio_session_cli rrr-studio)
 rrr_widget_test(test_camera_dock ${RRR_MAIN_WINDOW_SOURCES})
 target_include_directories(test_camera_dock PRIVATE ${PROJECT_SOURCE_DIR}/app/studio ${PROJECT_SOURCE_DIR}/tests/vision)
 target_compile_definitions(test_camera_dock PRIVATE RRR_VERSION="${PROJECT_VERSION}")
+
+# Robot calibration: the dialog on the simulated machine with a synthetic camera, and the
+# Camera dock's feed as the collector's camera on videos of rendered frames.
+rrr_widget_test(test_robot_calibration ${RRR_MAIN_WINDOW_SOURCES})
+target_include_directories(test_robot_calibration PRIVATE ${PROJECT_SOURCE_DIR}/app/studio ${PROJECT_SOURCE_DIR}/tests/vision)
+target_compile_definitions(test_robot_calibration PRIVATE RRR_VERSION="${PROJECT_VERSION}")
+set_tests_properties(widgets.test_robot_calibration PROPERTIES TIMEOUT 600)

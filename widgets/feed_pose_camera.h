@@ -1,0 +1,70 @@
+#pragma once
+//! The studio's camera as the calibration collector measures with (drive::PoseCamera over
+//! CameraFeed, QtCore only): measure() answers with the first frame grabbed after the call,
+//! never with the latest one already shown, which may be from before the machine stopped.
+//! A live camera's driver may hand out a frame it buffered earlier, so there the second
+//! frame after the call counts. It fails, saying why, when the feed is not running, when the
+//! frame does not give the platform's pose (which markers were not found), when the source
+//! fails or stops meanwhile, or when no frame comes within the timeout.
+
+#include "drive/calibration_collector.h"
+#include "vision/measure.h"
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace rrr {
+
+class CameraFeed;
+
+class FeedPoseCamera : public QObject, public drive::PoseCamera {
+    Q_OBJECT
+public:
+    //! How long measure() waits for a frame by default.
+    static constexpr std::chrono::milliseconds kTimeout{5000};
+
+    explicit FeedPoseCamera(CameraFeed* feed, QObject* parent = nullptr);
+    //! Answers what is still waiting (as failed: the camera is going away).
+    ~FeedPoseCamera() override;
+
+    void setTimeout(std::chrono::milliseconds timeout) { m_timeout = timeout; }
+    std::chrono::milliseconds timeout() const { return m_timeout; }
+    //! Calls `done` once, on this object's thread: at once when the feed is not running,
+    //! else when a frame grabbed after this call arrives, the source ends, or time runs out.
+    void measure(std::function<void(const drive::PoseReading&)> done) override;
+    //! Measurements waiting for their frame.
+    int pending() const { return static_cast<int>(m_pending.size()); }
+    //! Why a measurement cannot be started now (the feed is idle, stopped, ended or failed),
+    //! or nothing.
+    std::optional<QString> unavailable() const;
+
+private:
+    struct Request {
+        std::function<void(const drive::PoseReading&)> done;
+        std::chrono::steady_clock::time_point since;
+        std::chrono::steady_clock::time_point deadline;
+        int framesLeft = 1;  //!< frames grabbed after `since` still to skip, plus the one measured
+    };
+    void onFrame();
+    void onPhase();
+    void onTimer();
+    void failAll(const QString& why);
+    void armTimer();
+
+    CameraFeed* m_feed;
+    std::chrono::milliseconds m_timeout = kTimeout;
+    std::vector<Request> m_pending;
+    QTimer m_timer;
+};
+
+//! The reading of one measured frame: the platform's pose and covariance (when its variances
+//! are positive), or why there is none.
+drive::PoseReading poseReadingOf(const vision::Measurement& measurement);
+
+}  // namespace rrr
