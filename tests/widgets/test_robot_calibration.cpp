@@ -22,6 +22,7 @@
 #include "kinematics/forward.h"
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -216,9 +217,16 @@ void TestRobotCalibration::collectsIdentifiesSavesAndUses() {
     dialog.speedSpin()->setValue(360);
     QVERIFY(!dialog.identifyButton()->isEnabled());
     QSignalSpy finished(dialog.calibrator(), &RobotCalibrator::collectionFinished);
+    QSignalSpy planned(dialog.calibrator(), &RobotCalibrator::planned);
+    QElapsedTimer planning;
+    planning.start();
     dialog.collectButton()->click();
+    // Planning runs on a worker thread: the click returns at once.
+    QCOMPARE(dialog.calibrator()->phase(), RobotCalibrator::Phase::Planning);
     QVERIFY(dialog.cancelButton()->isEnabled());
     QVERIFY(!dialog.collectButton()->isEnabled());
+    QVERIFY(planned.wait(120000));
+    qInfo("planning %d poses: %lld ms", kPoses, static_cast<long long>(planning.elapsed()));
     QVERIFY(finished.wait(180000));
     const auto outcome = finished.at(0).at(0).value<drive::CollectOutcome>();
     QVERIFY2(outcome.end == drive::CollectEnd::Done, qPrintable(finished.at(0).at(1).toString()));
@@ -235,7 +243,9 @@ void TestRobotCalibration::collectsIdentifiesSavesAndUses() {
     QVERIFY(dialog.identifyButton()->isEnabled());
     QSignalSpy identified(dialog.calibrator(), &RobotCalibrator::identified);
     dialog.identifyButton()->click();
+    QCOMPARE(dialog.calibrator()->phase(), RobotCalibrator::Phase::Identifying);
     QVERIFY(identified.wait(60000));
+    qInfo("identification from %d samples: %.0f ms", kPoses, dialog.calibrator()->identifyMs());
     const RobotCalibration direct = calibrateRobot(model.robot(), dialog.calibrator()->samples());
     const RobotCalibration& got = *dialog.calibrator()->result();
     QVERIFY2(got.ok, got.message.c_str());
