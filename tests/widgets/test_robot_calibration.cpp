@@ -370,7 +370,7 @@ void TestRobotCalibration::aLostMachineSaysWhichPose() {
     QSignalSpy finished(dialog.calibrator(), &RobotCalibrator::collectionFinished);
     // The link drops while the machine moves to the third pose.
     QObject::connect(dialog.calibrator(), &RobotCalibrator::progress, [&](int done, int) {
-        if (done == 2) QTimer::singleShot(50, [&] { m.session.machine()->disconnectMachine(); });
+        if (done == 2) QTimer::singleShot(0, [&] { m.session.machine()->disconnectMachine(); });
     });
     QCOMPARE(dialog.collect(), std::nullopt);
     QVERIFY(finished.wait(180000));
