@@ -117,11 +117,11 @@ CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineCont
             }
         });
     }
-    m_calibrate = new QPushButton(tr("Calibrate robot…"), this);
-    m_calibrate->setObjectName(QStringLiteral("cameraCalibrateRobot"));
-    m_calibrate->setToolTip(tr("Identify the robot's real geometry from camera samples (Robot → Calibrate robot…)"));
-    column->addWidget(m_calibrate);
-    connect(m_calibrate, &QPushButton::clicked, this, &CameraPanel::calibrateRobotRequested);
+    m_calibrateRobot = new QPushButton(tr("Calibrate robot…"), this);
+    m_calibrateRobot->setObjectName(QStringLiteral("cameraCalibrateRobot"));
+    m_calibrateRobot->setToolTip(tr("Identify the robot's real geometry from camera samples (Robot → Calibrate robot…)"));
+    column->addWidget(m_calibrateRobot);
+    connect(m_calibrateRobot, &QPushButton::clicked, this, &CameraPanel::calibrateRobotRequested);
     m_message = panel::messageLabel(this, QStringLiteral("cameraMessage"));
     column->addWidget(m_message);
 

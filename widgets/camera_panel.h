@@ -50,7 +50,7 @@ public:
     QPushButton* pauseButton() const { return m_pause; }
     QPushButton* stopButton() const { return m_stop; }
     QCheckBox* loopBox() const { return m_loop; }
-    QPushButton* calibrateButton() const { return m_calibrate; }
+    QPushButton* calibrateRobotButton() const { return m_calibrateRobot; }
 
 signals:
     //! "Calibrate robot…" was clicked: the window opens its robot calibration.
@@ -83,7 +83,7 @@ private:
     QLabel* m_status = nullptr;
     QPushButton* m_zero = nullptr;
     QLabel* m_message = nullptr;
-    QPushButton* m_calibrate = nullptr;
+    QPushButton* m_calibrateRobot = nullptr;
     bool m_zeroPending = false;
 };
 

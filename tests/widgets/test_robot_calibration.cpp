@@ -483,7 +483,7 @@ void TestRobotCalibration::theWindowOpensTheDialog() {
     dialog->close();
     QVERIFY(!dialog->isVisible());
     // The Camera dock's button opens the same dialog again.
-    QPushButton* button = w.cameraPanel()->calibrateButton();
+    QPushButton* button = w.cameraPanel()->calibrateRobotButton();
     QVERIFY(button);
     button->click();
     QCOMPARE(w.findChildren<RobotCalibrationDialog*>().size(), qsizetype(1));
