@@ -1,5 +1,5 @@
 #pragma once
-//! Robot → Calibrate robot…: the samples table (pose, commanded cranks, measured pose and its
+//! Tools → Calibrate robot…: the samples table (pose, commanded cranks, measured pose and its
 //! σ), Take sample, Collect automatically (poses, speed, progress, Cancel), Load / Save
 //! samples, Remove selected; Identify and its report (each parameter identified or fixed,
 //! nominal → identified, the Jacobian's rank and condition, pose error before and after);

@@ -300,9 +300,6 @@ void MainWindow::buildActions(const QString& language) {
     home->setShortcut(QKeySequence(tr("Ctrl+H")));
     QAction* homeCranks = robot->addAction(tr("Home &cranks"), m_direct, &DirectPanel::home);
     homeCranks->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
-    robot->addSeparator();
-    QAction* calibrate = robot->addAction(tr("Ca&librate robot…"), this, &MainWindow::showRobotCalibration);
-    calibrate->setObjectName(QStringLiteral("calibrateRobot"));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* fit = view->addAction(icon("fit"), tr("&Fit to robot"), m_view, &RobotView::fitToRobot);
@@ -343,6 +340,15 @@ void MainWindow::buildActions(const QString& language) {
     view->addAction(tr("&Clear trace"), m_model, &RobotModel::clearTrace);
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->setObjectName(QStringLiteral("toolsMenu"));
+    QAction* calibrateCamera = tools->addAction(tr("&Calibrate camera…"), m_cameraPanel, &CameraPanel::showCalibrationDialog);
+    calibrateCamera->setObjectName(QStringLiteral("calibrateCamera"));
+    QAction* sheets = tools->addAction(tr("&Print marker sheets…"), m_cameraPanel, &CameraPanel::showSheetDialog);
+    sheets->setObjectName(QStringLiteral("printMarkerSheets"));
+    QAction* calibrate = tools->addAction(tr("Calibrate &robot…"), this, &MainWindow::showRobotCalibration);
+    calibrate->setObjectName(QStringLiteral("calibrateRobot"));
 
     QMenu* lang = menuBar()->addMenu(tr("&Language"));
     auto* langs = new QActionGroup(this);

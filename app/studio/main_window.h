@@ -113,7 +113,7 @@ public:
     //! Shows the user manual in the window's language.
     void showManual();
     void showShortcuts();
-    //! Robot → Calibrate robot… (and the Camera dock's button): shows the calibration dialog,
+    //! Tools → Calibrate robot… (and the Camera dock's button): shows the calibration dialog,
     //! made on first use and kept, with its samples, for the window's life.
     RobotCalibrationDialog* showRobotCalibration();
 

@@ -1,5 +1,6 @@
 #include "inverse.h"
 
+#include "cpu_features.h"
 #include "geometry.h"
 
 #include <algorithm>
@@ -90,6 +91,12 @@ RRR_SIMD_INLINE bool setupGroup(const Robot& robot, double px, double py, double
             simd::lane(ch.dY, k) = 0.0;
             simd::lane(ch.scale, k) = 1.0;
             simd::lane(ch.k, k) = t.crank[i];
+        } else {
+            // Crank along ±(B_i − A_i), as long as the crank: k·|B_i − A_i| = crank·d².
+            // k itself, from crank² − link², keeps only the rounding of the table's lengths
+            // when the two nearly cancel: folded at 1e-10 sizes, that made the crank and
+            // link vectors 1e-5 too long (their angles stayed right, the residual did not).
+            simd::lane(ch.k, k) = std::copysign(t.crank[i] * dist, simd::lane(ch.k, k));
         }
     }
     return reachable;
@@ -206,16 +213,11 @@ RRR_SIMD_INLINE IkResult solveAll(const Robot& robot, const Pose& pose) {
 [[gnu::target("avx2,fma")]] IkResult solveAllAvx2(const Robot& robot, const Pose& pose) {
     return solveAll<D4>(robot, pose);
 }
-bool cpuHasAvx2() {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-}
 #endif
 
 bool useAvx2() {
 #ifdef RRR_HAVE_AVX2_KERNEL
-    static const bool has = cpuHasAvx2();
-    return has;
+    return detail::cpuHasAvx2();
 #else
     return false;
 #endif
