@@ -83,7 +83,7 @@ void TestMainWindow::docksAndActions() {
     QVERIFY(!w.findChild<QDockWidget*>(QStringLiteral("machineDock")));
     QStringList menus;
     for (QAction* a : w.menuBar()->actions()) menus << a->text();
-    QCOMPARE(menus, (QStringList{"&File", "&Edit", "&Robot", "&View", "&Language", "&Help"}));
+    QCOMPARE(menus, (QStringList{"&File", "&Edit", "&Robot", "&View", "&Tools", "&Language", "&Help"}));
     // Shortcuts exist for the main commands.
     int withShortcut = 0;
     for (QAction* a : w.findChildren<QAction*>()) withShortcut += !a->shortcut().isEmpty();
