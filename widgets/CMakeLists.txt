@@ -65,6 +65,9 @@ target_sources(rrr_widgets PRIVATE camera_worker.cpp camera_feed.cpp camera_zero
 target_sources(rrr_widgets PRIVATE camera_calibration_job.cpp camera_calibration_dialog.cpp charuco_board_fields.cpp
   marker_sheet_dialog.cpp)
 target_link_libraries(rrr_widgets PUBLIC rrr::vision)
+# Robot calibration: the camera as the collector's PoseCamera and the samples, collection and
+# identification (QtCore only), and the dialog over them.
+target_sources(rrr_widgets PRIVATE feed_pose_camera.cpp robot_calibrator.cpp robot_calibration_dialog.cpp)
 
 # English and Spanish (the thesis's language); compiled into the library's resources as
 # :/i18n/rrr_studio_<lang>.qm, so the program and the tests both have them.

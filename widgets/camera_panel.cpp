@@ -124,12 +124,17 @@ CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineCont
     m_calibrate->setObjectName(QStringLiteral("cameraCalibrate"));
     m_sheets = new QPushButton(tr("Print marker sheets…"), this);
     m_sheets->setObjectName(QStringLiteral("cameraSheets"));
+    m_calibrateRobot = new QPushButton(tr("Calibrate robot…"), this);
+    m_calibrateRobot->setObjectName(QStringLiteral("cameraCalibrateRobot"));
+    m_calibrateRobot->setToolTip(tr("Identify the robot's real geometry from camera samples (Tools → Calibrate robot…)"));
     tools->addWidget(m_calibrate);
     tools->addWidget(m_sheets);
+    tools->addWidget(m_calibrateRobot);
     tools->addStretch();
     column->addLayout(tools);
     connect(m_calibrate, &QPushButton::clicked, this, &CameraPanel::showCalibrationDialog);
     connect(m_sheets, &QPushButton::clicked, this, &CameraPanel::showSheetDialog);
+    connect(m_calibrateRobot, &QPushButton::clicked, this, &CameraPanel::calibrateRobotRequested);
     m_message = panel::messageLabel(this, QStringLiteral("cameraMessage"));
     column->addWidget(m_message);
 

@@ -60,6 +60,11 @@ public:
     QCheckBox* loopBox() const { return m_loop; }
     QPushButton* calibrateButton() const { return m_calibrate; }
     QPushButton* sheetButton() const { return m_sheets; }
+    QPushButton* calibrateRobotButton() const { return m_calibrateRobot; }
+
+signals:
+    //! "Calibrate robot…" was clicked: the window opens its robot calibration.
+    void calibrateRobotRequested();
 
 private:
     void chooseSetup();
@@ -88,6 +93,7 @@ private:
     QLabel* m_status = nullptr;
     QPushButton* m_zero = nullptr;
     QLabel* m_message = nullptr;
+    QPushButton* m_calibrateRobot = nullptr;
     bool m_zeroPending = false;
     QPushButton* m_calibrate = nullptr;
     QPushButton* m_sheets = nullptr;

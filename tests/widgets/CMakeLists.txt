@@ -104,3 +104,10 @@ target_include_directories(test_camera_tools PRIVATE ${PROJECT_SOURCE_DIR}/app/s
 target_compile_definitions(test_camera_tools PRIVATE RRR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(test_camera_tools PRIVATE nlohmann_json::nlohmann_json)
 set_tests_properties(widgets.test_camera_tools PROPERTIES TIMEOUT 300)
+
+# Robot calibration: the dialog on the simulated machine with a synthetic camera, and the
+# Camera dock's feed as the collector's camera on videos of rendered frames.
+rrr_widget_test(test_robot_calibration ${RRR_MAIN_WINDOW_SOURCES})
+target_include_directories(test_robot_calibration PRIVATE ${PROJECT_SOURCE_DIR}/app/studio ${PROJECT_SOURCE_DIR}/tests/vision)
+target_compile_definitions(test_robot_calibration PRIVATE RRR_VERSION="${PROJECT_VERSION}")
+set_tests_properties(widgets.test_robot_calibration PROPERTIES TIMEOUT 600)
