@@ -19,6 +19,8 @@ constexpr int kSamples = 8;
 // assemblies, and the number of angles Newton then starts from.
 constexpr double kContinuumCloseness = 1e-6;
 constexpr int kContinuumStarts = 90;
+// Starts on each side of a candidate where f is within its rounding over a stretch of φ.
+constexpr int kStretchStarts = 8;
 
 // cos and sin of 2πm/8.
 constexpr double kC8[kSamples] = {1, std::numbers::sqrt2 / 2, 0, -std::numbers::sqrt2 / 2,
@@ -298,6 +300,29 @@ FkResult solveForward(const Robot& robot, const Cranks& cranks) {
         const double phi = phi0 + 2.0 * std::atan(roots[r]);
         tryAngle(phi);
         if (possiblyDoubleRoot(poly, degree, roots[r], coefficientError)) tryCrossings(phi);
+    }
+    // f changes sign at each simple root, an even number of times around the circle, so the
+    // assemblies come in pairs but where two merge (a type II singularity). An odd number of
+    // them, none singular, means one was lost where f stays within its rounding over a stretch
+    // of φ: with chains 1e-4 of the size beside one as long as it, two assemblies 9e-5 rad
+    // apart gave candidates at 1.2e-4 and 2.1e-4 rad, from which Newton found one of them.
+    // Newton then starts from angles spread over each such stretch.
+    auto oddAndRegular = [&] {
+        if (result.solutions.size() % 2 == 0) return false;
+        for (const FkSolution& sol : result.solutions)
+            if (sol.singular != SingularityKind::None) return false;
+        return true;
+    };
+    if (oddAndRegular()) {
+        for (int r = 0; r < nRoots; ++r) {
+            if (!possiblyDoubleRoot(poly, degree, roots[r], coefficientError)) continue;
+            const double width = ambiguousHalfWidth(poly, degree, roots[r], coefficientError);
+            for (int k = -kStretchStarts; k <= kStretchStarts; ++k) {
+                const double phi = phi0 + 2.0 * std::atan(roots[r] + width * k / kStretchStarts);
+                tryAngle(phi);
+                tryCrossings(phi);
+            }
+        }
     }
     // Two or more assemblies at a type II singularity: a continuum of assemblies, or nearly
     // one. There f(φ) is small over a whole range of φ and its roots, found to the rounding of

@@ -159,7 +159,13 @@ int rootsFixed(const double* a, double* roots, double coefficientError) {
 
 }  // namespace
 
-bool possiblyDoubleRoot(const double* a, int n, double t, double coefficientError) {
+namespace {
+
+// p, p′ and p″ at t, and how far p(t) may be from its true value.
+struct LocalExpansion {
+    double p, dp, d2p, error;
+};
+LocalExpansion localExpansion(const double* a, int n, double t, double coefficientError) {
     const double at = std::abs(t);
     double p = a[n], dp = 0.0, d2p = 0.0, absSum = std::abs(a[n]), powers = 1.0;
     for (int i = n - 1; i >= 0; --i) {
@@ -169,11 +175,24 @@ bool possiblyDoubleRoot(const double* a, int n, double t, double coefficientErro
         absSum = absSum * at + std::abs(a[i]);
         powers = powers * at + 1.0;
     }
-    d2p *= 2.0;
-    const double error = kHornerRounding * n * absSum + coefficientError * powers;
+    return {p, dp, 2.0 * d2p, kHornerRounding * n * absSum + coefficientError * powers};
+}
+
+}  // namespace
+
+bool possiblyDoubleRoot(const double* a, int n, double t, double coefficientError) {
+    const LocalExpansion e = localExpansion(a, n, t, coefficientError);
     // The pair's discriminant p′² − 2·p·p″ changes sign within |p| ± error; a factor 4 of room
     // for the quadratic being only the start of the Taylor series.
-    return dp * dp <= 8.0 * std::abs(d2p) * (std::abs(p) + error);
+    return e.dp * e.dp <= 8.0 * std::abs(e.d2p) * (std::abs(e.p) + e.error);
+}
+
+double ambiguousHalfWidth(const double* a, int n, double t, double coefficientError) {
+    const LocalExpansion e = localExpansion(a, n, t, coefficientError);
+    // The s where |p′|·s + ½|p″|·s² reaches |p| + error, twice over for room.
+    const double slope = std::abs(e.dp), curve = std::abs(e.d2p), level = std::abs(e.p) + e.error;
+    if (curve > 0.0) return 2.0 * 2.0 * level / (slope + std::sqrt(slope * slope + 2.0 * curve * level));
+    return slope > 0.0 ? 2.0 * level / slope : 0.0;
 }
 
 int realPolynomialRoots(const double* a, int n, double* roots, double coefficientError) {

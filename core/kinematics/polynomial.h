@@ -32,6 +32,11 @@ int realPolynomialRoots(const double* a, int n, double* roots, double coefficien
 //! them another way than from the polynomial.
 bool possiblyDoubleRoot(const double* a, int n, double t, double coefficientError = 0.0);
 
+//! How far from t the polynomial stays within its error of zero (from its first two
+//! derivatives at t, with room): the stretch of t where roots may hide that the
+//! coefficients cannot show.
+double ambiguousHalfWidth(const double* a, int n, double t, double coefficientError = 0.0);
+
 //! Value of the polynomial at t (Horner).
 double evalPolynomial(const double* a, int n, double t);
 

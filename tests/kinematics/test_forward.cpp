@@ -462,6 +462,27 @@ TEST(Forward, ChainsOfVeryDifferentSizesKeepTheirRoot) {
     EXPECT_LT(best, 1e-9 * robot.size());
 }
 
+// The same family, found next: two assemblies 8.7e-5 rad apart where f stays within its
+// rounding over a stretch of φ; the candidates lay beside them, at 1.2e-4 and 2.1e-4 rad,
+// and Newton found the other assembly only. One assembly, none singular, is an odd count.
+TEST(Forward, AnOddCountOfRegularAssembliesIsCompleted) {
+    const double u = 4.57763671875e-05;
+    const Robot robot("multi-scale", "units", {Vec2(0, 0), Vec2(0, -u), Vec2(-u, -u)}, {0.375091552734375, u, u},
+                      {u, 2 * u, 2 * u}, {Vec2(-0.0015106201171875, -0.3750457763671875), Vec2(-u, 0), Vec2(0, 0)});
+    const Pose pose{0, 0, 0};
+    const IkModeResult ik = solveInverse(robot, pose, WorkingMode::fromIndex(7));
+    ASSERT_EQ(ik.status, Status::Ok);
+    const Cranks cranks{ik.solution.angles.crank};
+    const FkResult fk = solveForward(robot, cranks);
+    expectClosedAndFinite(robot, fk, cranks);
+    EXPECT_EQ(fk.solutions.size() % 2, 0u);
+    double best = INFINITY;
+    for (const FkSolution& f : fk.solutions)
+        best = std::min(best, std::hypot(f.pose.x - pose.x, f.pose.y - pose.y) +
+                                  robot.size() * std::abs(wrapPi(f.pose.phi - pose.phi)));
+    EXPECT_LT(best, 1e-9 * robot.size());
+}
+
 // The same on seeded random robots: a ground joint placed so that two chains form a
 // parallelogram at a reachable pose.
 TEST(Forward, ParallelogramChainsOnRandomRobots) {

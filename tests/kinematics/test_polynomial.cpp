@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -83,6 +84,18 @@ TEST(Polynomial, APairCloserThanTheCoefficientErrorIsPossiblyDouble) {
     }
     const std::vector<double> twice = fromRoots({1, 1, 4});
     EXPECT_TRUE(possiblyDoubleRoot(twice.data(), int(twice.size()) - 1, 1.0));
+}
+
+// p = (t − 1)² + 1e-10 with coefficients known to 1e-8: p stays within that of zero for
+// |t − 1| up to 1.7e-4, and the stretch given covers it (twice over), but not much more.
+TEST(Polynomial, AmbiguousStretchCoversWhereThePolynomialIsWithinItsError) {
+    const std::vector<double> p = {1 + 1e-10, -2, 1};
+    const double width = ambiguousHalfWidth(p.data(), 2, 1.0, 1e-8);
+    const double reach = std::sqrt(1e-8 * 3 - 1e-10);  // (t − 1)² + 1e-10 = 1e-8·Σ|t|^i at t ≈ 1
+    EXPECT_GT(width, reach);
+    EXPECT_LT(width, 4 * reach);
+    // Exact coefficients: only the 1e-10 itself, a stretch of about 1e-5.
+    EXPECT_LT(ambiguousHalfWidth(p.data(), 2, 1.0), reach / 4);
 }
 
 TEST(Polynomial, ComplexPairsGiveNoRoot) {
