@@ -78,6 +78,216 @@
         <source>no MP4 writer opened “%1”; wrote Motion JPEG in “%2” instead.</source>
         <translation>no MP4 writer opened “%1”; wrote Motion JPEG in “%2” instead.</translation>
     </message>
+    <message>
+        <source>--tool: %1</source>
+        <translation>--tool: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraCalibrationDialog</name>
+    <message>
+        <source>Camera calibration</source>
+        <translation>Camera calibration</translation>
+    </message>
+    <message>
+        <source>Print the ChArUco board (Print marker sheets…), fix it flat, and take 10 to 20 pictures with this camera at the size it measures with: the board tilted up to about 40° in different directions, covering the whole picture between them.</source>
+        <translation>Print the ChArUco board (Print marker sheets…), fix it flat, and take 10 to 20 pictures with this camera at the size it measures with: the board tilted up to about 40° in different directions, covering the whole picture between them.</translation>
+    </message>
+    <message>
+        <source>a folder of pictures of the board</source>
+        <translation>a folder of pictures of the board</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>Save camera frame</source>
+        <translation>Save camera frame</translation>
+    </message>
+    <message>
+        <source>Save the Camera dock&apos;s latest frame into the folder as a PNG</source>
+        <translation>Save the Camera dock&apos;s latest frame into the folder as a PNG</translation>
+    </message>
+    <message>
+        <source>Pictures:</source>
+        <translation>Pictures:</translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation>Board:</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Calibrate</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Picture</source>
+        <translation>Picture</translation>
+    </message>
+    <message>
+        <source>Markers</source>
+        <translation>Markers</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>Corners</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Result</translation>
+    </message>
+    <message>
+        <source>Write to setup file…</source>
+        <translation>Write to setup file…</translation>
+    </message>
+    <message>
+        <source>Set the camera section of a setup file; its markers are kept</source>
+        <translation>Set the camera section of a setup file; its markers are kept</translation>
+    </message>
+    <message>
+        <source>Reload it in the Camera dock</source>
+        <translation>Reload it in the Camera dock</translation>
+    </message>
+    <message>
+        <source>Write the camera to a setup file</source>
+        <translation>Write the camera to a setup file</translation>
+    </message>
+    <message>
+        <source>Camera setup (*.json);;All files (*)</source>
+        <translation>Camera setup (*.json);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Folder of ChArUco pictures</source>
+        <translation>Folder of ChArUco pictures</translation>
+    </message>
+    <message>
+        <source>The Camera dock has no frame to save; start it first.</source>
+        <translation>The Camera dock has no frame to save; start it first.</translation>
+    </message>
+    <message>
+        <source>Cannot make the folder %1.</source>
+        <translation>Cannot make the folder %1.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>Cannot write %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 (%2×%3 px); %4 pictures in the folder.</source>
+        <translation>Saved %1 (%2×%3 px); %4 pictures in the folder.</translation>
+    </message>
+    <message>
+        <source>Reading the pictures…</source>
+        <translation>Reading the pictures…</translation>
+    </message>
+    <message>
+        <source>Reading picture %1 of %2…</source>
+        <translation>Reading picture %1 of %2…</translation>
+    </message>
+    <message>
+        <source>Finding the board: %1 of %2…</source>
+        <translation>Finding the board: %1 of %2…</translation>
+    </message>
+    <message>
+        <source>Solving for the camera…</source>
+        <translation>Solving for the camera…</translation>
+    </message>
+    <message>
+        <source>used, %1 px RMS</source>
+        <translation>used, %1 px RMS</translation>
+    </message>
+    <message>
+        <source>usable</source>
+        <translation>usable</translation>
+    </message>
+    <message>
+        <source>rejected: no board markers found</source>
+        <translation>rejected: no board markers found</translation>
+    </message>
+    <message>
+        <source>rejected: %1 corners, %2 needed</source>
+        <translation>rejected: %1 corners, %2 needed</translation>
+    </message>
+    <message>
+        <source>rejected: %1</source>
+        <translation>rejected: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled; nothing was calibrated.</source>
+        <translation>Cancelled; nothing was calibrated.</translation>
+    </message>
+    <message>
+        <source>Only %1 of %2 pictures show the board well enough (at least %3 corners); at least 3 are needed. Check the board (columns × rows, square, marker) or take more pictures.</source>
+        <translation>Only %1 of %2 pictures show the board well enough (at least %3 corners); at least 3 are needed. Check the board (columns × rows, square, marker) or take more pictures.</translation>
+    </message>
+    <message>
+        <source>The reprojection error is %1 px (more than %2 px): the pictures do not match the board described. Check columns × rows, square and marker.</source>
+        <translation>The reprojection error is %1 px (more than %2 px): the pictures do not match the board described. Check columns × rows, square and marker.</translation>
+    </message>
+    <message>
+        <source>The calibration did not converge: take pictures from more directions, with the board tilted.</source>
+        <translation>The calibration did not converge: take pictures from more directions, with the board tilted.</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation>Not calibrated: %1</translation>
+    </message>
+    <message>
+        <source>Reprojection error: %1 px RMS over %2 of %3 pictures.
+Camera %4×%5 px: fx %6 ± %7, fy %8 ± %9, cx %10 ± %11, cy %12 ± %13 px.
+Distortion: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</source>
+        <translation>Reprojection error: %1 px RMS over %2 of %3 pictures.
+Camera %4×%5 px: fx %6 ± %7, fy %8 ± %9, cx %10 ± %11, cy %12 ± %13 px.
+Distortion: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
+    </message>
+    <message>
+        <source>Calibrated. Write it to the setup file the Camera dock measures with.</source>
+        <translation>Calibrated. Write it to the setup file the Camera dock measures with.</translation>
+    </message>
+    <message>
+        <source>Not written: %1</source>
+        <translation>Not written: %1</translation>
+    </message>
+    <message>
+        <source>Wrote the camera into %1 and read it back; its markers are kept.</source>
+        <translation>Wrote the camera into %1 and read it back; its markers are kept.</translation>
+    </message>
+    <message>
+        <source>Wrote the camera into %1 and read it back. It has no markers yet: add base_markers and platform_markers (see the README) to measure with it.</source>
+        <translation>Wrote the camera into %1 and read it back. It has no markers yet: add base_markers and platform_markers (see the README) to measure with it.</translation>
+    </message>
+    <message>
+        <source>Not reloaded: %1</source>
+        <translation>Not reloaded: %1</translation>
+    </message>
+    <message>
+        <source>The Camera dock measures with %1 now.</source>
+        <translation>The Camera dock measures with %1 now.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraCalibrationJob</name>
+    <message>
+        <source>A calibration is already running.</source>
+        <translation>A calibration is already running.</translation>
+    </message>
+    <message>
+        <source>Choose the folder of ChArUco pictures first.</source>
+        <translation>Choose the folder of ChArUco pictures first.</translation>
+    </message>
+    <message>
+        <source>cannot be read as an image</source>
+        <translation>cannot be read as an image</translation>
+    </message>
+    <message>
+        <source>is %1×%2 px, the first picture %3×%4</source>
+        <translation>is %1×%2 px, the first picture %3×%4</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraFeed</name>
@@ -293,6 +503,22 @@
         <source>Solve the measured pose in the model&apos;s working mode (%1) and declare those cranks the machine&apos;s present position</source>
         <translation>Solve the measured pose in the model&apos;s working mode (%1) and declare those cranks the machine&apos;s present position</translation>
     </message>
+    <message>
+        <source>Calibrate camera…</source>
+        <translation>Calibrate camera…</translation>
+    </message>
+    <message>
+        <source>Print marker sheets…</source>
+        <translation>Print marker sheets…</translation>
+    </message>
+    <message>
+        <source>Calibrate robot…</source>
+        <translation>Calibrate robot…</translation>
+    </message>
+    <message>
+        <source>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</source>
+        <translation>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraWorker</name>
@@ -338,6 +564,37 @@
     <message>
         <source>the measurement is older than %1 s</source>
         <translation>the measurement is older than %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CharucoBoardFields</name>
+    <message>
+        <source>Squares across</source>
+        <translation>Squares across</translation>
+    </message>
+    <message>
+        <source>Squares down</source>
+        <translation>Squares down</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Side of a square, as printed (measure it)</source>
+        <translation>Side of a square, as printed (measure it)</translation>
+    </message>
+    <message>
+        <source>Side of a marker&apos;s black square, as printed</source>
+        <translation>Side of a marker&apos;s black square, as printed</translation>
+    </message>
+    <message>
+        <source>squares of</source>
+        <translation>squares of</translation>
+    </message>
+    <message>
+        <source>marker</source>
+        <translation>marker</translation>
     </message>
 </context>
 <context>
@@ -483,6 +740,37 @@
     <message>
         <source>Caption text</source>
         <translation>Caption text</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::FeedPoseCamera</name>
+    <message>
+        <source>the camera was closed</source>
+        <translation>the camera was closed</translation>
+    </message>
+    <message>
+        <source>the camera is not running: start it in the Camera dock</source>
+        <translation>the camera is not running: start it in the Camera dock</translation>
+    </message>
+    <message>
+        <source>the camera is stopped: start it in the Camera dock</source>
+        <translation>the camera is stopped: start it in the Camera dock</translation>
+    </message>
+    <message>
+        <source>the camera source has ended (%1)</source>
+        <translation>the camera source has ended (%1)</translation>
+    </message>
+    <message>
+        <source>the camera failed: %1</source>
+        <translation>the camera failed: %1</translation>
+    </message>
+    <message>
+        <source>no frame from the camera in %1 s</source>
+        <translation>no frame from the camera in %1 s</translation>
+    </message>
+    <message>
+        <source> (it is paused)</source>
+        <translation> (it is paused)</translation>
     </message>
 </context>
 <context>
@@ -1098,6 +1386,18 @@
         <source>Emergency stop (Esc): stop the machine and latch until cleared</source>
         <translation>Emergency stop (Esc): stop the machine and latch until cleared</translation>
     </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>After each pen down (M3) or up (M5) the motion waits this long for the pen&apos;s electromagnet to settle (0 to 5 s; the next connection uses it)</source>
+        <translation>After each pen down (M3) or up (M5) the motion waits this long for the pen&apos;s electromagnet to settle (0 to 5 s; the next connection uses it)</translation>
+    </message>
+    <message>
+        <source>Pen settle</source>
+        <translation>Pen settle</translation>
+    </message>
 </context>
 <context>
     <name>rrr::MachineParportDialog</name>
@@ -1381,6 +1681,173 @@
     <message>
         <source>Saved %1 (read back).</source>
         <translation>Saved %1 (read back).</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::MarkerSheetDialog</name>
+    <message>
+        <source>Print marker sheets</source>
+        <translation>Print marker sheets</translation>
+    </message>
+    <message>
+        <source>The setup&apos;s markers</source>
+        <translation>The setup&apos;s markers</translation>
+    </message>
+    <message>
+        <source>A ChArUco board (camera calibration)</source>
+        <translation>A ChArUco board (camera calibration)</translation>
+    </message>
+    <message>
+        <source>Print:</source>
+        <translation>Print:</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Choose…</translation>
+    </message>
+    <message>
+        <source>Setup:</source>
+        <translation>Setup:</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>How long one robot unit is on paper: a marker of size s is printed s × this</source>
+        <translation>How long one robot unit is on paper: a marker of size s is printed s × this</translation>
+    </message>
+    <message>
+        <source>One robot unit:</source>
+        <translation>One robot unit:</translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation>Board:</translation>
+    </message>
+    <message>
+        <source>PDF (vector, A4 pages)</source>
+        <translation>PDF (vector, A4 pages)</translation>
+    </message>
+    <message>
+        <source>PNG (one picture a page)</source>
+        <translation>PNG (one picture a page)</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>Format:</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> dpi</translation>
+    </message>
+    <message>
+        <source>Resolution:</source>
+        <translation>Resolution:</translation>
+    </message>
+    <message>
+        <source>markers.pdf</source>
+        <translation>markers.pdf</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>File:</translation>
+    </message>
+    <message>
+        <source>Each page has a 100 mm bar: print at 100 % (no fit to page) and measure it.</source>
+        <translation>Each page has a 100 mm bar: print at 100 % (no fit to page) and measure it.</translation>
+    </message>
+    <message>
+        <source>Write</source>
+        <translation>Write</translation>
+    </message>
+    <message>
+        <source>The robot is in %1.</source>
+        <translation>The robot is in %1.</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s units are “%1”: give how many millimetres one of them is.</source>
+        <translation>The robot&apos;s units are “%1”: give how many millimetres one of them is.</translation>
+    </message>
+    <message>
+        <source>Camera setup</source>
+        <translation>Camera setup</translation>
+    </message>
+    <message>
+        <source>Camera setup (*.json);;All files (*)</source>
+        <translation>Camera setup (*.json);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Write the sheet</source>
+        <translation>Write the sheet</translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation>PNG pictures (*.png)</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>No setup: choose the setup file whose markers to print.</source>
+        <translation>No setup: choose the setup file whose markers to print.</translation>
+    </message>
+    <message>
+        <source>%1 markers: base %2; platform %3.</source>
+        <translation>%1 markers: base %2; platform %3.</translation>
+    </message>
+    <message>
+        <source>A sheet is being written.</source>
+        <translation>A sheet is being written.</translation>
+    </message>
+    <message>
+        <source>Give the file to write.</source>
+        <translation>Give the file to write.</translation>
+    </message>
+    <message>
+        <source>The file must end in .pdf or .png.</source>
+        <translation>The file must end in .pdf or .png.</translation>
+    </message>
+    <message>
+        <source>The folder %1 does not exist.</source>
+        <translation>The folder %1 does not exist.</translation>
+    </message>
+    <message>
+        <source>Choose the setup file whose markers to print.</source>
+        <translation>Choose the setup file whose markers to print.</translation>
+    </message>
+    <message>
+        <source>%1 markers</source>
+        <translation>%1 markers</translation>
+    </message>
+    <message>
+        <source>the ChArUco board %1×%2</source>
+        <translation>the ChArUco board %1×%2</translation>
+    </message>
+    <message>
+        <source>Not written: %1</source>
+        <translation>Not written: %1</translation>
+    </message>
+    <message>
+        <source>Writing %1…</source>
+        <translation>Writing %1…</translation>
+    </message>
+    <message>
+        <source>%1 × %2 mm</source>
+        <translation>%1 × %2 mm</translation>
+    </message>
+    <message>
+        <source>, %1 dpi</source>
+        <translation>, %1 dpi</translation>
+    </message>
+    <message>
+        <source>Wrote %1 at true scale (%2): %3. Read back: pages %4, every marker decoded (%5).</source>
+        <translation>Wrote %1 at true scale (%2): %3. Read back: pages %4, every marker decoded (%5).</translation>
     </message>
 </context>
 <context>
@@ -2096,6 +2563,442 @@
     </message>
 </context>
 <context>
+    <name>rrr::RobotCalibrationDialog</name>
+    <message>
+        <source>Calibrate robot</source>
+        <translation>Calibrate robot</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Samples</translation>
+    </message>
+    <message>
+        <source>Take sample</source>
+        <translation>Take sample</translation>
+    </message>
+    <message>
+        <source>The machine&apos;s present commanded cranks and a fresh camera measurement</source>
+        <translation>The machine&apos;s present commanded cranks and a fresh camera measurement</translation>
+    </message>
+    <message>
+        <source>Remove selected</source>
+        <translation>Remove selected</translation>
+    </message>
+    <message>
+        <source>Load samples…</source>
+        <translation>Load samples…</translation>
+    </message>
+    <message>
+        <source>Save samples…</source>
+        <translation>Save samples…</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Collect automatically</source>
+        <translation>Collect automatically</translation>
+    </message>
+    <message>
+        <source>Visit poses spread over the workspace for identification, measuring each</source>
+        <translation>Visit poses spread over the workspace for identification, measuring each</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>%v of %m poses</source>
+        <translation>%v of %m poses</translation>
+    </message>
+    <message>
+        <source>Poses:</source>
+        <translation>Poses:</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Speed:</translation>
+    </message>
+    <message>
+        <source>Identification</source>
+        <translation>Identification</translation>
+    </message>
+    <message>
+        <source>Identify</source>
+        <translation>Identify</translation>
+    </message>
+    <message>
+        <source>Save calibrated robot as…</source>
+        <translation>Save calibrated robot as…</translation>
+    </message>
+    <message>
+        <source>Use in the studio</source>
+        <translation>Use in the studio</translation>
+    </message>
+    <message>
+        <source>Load the calibrated robot into the document (Edit → Undo takes it back)</source>
+        <translation>Load the calibrated robot into the document (Edit → Undo takes it back)</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Nominal</source>
+        <translation>Nominal</translation>
+    </message>
+    <message>
+        <source>Identified</source>
+        <translation>Identified</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Change</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Close</translation>
+    </message>
+    <message>
+        <source>Load samples</source>
+        <translation>Load samples</translation>
+    </message>
+    <message>
+        <source>Samples (*.csv);;All files (*)</source>
+        <translation>Samples (*.csv);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Save samples</source>
+        <translation>Save samples</translation>
+    </message>
+    <message>
+        <source>Samples (*.csv)</source>
+        <translation>Samples (*.csv)</translation>
+    </message>
+    <message>
+        <source>Save calibrated robot as</source>
+        <translation>Save calibrated robot as</translation>
+    </message>
+    <message>
+        <source>Robot files (*.json)</source>
+        <translation>Robot files (*.json)</translation>
+    </message>
+    <message>
+        <source>Sample %1 taken.</source>
+        <translation>Sample %1 taken.</translation>
+    </message>
+    <message>
+        <source>Visiting the planned poses: %1…</source>
+        <translation>Visiting the planned poses: %1…</translation>
+    </message>
+    <message>
+        <source>Identified from %1 samples.</source>
+        <translation>Identified from %1 samples.</translation>
+    </message>
+    <message>
+        <source>The identification failed: %1</source>
+        <translation>The identification failed: %1</translation>
+    </message>
+    <message>
+        <source>No sample taken: %1</source>
+        <translation>No sample taken: %1</translation>
+    </message>
+    <message>
+        <source>Measuring…</source>
+        <translation>Measuring…</translation>
+    </message>
+    <message>
+        <source>Cannot collect: %1</source>
+        <translation>Cannot collect: %1</translation>
+    </message>
+    <message>
+        <source>Planning the poses…</source>
+        <translation>Planning the poses…</translation>
+    </message>
+    <message>
+        <source>Planning the poses… (no camera pose yet: the camera&apos;s view is not checked)</source>
+        <translation>Planning the poses… (no camera pose yet: the camera&apos;s view is not checked)</translation>
+    </message>
+    <message>
+        <source>Cannot identify: %1</source>
+        <translation>Cannot identify: %1</translation>
+    </message>
+    <message>
+        <source>Identifying…</source>
+        <translation>Identifying…</translation>
+    </message>
+    <message>
+        <source>Loaded %1 samples from %2.</source>
+        <translation>Loaded %1 samples from %2.</translation>
+    </message>
+    <message>
+        <source>%1 samples of %2</source>
+        <translation>%1 samples of %2</translation>
+    </message>
+    <message>
+        <source>Saved %1 samples to %2 (read back).</source>
+        <translation>Saved %1 samples to %2 (read back).</translation>
+    </message>
+    <message>
+        <source>Saved the calibrated robot to %1 (read back).</source>
+        <translation>Saved the calibrated robot to %1 (read back).</translation>
+    </message>
+    <message>
+        <source>identify the robot first</source>
+        <translation>identify the robot first</translation>
+    </message>
+    <message>
+        <source>Cannot use it: %1</source>
+        <translation>Cannot use it: %1</translation>
+    </message>
+    <message>
+        <source>the model refused the robot</source>
+        <translation>the model refused the robot</translation>
+    </message>
+    <message>
+        <source>The studio now uses the calibrated robot (Edit → Undo takes it back).</source>
+        <translation>The studio now uses the calibrated robot (Edit → Undo takes it back).</translation>
+    </message>
+    <message>
+        <source>The studio now uses the calibrated robot, at its home pose: it does not reach the pose it was at (Edit → Undo takes it back).</source>
+        <translation>The studio now uses the calibrated robot, at its home pose: it does not reach the pose it was at (Edit → Undo takes it back).</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>θ1 (°)</source>
+        <translation>θ1 (°)</translation>
+    </message>
+    <message>
+        <source>θ3 (°)</source>
+        <translation>θ3 (°)</translation>
+    </message>
+    <message>
+        <source>θ5 (°)</source>
+        <translation>θ5 (°)</translation>
+    </message>
+    <message>
+        <source>x (%1)</source>
+        <translation>x (%1)</translation>
+    </message>
+    <message>
+        <source>y (%1)</source>
+        <translation>y (%1)</translation>
+    </message>
+    <message>
+        <source>φ (°)</source>
+        <translation>φ (°)</translation>
+    </message>
+    <message>
+        <source>σx (%1)</source>
+        <translation>σx (%1)</translation>
+    </message>
+    <message>
+        <source>σy (%1)</source>
+        <translation>σy (%1)</translation>
+    </message>
+    <message>
+        <source>σφ (°)</source>
+        <translation>σφ (°)</translation>
+    </message>
+    <message>
+        <source>%1 (by hand)</source>
+        <translation>%1 (by hand)</translation>
+    </message>
+    <message>
+        <source>%1 (pose %2)</source>
+        <translation>%1 (pose %2)</translation>
+    </message>
+    <message>
+        <source>%1 (file)</source>
+        <translation>%1 (file)</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>Not identified yet: take or load at least %1 samples (30 or more spread over the workspace are better), then Identify.</source>
+        <translation>Not identified yet: take or load at least %1 samples (30 or more spread over the workspace are better), then Identify.</translation>
+    </message>
+    <message>
+        <source>identified</source>
+        <translation>identified</translation>
+    </message>
+    <message>
+        <source>fixed (not identifiable)</source>
+        <translation>fixed (not identifiable)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 parameters identified; the identification Jacobian has rank %1 and condition %3%4.</source>
+        <translation>%1 of %2 parameters identified; the identification Jacobian has rank %1 and condition %3%4.</translation>
+    </message>
+    <message>
+        <source> (weighted by the samples&apos; pose covariance)</source>
+        <translation> (weighted by the samples&apos; pose covariance)</translation>
+    </message>
+    <message>
+        <source>Pose error before: RMS %1 %2, %3°; max %4 %2, %5°.</source>
+        <translation>Pose error before: RMS %1 %2, %3°; max %4 %2, %5°.</translation>
+    </message>
+    <message>
+        <source>Pose error after: RMS %1 %2, %3°; max %4 %2, %5°.</source>
+        <translation>Pose error after: RMS %1 %2, %3°; max %4 %2, %5°.</translation>
+    </message>
+    <message>
+        <source>Samples without an assembly mode: %1 before, %2 after.</source>
+        <translation>Samples without an assembly mode: %1 before, %2 after.</translation>
+    </message>
+    <message>
+        <source>Closure residual RMS: %1 → %2 %3.</source>
+        <translation>Closure residual RMS: %1 → %2 %3.</translation>
+    </message>
+    <message>
+        <source>Crank zero offsets (real = commanded + offset): %1°, %2°, %3° — a robot file has no place for them: apply them with Set zero.</source>
+        <translation>Crank zero offsets (real = commanded + offset): %1°, %2°, %3° — a robot file has no place for them: apply them with Set zero.</translation>
+    </message>
+    <message>
+        <source>Computed in %1 ms.</source>
+        <translation>Computed in %1 ms.</translation>
+    </message>
+    <message>
+        <source>Not now: %1</source>
+        <translation>Not now: %1</translation>
+    </message>
+    <message>
+        <source>no machine</source>
+        <translation>no machine</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>not connected</translation>
+    </message>
+    <message>
+        <source>, not zeroed</source>
+        <translation>, not zeroed</translation>
+    </message>
+    <message>
+        <source>no camera</source>
+        <translation>no camera</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>running</translation>
+    </message>
+    <message>
+        <source>starting</source>
+        <translation>starting</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>paused</translation>
+    </message>
+    <message>
+        <source>not running (start it in the Camera dock)</source>
+        <translation>not running (start it in the Camera dock)</translation>
+    </message>
+    <message>
+        <source>ready</source>
+        <translation>ready</translation>
+    </message>
+    <message>
+        <source>Robot: %1 (nominal geometry). Machine: %2. Camera: %3. Collection working mode: %4.</source>
+        <translation>Robot: %1 (nominal geometry). Machine: %2. Camera: %3. Collection working mode: %4.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::RobotCalibrator</name>
+    <message>
+        <source>wait until the present task ends</source>
+        <translation>wait until the present task ends</translation>
+    </message>
+    <message>
+        <source>there is no machine</source>
+        <translation>there is no machine</translation>
+    </message>
+    <message>
+        <source>there is no camera</source>
+        <translation>there is no camera</translation>
+    </message>
+    <message>
+        <source>the machine does not stand at its commanded position</source>
+        <translation>the machine does not stand at its commanded position</translation>
+    </message>
+    <message>
+        <source>No sample taken: %1</source>
+        <translation>No sample taken: %1</translation>
+    </message>
+    <message>
+        <source>No sample taken: the machine moved while the camera measured</source>
+        <translation>No sample taken: the machine moved while the camera measured</translation>
+    </message>
+    <message>
+        <source>the number of poses must be from %1 to 1000</source>
+        <translation>the number of poses must be from %1 to 1000</translation>
+    </message>
+    <message>
+        <source>the crank speed must be from 0.1 to 10000 °/s</source>
+        <translation>the crank speed must be from 0.1 to 10000 °/s</translation>
+    </message>
+    <message>
+        <source>Cancelled before the first move; no samples taken.</source>
+        <translation>Cancelled before the first move; no samples taken.</translation>
+    </message>
+    <message>
+        <source>No poses to visit: %1</source>
+        <translation>No poses to visit: %1</translation>
+    </message>
+    <message>
+        <source>The collection was refused: %1</source>
+        <translation>The collection was refused: %1</translation>
+    </message>
+    <message>
+        <source>Collected %1 samples.</source>
+        <translation>Collected %1 samples.</translation>
+    </message>
+    <message>
+        <source>Cancelled at pose %1; samples kept: %2.</source>
+        <translation>Cancelled at pose %1; samples kept: %2.</translation>
+    </message>
+    <message>
+        <source>Stopped at pose %1: %2; samples kept: %3.</source>
+        <translation>Stopped at pose %1: %2; samples kept: %3.</translation>
+    </message>
+    <message>
+        <source>the identification needs at least %1 samples; there are %2</source>
+        <translation>the identification needs at least %1 samples; there are %2</translation>
+    </message>
+    <message>
+        <source>Cannot read the samples:
+%1</source>
+        <translation>Cannot read the samples:
+%1</translation>
+    </message>
+    <message>
+        <source>Cannot save the samples:
+%1</source>
+        <translation>Cannot save the samples:
+%1</translation>
+    </message>
+    <message>
+        <source>Identify the robot first.</source>
+        <translation>Identify the robot first.</translation>
+    </message>
+    <message>
+        <source>Cannot save the calibrated robot:
+%1</source>
+        <translation>Cannot save the calibrated robot:
+%1</translation>
+    </message>
+</context>
+<context>
     <name>rrr::RobotError</name>
     <message>
         <source>missing</source>
@@ -2671,12 +3574,20 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
 <context>
     <name>rrr::ViewHint</name>
     <message>
-        <source>Drag &lt;b&gt;P&lt;/b&gt; to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</source>
-        <translation>Drag &lt;b&gt;P&lt;/b&gt; to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</translation>
-    </message>
-    <message>
         <source>Do not show this hint again</source>
         <translation>Do not show this hint again</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;P&lt;/b&gt;</source>
+        <translation>&lt;b&gt;P&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>the tool point &lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>the tool point &lt;b&gt;%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Drag %1 to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</source>
+        <translation>Drag %1 to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</translation>
     </message>
 </context>
 <context>
@@ -3288,6 +4199,45 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>acceleration must be positive</source>
         <translation>acceleration must be positive</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::ParportConfig</name>
+    <message>
+        <source>step timings must not be negative</source>
+        <translation>step timings must not be negative</translation>
+    </message>
+    <message>
+        <source>step timings must be at most 10 ms</source>
+        <translation>step timings must be at most 10 ms</translation>
+    </message>
+    <message>
+        <source>the pen&apos;s settle time must be 0 to 5 s</source>
+        <translation>the pen&apos;s settle time must be 0 to 5 s</translation>
+    </message>
+    <message>
+        <source>M%1 step</source>
+        <translation>M%1 step</translation>
+    </message>
+    <message>
+        <source>M%1 direction</source>
+        <translation>M%1 direction</translation>
+    </message>
+    <message>
+        <source>M%1 phase %2</source>
+        <translation>M%1 phase %2</translation>
+    </message>
+    <message>
+        <source>pen</source>
+        <translation>pen</translation>
+    </message>
+    <message>
+        <source>%1: no such pin</source>
+        <translation>%1: no such pin</translation>
+    </message>
+    <message>
+        <source>%1: pin %2 is used twice</source>
+        <translation>%1: pin %2 is used twice</translation>
     </message>
 </context>
 <context>
@@ -4154,6 +5104,22 @@ The robot is shown as it was instead.</translation>
         <source>The measurement is not recent</source>
         <translation>The measurement is not recent</translation>
     </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Tools</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate camera…</source>
+        <translation>&amp;Calibrate camera…</translation>
+    </message>
+    <message>
+        <source>&amp;Print marker sheets…</source>
+        <translation>&amp;Print marker sheets…</translation>
+    </message>
+    <message>
+        <source>Calibrate &amp;robot…</source>
+        <translation>Calibrate &amp;robot…</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -4252,7 +5218,15 @@ The robot is shown as it was instead.</translation>
         <translation>--size %1x%2: a video is at most %3 pixels on each side.</translation>
     </message>
     <message>
-        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+        <source>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</source>
+        <translation>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</translation>
+    </message>
+    <message>
+        <source>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</source>
+        <translation>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</translation>
+    </message>
+    <message>
+        <source>Usage: rrr-studio [--robot NAME|FILE] [--tool NAME] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
                   [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
                   [--path FILE --screenshot FILE.png|FILE.svg]
@@ -4269,7 +5243,7 @@ The robot is shown as it was instead.</translation>
   --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
 </source>
-        <translation>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+        <translation>Usage: rrr-studio [--robot NAME|FILE] [--tool NAME] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
                   [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
                   [--path FILE --screenshot FILE.png|FILE.svg]
@@ -4288,12 +5262,14 @@ The robot is shown as it was instead.</translation>
 </translation>
     </message>
     <message>
-        <source>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</source>
-        <translation>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</translation>
+        <source>  --tool NAME     tool point of the robot file (default P): --pose and --path are the tool&apos;s
+</source>
+        <translation>  --tool NAME     tool point of the robot file (default P): --pose and --path are the tool&apos;s
+</translation>
     </message>
     <message>
-        <source>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</source>
-        <translation>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</translation>
+        <source>--tool needs a tool point&apos;s name (P, or one the robot file names).</source>
+        <translation>--tool needs a tool point&apos;s name (P, or one the robot file names).</translation>
     </message>
 </context>
 </TS>

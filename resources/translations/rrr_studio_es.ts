@@ -78,6 +78,216 @@
         <source>no MP4 writer opened “%1”; wrote Motion JPEG in “%2” instead.</source>
         <translation>ningún codificador MP4 abrió «%1»; se escribió Motion JPEG en «%2» en su lugar.</translation>
     </message>
+    <message>
+        <source>--tool: %1</source>
+        <translation>--tool: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraCalibrationDialog</name>
+    <message>
+        <source>Camera calibration</source>
+        <translation>Calibración de la cámara</translation>
+    </message>
+    <message>
+        <source>Print the ChArUco board (Print marker sheets…), fix it flat, and take 10 to 20 pictures with this camera at the size it measures with: the board tilted up to about 40° in different directions, covering the whole picture between them.</source>
+        <translation>Imprima el tablero ChArUco (Imprimir hojas de marcadores…), fíjelo plano y tome de 10 a 20 fotos con esta cámara, al tamaño con el que mide: el tablero inclinado hasta unos 40° en distintas direcciones, cubriendo entre todas la imagen entera.</translation>
+    </message>
+    <message>
+        <source>a folder of pictures of the board</source>
+        <translation>una carpeta de fotos del tablero</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Examinar…</translation>
+    </message>
+    <message>
+        <source>Save camera frame</source>
+        <translation>Guardar cuadro de la cámara</translation>
+    </message>
+    <message>
+        <source>Save the Camera dock&apos;s latest frame into the folder as a PNG</source>
+        <translation>Guardar en la carpeta, como PNG, el último cuadro del panel Cámara</translation>
+    </message>
+    <message>
+        <source>Pictures:</source>
+        <translation>Fotos:</translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation>Tablero:</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Calibrar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Picture</source>
+        <translation>Foto</translation>
+    </message>
+    <message>
+        <source>Markers</source>
+        <translation>Marcadores</translation>
+    </message>
+    <message>
+        <source>Corners</source>
+        <translation>Esquinas</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Write to setup file…</source>
+        <translation>Escribir en el archivo de configuración…</translation>
+    </message>
+    <message>
+        <source>Set the camera section of a setup file; its markers are kept</source>
+        <translation>Fija la sección camera de un archivo de configuración; sus marcadores se conservan</translation>
+    </message>
+    <message>
+        <source>Reload it in the Camera dock</source>
+        <translation>Volver a cargarlo en el panel Cámara</translation>
+    </message>
+    <message>
+        <source>Write the camera to a setup file</source>
+        <translation>Escribir la cámara en un archivo de configuración</translation>
+    </message>
+    <message>
+        <source>Camera setup (*.json);;All files (*)</source>
+        <translation>Configuración de cámara (*.json);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Folder of ChArUco pictures</source>
+        <translation>Carpeta de fotos ChArUco</translation>
+    </message>
+    <message>
+        <source>The Camera dock has no frame to save; start it first.</source>
+        <translation>El panel Cámara no tiene ningún cuadro que guardar; póngalo en marcha primero.</translation>
+    </message>
+    <message>
+        <source>Cannot make the folder %1.</source>
+        <translation>No se puede crear la carpeta %1.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1.</source>
+        <translation>No se puede escribir %1.</translation>
+    </message>
+    <message>
+        <source>Saved %1 (%2×%3 px); %4 pictures in the folder.</source>
+        <translation>Guardado %1 (%2×%3 px); %4 fotos en la carpeta.</translation>
+    </message>
+    <message>
+        <source>Reading the pictures…</source>
+        <translation>Leyendo las fotos…</translation>
+    </message>
+    <message>
+        <source>Reading picture %1 of %2…</source>
+        <translation>Leyendo la foto %1 de %2…</translation>
+    </message>
+    <message>
+        <source>Finding the board: %1 of %2…</source>
+        <translation>Buscando el tablero: %1 de %2…</translation>
+    </message>
+    <message>
+        <source>Solving for the camera…</source>
+        <translation>Calculando la cámara…</translation>
+    </message>
+    <message>
+        <source>used, %1 px RMS</source>
+        <translation>usada, %1 px RMS</translation>
+    </message>
+    <message>
+        <source>usable</source>
+        <translation>utilizable</translation>
+    </message>
+    <message>
+        <source>rejected: no board markers found</source>
+        <translation>descartada: no se encontraron marcadores del tablero</translation>
+    </message>
+    <message>
+        <source>rejected: %1 corners, %2 needed</source>
+        <translation>descartada: %1 esquinas, se necesitan %2</translation>
+    </message>
+    <message>
+        <source>rejected: %1</source>
+        <translation>descartada: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled; nothing was calibrated.</source>
+        <translation>Cancelado; no se calibró nada.</translation>
+    </message>
+    <message>
+        <source>Only %1 of %2 pictures show the board well enough (at least %3 corners); at least 3 are needed. Check the board (columns × rows, square, marker) or take more pictures.</source>
+        <translation>Solo %1 de %2 fotos muestran el tablero lo bastante bien (al menos %3 esquinas); se necesitan al menos 3. Revise el tablero (columnas × filas, cuadro, marcador) o tome más fotos.</translation>
+    </message>
+    <message>
+        <source>The reprojection error is %1 px (more than %2 px): the pictures do not match the board described. Check columns × rows, square and marker.</source>
+        <translation>El error de reproyección es de %1 px (más de %2 px): las fotos no corresponden al tablero descrito. Revise columnas × filas, cuadro y marcador.</translation>
+    </message>
+    <message>
+        <source>The calibration did not converge: take pictures from more directions, with the board tilted.</source>
+        <translation>La calibración no convergió: tome fotos desde más direcciones, con el tablero inclinado.</translation>
+    </message>
+    <message>
+        <source>Not calibrated: %1</source>
+        <translation>No calibrada: %1</translation>
+    </message>
+    <message>
+        <source>Reprojection error: %1 px RMS over %2 of %3 pictures.
+Camera %4×%5 px: fx %6 ± %7, fy %8 ± %9, cx %10 ± %11, cy %12 ± %13 px.
+Distortion: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</source>
+        <translation>Error de reproyección: %1 px RMS en %2 de %3 fotos.
+Cámara de %4×%5 px: fx %6 ± %7, fy %8 ± %9, cx %10 ± %11, cy %12 ± %13 px.
+Distorsión: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
+    </message>
+    <message>
+        <source>Calibrated. Write it to the setup file the Camera dock measures with.</source>
+        <translation>Calibrada. Escríbala en el archivo de configuración con el que mide el panel Cámara.</translation>
+    </message>
+    <message>
+        <source>Not written: %1</source>
+        <translation>No escrito: %1</translation>
+    </message>
+    <message>
+        <source>Wrote the camera into %1 and read it back; its markers are kept.</source>
+        <translation>Se escribió la cámara en %1 y se volvió a leer; sus marcadores se conservan.</translation>
+    </message>
+    <message>
+        <source>Wrote the camera into %1 and read it back. It has no markers yet: add base_markers and platform_markers (see the README) to measure with it.</source>
+        <translation>Se escribió la cámara en %1 y se volvió a leer. Aún no tiene marcadores: añada base_markers y platform_markers (vea el README) para medir con él.</translation>
+    </message>
+    <message>
+        <source>Not reloaded: %1</source>
+        <translation>No se volvió a cargar: %1</translation>
+    </message>
+    <message>
+        <source>The Camera dock measures with %1 now.</source>
+        <translation>El panel Cámara mide ahora con %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraCalibrationJob</name>
+    <message>
+        <source>A calibration is already running.</source>
+        <translation>Ya hay una calibración en curso.</translation>
+    </message>
+    <message>
+        <source>Choose the folder of ChArUco pictures first.</source>
+        <translation>Elija primero la carpeta de fotos ChArUco.</translation>
+    </message>
+    <message>
+        <source>cannot be read as an image</source>
+        <translation>no se puede leer como imagen</translation>
+    </message>
+    <message>
+        <source>is %1×%2 px, the first picture %3×%4</source>
+        <translation>mide %1×%2 px, la primera foto %3×%4</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraFeed</name>
@@ -293,6 +503,22 @@
         <source>Solve the measured pose in the model&apos;s working mode (%1) and declare those cranks the machine&apos;s present position</source>
         <translation>Resolver la pose medida en el modo de trabajo del modelo (%1) y declarar esas manivelas la posición actual de la máquina</translation>
     </message>
+    <message>
+        <source>Calibrate camera…</source>
+        <translation>Calibrar cámara…</translation>
+    </message>
+    <message>
+        <source>Print marker sheets…</source>
+        <translation>Imprimir hojas de marcadores…</translation>
+    </message>
+    <message>
+        <source>Calibrate robot…</source>
+        <translation>Calibrar robot…</translation>
+    </message>
+    <message>
+        <source>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</source>
+        <translation>Identificar la geometría real del robot a partir de muestras de la cámara (Herramientas → Calibrar robot…)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraWorker</name>
@@ -338,6 +564,37 @@
     <message>
         <source>the measurement is older than %1 s</source>
         <translation>la medida tiene más de %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CharucoBoardFields</name>
+    <message>
+        <source>Squares across</source>
+        <translation>Cuadros a lo ancho</translation>
+    </message>
+    <message>
+        <source>Squares down</source>
+        <translation>Cuadros a lo alto</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Side of a square, as printed (measure it)</source>
+        <translation>Lado de un cuadro, tal como salió impreso (mídalo)</translation>
+    </message>
+    <message>
+        <source>Side of a marker&apos;s black square, as printed</source>
+        <translation>Lado del cuadro negro de un marcador, tal como salió impreso</translation>
+    </message>
+    <message>
+        <source>squares of</source>
+        <translation>cuadros de</translation>
+    </message>
+    <message>
+        <source>marker</source>
+        <translation>marcador</translation>
     </message>
 </context>
 <context>
@@ -483,6 +740,37 @@
     <message>
         <source>Caption text</source>
         <translation>Texto del pie</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::FeedPoseCamera</name>
+    <message>
+        <source>the camera was closed</source>
+        <translation>la cámara se cerró</translation>
+    </message>
+    <message>
+        <source>the camera is not running: start it in the Camera dock</source>
+        <translation>la cámara no está en marcha: póngala en marcha en el panel Cámara</translation>
+    </message>
+    <message>
+        <source>the camera is stopped: start it in the Camera dock</source>
+        <translation>la cámara está detenida: póngala en marcha en el panel Cámara</translation>
+    </message>
+    <message>
+        <source>the camera source has ended (%1)</source>
+        <translation>la fuente de la cámara terminó (%1)</translation>
+    </message>
+    <message>
+        <source>the camera failed: %1</source>
+        <translation>la cámara falló: %1</translation>
+    </message>
+    <message>
+        <source>no frame from the camera in %1 s</source>
+        <translation>ningún cuadro de la cámara en %1 s</translation>
+    </message>
+    <message>
+        <source> (it is paused)</source>
+        <translation> (está en pausa)</translation>
     </message>
 </context>
 <context>
@@ -1098,6 +1386,18 @@
         <source>Emergency stop (Esc): stop the machine and latch until cleared</source>
         <translation>Paro de emergencia (Esc): detiene la máquina y queda enclavado hasta borrarlo</translation>
     </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>After each pen down (M3) or up (M5) the motion waits this long for the pen&apos;s electromagnet to settle (0 to 5 s; the next connection uses it)</source>
+        <translation>Tras cada bajada (M3) o subida (M5) de la pluma, el movimiento espera este tiempo a que se asiente el electroimán de la pluma (0 a 5 s; se usa en la próxima conexión)</translation>
+    </message>
+    <message>
+        <source>Pen settle</source>
+        <translation>Asentamiento de la pluma</translation>
+    </message>
 </context>
 <context>
     <name>rrr::MachineParportDialog</name>
@@ -1381,6 +1681,173 @@
     <message>
         <source>Saved %1 (read back).</source>
         <translation>Se guardó %1 (releído).</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::MarkerSheetDialog</name>
+    <message>
+        <source>Print marker sheets</source>
+        <translation>Imprimir hojas de marcadores</translation>
+    </message>
+    <message>
+        <source>The setup&apos;s markers</source>
+        <translation>Los marcadores de la configuración</translation>
+    </message>
+    <message>
+        <source>A ChArUco board (camera calibration)</source>
+        <translation>Un tablero ChArUco (calibración de la cámara)</translation>
+    </message>
+    <message>
+        <source>Print:</source>
+        <translation>Imprimir:</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Elegir…</translation>
+    </message>
+    <message>
+        <source>Setup:</source>
+        <translation>Configuración:</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>How long one robot unit is on paper: a marker of size s is printed s × this</source>
+        <translation>Cuánto mide en el papel una unidad del robot: un marcador de tamaño s se imprime de s × esto</translation>
+    </message>
+    <message>
+        <source>One robot unit:</source>
+        <translation>Una unidad del robot:</translation>
+    </message>
+    <message>
+        <source>Board:</source>
+        <translation>Tablero:</translation>
+    </message>
+    <message>
+        <source>PDF (vector, A4 pages)</source>
+        <translation>PDF (vectorial, páginas A4)</translation>
+    </message>
+    <message>
+        <source>PNG (one picture a page)</source>
+        <translation>PNG (una imagen por página)</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>Formato:</translation>
+    </message>
+    <message>
+        <source> dpi</source>
+        <translation> ppp</translation>
+    </message>
+    <message>
+        <source>Resolution:</source>
+        <translation>Resolución:</translation>
+    </message>
+    <message>
+        <source>markers.pdf</source>
+        <translation>marcadores.pdf</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Examinar…</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>Archivo:</translation>
+    </message>
+    <message>
+        <source>Each page has a 100 mm bar: print at 100 % (no fit to page) and measure it.</source>
+        <translation>Cada página lleva una barra de 100 mm: imprima al 100 % (sin ajustar a la página) y mídala.</translation>
+    </message>
+    <message>
+        <source>Write</source>
+        <translation>Escribir</translation>
+    </message>
+    <message>
+        <source>The robot is in %1.</source>
+        <translation>El robot está en %1.</translation>
+    </message>
+    <message>
+        <source>The robot&apos;s units are “%1”: give how many millimetres one of them is.</source>
+        <translation>Las unidades del robot son «%1»: indique cuántos milímetros mide una de ellas.</translation>
+    </message>
+    <message>
+        <source>Camera setup</source>
+        <translation>Configuración de cámara</translation>
+    </message>
+    <message>
+        <source>Camera setup (*.json);;All files (*)</source>
+        <translation>Configuración de cámara (*.json);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Write the sheet</source>
+        <translation>Escribir la hoja</translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation>Imágenes PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>No setup: choose the setup file whose markers to print.</source>
+        <translation>Sin configuración: elija el archivo de configuración cuyos marcadores quiere imprimir.</translation>
+    </message>
+    <message>
+        <source>%1 markers: base %2; platform %3.</source>
+        <translation>%1 marcadores: base %2; plataforma %3.</translation>
+    </message>
+    <message>
+        <source>A sheet is being written.</source>
+        <translation>Se está escribiendo una hoja.</translation>
+    </message>
+    <message>
+        <source>Give the file to write.</source>
+        <translation>Indique el archivo que se escribirá.</translation>
+    </message>
+    <message>
+        <source>The file must end in .pdf or .png.</source>
+        <translation>El archivo debe terminar en .pdf o .png.</translation>
+    </message>
+    <message>
+        <source>The folder %1 does not exist.</source>
+        <translation>La carpeta %1 no existe.</translation>
+    </message>
+    <message>
+        <source>Choose the setup file whose markers to print.</source>
+        <translation>Elija el archivo de configuración cuyos marcadores quiere imprimir.</translation>
+    </message>
+    <message>
+        <source>%1 markers</source>
+        <translation>%1 marcadores</translation>
+    </message>
+    <message>
+        <source>the ChArUco board %1×%2</source>
+        <translation>el tablero ChArUco %1×%2</translation>
+    </message>
+    <message>
+        <source>Not written: %1</source>
+        <translation>No escrito: %1</translation>
+    </message>
+    <message>
+        <source>Writing %1…</source>
+        <translation>Escribiendo %1…</translation>
+    </message>
+    <message>
+        <source>%1 × %2 mm</source>
+        <translation>%1 × %2 mm</translation>
+    </message>
+    <message>
+        <source>, %1 dpi</source>
+        <translation>, %1 ppp</translation>
+    </message>
+    <message>
+        <source>Wrote %1 at true scale (%2): %3. Read back: pages %4, every marker decoded (%5).</source>
+        <translation>Se escribió %1 a escala real (%2): %3. Leído de nuevo: páginas %4, todos los marcadores descodificados (%5).</translation>
     </message>
 </context>
 <context>
@@ -2096,6 +2563,442 @@
     </message>
 </context>
 <context>
+    <name>rrr::RobotCalibrationDialog</name>
+    <message>
+        <source>Calibrate robot</source>
+        <translation>Calibrar robot</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Muestras</translation>
+    </message>
+    <message>
+        <source>Take sample</source>
+        <translation>Tomar muestra</translation>
+    </message>
+    <message>
+        <source>The machine&apos;s present commanded cranks and a fresh camera measurement</source>
+        <translation>Las manivelas ordenadas en este momento a la máquina y una medida reciente de la cámara</translation>
+    </message>
+    <message>
+        <source>Remove selected</source>
+        <translation>Quitar las seleccionadas</translation>
+    </message>
+    <message>
+        <source>Load samples…</source>
+        <translation>Cargar muestras…</translation>
+    </message>
+    <message>
+        <source>Save samples…</source>
+        <translation>Guardar muestras…</translation>
+    </message>
+    <message>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <source>Collect automatically</source>
+        <translation>Recoger automáticamente</translation>
+    </message>
+    <message>
+        <source>Visit poses spread over the workspace for identification, measuring each</source>
+        <translation>Visitar posiciones repartidas por el espacio de trabajo para la identificación, midiendo cada una</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>%v of %m poses</source>
+        <translation>%v de %m posiciones</translation>
+    </message>
+    <message>
+        <source>Poses:</source>
+        <translation>Posiciones:</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Velocidad:</translation>
+    </message>
+    <message>
+        <source>Identification</source>
+        <translation>Identificación</translation>
+    </message>
+    <message>
+        <source>Identify</source>
+        <translation>Identificar</translation>
+    </message>
+    <message>
+        <source>Save calibrated robot as…</source>
+        <translation>Guardar el robot calibrado como…</translation>
+    </message>
+    <message>
+        <source>Use in the studio</source>
+        <translation>Usar en el estudio</translation>
+    </message>
+    <message>
+        <source>Load the calibrated robot into the document (Edit → Undo takes it back)</source>
+        <translation>Cargar el robot calibrado en el documento (Editar → Deshacer lo revierte)</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parámetro</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Nominal</source>
+        <translation>Nominal</translation>
+    </message>
+    <message>
+        <source>Identified</source>
+        <translation>Identificado</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>Cambio</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Cerrar</translation>
+    </message>
+    <message>
+        <source>Load samples</source>
+        <translation>Cargar muestras</translation>
+    </message>
+    <message>
+        <source>Samples (*.csv);;All files (*)</source>
+        <translation>Muestras (*.csv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Save samples</source>
+        <translation>Guardar muestras</translation>
+    </message>
+    <message>
+        <source>Samples (*.csv)</source>
+        <translation>Muestras (*.csv)</translation>
+    </message>
+    <message>
+        <source>Save calibrated robot as</source>
+        <translation>Guardar el robot calibrado como</translation>
+    </message>
+    <message>
+        <source>Robot files (*.json)</source>
+        <translation>Archivos de robot (*.json)</translation>
+    </message>
+    <message>
+        <source>Sample %1 taken.</source>
+        <translation>Muestra %1 tomada.</translation>
+    </message>
+    <message>
+        <source>Visiting the planned poses: %1…</source>
+        <translation>Visitando las posiciones planeadas: %1…</translation>
+    </message>
+    <message>
+        <source>Identified from %1 samples.</source>
+        <translation>Identificado a partir de %1 muestras.</translation>
+    </message>
+    <message>
+        <source>The identification failed: %1</source>
+        <translation>La identificación falló: %1</translation>
+    </message>
+    <message>
+        <source>No sample taken: %1</source>
+        <translation>No se tomó la muestra: %1</translation>
+    </message>
+    <message>
+        <source>Measuring…</source>
+        <translation>Midiendo…</translation>
+    </message>
+    <message>
+        <source>Cannot collect: %1</source>
+        <translation>No se puede recoger: %1</translation>
+    </message>
+    <message>
+        <source>Planning the poses…</source>
+        <translation>Planeando las posiciones…</translation>
+    </message>
+    <message>
+        <source>Planning the poses… (no camera pose yet: the camera&apos;s view is not checked)</source>
+        <translation>Planeando las posiciones… (aún no hay posición de la cámara: no se comprueba lo que ve la cámara)</translation>
+    </message>
+    <message>
+        <source>Cannot identify: %1</source>
+        <translation>No se puede identificar: %1</translation>
+    </message>
+    <message>
+        <source>Identifying…</source>
+        <translation>Identificando…</translation>
+    </message>
+    <message>
+        <source>Loaded %1 samples from %2.</source>
+        <translation>Se cargaron %1 muestras de %2.</translation>
+    </message>
+    <message>
+        <source>%1 samples of %2</source>
+        <translation>%1 muestras de %2</translation>
+    </message>
+    <message>
+        <source>Saved %1 samples to %2 (read back).</source>
+        <translation>Se guardaron %1 muestras en %2 (leídas de nuevo).</translation>
+    </message>
+    <message>
+        <source>Saved the calibrated robot to %1 (read back).</source>
+        <translation>Se guardó el robot calibrado en %1 (leído de nuevo).</translation>
+    </message>
+    <message>
+        <source>identify the robot first</source>
+        <translation>identifique primero el robot</translation>
+    </message>
+    <message>
+        <source>Cannot use it: %1</source>
+        <translation>No se puede usar: %1</translation>
+    </message>
+    <message>
+        <source>the model refused the robot</source>
+        <translation>el modelo rechazó el robot</translation>
+    </message>
+    <message>
+        <source>The studio now uses the calibrated robot (Edit → Undo takes it back).</source>
+        <translation>El estudio usa ahora el robot calibrado (Editar → Deshacer lo revierte).</translation>
+    </message>
+    <message>
+        <source>The studio now uses the calibrated robot, at its home pose: it does not reach the pose it was at (Edit → Undo takes it back).</source>
+        <translation>El estudio usa ahora el robot calibrado, en su posición de inicio: no alcanza la posición en la que estaba (Editar → Deshacer lo revierte).</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Posición</translation>
+    </message>
+    <message>
+        <source>θ1 (°)</source>
+        <translation>θ1 (°)</translation>
+    </message>
+    <message>
+        <source>θ3 (°)</source>
+        <translation>θ3 (°)</translation>
+    </message>
+    <message>
+        <source>θ5 (°)</source>
+        <translation>θ5 (°)</translation>
+    </message>
+    <message>
+        <source>x (%1)</source>
+        <translation>x (%1)</translation>
+    </message>
+    <message>
+        <source>y (%1)</source>
+        <translation>y (%1)</translation>
+    </message>
+    <message>
+        <source>φ (°)</source>
+        <translation>φ (°)</translation>
+    </message>
+    <message>
+        <source>σx (%1)</source>
+        <translation>σx (%1)</translation>
+    </message>
+    <message>
+        <source>σy (%1)</source>
+        <translation>σy (%1)</translation>
+    </message>
+    <message>
+        <source>σφ (°)</source>
+        <translation>σφ (°)</translation>
+    </message>
+    <message>
+        <source>%1 (by hand)</source>
+        <translation>%1 (a mano)</translation>
+    </message>
+    <message>
+        <source>%1 (pose %2)</source>
+        <translation>%1 (posición %2)</translation>
+    </message>
+    <message>
+        <source>%1 (file)</source>
+        <translation>%1 (archivo)</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>Not identified yet: take or load at least %1 samples (30 or more spread over the workspace are better), then Identify.</source>
+        <translation>Aún sin identificar: tome o cargue al menos %1 muestras (mejor 30 o más repartidas por el espacio de trabajo) y pulse Identificar.</translation>
+    </message>
+    <message>
+        <source>identified</source>
+        <translation>identificado</translation>
+    </message>
+    <message>
+        <source>fixed (not identifiable)</source>
+        <translation>fijo (no identificable)</translation>
+    </message>
+    <message>
+        <source>%1 of %2 parameters identified; the identification Jacobian has rank %1 and condition %3%4.</source>
+        <translation>%1 de %2 parámetros identificados; el jacobiano de la identificación tiene rango %1 y condición %3%4.</translation>
+    </message>
+    <message>
+        <source> (weighted by the samples&apos; pose covariance)</source>
+        <translation> (ponderado por la covarianza de la posición de las muestras)</translation>
+    </message>
+    <message>
+        <source>Pose error before: RMS %1 %2, %3°; max %4 %2, %5°.</source>
+        <translation>Error de posición antes: RMS %1 %2, %3°; máx. %4 %2, %5°.</translation>
+    </message>
+    <message>
+        <source>Pose error after: RMS %1 %2, %3°; max %4 %2, %5°.</source>
+        <translation>Error de posición después: RMS %1 %2, %3°; máx. %4 %2, %5°.</translation>
+    </message>
+    <message>
+        <source>Samples without an assembly mode: %1 before, %2 after.</source>
+        <translation>Muestras sin modo de ensamble: %1 antes, %2 después.</translation>
+    </message>
+    <message>
+        <source>Closure residual RMS: %1 → %2 %3.</source>
+        <translation>RMS del residuo de cierre: %1 → %2 %3.</translation>
+    </message>
+    <message>
+        <source>Crank zero offsets (real = commanded + offset): %1°, %2°, %3° — a robot file has no place for them: apply them with Set zero.</source>
+        <translation>Desfases del cero de las manivelas (real = ordenado + desfase): %1°, %2°, %3°; un archivo de robot no tiene sitio para ellos: aplíquelos con Fijar cero.</translation>
+    </message>
+    <message>
+        <source>Computed in %1 ms.</source>
+        <translation>Calculado en %1 ms.</translation>
+    </message>
+    <message>
+        <source>Not now: %1</source>
+        <translation>Ahora no: %1</translation>
+    </message>
+    <message>
+        <source>no machine</source>
+        <translation>sin máquina</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>sin conectar</translation>
+    </message>
+    <message>
+        <source>, not zeroed</source>
+        <translation>, sin cero</translation>
+    </message>
+    <message>
+        <source>no camera</source>
+        <translation>sin cámara</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>en marcha</translation>
+    </message>
+    <message>
+        <source>starting</source>
+        <translation>arrancando</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>en pausa</translation>
+    </message>
+    <message>
+        <source>not running (start it in the Camera dock)</source>
+        <translation>detenida (póngala en marcha en el panel Cámara)</translation>
+    </message>
+    <message>
+        <source>ready</source>
+        <translation>lista</translation>
+    </message>
+    <message>
+        <source>Robot: %1 (nominal geometry). Machine: %2. Camera: %3. Collection working mode: %4.</source>
+        <translation>Robot: %1 (geometría nominal). Máquina: %2. Cámara: %3. Modo de trabajo de la recogida: %4.</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::RobotCalibrator</name>
+    <message>
+        <source>wait until the present task ends</source>
+        <translation>espere a que termine la tarea en curso</translation>
+    </message>
+    <message>
+        <source>there is no machine</source>
+        <translation>no hay máquina</translation>
+    </message>
+    <message>
+        <source>there is no camera</source>
+        <translation>no hay cámara</translation>
+    </message>
+    <message>
+        <source>the machine does not stand at its commanded position</source>
+        <translation>la máquina no está en su posición ordenada</translation>
+    </message>
+    <message>
+        <source>No sample taken: %1</source>
+        <translation>No se tomó la muestra: %1</translation>
+    </message>
+    <message>
+        <source>No sample taken: the machine moved while the camera measured</source>
+        <translation>No se tomó la muestra: la máquina se movió mientras la cámara medía</translation>
+    </message>
+    <message>
+        <source>the number of poses must be from %1 to 1000</source>
+        <translation>el número de posiciones debe ser de %1 a 1000</translation>
+    </message>
+    <message>
+        <source>the crank speed must be from 0.1 to 10000 °/s</source>
+        <translation>la velocidad de las manivelas debe ser de 0,1 a 10000 °/s</translation>
+    </message>
+    <message>
+        <source>Cancelled before the first move; no samples taken.</source>
+        <translation>Cancelado antes del primer movimiento; no se tomaron muestras.</translation>
+    </message>
+    <message>
+        <source>No poses to visit: %1</source>
+        <translation>No hay posiciones que visitar: %1</translation>
+    </message>
+    <message>
+        <source>The collection was refused: %1</source>
+        <translation>La recogida fue rechazada: %1</translation>
+    </message>
+    <message>
+        <source>Collected %1 samples.</source>
+        <translation>Se recogieron %1 muestras.</translation>
+    </message>
+    <message>
+        <source>Cancelled at pose %1; samples kept: %2.</source>
+        <translation>Cancelado en la posición %1; muestras conservadas: %2.</translation>
+    </message>
+    <message>
+        <source>Stopped at pose %1: %2; samples kept: %3.</source>
+        <translation>Detenido en la posición %1: %2; muestras conservadas: %3.</translation>
+    </message>
+    <message>
+        <source>the identification needs at least %1 samples; there are %2</source>
+        <translation>la identificación necesita al menos %1 muestras; hay %2</translation>
+    </message>
+    <message>
+        <source>Cannot read the samples:
+%1</source>
+        <translation>No se pueden leer las muestras:
+%1</translation>
+    </message>
+    <message>
+        <source>Cannot save the samples:
+%1</source>
+        <translation>No se pueden guardar las muestras:
+%1</translation>
+    </message>
+    <message>
+        <source>Identify the robot first.</source>
+        <translation>Identifique primero el robot.</translation>
+    </message>
+    <message>
+        <source>Cannot save the calibrated robot:
+%1</source>
+        <translation>No se puede guardar el robot calibrado:
+%1</translation>
+    </message>
+</context>
+<context>
     <name>rrr::RobotError</name>
     <message>
         <source>missing</source>
@@ -2671,12 +3574,20 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
 <context>
     <name>rrr::ViewHint</name>
     <message>
-        <source>Drag &lt;b&gt;P&lt;/b&gt; to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</source>
-        <translation>Arrastre &lt;b&gt;P&lt;/b&gt; para mover la plataforma, el &lt;b&gt;asa redonda&lt;/b&gt; para girarla, la &lt;b&gt;punta de una manivela&lt;/b&gt; para girar esa manivela. Rueda: zoom; Mayús+rueda: girar.</translation>
-    </message>
-    <message>
         <source>Do not show this hint again</source>
         <translation>No volver a mostrar esta ayuda</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;P&lt;/b&gt;</source>
+        <translation>&lt;b&gt;P&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>the tool point &lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>el punto de herramienta &lt;b&gt;%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Drag %1 to move the platform, the &lt;b&gt;round handle&lt;/b&gt; to turn it, a &lt;b&gt;crank tip&lt;/b&gt; to turn that crank. Wheel: zoom; Shift+wheel: turn.</source>
+        <translation>Arrastre %1 para mover la plataforma, el &lt;b&gt;asa redonda&lt;/b&gt; para girarla, la &lt;b&gt;punta de una manivela&lt;/b&gt; para girar esa manivela. Rueda: zoom; Mayús+rueda: girar.</translation>
     </message>
 </context>
 <context>
@@ -3288,6 +4199,45 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>acceleration must be positive</source>
         <translation>la aceleración debe ser positiva</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::drive::ParportConfig</name>
+    <message>
+        <source>step timings must not be negative</source>
+        <translation>los tiempos de paso no pueden ser negativos</translation>
+    </message>
+    <message>
+        <source>step timings must be at most 10 ms</source>
+        <translation>los tiempos de paso deben ser de 10 ms como máximo</translation>
+    </message>
+    <message>
+        <source>the pen&apos;s settle time must be 0 to 5 s</source>
+        <translation>el tiempo de asentamiento de la pluma debe ser de 0 a 5 s</translation>
+    </message>
+    <message>
+        <source>M%1 step</source>
+        <translation>M%1 paso</translation>
+    </message>
+    <message>
+        <source>M%1 direction</source>
+        <translation>M%1 dirección</translation>
+    </message>
+    <message>
+        <source>M%1 phase %2</source>
+        <translation>M%1 fase %2</translation>
+    </message>
+    <message>
+        <source>pen</source>
+        <translation>pluma</translation>
+    </message>
+    <message>
+        <source>%1: no such pin</source>
+        <translation>%1: no existe ese pin</translation>
+    </message>
+    <message>
+        <source>%1: pin %2 is used twice</source>
+        <translation>%1: el pin %2 se usa dos veces</translation>
     </message>
 </context>
 <context>
@@ -4154,6 +5104,22 @@ En su lugar se muestra el robot como estaba.</translation>
         <source>The measurement is not recent</source>
         <translation>La medida no es reciente</translation>
     </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Herramientas</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate camera…</source>
+        <translation>&amp;Calibrar cámara…</translation>
+    </message>
+    <message>
+        <source>&amp;Print marker sheets…</source>
+        <translation>&amp;Imprimir hojas de marcadores…</translation>
+    </message>
+    <message>
+        <source>Calibrate &amp;robot…</source>
+        <translation>Calibrar &amp;robot…</translation>
+    </message>
 </context>
 <context>
     <name>rrr::studio::StudioArgs</name>
@@ -4252,7 +5218,15 @@ En su lugar se muestra el robot como estaba.</translation>
         <translation>--size %1x%2: un video tiene como máximo %3 píxeles por lado.</translation>
     </message>
     <message>
-        <source>Usage: rrr-studio [--robot NAME|FILE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+        <source>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</source>
+        <translation>--path va con --video o --screenshot (en la ventana, importe una trayectoria en el panel Trayectoria).</translation>
+    </message>
+    <message>
+        <source>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</source>
+        <translation>--path con --screenshot pone el robot al final de la trayectoria: omita --pose, --cranks y la sesión.</translation>
+    </message>
+    <message>
+        <source>Usage: rrr-studio [--robot NAME|FILE] [--tool NAME] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
                   [--screenshot FILE.png|FILE.svg [--size WxH]] [--lang en|es]
                   [--path FILE --video FILE.mp4|FILE.avi [--size WxH] [--fps N]]
                   [--path FILE --screenshot FILE.png|FILE.svg]
@@ -4269,10 +5243,10 @@ En su lugar se muestra el robot como estaba.</translation>
   --fps N         frames per second of the video, 1…240 (default 30)
   --lang L        language of the interface: en or es
 </source>
-        <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
-                 [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
-                 [--path ARCHIVO --video ARCHIVO.mp4|ARCHIVO.avi [--size AxA] [--fps N]]
-                 [--path ARCHIVO --screenshot ARCHIVO.png|ARCHIVO.svg]
+        <translation>Uso: rrr-studio [--robot NOMBRE|ARCHIVO] [--tool NOMBRE] [--pose X,Y,PHI | --cranks T1,T3,T5] [--mode +++]
+                  [--screenshot ARCHIVO.png|ARCHIVO.svg [--size AxA]] [--lang en|es]
+                  [--path ARCHIVO --video ARCHIVO.mp4|ARCHIVO.avi [--size AxA] [--fps N]]
+                  [--path ARCHIVO --screenshot ARCHIVO.png|ARCHIVO.svg]
   --robot R       robot predefinido (thesis, prototype) o archivo de robot (.json)
   --pose X,Y,PHI  posición de la plataforma: P en unidades del robot, PHI (θ_pot) en grados
   --cranks T1,T3,T5  ángulos de las manivelas en grados (problema directo)
@@ -4288,12 +5262,14 @@ En su lugar se muestra el robot como estaba.</translation>
 </translation>
     </message>
     <message>
-        <source>--path goes with --video or --screenshot (in the window, import a path in the Path dock).</source>
-        <translation>--path va con --video o --screenshot (en la ventana, importe una trayectoria en el panel Trayectoria).</translation>
+        <source>  --tool NAME     tool point of the robot file (default P): --pose and --path are the tool&apos;s
+</source>
+        <translation>  --tool NOMBRE   punto de herramienta del archivo de robot (P si no se indica): --pose y --path son los de la herramienta
+</translation>
     </message>
     <message>
-        <source>--path with --screenshot poses the robot at the path&apos;s end: leave out --pose, --cranks and the session.</source>
-        <translation>--path con --screenshot pone el robot al final de la trayectoria: omita --pose, --cranks y la sesión.</translation>
+        <source>--tool needs a tool point&apos;s name (P, or one the robot file names).</source>
+        <translation>--tool necesita el nombre de un punto de herramienta (P, o uno de los que nombra el archivo de robot).</translation>
     </message>
 </context>
 </TS>
