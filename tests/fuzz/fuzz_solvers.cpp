@@ -257,6 +257,14 @@ void checkForward(const Robot& robot, const Cranks& cranks) {
         // to the loop residual magnified by the chain's closeness to type I.
         if (s.measure.typeI < 1e-4) continue;
         const IkModeResult ik = solveInverse(robot, s.pose, s.mode);
+        // An assembly closes to its residual only: next to a type II singularity Newton stops
+        // short (5.7e-11 of a size 0.375 at closeness 1e-10), and a chain may then be beyond
+        // its reach by as much, where the inverse solver allows only 1e-12 of the size.
+        if (ik.status == Status::Unreachable) {
+            check(!ik.unreachable.empty());
+            for (const ChainFailure& f : ik.unreachable) check(std::abs(f.excess) <= 2.0 * s.residual + 1e-12 * mag);
+            continue;
+        }
         check(solved(ik.status));
         const double tol = 10.0 * (s.residual + 1e-12 * mag) / s.measure.typeI;
         for (int i = 0; i < 3; ++i)
