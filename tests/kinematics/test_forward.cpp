@@ -433,8 +433,7 @@ TEST(Forward, TwoAssembliesCloserInAngleThanRoundingAreBothFound) {
     ASSERT_EQ(fk.solutions.size(), 2u);
     std::vector<double> gaps;
     for (const FkSolution& f : fk.solutions)
-        gaps.push_back(std::hypot(f.pose.x - pose.x, f.pose.y - pose.y) +
-                       robot.size() * std::abs(wrapPi(f.pose.phi - pose.phi)));
+        gaps.push_back(robot.size() * test::poseDistance(robot, f.pose, pose));
     std::sort(gaps.begin(), gaps.end());
     EXPECT_LT(gaps[0], 1e-6);  // the pose, to the conditioning of this pair
     EXPECT_GT(gaps[1], 1e-2);  // and the other assembly, 0.024 away
@@ -456,10 +455,8 @@ TEST(Forward, ChainsOfVeryDifferentSizesKeepTheirRoot) {
     const FkResult fk = solveForward(robot, cranks);
     expectClosedAndFinite(robot, fk, cranks);
     double best = INFINITY;
-    for (const FkSolution& f : fk.solutions)
-        best = std::min(best, std::hypot(f.pose.x - pose.x, f.pose.y - pose.y) +
-                                  robot.size() * std::abs(wrapPi(f.pose.phi - pose.phi)));
-    EXPECT_LT(best, 1e-9 * robot.size());
+    for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
+    EXPECT_LT(best, 1e-9);
 }
 
 // The same family, found next: two assemblies 8.7e-5 rad apart where f stays within its
@@ -477,10 +474,8 @@ TEST(Forward, AnOddCountOfRegularAssembliesIsCompleted) {
     expectClosedAndFinite(robot, fk, cranks);
     EXPECT_EQ(fk.solutions.size() % 2, 0u);
     double best = INFINITY;
-    for (const FkSolution& f : fk.solutions)
-        best = std::min(best, std::hypot(f.pose.x - pose.x, f.pose.y - pose.y) +
-                                  robot.size() * std::abs(wrapPi(f.pose.phi - pose.phi)));
-    EXPECT_LT(best, 1e-9 * robot.size());
+    for (const FkSolution& f : fk.solutions) best = std::min(best, test::poseDistance(robot, f.pose, pose));
+    EXPECT_LT(best, 1e-9);
 }
 
 // The same on seeded random robots: a ground joint placed so that two chains form a
