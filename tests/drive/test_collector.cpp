@@ -337,6 +337,7 @@ INSTANTIATE_TEST_SUITE_P(
         CollectFault{"huge_99999999999", hugeStatus("99999999999"), from(F::HugeStatus), CollectEnd::MachineLost,
                      {"unreadable status reports"}, false},
         CollectFault{"alarm", rrr::test::bootedGrbl(), midMove(F::Alarm), CollectEnd::MachineLost, {"Alarm 1: hard limit"}, true},
+        CollectFault{"silent", rrr::test::bootedGrbl(), midMove(F::Silent), CollectEnd::MachineLost, {"no answer"}, false},
         CollectFault{"reset_banner", rrr::test::bootedGrbl(), midMove(F::Reboot), CollectEnd::MachineLost, {"restarted"}, true},
         CollectFault{"cable_pulled", rrr::test::bootedGrbl(), midMove(F::Unplug), CollectEnd::MachineLost, {"cable pulled"}, false}),
     [](const ::testing::TestParamInfo<CollectFault>& info) { return std::string(info.param.name); });

@@ -523,6 +523,12 @@ INSTANTIATE_TEST_SUITE_P(
                           o.faultAfterMotion_ms = kFaultAfter_ms;
                       },
                       MotionEnd::Lost, {"restarted"}, true, false},
+        ApproachFault{"silent",
+                      [](GrblEmulator::Options& o) {
+                          o.fault = F::Silent;
+                          o.faultAfterMotion_ms = kFaultAfter_ms;
+                      },
+                      MotionEnd::Lost, {"no answer"}, false, false},
         ApproachFault{"cable_pulled",
                       [](GrblEmulator::Options& o) {
                           o.fault = F::Unplug;
