@@ -1,13 +1,16 @@
 // The designer in the main window: the Geometry panel validated as it is typed, the base joints
 // dragged in the view, named poses, sessions saved and opened (and refused), undo and redo from
-// the Edit menu, the manual in both languages, the shortcuts and the view's hint.
+// the Edit menu, the manual in both languages (its contents and links, and the camera chapter
+// naming the window's own labels), the shortcuts and the view's hint.
 
 #include "main_window.h"
 
 #include "base_joint_drag.h"
+#include "camera_panel.h"
 #include "document_history.h"
 #include "geometry_panel.h"
 #include "help_window.h"
+#include "machine_panel.h"
 #include "named_poses.h"
 #include "named_poses_panel.h"
 #include "path_model.h"
@@ -17,6 +20,7 @@
 #include "session_document.h"
 #include "view_hint.h"
 
+#include "drive/machine_controller.h"
 #include "io/robot_file.h"
 #include "io/session_file.h"
 
@@ -24,20 +28,27 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
+#include <QMenuBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextBlock>
 #include <QTextBrowser>
+#include <QTranslator>
 #include <QUndoStack>
 #include <QUndoView>
 
@@ -73,6 +84,67 @@ QAction* action(QWidget& w, const char* name) {
     auto* a = w.findChild<QAction*>(QLatin1String(name));
     if (!a) qWarning("no action %s", name);
     return a;
+}
+
+// The manual's HTML as bundled.
+QString manualHtml(const QString& lang) {
+    QFile f(ManualWindow::manualResource(lang));
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QString::fromUtf8(f.readAll());
+}
+
+// What `pattern`'s first group matches in `text`, in order.
+QStringList captures(const QString& text, const QString& pattern) {
+    QStringList out;
+    const QRegularExpression re(pattern);
+    for (auto it = re.globalMatch(text); it.hasNext();) out << it.next().captured(1);
+    return out;
+}
+
+// The anchors and the in-page links of a document as the browser holds it.
+struct DocumentLinks {
+    QStringList anchors;
+    QStringList links;
+};
+
+DocumentLinks documentLinks(const QTextDocument& doc) {
+    DocumentLinks out;
+    for (QTextBlock b = doc.begin(); b.isValid(); b = b.next()) {
+        for (auto it = b.begin(); !it.atEnd(); ++it) {
+            const QTextCharFormat f = it.fragment().charFormat();
+            out.anchors << f.anchorNames();
+            if (f.isAnchor() && f.anchorHref().startsWith(QLatin1Char('#'))) out.links << f.anchorHref().mid(1);
+        }
+    }
+    return out;
+}
+
+// A label as the manual writes it: without its mnemonic.
+QString shown(QString text) { return text.remove(QLatin1Char('&')); }
+
+// The label of `field` in its form.
+QString formLabel(QWidget* field) {
+    auto* form = field && field->parentWidget() ? field->parentWidget()->findChild<QFormLayout*>() : nullptr;
+    auto* label = form ? qobject_cast<QLabel*>(form->labelForField(field)) : nullptr;
+    return label ? label->text() : QString();
+}
+
+// Every label of the first form in `w` ("Setup:", "Source:", …), and the words between the
+// fields of a ChArUco board ("squares of", "marker").
+QStringList formLabels(QWidget* w) {
+    QStringList out;
+    auto* form = w->findChild<QFormLayout*>();
+    if (!form) return out;
+    for (int r = 0; r < form->rowCount(); ++r) {
+        QLayoutItem* item = form->itemAt(r, QFormLayout::LabelRole);
+        if (auto* l = item ? qobject_cast<QLabel*>(item->widget()) : nullptr; l && !l->text().isEmpty()) out << l->text();
+        QLayoutItem* field = form->itemAt(r, QFormLayout::FieldRole);
+        if (auto* board = field && field->widget() && field->widget()->findChild<QSpinBox*>() ? field->widget() : nullptr) {
+            for (auto* l : board->findChildren<QLabel*>())
+                if (l->text().size() > 1) out << l->text();  // not the "×"
+        }
+    }
+    return out;
 }
 
 }  // namespace
@@ -339,11 +411,16 @@ private slots:
             const QStringList must = lang == QLatin1String("en")
                                          ? QStringList{"Inverse panel", "Direct panel", "Geometry panel", "Machine panel",
                                                        "Path panel", "Named poses", "Conventions", "File formats",
-                                                       "Sessions (.rrr)", "prototype", "Ctrl+Z"}
+                                                       "Sessions (.rrr)", "prototype", "Ctrl+Z", "Camera", "Calibrating the camera",
+                                                       "The Camera dock", "Set zero from camera", "Calibrating the robot",
+                                                       "Camera setup files (.json)", "Calibration samples (.csv)"}
                                          : QStringList{"Panel inverso", "Panel directo", "Panel de geometría",
                                                        "Panel de la máquina", "Panel de trayectoria", "Poses con nombre",
                                                        "Convenciones", "Formatos de archivo", "Sesiones (.rrr)",
-                                                       "prototipo", "Ctrl+Z"};
+                                                       "prototipo", "Ctrl+Z", "Cámara", "Calibrar la cámara", "El panel Cámara",
+                                                       "Fijar cero desde la cámara", "Calibrar el robot",
+                                                       "Archivos de configuración de cámara (.json)",
+                                                       "Muestras de calibración (.csv)"};
             for (const QString& m : must) QVERIFY2(text.contains(m), qPrintable(lang + ": " + m));
         }
         QCOMPARE(ManualWindow::manualResource(QStringLiteral("fr")), QStringLiteral(":/manual/manual_en.html"));
@@ -353,6 +430,119 @@ private slots:
         auto* shown = w->findChild<ManualWindow*>();
         QVERIFY(shown);
         QVERIFY(shown->browser()->toPlainText().contains(QStringLiteral("Manual de usuario")));
+    }
+
+    // Every entry of the contents, and every other link in the text, leads to an anchor the
+    // browser has; every chapter has its entry; the camera chapter is there in both languages.
+    void manualLinksLeadSomewhere() {
+        for (const QString& lang : {QStringLiteral("en"), QStringLiteral("es")}) {
+            const QString html = manualHtml(lang);
+            QVERIFY2(!html.isEmpty(), qPrintable(lang));
+            const int from = html.indexOf(QStringLiteral("<h2 id=\"contents\">"));
+            const int to = html.indexOf(QStringLiteral("<h2 "), from + 1);
+            QVERIFY2(from >= 0 && to > from, qPrintable(lang));
+            const QStringList contents = captures(html.mid(from, to - from), QStringLiteral("href=\"#([^\"]+)\""));
+            QVERIFY2(contents.size() >= 20, qPrintable(lang + QStringLiteral(": %1 entries").arg(contents.size())));
+            for (const QString& id : captures(html, QStringLiteral("<h[23] id=\"([^\"]+)\""))) {
+                if (id == QLatin1String("contents") || id.startsWith(QLatin1String("formats-"))) continue;
+                QVERIFY2(contents.contains(id), qPrintable(lang + ": no contents entry for #" + id));
+            }
+            ManualWindow manual(lang);
+            const DocumentLinks doc = documentLinks(*manual.browser()->document());
+            QVERIFY2(doc.links.size() > contents.size(), qPrintable(lang));
+            for (const QString& id : contents + doc.links)
+                QVERIFY2(doc.anchors.contains(id), qPrintable(lang + ": #" + id + " leads nowhere"));
+            for (const char* id : {"camera", "camera-markers", "camera-sheets", "camera-calibration", "camera-dock",
+                                   "camera-zero", "robot-calibration", "camera-cli", "camera-troubles",
+                                   "formats-setup", "formats-samples"})
+                QVERIFY2(doc.anchors.contains(QLatin1String(id)), qPrintable(lang + ": no #" + id));
+            const QString text = manual.browser()->toPlainText();
+            for (const char* must : {"DICT_4X4_50", "rrr camera measure --image", "rrr camera sheet --setup",
+                                     "rrr camera calibrate --images", "rrr calibrate --robot", "rrr calibrate collect",
+                                     "t1,t3,t5,x,y,phi", "\"platform_markers\""})
+                QVERIFY2(text.contains(QLatin1String(must)), qPrintable(lang + ": " + must));
+        }
+    }
+
+    // The camera chapter names the menus, buttons and fields as the window shows them in each
+    // language: renaming a label without the manual fails here.
+    void manualNamesTheCameraLabels() {
+        for (const QString& lang : {QStringLiteral("en"), QStringLiteral("es")}) {
+            QTranslator translator;
+            if (lang != QLatin1String("en")) {
+                QVERIFY(translator.load(QStringLiteral(":/i18n/rrr_studio_%1.qm").arg(lang)));
+                QCoreApplication::installTranslator(&translator);
+            }
+            const QString text = ManualWindow(lang).browser()->toPlainText();
+            Documents d;
+            drive::MachineSession session(nullptr, false);
+            drive::MachineController controller(&session, std::nullopt);
+            MainWindow w(&d.model, lang,
+                         [&](QWidget* parent) -> QWidget* { return new MachinePanel(&d.model, &controller, parent); },
+                         studio::PathDocument{&d.path, &d.player}, studio::DesignDocument{&d.history, &d.poses});
+            w.show();
+            QStringList labels;
+            const auto label = [&labels, &lang](const QString& l) {
+                QVERIFY2(!l.isEmpty(), qPrintable(lang + ": a label is missing"));
+                labels << l;
+            };
+            const auto button = [&label](QWidget* in, const char* name) {
+                auto* b = in ? in->findChild<QAbstractButton*>(QLatin1String(name)) : nullptr;
+                QVERIFY2(b, name);
+                label(b->text());
+            };
+            const auto items = [&label](QWidget* in, const char* name) {
+                auto* c = in ? in->findChild<QComboBox*>(QLatin1String(name)) : nullptr;
+                QVERIFY2(c && c->count() > 1, name);
+                for (int i = 0; i < c->count(); ++i) label(c->itemText(i));
+                label(formLabel(c));
+            };
+            // The menus: "Tools → Calibrate camera…" and so on, "View → Camera: measured platform".
+            const auto menuOf = [&w](QAction* a) -> QMenu* {
+                for (QAction* top : w.menuBar()->actions())
+                    if (top->menu() && top->menu()->actions().contains(a)) return top->menu();
+                return nullptr;
+            };
+            auto* tools = w.findChild<QMenu*>(QStringLiteral("toolsMenu"));
+            QVERIFY(tools);
+            QCOMPARE(tools->actions().size(), 3);
+            for (QAction* a : tools->actions()) label(shown(tools->title()) + QStringLiteral(" → ") + shown(a->text()));
+            QAction* layer = action(w, "showCamera");
+            QVERIFY(layer && menuOf(layer));
+            label(shown(menuOf(layer)->title()) + QStringLiteral(" → ") + shown(layer->text()));
+            auto* dock = w.findChild<QDockWidget*>(QStringLiteral("cameraDock"));
+            QVERIFY(dock && menuOf(dock->toggleViewAction()));
+            label(shown(menuOf(dock->toggleViewAction())->title()) + QStringLiteral(" → ") + dock->toggleViewAction()->text());
+            // The Camera dock.
+            CameraPanel* panel = w.cameraPanel();
+            QVERIFY(panel && panel->zeroButton());
+            for (const char* b : {"cameraSetupChoose", "cameraStart", "cameraPause", "cameraStop", "cameraLoop",
+                                  "cameraSetZero", "cameraCalibrate", "cameraSheets", "cameraCalibrateRobot"})
+                button(panel, b);
+            items(panel, "cameraSourceKind");
+            labels << formLabels(panel);
+            // The three dialogs, opened from the Tools menu.
+            for (QAction* a : tools->actions()) a->trigger();
+            auto* camera = w.findChild<QDialog*>(QStringLiteral("cameraCalibrationDialog"));
+            auto* sheets = w.findChild<QDialog*>(QStringLiteral("markerSheetDialog"));
+            auto* robot = w.findChild<QDialog*>(QStringLiteral("robotCalibrationDialog"));
+            QVERIFY(camera && sheets && robot);
+            QVERIFY(camera->isVisible() && sheets->isVisible() && robot->isVisible());
+            for (const char* b : {"calibrationBrowse", "calibrationSaveFrame", "calibrationRun", "calibrationCancel",
+                                  "calibrationWrite", "calibrationReload"})
+                button(camera, b);
+            labels << formLabels(camera);
+            button(sheets, "sheetWrite");
+            items(sheets, "sheetWhat");
+            items(sheets, "sheetFormat");
+            labels << formLabels(sheets);
+            for (const char* b : {"calibrationTake", "calibrationRemove", "calibrationLoad", "calibrationSave",
+                                  "calibrationCollect", "calibrationIdentify", "calibrationSaveRobot", "calibrationUse"})
+                button(robot, b);
+            QCoreApplication::removeTranslator(&translator);
+            QVERIFY2(labels.size() >= 35, qPrintable(lang + QStringLiteral(": %1 labels").arg(labels.size())));
+            for (const QString& l : labels) QVERIFY2(text.contains(l), qPrintable(lang + ": the manual does not say “" + l + "”"));
+        }
     }
 
     void shortcutsAndAbout() {
