@@ -505,8 +505,13 @@ private slots:
             };
             auto* tools = w.findChild<QMenu*>(QStringLiteral("toolsMenu"));
             QVERIFY(tools);
-            QCOMPARE(tools->actions().size(), 3);
-            for (QAction* a : tools->actions()) label(shown(tools->title()) + QStringLiteral(" → ") + shown(a->text()));
+            QList<QAction*> cameraActions;
+            for (const char* name : {"calibrateCamera", "printMarkerSheets", "calibrateRobot"}) {
+                QAction* a = action(w, name);
+                QVERIFY(a && tools->actions().contains(a));
+                cameraActions << a;
+                label(shown(tools->title()) + QStringLiteral(" → ") + shown(a->text()));
+            }
             QAction* layer = action(w, "showCamera");
             QVERIFY(layer && menuOf(layer));
             label(shown(menuOf(layer)->title()) + QStringLiteral(" → ") + shown(layer->text()));
@@ -522,16 +527,16 @@ private slots:
             items(panel, "cameraSourceKind");
             labels << formLabels(panel);
             // The three dialogs, opened from the Tools menu.
-            for (QAction* a : tools->actions()) a->trigger();
-            auto* camera = w.findChild<QDialog*>(QStringLiteral("cameraCalibrationDialog"));
+            for (QAction* a : cameraActions) a->trigger();
+            auto* lens = w.findChild<QDialog*>(QStringLiteral("cameraCalibrationDialog"));
             auto* sheets = w.findChild<QDialog*>(QStringLiteral("markerSheetDialog"));
             auto* robot = w.findChild<QDialog*>(QStringLiteral("robotCalibrationDialog"));
-            QVERIFY(camera && sheets && robot);
-            QVERIFY(camera->isVisible() && sheets->isVisible() && robot->isVisible());
+            QVERIFY(lens && sheets && robot);
+            QVERIFY(lens->isVisible() && sheets->isVisible() && robot->isVisible());
             for (const char* b : {"calibrationBrowse", "calibrationSaveFrame", "calibrationRun", "calibrationCancel",
                                   "calibrationWrite", "calibrationReload"})
-                button(camera, b);
-            labels << formLabels(camera);
+                button(lens, b);
+            labels << formLabels(lens);
             button(sheets, "sheetWrite");
             items(sheets, "sheetWhat");
             items(sheets, "sheetFormat");
