@@ -121,7 +121,7 @@ std::optional<QString> RobotCalibrator::startCollection(const Robot& robot, cons
         drive::machineDesignOptions(*m_controller, robot, hint, mode, count, std::move(inView), &why);
     if (!options) return QString::fromStdString(why);
     joinWorker();
-    m_plan = Plan{robot, mode, speed_deg_s};
+    m_plan = Plan{robot, mode, speed_deg_s, hint};
     m_cancel = false;
     m_collected = 0;
     setPhase(Phase::Planning);
@@ -155,7 +155,7 @@ void RobotCalibrator::onPlanned(int generation, std::shared_ptr<CalibrationDesig
         return;
     }
     const int poses = static_cast<int>(design->poses.size());
-    if (const drive::Refused r = m_collector->start(m_plan->robot, m_plan->mode, design->poses, m_plan->speed_deg_s)) {
+    if (const drive::Refused r = m_collector->start(m_plan->robot, m_plan->mode, design->poses, m_plan->speed_deg_s, m_plan->from)) {
         setPhase(Phase::Idle);
         outcome.end = drive::CollectEnd::MoveRefused;
         outcome.detail = r->text.toStdString();

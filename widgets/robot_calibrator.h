@@ -140,6 +140,7 @@ private:
         Robot robot;
         WorkingMode mode;
         double speed_deg_s;
+        Pose from;  //!< picks the machine's assembly, as in the planning
     };
     std::optional<Plan> m_plan;
     int m_collected = 0;  //!< samples of the present collection already in the list

@@ -192,10 +192,10 @@ std::vector<double> Args::bounded(const std::string& key, std::size_t n, double 
     return v;
 }
 
-Pose Args::pose() const {
+Pose Args::pose(const std::string& key) const {
     // Positions beyond 1e12 (in robot units, whatever they are) are typing errors.
-    auto v = bounded("pose", 3, 1e12, "1e12");
-    checkMagnitude(v[2], kMaxAngleDeg, "--pose (value 3, phi)", "1e6 degrees");
+    auto v = bounded(key, 3, 1e12, "1e12");
+    checkMagnitude(v[2], kMaxAngleDeg, "--" + key + " (value 3, phi)", "1e6 degrees");
     return {v[0] + 0.0, v[1] + 0.0, degToRad(v[2])};
 }
 

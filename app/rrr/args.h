@@ -42,9 +42,9 @@ public:
     double number(const std::string& key) const;
     //! `numbers(key, n)`, each of magnitude at most `limit` (named `limitText` in the message).
     std::vector<double> bounded(const std::string& key, std::size_t n, double limit, const char* limitText) const;
-    //! --pose X,Y,PHI [robot units, degrees]: positions within 1e12, φ within 1e6°; a typed -0
-    //! reads as 0 (it is printed back as 0).
-    Pose pose() const;
+    //! --pose X,Y,PHI [robot units, degrees] (or the option `key`): positions within 1e12, φ
+    //! within 1e6°; a typed -0 reads as 0 (it is printed back as 0).
+    Pose pose(const std::string& key = "pose") const;
     //! A positive integer.
     long integer(const std::string& key) const;
 

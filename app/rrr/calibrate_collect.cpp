@@ -55,8 +55,9 @@ public:
         if (!m_capture.isOpened()) throw UsageError("--camera: cannot open " + quoted(source));
     }
     //! The camera's pose over the base plane, from the first frame (which is kept for the first
-    //! measurement); nullopt, with why, when the base markers do not give it.
-    std::optional<vision::CameraPose> cameraPose(std::string& why) {
+    //! measurement); nullopt, with why, when the base markers do not give it. `platform` gets
+    //! the platform's pose in that frame when its markers are seen, with why not otherwise.
+    std::optional<vision::CameraPose> cameraPose(std::string& why, std::optional<Pose>& platform, std::string& whyNoPlatform) {
         cv::Mat frame;
         if (!m_files.empty()) frame = cv::imread(m_files.front(), cv::IMREAD_GRAYSCALE);
         else if (m_capture.read(frame) && !frame.empty()) m_pending = frame.clone();
@@ -70,8 +71,12 @@ public:
             why = m.message;
             return std::nullopt;
         }
+        if (m.status == vision::MeasureStatus::Ok) platform = m.platform.pose;
+        else whyNoPlatform = m.message;
         return m.base.pose;
     }
+    //! A camera (index or /dev/videoN), whose first frame shows the platform where it stands.
+    bool live() const { return m_live; }
     void measure(std::function<void(const drive::PoseReading&)> done) override {
         drive::PoseReading r;
         cv::Mat frame;
@@ -134,7 +139,7 @@ void writePlan(const std::string& path, const CalibrationDesign& design) {
 
 int runCalibrateCollect(const std::vector<std::string>& args) {
     g_prefix = "rrr calibrate collect";
-    const Args a(args, {"robot", "port", "baud", "parport", "setup", "camera", "grid", "out", "mode", "speed", "set-zero", "plan"},
+    const Args a(args, {"robot", "port", "baud", "parport", "setup", "camera", "grid", "out", "mode", "speed", "set-zero", "plan", "start-pose"},
                  {"simulated", "keep-dtr", "json", "plan-only"});
     if (a.has("plan-only") && !a.has("plan")) throw UsageError("--plan-only needs --plan FILE");
     const Robot robot = resolveRobot(a.optional("robot").value_or("thesis"));
@@ -148,6 +153,7 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     } catch (const vision::SetupError& e) {
         throw UsageError(std::string("--setup: ") + e.what());
     }
+    const std::optional<Pose> startPose = a.has("start-pose") ? std::optional<Pose>(a.pose("start-pose")) : std::nullopt;
     FrameCamera camera(setup, a.required("camera"));
     std::optional<drive::CrankDegrees> zero;
     if (a.has("set-zero")) {
@@ -185,12 +191,26 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
 
     // Only poses where the camera sees every platform marker, with room for the real robot's
     // error, and that a checked move reaches from where the machine stands.
-    std::string why;
-    const auto cameraPose = camera.cameraPose(why);
+    std::string why, whyNoPlatform;
+    std::optional<Pose> seen;
+    const auto cameraPose = camera.cameraPose(why, seen, whyNoPlatform);
     if (!cameraPose) return stop("the first frame gives no camera pose: " + why, kNoSolution);
+    // The machine's cranks may assemble the robot twice in one mode: the plan and the moves start
+    // from the one the platform stands in. A live camera's first frame shows it; the pictures
+    // of a folder or video are those of the poses, so there --start-pose says it.
+    Pose from;
+    const std::vector<Configuration> assemblies = c.presentConfigurations(robot, mode);
+    if (startPose) from = *startPose;
+    else if (camera.live() && seen) from = *seen;
+    else if (assemblies.size() > 1)
+        return stop("the machine's cranks assemble the robot in " + std::to_string(assemblies.size()) + " ways in working mode " +
+                        mode.toString() + ": give --start-pose X,Y,PHI, where the platform stands (" +
+                        (camera.live() ? "the first frame does not show it: " + whyNoPlatform : std::string("the pictures are those of the poses")) + ")",
+                    kNoSolution);
+    else if (!assemblies.empty()) from = assemblies.front().pose;
     const std::optional<CalibrationDesignOptions> o = drive::machineDesignOptions(
-        c, robot, Pose{}, mode, static_cast<int>(count),
-        [&setup, cam = *cameraPose](const Pose& p) { return vision::platformInView(setup, cam, p, 40); }, &why, false);
+        c, robot, from, mode, static_cast<int>(count),
+        [&setup, cam = *cameraPose](const Pose& p) { return vision::platformInView(setup, cam, p, 40); }, &why);
     if (!o) return stop(why, kNoSolution);
     const CalibrationDesign design = designCalibrationPoses(robot, mode, *o);
     if (!design.ok) return stop("no poses to visit: " + design.message, kNoSolution);
@@ -208,7 +228,7 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     QObject::connect(&collector, &drive::CalibrationCollector::progress, [](int pose, int poses) {
         std::cerr << g_prefix << ": pose " << pose + 1 << " of " << poses << " measured\n";
     });
-    if (const auto r = collector.start(robot, mode, design.poses, speed)) return stop("refused: " + r->text.toStdString(), kNoSolution);
+    if (const auto r = collector.start(robot, mode, design.poses, speed, from)) return stop("refused: " + r->text.toStdString(), kNoSolution);
     // Each move has the machine's own deadline; this bound only keeps the command from waiting for ever.
     if (!runUntil([&] { return outcome.has_value(); }, 600000)) {
         c.emergencyStop();

@@ -63,7 +63,7 @@ point NAME instead of P).
                    geometry identified from samples (t1,t3,t5,x,y,phi in degrees)
   calibrate collect  --simulated|--port P|--parport DEV --setup S.json --camera SRC --grid N
                    --out samples.csv [--robot R] [--mode M] [--speed DEG_S] [--set-zero T|home]
-                   [--plan POSES.csv [--plan-only]]
+                   [--plan POSES.csv [--plan-only]] [--start-pose X,Y,PHI]
                    designed poses visited and measured in frames of SRC (folder, video, camera)
 
 Exit status: 0 solved / done, 2 bad input, 3 no solution / refused / failed check / move or run aborted,

@@ -19,14 +19,17 @@ CalibrationCollector::CalibrationCollector(MachineController* controller, PoseCa
     connect(m_controller, &MachineController::motionFinished, this, &CalibrationCollector::onMotionFinished);
 }
 
-Refused CalibrationCollector::start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s) {
+Refused CalibrationCollector::start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s,
+                                    const Pose& from) {
     if (running()) return Refusal{Refusal::Reason::Busy, QStringLiteral("a collection is already running")};
     if (poses.empty()) return Refusal{Refusal::Reason::BadRequest, QStringLiteral("no poses to visit")};
     if (const Refused r = m_controller->mayRunPath()) return r;
-    if (!m_controller->presentConfiguration(robot, poses.front().pose, mode))
+    const std::optional<Configuration> present = m_controller->presentConfiguration(robot, from, mode);
+    if (!present)
         return Refusal{Refusal::Reason::PathRefused, QStringLiteral("the machine's cranks do not assemble the robot in working mode %1 (set zero first)")
                                                          .arg(QString::fromStdString(mode.toString()))};
-    m_hub = *m_controller->presentConfiguration(robot, poses.front().pose, mode);
+    m_hub = *present;
+    m_at = m_hub.pose;
     m_robot = robot;
     m_mode = mode;
     m_poses = std::move(poses);
@@ -48,18 +51,20 @@ void CalibrationCollector::next() {
     if (m_cancel) return finish(CollectEnd::Cancelled, "cancelled");
     if (m_index >= static_cast<int>(m_poses.size())) return finish(CollectEnd::Done, {});
     const CalibrationPose& target = m_poses[static_cast<std::size_t>(m_index)];
-    const std::optional<Configuration> present = m_controller->presentConfiguration(*m_robot, target.pose, m_mode);
+    const std::optional<Configuration> present = m_controller->presentConfiguration(*m_robot, m_at, m_mode);
     if (!present)
         return finish(CollectEnd::MoveRefused, "the machine's cranks no longer assemble the robot in working mode " + m_mode.toString());
     m_phase = Phase::Moving;
     m_toHub = false;
-    Refused r = m_controller->moveAlong(*m_robot, present->pose, target.cranks, m_speed);
+    Configuration ends;
+    Refused r = m_controller->moveAlong(*m_robot, present->pose, target.cranks, m_speed, &ends);
     // A straight crank move between two poses may cross a singularity where one through the
     // start configuration does not: go back there first.
     if (r && r->reason == Refusal::Reason::PathRefused && !m_atHub) {
-        r = m_controller->moveAlong(*m_robot, present->pose, Cranks{m_hub.angles.crank}, m_speed);
+        r = m_controller->moveAlong(*m_robot, present->pose, Cranks{m_hub.angles.crank}, m_speed, &ends);
         m_toHub = !r;
     }
+    m_moving = ends.pose;
     if (r) {
         const bool lost = r->reason == Refusal::Reason::NotConnected || r->reason == Refusal::Reason::NotZeroed;
         finish(lost ? CollectEnd::MachineLost : CollectEnd::MoveRefused, "move refused: " + r->text.toStdString());
@@ -73,6 +78,7 @@ void CalibrationCollector::onMotionFinished(const MotionOutcome& outcome) {
     if (!m_controller->zeroed())
         return finish(CollectEnd::MachineLost, "the machine's position was lost: " + outcome.detail.toStdString());
     if (!outcome.done()) return finish(CollectEnd::MoveFailed, "the move did not reach its target: " + outcome.detail.toStdString());
+    m_at = m_moving;
     if (m_toHub) {
         m_atHub = true;
         return next();

@@ -72,8 +72,12 @@ public:
 
     //! Starts visiting `poses` of `robot` in working mode `mode` at `speed_deg_s`; refused when
     //! already running, when there are no poses or when the machine's cranks do not assemble
-    //! the robot in that mode. finished() ends it exactly once.
-    [[nodiscard]] Refused start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s);
+    //! the robot in that mode. The cranks may assemble it twice in one mode: `from` picks the
+    //! assembly the machine stands in (the one nearest it, as for the planning: see
+    //! machineDesignOptions()). Each move after is checked from where the one before ended.
+    //! finished() ends it exactly once.
+    [[nodiscard]] Refused start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s,
+                                const Pose& from);
     //! Stops after the present move (it is not cut short) or measurement.
     void cancel();
     bool running() const { return m_phase != Phase::Idle; }
@@ -103,6 +107,10 @@ private:
     Configuration m_hub;   //!< where the collection started: the way round a refused move
     bool m_toHub = false;  //!< the present move goes to the hub
     bool m_atHub = false;  //!< the machine stands at the hub
+    //! Where the platform stands: the pose the last checked move ended in (which may be
+    //! another assembly of the target's cranks), which picks the one the next move is
+    //! checked from; m_moving is the present move's.
+    Pose m_at, m_moving;
     std::vector<CollectedSample> m_samples;
     unsigned m_generation = 0;  //!< readings of an earlier collection are ignored
 };

@@ -11,8 +11,7 @@ namespace rrr::drive {
 
 std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineController& controller, const Robot& robot,
                                                              const Pose& hint, const WorkingMode& mode, int count,
-                                                             std::function<bool(const Pose&)> alsoAdmissible, std::string* why,
-                                                             bool endAndBack) {
+                                                             std::function<bool(const Pose&)> alsoAdmissible, std::string* why) {
     const MotorSet& motors = controller.session()->motors();
     CalibrationDesignOptions o;
     o.count = count;
@@ -26,7 +25,7 @@ std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineContro
     const Cranks start = controller.session()->cranksFor(controller.machine()->position());
     const CrankDegrees startDeg = controller.commanded();
     const CrankLimits limits = crankLimitsOf(motors);
-    o.admissible = [robot, mode, present = *present, start, startDeg, limits, endAndBack, also = std::move(alsoAdmissible)](const Pose& p) {
+    o.admissible = [robot, mode, present = *present, start, startDeg, limits, also = std::move(alsoAdmissible)](const Pose& p) {
         if (also && !also(p)) return false;
         const IkModeResult ik = solveInverse(robot, p, mode);
         if (ik.status != Status::Ok && ik.status != Status::Degraded) return false;
@@ -35,7 +34,6 @@ std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineContro
         for (int i = 0; i < 3; ++i) to.theta[i] = degToRad(startDeg[i]) + wrapPi(ik.solution.angles.crank[i] - start.theta[i]);
         const CrankMoveCheck there = checkCrankMove(robot, present, to, limits);
         if (there.status != MoveStatus::Ok) return false;
-        if (!endAndBack) return true;
         // The move must end at this pose, not in another assembly of its cranks in the same
         // working mode (the prototype's home cranks have two in +++): the machine would stand
         // where the plan does not say, and the collector would check its next moves from the

@@ -18,13 +18,12 @@ namespace rrr::drive {
 
 //! The options, or nullopt (with `why`) when the machine's commanded cranks do not assemble
 //! the robot in `mode`. `hint` picks the assembly they stand in (they may assemble the robot
-//! twice in one working mode): the configuration nearest it. With `endAndBack` a pose is also
-//! required to be where the checked move ends (not another assembly of its cranks) and to
-//! have a checked move back to the start; `rrr calibrate collect` plans without (its
-//! behaviour before the studio had this). The admissibility test holds copies only: it may run on any thread.
+//! twice in one working mode): the configuration nearest it. A pose is admissible when the
+//! checked move from there reaches it, ends at it (not in another assembly of its cranks) and
+//! has a checked move back to the start. The admissibility test holds copies only: it may
+//! run on any thread.
 std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineController& controller, const Robot& robot,
                                                              const Pose& hint, const WorkingMode& mode, int count,
-                                                             std::function<bool(const Pose&)> alsoAdmissible, std::string* why,
-                                                             bool endAndBack = true);
+                                                             std::function<bool(const Pose&)> alsoAdmissible, std::string* why);
 
 }  // namespace rrr::drive

@@ -578,23 +578,32 @@ std::array<std::array<double, 3>, 2> MachineController::crankLimits() const {
     return {limits.min, limits.max};
 }
 
-std::optional<Configuration> MachineController::presentConfiguration(const Robot& robot, const Pose& hint,
-                                                                     std::optional<WorkingMode> mode) const {
+std::vector<Configuration> MachineController::presentConfigurations(const Robot& robot, std::optional<WorkingMode> mode) const {
     Cranks c;
     for (int i = 0; i < 3; ++i) c.theta[i] = m_commanded[i] * M_PI / 180.0;
-    const FkResult fk = solveForward(robot, c);
-    const FkSolution* best = nullptr;
-    for (const FkSolution& s : fk.solutions)
+    std::vector<Configuration> out;
+    for (const FkSolution& s : solveForward(robot, c).solutions) {
         if (mode && !(s.mode == *mode)) continue;
-        else if (!best || poseDistance(s.pose, hint, robot.size()) < poseDistance(best->pose, hint, robot.size())) best = &s;
-    if (!best) return std::nullopt;
-    Configuration config{best->pose, best->angles};
-    // The machine counts turns: keep the commanded (multi-turn) crank angles.
-    config.angles.crank = c.theta;
-    return config;
+        Configuration config{s.pose, s.angles};
+        // The machine counts turns: keep the commanded (multi-turn) crank angles.
+        config.angles.crank = c.theta;
+        out.push_back(config);
+    }
+    return out;
 }
 
-Refused MachineController::moveAlong(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s) {
+std::optional<Configuration> MachineController::presentConfiguration(const Robot& robot, const Pose& hint,
+                                                                     std::optional<WorkingMode> mode) const {
+    const std::vector<Configuration> all = presentConfigurations(robot, mode);
+    const Configuration* best = nullptr;
+    for (const Configuration& c : all)
+        if (!best || poseDistance(c.pose, hint, robot.size()) < poseDistance(best->pose, hint, robot.size())) best = &c;
+    if (!best) return std::nullopt;
+    return *best;
+}
+
+Refused MachineController::moveAlong(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s,
+                                     Configuration* ends) {
     if (auto why = mayMove(true)) return why;
     const std::optional<Configuration> present = presentConfiguration(robot, hint);
     if (!present)
@@ -605,7 +614,9 @@ Refused MachineController::moveAlong(const Robot& robot, const Pose& hint, const
     const auto lim = crankLimits();
     const CrankMoveCheck check = checkCrankMove(robot, *present, target, CrankLimits{lim[0], lim[1]});
     if (auto why = refusalOf(check)) return why;
-    return moveTo(deg, speed_deg_s);
+    Refused started = moveTo(deg, speed_deg_s);
+    if (!started && ends) *ends = check.configuration;
+    return started;
 }
 
 Refused MachineController::movePlatform(const Robot& robot, const Pose& hint, const Pose& target, double speed_deg_s) {

@@ -102,11 +102,16 @@ public:
     //! in working mode `mode` when given; nullopt when they do not assemble the robot so.
     std::optional<Configuration> presentConfiguration(const Robot& robot, const Pose& hint,
                                                       std::optional<WorkingMode> mode = std::nullopt) const;
+    //! Every configuration the commanded cranks assemble the robot in (in working mode `mode`
+    //! when given), with the commanded multi-turn crank angles.
+    std::vector<Configuration> presentConfigurations(const Robot& robot, std::optional<WorkingMode> mode = std::nullopt) const;
     //! Absolute move to model cranks like moveToCranks(), but first the crank path the
     //! machine will take is checked (motion/crank_move.h): refused, with where along the
     //! move and why, when it loses the assembly branch, comes within the type II threshold,
     //! changes working mode or leaves the soft limits. `hint` picks the present assembly.
-    [[nodiscard]] Refused moveAlong(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s);
+    //! `ends`, when given, gets the configuration the checked path ends in (a move started).
+    [[nodiscard]] Refused moveAlong(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s,
+                                    Configuration* ends = nullptr);
     //! Platform move to `target` in the present working mode, checked the same way along
     //! the crank path (motion/pose_move.h).
     [[nodiscard]] Refused movePlatform(const Robot& robot, const Pose& hint, const Pose& target, double speed_deg_s);

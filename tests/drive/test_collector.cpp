@@ -3,6 +3,7 @@
 #include "controller_bench.h"
 
 #include "drive/calibration_collector.h"
+#include "drive/calibration_plan.h"
 #include "drive/grbl_machine.h"
 #include "drive/machine_session.h"
 
@@ -42,190 +43,233 @@ struct Bench : rrr::test::ControllerBench {
     }
 };
 
-// A camera that sees the robot exactly: the assembly nearest `hint` at the reported cranks.
-// It fails at pose `failAt` (counting measurements), and records the steps it saw.
+// The physical platform: it follows the machine's cranks move by move from the assembly it
+// starts in, as the real one does, whatever the collector believes. A move that would carry
+// it through a singularity, out of its working mode or to another assembly is recorded.
+struct Platform {
+    Platform(const Bench& b, const Robot& r, const Configuration& start) : session(b.session), robot(r), truth(start) {
+        QObject::connect(&b.controller, &MachineController::motionFinished, [this](const MotionOutcome&) { follow(); });
+    }
+    void follow() {
+        const Cranks now = session.cranksFor(session.machine()->position());
+        if (now.theta == truth.angles.crank) return;
+        ++moves;
+        const CrankMoveCheck c = checkCrankMove(robot, truth, now, CrankLimits{});
+        if (c.status != MoveStatus::Ok) {
+            ++unsafe;
+            return;
+        }
+        truth = c.configuration;
+        for (int i = 0; i < 3; ++i) truth.angles.crank[i] = now.theta[i];
+    }
+    const MachineSession& session;
+    Robot robot;
+    Configuration truth;
+    int moves = 0, unsafe = 0;
+};
+
+// The home cranks' assemblies in working mode +++ (the machine counts turns: the cranks keep
+// their commanded angles), the first as the older tests have it.
+std::vector<Configuration> homeAssemblies(const Robot& robot) {
+    const CrankDegrees h = MachineController::homeCranks();
+    const FkResult fk = solveForward(robot, Cranks{{degToRad(h[0]), degToRad(h[1]), degToRad(h[2])}});
+    std::vector<Configuration> out;
+    for (const FkSolution& s : fk.solutions) {
+        if (s.mode.toString() != "+++") continue;
+        Configuration c{s.pose, s.angles};
+        for (int i = 0; i < 3; ++i) c.angles.crank[i] = degToRad(h[static_cast<std::size_t>(i)]);
+        out.push_back(c);
+    }
+    return out;
+}
+
+// A camera that sees the platform exactly, where it really is. It fails at pose `failAt`
+// (counting measurements), and records the steps it saw.
 struct ExactCamera : PoseCamera {
-    ExactCamera(const MachineSession& s, const Robot& r) : session(s), robot(r) {}
+    explicit ExactCamera(const Platform& p) : platform(p) {}
     void measure(std::function<void(const PoseReading&)> done) override {
         PoseReading out;
         const int index = calls++;
-        seenSteps.push_back(session.machine()->position());
+        seenSteps.push_back(platform.session.machine()->position());
         if (index == failAt) {
             out.message = "platform markers not found: 10, 11, 12";
             return done(out);
         }
-        const FkResult fk = solveForward(robot, session.cranksFor(session.machine()->position()));
-        double best = 1e300;
-        for (const FkSolution& sol : fk.solutions) {
-            const double d = std::hypot(sol.pose.x - hint.x, sol.pose.y - hint.y) + robot.size() * std::abs(wrapPi(sol.pose.phi - hint.phi));
-            if (d < best) {
-                best = d;
-                out.pose = sol.pose;
-            }
-        }
-        out.ok = !fk.solutions.empty();
+        out.ok = true;
+        out.pose = platform.truth.pose;
         out.covariance = Eigen::Vector3d(0.01, 0.01, 1e-6).asDiagonal();
         done(out);
     }
-    const MachineSession& session;
-    Robot robot;
-    Pose hint;
+    const Platform& platform;
     int calls = 0, failAt = -1;
     std::vector<Steps> seenSteps;
 };
 
-std::vector<CalibrationPose> someDesign(const Robot& robot, int count) {
-    CalibrationDesignOptions o;
-    o.count = count;
-    o.gridXY = 9;
-    o.gridPhi = 8;
-    o.phiMin = degToRad(90);
-    o.phiMax = degToRad(210);
-    // Only poses a checked move reaches from the home cranks, where the machine starts.
-    const auto home = solveForward(robot, Cranks{{degToRad(9), degToRad(115), degToRad(235)}});
-    auto plus = std::find_if(home.solutions.begin(), home.solutions.end(), [](const FkSolution& s) { return s.mode.toString() == "+++"; });
-    EXPECT_NE(plus, home.solutions.end());
-    const Configuration start{plus->pose, plus->angles};
-    o.admissible = [&](const Pose& p) {
-        const IkModeResult ik = solveInverse(robot, p, WorkingMode{{1, 1, 1}});
-        Cranks to;
-        for (int i = 0; i < 3; ++i) to.theta[i] = start.angles.crank[i] + wrapPi(ik.solution.angles.crank[i] - start.angles.crank[i]);
-        return checkCrankMove(robot, start, to, CrankLimits{}).status == MoveStatus::Ok;
-    };
-    const CalibrationDesign d = designCalibrationPoses(robot, WorkingMode{{1, 1, 1}}, o);
+//! `count` poses planned as the studio plans them, from `from` where the machine stands.
+std::vector<CalibrationPose> plannedFrom(const MachineController& controller, const Robot& robot, const Pose& from, int count) {
+    std::string why;
+    std::optional<CalibrationDesignOptions> o = machineDesignOptions(controller, robot, from, WorkingMode{{1, 1, 1}}, count, nullptr, &why);
+    EXPECT_TRUE(o) << why;
+    if (!o) return {};
+    const CalibrationDesign d = designCalibrationPoses(robot, WorkingMode{{1, 1, 1}}, *o);
     EXPECT_TRUE(d.ok) << d.message;
     return d.poses;
 }
+
+//! The thesis robot on a bench, in the first of its home assemblies, with 8 planned poses.
+struct Collection {
+    explicit Collection(Bench& bench, const Robot& r = presetRobot("thesis"), std::size_t assembly = 0)
+        : robot(r), start(homeAssemblies(robot).at(assembly)), platform(bench, robot, start), camera(platform),
+          poses(plannedFrom(bench.controller, robot, start.pose, 8)), collector(&bench.controller, &camera) {}
+    [[nodiscard]] Refused begin() { return collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360, start.pose); }
+    Robot robot;
+    Configuration start;
+    Platform platform;
+    ExactCamera camera;
+    std::vector<CalibrationPose> poses;
+    CalibrationCollector collector;
+};
 
 }  // namespace
 
 TEST(CalibrationCollector, VisitsEveryPoseAndMeasuresAtItsTarget) {
     Bench b;
-    const Robot robot = presetRobot("thesis");
-    const auto poses = someDesign(robot, 8);
-    ASSERT_EQ(poses.size(), 8u);
-    ExactCamera cam(b.session, robot);
-    CalibrationCollector collector(&b.controller, &cam);
-    // The camera's hint follows the pose being visited.
-    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
-        if (pose + 1 < static_cast<int>(poses.size())) cam.hint = poses[static_cast<std::size_t>(pose + 1)].pose;
-    });
-    cam.hint = poses[0].pose;
-    QSignalSpy done(&collector, &CalibrationCollector::finished);
-    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    Collection c(b);
+    ASSERT_EQ(c.poses.size(), 8u);
+    QSignalSpy done(&c.collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(c.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 20000));
     const auto outcome = done[0][0].value<CollectOutcome>();
     EXPECT_EQ(outcome.end, CollectEnd::Done) << outcome.detail;
-    ASSERT_EQ(collector.samples().size(), poses.size());
-    for (std::size_t k = 0; k < poses.size(); ++k) {
-        const CollectedSample& s = collector.samples()[k];
+    EXPECT_EQ(c.platform.unsafe, 0) << "a move carried the platform through a singularity or to another assembly";
+    ASSERT_EQ(c.collector.samples().size(), c.poses.size());
+    for (std::size_t k = 0; k < c.poses.size(); ++k) {
+        const CollectedSample& s = c.collector.samples()[k];
+        const CalibrationPose& p = c.poses[k];
         EXPECT_EQ(s.pose, static_cast<int>(k));
         // Measured where the machine stood when idle at the target steps.
-        EXPECT_EQ(s.steps, cam.seenSteps[k]);
+        EXPECT_EQ(s.steps, c.camera.seenSteps[k]);
         EXPECT_EQ(s.steps, stepsFor(b.session.motors(), s.commanded));
         const CalibrationSample cs = s.sample();
-        for (int i = 0; i < 3; ++i) EXPECT_NEAR(wrapPi(cs.commanded.theta[i] - poses[k].cranks.theta[i]), 0.0, degToRad(0.2));
-        // The exact camera sees the designed pose, up to the motors' step rounding (0.3° of
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(wrapPi(cs.commanded.theta[i] - p.cranks.theta[i]), 0.0, degToRad(0.2));
+        // The platform stands at the designed pose, up to the motors' step rounding (0.3° of
         // crank at most, some units of platform motion near the edge of the workspace).
-        EXPECT_NEAR(s.reading.pose.x, poses[k].pose.x, 0.01 * robot.size());
-        EXPECT_NEAR(s.reading.pose.y, poses[k].pose.y, 0.01 * robot.size());
-        EXPECT_NEAR(wrapPi(s.reading.pose.phi - poses[k].pose.phi), 0.0, degToRad(1.0));
+        EXPECT_NEAR(s.reading.pose.x, p.pose.x, 0.01 * c.robot.size());
+        EXPECT_NEAR(s.reading.pose.y, p.pose.y, 0.01 * c.robot.size());
+        EXPECT_NEAR(wrapPi(s.reading.pose.phi - p.pose.phi), 0.0, degToRad(1.0));
+    }
+}
+
+// The home cranks assemble both robots twice in +++. Whichever assembly the machine stands
+// in, each move is checked from there. The assembly nearest the next target may be the other:
+// with the prototype it is, once in these 12 poses, and checked from it the move there and
+// the way round by the start both come within the type II threshold.
+TEST(CalibrationCollector, ChecksEachMoveFromTheAssemblyTheMachineIsIn) {
+    for (const char* name : {"prototype", "thesis"}) {
+        const Robot robot = presetRobot(name);
+        ASSERT_EQ(homeAssemblies(robot).size(), 2u) << name;
+        for (std::size_t assembly = 0; assembly < 2; ++assembly) {
+            SCOPED_TRACE(std::string(name) + " assembly " + std::to_string(assembly));
+            Bench b;
+            Collection c(b, robot, assembly);
+            c.poses = plannedFrom(b.controller, robot, c.start.pose, 12);
+            ASSERT_EQ(c.poses.size(), 12u);
+            QSignalSpy done(&c.collector, &CalibrationCollector::finished);
+            ASSERT_FALSE(c.begin());
+            ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 30000));
+            const auto outcome = done[0][0].value<CollectOutcome>();
+            EXPECT_EQ(outcome.end, CollectEnd::Done) << outcome.detail;
+            EXPECT_EQ(c.platform.unsafe, 0);
+            ASSERT_EQ(c.collector.samples().size(), c.poses.size());
+            for (std::size_t k = 0; k < c.poses.size(); ++k) {
+                const Pose& seen = c.collector.samples()[k].reading.pose;
+                EXPECT_NEAR(std::hypot(seen.x - c.poses[k].pose.x, seen.y - c.poses[k].pose.y), 0.0, 0.01 * robot.size()) << k;
+                EXPECT_NEAR(wrapPi(seen.phi - c.poses[k].pose.phi), 0.0, degToRad(1.0)) << k;
+            }
+            // Every pose reached straight from the one before: none of these moves is refused
+            // when checked from where the platform is.
+            EXPECT_EQ(c.platform.moves, 12);
+        }
     }
 }
 
 TEST(CalibrationCollector, AFailedMeasurementStopsAtItsPose) {
     Bench b;
-    const Robot robot = presetRobot("thesis");
-    const auto poses = someDesign(robot, 8);
-    ExactCamera cam(b.session, robot);
-    cam.hint = poses[0].pose;
-    cam.failAt = 3;
-    CalibrationCollector collector(&b.controller, &cam);
-    QSignalSpy done(&collector, &CalibrationCollector::finished);
-    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    Collection c(b);
+    c.camera.failAt = 3;
+    QSignalSpy done(&c.collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(c.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 20000));
     const auto outcome = done[0][0].value<CollectOutcome>();
     EXPECT_EQ(outcome.end, CollectEnd::MeasureFailed);
     EXPECT_EQ(outcome.pose, 3);
     EXPECT_EQ(outcome.detail, "no measurement: platform markers not found: 10, 11, 12");
-    EXPECT_EQ(collector.samples().size(), 3u);
-    EXPECT_FALSE(collector.running());
+    EXPECT_EQ(c.collector.samples().size(), 3u);
+    EXPECT_FALSE(c.collector.running());
     EXPECT_FALSE(b.controller.busy());
 }
 
 TEST(CalibrationCollector, ALostMachineStopsAtItsPose) {
     Bench b;
-    const Robot robot = presetRobot("thesis");
-    const auto poses = someDesign(robot, 8);
-    ExactCamera cam(b.session, robot);
-    cam.hint = poses[0].pose;
-    CalibrationCollector collector(&b.controller, &cam);
-    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
+    Collection c(b);
+    QObject::connect(&c.collector, &CalibrationCollector::progress, [&](int pose, int) {
         if (pose == 1) b.session.machine()->disconnectMachine();
     });
-    QSignalSpy done(&collector, &CalibrationCollector::finished);
-    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    QSignalSpy done(&c.collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(c.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 20000));
     const auto outcome = done[0][0].value<CollectOutcome>();
     EXPECT_TRUE(outcome.end == CollectEnd::MachineLost || outcome.end == CollectEnd::MoveRefused) << outcome.detail;
     EXPECT_EQ(outcome.pose, 2);
-    EXPECT_EQ(collector.samples().size(), 2u);
+    EXPECT_EQ(c.collector.samples().size(), 2u);
 }
 
 TEST(CalibrationCollector, RunsOnTheGrblEmulator) {
     Bench b(true);
     ASSERT_TRUE(b.session.machine()->isConnected());
-    const Robot robot = presetRobot("thesis");
-    const auto poses = someDesign(robot, 8);
-    ExactCamera cam(b.session, robot);
-    cam.hint = poses[0].pose;
-    CalibrationCollector collector(&b.controller, &cam);
-    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
-        if (pose + 1 < static_cast<int>(poses.size())) cam.hint = poses[static_cast<std::size_t>(pose + 1)].pose;
-    });
-    QSignalSpy done(&collector, &CalibrationCollector::finished);
-    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    Collection c(b);
+    QSignalSpy done(&c.collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(c.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 60000));
     auto outcome = done[0][0].value<CollectOutcome>();
     EXPECT_EQ(outcome.end, CollectEnd::Done) << outcome.detail;
-    ASSERT_EQ(collector.samples().size(), poses.size());
-    for (std::size_t k = 0; k < poses.size(); ++k) EXPECT_EQ(collector.samples()[k].steps, cam.seenSteps[k]);
-
+    EXPECT_EQ(c.platform.unsafe, 0);
+    ASSERT_EQ(c.collector.samples().size(), c.poses.size());
+    for (std::size_t k = 0; k < c.poses.size(); ++k) {
+        EXPECT_EQ(c.collector.samples()[k].steps, c.camera.seenSteps[k]);
+        const Pose& seen = c.collector.samples()[k].reading.pose;
+        EXPECT_NEAR(std::hypot(seen.x - c.poses[k].pose.x, seen.y - c.poses[k].pose.y), 0.0, 0.01 * c.robot.size()) << k;
+    }
 }
 
 TEST(CalibrationCollector, StopsWhenGrblIsUnplugged) {
     Bench b(true);
     ASSERT_TRUE(b.session.machine()->isConnected());
-    const Robot robot = presetRobot("thesis");
-    const auto poses = someDesign(robot, 8);
-    ExactCamera cam(b.session, robot);
-    cam.hint = poses[0].pose;
-    CalibrationCollector collector(&b.controller, &cam);
+    Collection c(b);
     // The cable is pulled during the third move.
-    QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
+    QObject::connect(&c.collector, &CalibrationCollector::progress, [&](int pose, int) {
         if (pose == 1) QTimer::singleShot(20, [&] { b.emu->unplug(); });
     });
-    QSignalSpy done(&collector, &CalibrationCollector::finished);
-    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    QSignalSpy done(&c.collector, &CalibrationCollector::finished);
+    ASSERT_FALSE(c.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 60000));
     const auto outcome = done[0][0].value<CollectOutcome>();
     EXPECT_EQ(outcome.end, CollectEnd::MachineLost) << outcome.detail;
     EXPECT_EQ(outcome.pose, 2);
-    EXPECT_EQ(collector.samples().size(), 2u);
+    EXPECT_EQ(c.collector.samples().size(), 2u);
 }
 
 TEST(CalibrationCollector, RefusesWhenTheCranksDoNotAssemble) {
     Bench b;
+    Collection c(b);
+    ASSERT_EQ(c.poses.size(), 8u);
     QSignalSpy zero(&b.controller, &MachineController::zeroFinished);
     ASSERT_FALSE(b.controller.setZero({0, 0, 0}));
     ASSERT_TRUE(zero.size() == 1 || zero.wait(2000));
-    const Robot robot = presetRobot("thesis");
-    ExactCamera cam(b.session, robot);
-    CalibrationCollector collector(&b.controller, &cam);
-    const auto r = collector.start(robot, WorkingMode{{1, 1, 1}}, someDesign(robot, 8), 360);
+    const auto r = c.begin();
     ASSERT_TRUE(r);
     EXPECT_EQ(r->text.toStdString(), "the machine's cranks do not assemble the robot in working mode +++ (set zero first)");
-    EXPECT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, {}, 360) == std::nullopt);
+    EXPECT_FALSE(c.collector.start(c.robot, WorkingMode{{1, 1, 1}}, {}, 360, c.start.pose) == std::nullopt);
 }
 
 // Hostile controllers during an automatic collection on the GRBL emulator: the controller
@@ -277,19 +321,16 @@ TEST_P(CollectorHostile, EndsAtThePoseKeepingTheSamplesBefore) {
     const CollectFault& c = GetParam();
     Bench b(std::make_unique<rrr::test::GrblEmulator>(c.options));
     ASSERT_TRUE(b.session.machine()->isConnected());
-    const Robot robot = presetRobot("thesis");
-    const auto poses = someDesign(robot, 8);
-    ExactCamera cam(b.session, robot);
-    cam.hint = poses[0].pose;
-    CalibrationCollector collector(&b.controller, &cam);
+    Collection run(b);
+    CalibrationCollector& collector = run.collector;
+    ExactCamera& cam = run.camera;
     QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
-        if (pose + 1 < static_cast<int>(poses.size())) cam.hint = poses[static_cast<std::size_t>(pose + 1)].pose;
         if (pose == 1) c.misbehave(*b.emu);
     });
     QSignalSpy done(&collector, &CalibrationCollector::finished);
     QElapsedTimer clock;
     clock.start();
-    ASSERT_FALSE(collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360));
+    ASSERT_FALSE(run.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 15000)) << c.name;
     EXPECT_LT(clock.elapsed(), 10000) << c.name;
     QTest::qWait(300);
@@ -341,3 +382,4 @@ INSTANTIATE_TEST_SUITE_P(
         CollectFault{"reset_banner", rrr::test::bootedGrbl(), midMove(F::Reboot), CollectEnd::MachineLost, {"restarted"}, true},
         CollectFault{"cable_pulled", rrr::test::bootedGrbl(), midMove(F::Unplug), CollectEnd::MachineLost, {"cable pulled"}, false}),
     [](const ::testing::TestParamInfo<CollectFault>& info) { return std::string(info.param.name); });
+

@@ -26,7 +26,15 @@ set(S ${WORK}/setup.json)
 set(N 12)
 file(MAKE_DIRECTORY ${WORK}/first)
 file(COPY ${WORK}/frame.png DESTINATION ${WORK}/first)
-set(COMMON calibrate collect --simulated --robot prototype --setup ${S} --grid ${N} --set-zero home --speed 360)
+set(BASE calibrate collect --simulated --robot prototype --setup ${S} --grid ${N} --set-zero home --speed 360)
+# The home cranks assemble the prototype twice in +++; the platform stands in this one.
+set(COMMON ${BASE} --start-pose -15.7,245.4,112.8)
+
+# Pictures are those of the poses: which assembly the machine is in must be said.
+run(no_start 3 ${BASE} --camera ${WORK}/first --plan ${WORK}/plan.csv --plan-only)
+expect_contains(no_start "${ERR}" "assemble the robot in 2 ways in working mode +++: give --start-pose X,Y,PHI")
+run(bad_start 2 ${BASE} --camera ${WORK}/first --start-pose 1,2 --plan ${WORK}/plan.csv --plan-only)
+expect_contains(bad_start "${ERR}" "--start-pose")
 
 run(plan 0 ${COMMON} --camera ${WORK}/first --plan ${WORK}/plan.csv --plan-only)
 file(STRINGS ${WORK}/plan.csv plan)
