@@ -59,7 +59,7 @@ target_link_libraries(rrr_widgets PRIVATE opencv_core opencv_imgproc opencv_vide
 
 # The Camera dock: frames grabbed and measured on a worker thread (camera_worker and
 # camera_feed use QtCore only), the measured platform as a view layer, Set zero from camera.
-target_sources(rrr_widgets PRIVATE camera_worker.cpp camera_feed.cpp camera_zero.cpp camera_layer.cpp
+target_sources(rrr_widgets PRIVATE camera_worker.cpp camera_run.cpp camera_feed.cpp camera_zero.cpp camera_layer.cpp
   camera_image.cpp camera_panel.cpp)
 # Camera calibration from ChArUco pictures and the marker sheets, dialogs of the Camera dock.
 target_sources(rrr_widgets PRIVATE camera_calibration_job.cpp camera_calibration_dialog.cpp charuco_board_fields.cpp

@@ -1,6 +1,12 @@
 #include "camera_feed.h"
 
+#include "camera_run.h"
+
+#include <QDeadlineTimer>
 #include <QFileInfo>
+
+#include <algorithm>
+#include <utility>
 
 namespace rrr {
 
@@ -20,9 +26,27 @@ CameraFeed::CameraFeed(QObject* parent) : QObject(parent) {
         }
         emit freshnessChanged();
     });
+    m_releaseTimer.setSingleShot(true);
+    connect(&m_releaseTimer, &QTimer::timeout, this, &CameraFeed::giveUpWaiting);
 }
 
-CameraFeed::~CameraFeed() { finishWorker(); }
+CameraFeed::~CameraFeed() {
+    retireCurrent();
+    const QDeadlineTimer deadline(kExitWait);
+    for (const QPointer<CameraRun>& run : m_retiring) {
+        if (!run) continue;
+        // Those that end in time go now (there may be no event loop left to delete them later).
+        if (run->wait(deadline)) {
+            delete run.data();
+            continue;
+        }
+        // A read that still blocks keeps its run: it deletes itself if the read returns
+        // while an event loop runs, else the program ends without joining its thread. Its
+        // worker knows nothing of this feed, and its connections to the feed go with it.
+        qWarning("camera: a stopped read of %s has not returned; leaving it to end with the program",
+                 run->spec().location.c_str());
+    }
+}
 
 std::optional<QString> CameraFeed::loadSetup(const QString& path) {
     if (active()) return tr("Stop the camera before choosing another setup file.");
@@ -39,29 +63,27 @@ std::optional<QString> CameraFeed::loadSetup(const QString& path) {
 std::optional<QString> CameraFeed::start(const vision::SourceSpec& spec, bool loop) {
     if (active()) return tr("The camera is already running.");
     if (!m_setup) return tr("Choose a camera setup file first: it says where the markers are.");
-    finishWorker();
-    m_thread = new QThread(this);
-    m_thread->setObjectName(QStringLiteral("camera"));
-    m_worker = new CameraWorker(*m_setup, spec, loop);
-    m_worker->moveToThread(m_thread);
-    connect(m_thread, &QThread::started, m_worker, &CameraWorker::run);
-    // Queued: both come from the worker's thread.
-    // A worker stopped and replaced may still have signals on their way: only the current one's count.
+    retireCurrent();
+    m_current = new CameraRun(*m_setup, spec, loop);
+    CameraWorker* worker = m_current->worker();
+    // Queued: these come from the worker's thread. A stopped run is disconnected, but what it
+    // sent before may still be queued: only the current run's count.
     const int run = ++m_run;
-    connect(m_worker, &CameraWorker::opened, this, [this, run](const QString& description, int frames, double) {
+    connect(worker, &CameraWorker::opened, this, [this, run](const QString& description, int frames, double) {
         if (run != m_run) return;
         m_description = description;
         m_sourceFrames = frames;
         if (m_phase == Phase::Starting) setPhase(Phase::Running);
     });
-    connect(m_worker, &CameraWorker::frameReady, this, [this, run] {
+    connect(worker, &CameraWorker::frameReady, this, [this, run] {
         if (run == m_run) takeFrame();
     });
-    connect(m_worker, &CameraWorker::finished, this, [this, run](CameraEnd end, const QString& message) {
+    connect(worker, &CameraWorker::finished, this, [this, run](CameraEnd end, const QString& message) {
         if (run != m_run) return;
         // Frames measured before the end are still shown.
         takeFrame();
-        if (m_thread) m_thread->quit();
+        // Its thread ends by itself now.
+        retireCurrent();
         if (end == CameraEnd::Failed) setPhase(Phase::Failed, message);
         if (end == CameraEnd::Ended) setPhase(Phase::Ended, message);
     });
@@ -70,40 +92,74 @@ std::optional<QString> CameraFeed::start(const vision::SourceSpec& spec, bool lo
     m_live = spec.kind == vision::SourceKind::Camera;
     m_taken = 0;
     setPhase(Phase::Starting);
-    m_thread->start();
+    startWhenFree();
     return std::nullopt;
 }
 
-void CameraFeed::finishWorker() {
-    if (!m_thread) return;
+void CameraFeed::startWhenFree() {
+    if (!m_current || m_current->started()) return;
+    std::erase_if(m_retiring, [](const QPointer<CameraRun>& r) { return !r || r->done(); });
+    const vision::SourceSpec& spec = m_current->spec();
+    const bool held = std::any_of(m_retiring.begin(), m_retiring.end(),
+                                  [&spec](const QPointer<CameraRun>& r) { return vision::sameSource(r->spec(), spec); });
+    if (held) {
+        if (!m_releaseTimer.isActive()) m_releaseTimer.start(m_releaseWait);
+        return;
+    }
+    m_releaseTimer.stop();
+    m_current->start();
+}
+
+void CameraFeed::giveUpWaiting() {
+    if (!m_current || m_current->started()) return;
+    const vision::SourceSpec spec = m_current->spec();
+    retireCurrent();
+    const QString what = spec.kind == vision::SourceKind::Camera
+                             ? QString::fromStdString(vision::FrameSource::cameraDevice(spec.location))
+                             : QString::fromStdString(spec.location);
+    setPhase(Phase::Failed, tr("%1 is still held by the stopped read, which has not returned for %2 s (is the device hung?)")
+                                .arg(what)
+                                .arg(m_releaseWait.count() / 1000.0));
+}
+
+void CameraFeed::retireCurrent() {
+    m_releaseTimer.stop();
+    if (!m_current) return;
     // What the old worker still has on its way (an end it reached meanwhile) is not news.
     ++m_run;
-    if (m_worker) m_worker->requestStop();
-    m_thread->quit();
-    m_thread->wait();
-    // The thread has ended: nothing runs in the worker any more, and its queued signals to
-    // this object are dropped with it.
-    delete m_worker;
-    m_worker = nullptr;
-    delete m_thread;
-    m_thread = nullptr;
+    CameraRun* run = std::exchange(m_current, nullptr);
+    disconnect(run->worker(), nullptr, this, nullptr);
+    if (!run->started()) {
+        delete run;
+        return;
+    }
+    run->retire();
+    if (run->done()) return;
+    m_retiring.emplace_back(run);
+    // A start waiting for this source goes on when the read returns.
+    connect(run, &CameraRun::ended, this, &CameraFeed::startWhenFree);
+}
+
+int CameraFeed::retiring() const {
+    return static_cast<int>(std::count_if(m_retiring.begin(), m_retiring.end(),
+                                          [](const QPointer<CameraRun>& r) { return r && !r->done(); }));
 }
 
 void CameraFeed::stop() {
     const bool wasActive = active();
-    finishWorker();
+    retireCurrent();
     if (wasActive) setPhase(Phase::Stopped);
 }
 
 void CameraFeed::setPaused(bool paused) {
-    if (!m_worker || (m_phase != Phase::Running && m_phase != Phase::Paused)) return;
-    m_worker->setPaused(paused);
+    if (!m_current || (m_phase != Phase::Running && m_phase != Phase::Paused)) return;
+    m_current->worker()->setPaused(paused);
     setPhase(paused ? Phase::Paused : Phase::Running);
 }
 
 void CameraFeed::takeFrame() {
-    if (!m_worker) return;
-    std::optional<CameraFrame> frame = m_worker->take();
+    if (!m_current) return;
+    std::optional<CameraFrame> frame = m_current->worker()->take();
     if (!frame) return;
     m_latest = std::move(frame);
     ++m_taken;

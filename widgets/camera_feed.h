@@ -9,13 +9,16 @@
 #include "kinematics/types.h"
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
-#include <QThread>
 #include <QTimer>
 
 #include <optional>
+#include <vector>
 
 namespace rrr {
+
+class CameraRun;
 
 //! A pose minus a measured one: Δx, Δy [robot units], Δφ [rad] in (−π, π].
 struct PoseOffset {
@@ -38,9 +41,16 @@ public:
 
     //! A measurement older than this is not acted on (Set zero from camera).
     static constexpr std::chrono::milliseconds kFreshFor{2000};
+    //! How long a start waits for a stopped worker to let go of the same source (OpenCV's
+    //! V4L2 reader waits for a silent camera 10 s by default).
+    static constexpr std::chrono::milliseconds kReleaseWait{12000};
+    //! How long the destructor waits for the workers to end.
+    static constexpr std::chrono::milliseconds kExitWait{1000};
 
     explicit CameraFeed(QObject* parent = nullptr);
-    //! Stops the worker and waits for it (a camera read ends within its frame time).
+    //! Stops the worker and waits for it, and for the workers stopped before, at most
+    //! kExitWait: a read that still blocks then (a hung device or pipe) is left to end with
+    //! the program, its worker never touching this feed again.
     ~CameraFeed() override;
 
     //! Reads a setup file (JSON, see the README); the reason, naming the field, when it is
@@ -52,8 +62,12 @@ public:
 
     //! Starts grabbing from `spec`; refused (with the reason) without a setup or while running.
     //! Opening happens on the worker thread: a source that cannot be opened ends in Failed.
+    //! While a stopped worker still reads the same source (a camera cannot be opened twice)
+    //! the feed stays Starting until it lets go, and fails after releaseWait().
     [[nodiscard]] std::optional<QString> start(const vision::SourceSpec& spec, bool loop = false);
-    //! Stops the worker and waits for it; the latest frame stays.
+    //! Stops at once, never waiting on a read: the worker is asked to stop, nothing it still
+    //! sends reaches the feed, and it is deleted with its thread when its read returns. The
+    //! latest frame stays.
     void stop();
     void setPaused(bool paused);
 
@@ -75,6 +89,10 @@ public:
     std::optional<Pose> freshPose() const;
     //! Frames taken from the worker since start().
     int framesTaken() const { return m_taken; }
+    //! Stopped workers whose read has not returned yet.
+    int retiring() const;
+    std::chrono::milliseconds releaseWait() const { return m_releaseWait; }
+    void setReleaseWait(std::chrono::milliseconds wait) { m_releaseWait = wait; }
 
 signals:
     //! A new frame (and measurement) is in latest().
@@ -86,12 +104,16 @@ signals:
 private:
     void setPhase(Phase phase, const QString& message = {});
     void takeFrame();
-    void finishWorker();
+    void retireCurrent();
+    void startWhenFree();
+    void giveUpWaiting();
 
     std::optional<vision::CameraSetup> m_setup;
     QString m_setupPath;
-    QThread* m_thread = nullptr;
-    CameraWorker* m_worker = nullptr;
+    CameraRun* m_current = nullptr;                 // the run of the last start(), if still needed
+    std::vector<QPointer<CameraRun>> m_retiring;    // stopped runs (they delete themselves)
+    std::chrono::milliseconds m_releaseWait = kReleaseWait;
+    QTimer m_releaseTimer;
     Phase m_phase = Phase::Idle;
     QString m_message;
     QString m_description;

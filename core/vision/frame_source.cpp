@@ -53,6 +53,17 @@ std::string_view toString(SourceKind kind) {
     return "camera";
 }
 
+bool sameSource(const SourceSpec& a, const SourceSpec& b) {
+    if (a.kind != b.kind) return false;
+    const auto where = [](const SourceSpec& s) {
+        const std::string location = s.kind == SourceKind::Camera ? FrameSource::cameraDevice(s.location) : s.location;
+        std::error_code ec;
+        const fs::path canonical = fs::weakly_canonical(location, ec);
+        return ec ? fs::path(location).lexically_normal() : canonical;
+    };
+    return where(a) == where(b);
+}
+
 std::string FrameSource::cameraDevice(const std::string& location) {
     if (allDigits(location)) return "/dev/video" + std::to_string(std::stoi(location));
     if (!location.empty() && location.front() == '/') return location;
@@ -72,7 +83,8 @@ std::vector<std::string> FrameSource::folderImages(const std::string& folder, st
     fs::directory_iterator it(folder, ec);
     if (ec) return say("cannot be listed (" + ec.message() + ")");
     for (const fs::directory_entry& e : it) {
-        if (e.is_regular_file(ec) && isImageFile(e.path())) files.push_back(e.path().string());
+        // A named pipe is read as a file: its reader waits for the picture written into it.
+        if ((e.is_regular_file(ec) || e.is_fifo(ec)) && isImageFile(e.path())) files.push_back(e.path().string());
     }
     if (files.empty()) return say("no images in it (.png, .jpg, .jpeg, .bmp, .tif, .tiff)");
     std::sort(files.begin(), files.end());

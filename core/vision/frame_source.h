@@ -20,6 +20,7 @@ enum class SourceKind {
     Camera,  //!< `location` is an index ("0") or a device ("/dev/video0")
     Video,   //!< `location` is a video file
     Folder,  //!< `location` is a folder of .png, .jpg, .jpeg, .bmp, .tif, .tiff images
+             //!< (files, or named pipes that another program writes pictures into)
 };
 
 struct SourceSpec {
@@ -91,5 +92,9 @@ private:
 };
 
 std::string_view toString(SourceKind kind);
+
+//! Both name the same source: the same kind and the same device, file or folder (through
+//! links, and a camera's index as its device), so that one reader may keep the other out.
+bool sameSource(const SourceSpec& a, const SourceSpec& b);
 
 }  // namespace rrr::vision

@@ -97,6 +97,10 @@ rrr_widget_test(test_camera_dock ${RRR_MAIN_WINDOW_SOURCES})
 target_include_directories(test_camera_dock PRIVATE ${PROJECT_SOURCE_DIR}/app/studio ${PROJECT_SOURCE_DIR}/tests/vision)
 target_compile_definitions(test_camera_dock PRIVATE RRR_VERSION="${PROJECT_VERSION}")
 
+# The camera feed's Stop against reads that block (a named pipe nobody writes to).
+rrr_widget_test(test_camera_stop)
+target_include_directories(test_camera_stop PRIVATE ${PROJECT_SOURCE_DIR}/tests/vision)
+
 # The Camera dock's calibration and marker sheet dialogs, on ChArUco pictures rendered by the
 # test (tests/vision/charuco_images.h).
 rrr_widget_test(test_camera_tools ${RRR_MAIN_WINDOW_SOURCES})
