@@ -55,12 +55,14 @@ target_link_libraries(rrr_widgets PUBLIC rrr::drive)
 # The animation of a path as a video, encoded and read back by OpenCV.
 target_sources(rrr_widgets PRIVATE video_export.cpp video_export_dialog.cpp video_export_job.cpp)
 target_include_directories(rrr_widgets SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(rrr_widgets PRIVATE opencv_core opencv_imgproc opencv_videoio)
+target_link_libraries(rrr_widgets PRIVATE opencv_core opencv_imgproc opencv_videoio opencv_imgcodecs)
 
 # The Camera dock: frames grabbed and measured on a worker thread (camera_worker and
 # camera_feed use QtCore only), the measured platform as a view layer, Set zero from camera.
 target_sources(rrr_widgets PRIVATE camera_worker.cpp camera_run.cpp camera_feed.cpp camera_zero.cpp camera_layer.cpp
   camera_image.cpp camera_panel.cpp)
+# The camera layer of a headless picture: the platform measured in one image file.
+target_sources(rrr_widgets PRIVATE camera_snapshot.cpp)
 # Camera calibration from ChArUco pictures and the marker sheets, dialogs of the Camera dock.
 target_sources(rrr_widgets PRIVATE camera_calibration_job.cpp camera_calibration_dialog.cpp charuco_board_fields.cpp
   marker_sheet_dialog.cpp)

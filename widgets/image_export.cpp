@@ -63,6 +63,12 @@ ViewTransform ImageExport::transformFor(const RobotModel& model, const ExportOpt
     QRectF bounds = scene.robotBounds();
     if (options.path)
         for (const Vec2& p : options.path->outline()) bounds |= QRectF(p.x(), p.y(), 0.0, 0.0).adjusted(-1e-9, -1e-9, 1e-9, 1e-9);
+    if (options.scene.camera && options.measured) {
+        for (int i = 0; i < 3; ++i) {
+            const Vec2 b = model.robot().platformJoint(*options.measured, i);
+            bounds |= QRectF(b.x(), b.y(), 0.0, 0.0).adjusted(-1e-9, -1e-9, 1e-9, 1e-9);
+        }
+    }
     return ViewTransform::fit(bounds, area, 24.0 * uiScale(options.size));
 }
 
@@ -71,6 +77,7 @@ void ImageExport::paint(QPainter& painter, const RobotModel& model, const Export
     scene.options() = options.scene;
     scene.setPathModel(options.path);
     scene.setInkModel(options.ink);
+    scene.setMeasuredPose(options.measured);
     scene.options().message = false;
     const double ui = uiScale(options.size);
     scene.paint(painter, transformFor(model, options), {}, ui);

@@ -22,6 +22,8 @@ struct ExportOptions {
     //! owned); the picture then holds the whole path too.
     const PathModel* path = nullptr;
     const InkModel* ink = nullptr;
+    //! The platform pose a camera measured, drawn by the `camera` layer (and inside the picture).
+    std::optional<Pose> measured;
 };
 
 class ImageExport {

@@ -6,6 +6,7 @@
 #include "studio_args.h"
 
 #include "camera_feed.h"
+#include "camera_snapshot.h"
 #include "document_history.h"
 #include "image_export.h"
 #include "named_poses.h"
@@ -213,6 +214,25 @@ int main(int argc, char** argv) {
             options.ink = &*ink;
             // Without --layers a picture of a path shows what it drew.
             if (!args.layers) options.scene.ink = true;
+        }
+        // The platform measured in a picture: drawn over the robot, which keeps its own pose.
+        if (args.cameraImage) {
+            const rrr::CameraSnapshot shot = rrr::CameraSnapshot::measure(*args.cameraImage, *args.cameraSetup);
+            if (shot.status != rrr::CameraSnapshot::Status::Ok) {
+                printError(shot.message);
+                return shot.status == rrr::CameraSnapshot::Status::NotFound ? 3 : 2;
+            }
+            const rrr::Pose seen = shot.measurement.platform.pose;
+            const rrr::PoseOffset d = rrr::poseOffset(model.pose(), seen);
+            options.measured = seen;
+            options.scene.camera = true;
+            std::fprintf(stdout, "%s\n",
+                         qPrintable(QCoreApplication::translate("main", "Camera: P = (%1, %2), φ = %3°; model − camera: Δx %4, Δy %5 %6, Δφ %7°")
+                                        .arg(QString::number(seen.x, 'f', 3), QString::number(seen.y, 'f', 3),
+                                             QString::number(rrr::wrap360(rrr::radToDeg(seen.phi)), 'f', 3),
+                                             QString::number(d.dx, 'f', 3), QString::number(d.dy, 'f', 3),
+                                             rrr::unitsName(model.robot()),
+                                             QString::number(rrr::radToDeg(d.dphi), 'f', 3))));
         }
         if (const auto failure = rrr::ImageExport::write(*args.screenshot, model, options)) {
             printError(*failure);

@@ -43,7 +43,10 @@ QString studioUsage() {
               "  --fps N         frames per second of the video, 1…240 (default 30)\n"
               "  --lang L        language of the interface: en or es\n") +
            StudioArgs::tr("  --tool NAME     tool point of the robot file (default P): --pose and --path are the tool's\n") +
-           StudioArgs::tr("  FILE.rrr        a saved session to open: its robot, pose, path, layers and view\n");
+           StudioArgs::tr("  FILE.rrr        a saved session to open: its robot, pose, path, layers and view\n") +
+           StudioArgs::tr("  --camera-image F --camera-setup S.json\n"
+                          "                  with --screenshot: measure the platform in the picture F (markers of the\n"
+                          "                  setup S.json) and draw it as the camera layer over the robot\n");
 }
 
 std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& error) {
@@ -56,7 +59,8 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         }
         // Qt's own options (-platform, -style, …) are consumed by QApplication before us.
         static const QStringList withValue{"--robot", "--pose", "--cranks", "--mode", "--screenshot", "--size",
-                                           "--lang", "--layers", "--path", "--video", "--fps", "--tool"};
+                                           "--lang", "--layers", "--path", "--video", "--fps", "--tool",
+                                           "--camera-image", "--camera-setup"};
         // A session file: the one positional argument.
         if (!arg.startsWith(QLatin1Char('-')) && arg.endsWith(QLatin1String(".rrr"), Qt::CaseInsensitive)) {
             if (out.session) {
@@ -168,6 +172,13 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
                 return std::nullopt;
             }
             out.fps = fps;
+        } else if (name == QLatin1String("--camera-image") || name == QLatin1String("--camera-setup")) {
+            if (value.trimmed().isEmpty()) {
+                error = name == QLatin1String("--camera-image") ? StudioArgs::tr("--camera-image needs a picture file.")
+                                                                : StudioArgs::tr("--camera-setup needs a camera setup file (.json).");
+                return std::nullopt;
+            }
+            (name == QLatin1String("--camera-image") ? out.cameraImage : out.cameraSetup) = value;
         } else if (name == QLatin1String("--lang")) {
             if (value != QLatin1String("en") && value != QLatin1String("es")) {
                 error = StudioArgs::tr("--lang “%1”: expected en or es.").arg(value);
@@ -212,6 +223,26 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
         error = StudioArgs::tr("--size %1x%2: a video needs an even width and height.")
                     .arg(out.size.width())
                     .arg(out.size.height());
+        return std::nullopt;
+    }
+    if (out.cameraImage.has_value() != out.cameraSetup.has_value()) {
+        error = out.cameraImage ? StudioArgs::tr("--camera-image needs --camera-setup S.json: it says where the markers are.")
+                                : StudioArgs::tr("--camera-setup goes with --camera-image FILE, the picture to measure.");
+        return std::nullopt;
+    }
+    if (out.cameraImage && !out.screenshot) {
+        error = StudioArgs::tr("--camera-image goes with --screenshot (in the window, use the Camera dock).");
+        return std::nullopt;
+    }
+    const bool cameraLayer = out.layers && out.layers->contains(QStringLiteral("camera"));
+    if (out.cameraImage && out.layers && !cameraLayer) {
+        error = StudioArgs::tr("--camera-image draws the camera layer: add camera to --layers.");
+        return std::nullopt;
+    }
+    // Nothing is measured without a picture: an empty layer asked for by name is refused.
+    if (cameraLayer && !out.cameraImage) {
+        error = StudioArgs::tr("--layers camera needs --camera-image FILE and --camera-setup S.json: without a picture "
+                               "nothing is measured.");
         return std::nullopt;
     }
     if (out.video && !out.sizeGiven) out.size = QSize(1280, 720);

@@ -33,10 +33,14 @@ public:
     std::optional<QString> video;        //!< --video FILE.mp4|.avi: render the path's animation and exit
     std::optional<int> fps;              //!< --fps N of the video
     std::optional<QString> language;     //!< --lang en|es
-    //! --layers grid,legend,ghosts,workspace,trace,path: the layers of the screenshot or the
+    //! --layers grid,legend,ghosts,workspace,trace,ink,path,camera: the layers of the screenshot or the
     //! video (all named ones on, the others off); unset: the view's defaults (a video's:
     //! grid, legend, trace, path).
     std::optional<QStringList> layers;
+    //! --camera-image FILE with --camera-setup S.json, for --screenshot: the platform measured
+    //! in that picture is drawn by the camera layer (which they turn on)
+    std::optional<QString> cameraImage;
+    std::optional<QString> cameraSetup;
     bool help = false;
 };
 

@@ -82,6 +82,10 @@
         <source>--tool: %1</source>
         <translation>--tool: %1</translation>
     </message>
+    <message>
+        <source>Camera: P = (%1, %2), φ = %3°; model − camera: Δx %4, Δy %5 %6, Δφ %7°</source>
+        <translation>Camera: P = (%1, %2), φ = %3°; model − camera: Δx %4, Δy %5 %6, Δφ %7°</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraCalibrationDialog</name>
@@ -309,6 +313,10 @@ Distortion: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
         <source>Choose a camera setup file first: it says where the markers are.</source>
         <translation>Choose a camera setup file first: it says where the markers are.</translation>
     </message>
+    <message>
+        <source>%1 is still held by the stopped read, which has not returned for %2 s (is the device hung?)</source>
+        <translation>%1 is still held by the stopped read, which has not returned for %2 s (is the device hung?)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraImageView</name>
@@ -518,6 +526,25 @@ Distortion: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
     <message>
         <source>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</source>
         <translation>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraSnapshot</name>
+    <message>
+        <source>Cannot use the camera setup “%1”: %2</source>
+        <translation>Cannot use the camera setup “%1”: %2</translation>
+    </message>
+    <message>
+        <source>The camera image “%1” is not a file.</source>
+        <translation>The camera image “%1” is not a file.</translation>
+    </message>
+    <message>
+        <source>The camera image “%1” cannot be read as an image.</source>
+        <translation>The camera image “%1” cannot be read as an image.</translation>
+    </message>
+    <message>
+        <source>The camera image “%1”: %2</source>
+        <translation>The camera image “%1”: %2</translation>
     </message>
 </context>
 <context>
@@ -5270,6 +5297,44 @@ The robot is shown as it was instead.</translation>
     <message>
         <source>--tool needs a tool point&apos;s name (P, or one the robot file names).</source>
         <translation>--tool needs a tool point&apos;s name (P, or one the robot file names).</translation>
+    </message>
+    <message>
+        <source>  --camera-image F --camera-setup S.json
+                  with --screenshot: measure the platform in the picture F (markers of the
+                  setup S.json) and draw it as the camera layer over the robot
+</source>
+        <translation>  --camera-image F --camera-setup S.json
+                  with --screenshot: measure the platform in the picture F (markers of the
+                  setup S.json) and draw it as the camera layer over the robot
+</translation>
+    </message>
+    <message>
+        <source>--camera-image needs a picture file.</source>
+        <translation>--camera-image needs a picture file.</translation>
+    </message>
+    <message>
+        <source>--camera-setup needs a camera setup file (.json).</source>
+        <translation>--camera-setup needs a camera setup file (.json).</translation>
+    </message>
+    <message>
+        <source>--camera-image needs --camera-setup S.json: it says where the markers are.</source>
+        <translation>--camera-image needs --camera-setup S.json: it says where the markers are.</translation>
+    </message>
+    <message>
+        <source>--camera-setup goes with --camera-image FILE, the picture to measure.</source>
+        <translation>--camera-setup goes with --camera-image FILE, the picture to measure.</translation>
+    </message>
+    <message>
+        <source>--camera-image goes with --screenshot (in the window, use the Camera dock).</source>
+        <translation>--camera-image goes with --screenshot (in the window, use the Camera dock).</translation>
+    </message>
+    <message>
+        <source>--camera-image draws the camera layer: add camera to --layers.</source>
+        <translation>--camera-image draws the camera layer: add camera to --layers.</translation>
+    </message>
+    <message>
+        <source>--layers camera needs --camera-image FILE and --camera-setup S.json: without a picture nothing is measured.</source>
+        <translation>--layers camera needs --camera-image FILE and --camera-setup S.json: without a picture nothing is measured.</translation>
     </message>
 </context>
 </TS>

@@ -82,6 +82,10 @@
         <source>--tool: %1</source>
         <translation>--tool: %1</translation>
     </message>
+    <message>
+        <source>Camera: P = (%1, %2), φ = %3°; model − camera: Δx %4, Δy %5 %6, Δφ %7°</source>
+        <translation>Cámara: P = (%1, %2), φ = %3°; modelo − cámara: Δx %4, Δy %5 %6, Δφ %7°</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraCalibrationDialog</name>
@@ -309,6 +313,10 @@ Distorsión: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
         <source>Choose a camera setup file first: it says where the markers are.</source>
         <translation>Elija primero un archivo de configuración de cámara: dice dónde están los marcadores.</translation>
     </message>
+    <message>
+        <source>%1 is still held by the stopped read, which has not returned for %2 s (is the device hung?)</source>
+        <translation>%1 sigue ocupado por la lectura detenida, que no ha terminado en %2 s (¿está colgado el dispositivo?)</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraImageView</name>
@@ -518,6 +526,25 @@ Distorsión: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
     <message>
         <source>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</source>
         <translation>Identificar la geometría real del robot a partir de muestras de la cámara (Herramientas → Calibrar robot…)</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::CameraSnapshot</name>
+    <message>
+        <source>Cannot use the camera setup “%1”: %2</source>
+        <translation>No se puede usar la configuración de cámara «%1»: %2</translation>
+    </message>
+    <message>
+        <source>The camera image “%1” is not a file.</source>
+        <translation>La imagen de cámara «%1» no es un archivo.</translation>
+    </message>
+    <message>
+        <source>The camera image “%1” cannot be read as an image.</source>
+        <translation>La imagen de cámara «%1» no se puede leer como imagen.</translation>
+    </message>
+    <message>
+        <source>The camera image “%1”: %2</source>
+        <translation>La imagen de cámara «%1»: %2</translation>
     </message>
 </context>
 <context>
@@ -5270,6 +5297,44 @@ En su lugar se muestra el robot como estaba.</translation>
     <message>
         <source>--tool needs a tool point&apos;s name (P, or one the robot file names).</source>
         <translation>--tool necesita el nombre de un punto de herramienta (P, o uno de los que nombra el archivo de robot).</translation>
+    </message>
+    <message>
+        <source>  --camera-image F --camera-setup S.json
+                  with --screenshot: measure the platform in the picture F (markers of the
+                  setup S.json) and draw it as the camera layer over the robot
+</source>
+        <translation>  --camera-image F --camera-setup S.json
+                  con --screenshot: mide la plataforma en la imagen F (marcadores de la
+                  configuración S.json) y la dibuja como capa de cámara sobre el robot
+</translation>
+    </message>
+    <message>
+        <source>--camera-image needs a picture file.</source>
+        <translation>--camera-image necesita un archivo de imagen.</translation>
+    </message>
+    <message>
+        <source>--camera-setup needs a camera setup file (.json).</source>
+        <translation>--camera-setup necesita un archivo de configuración de cámara (.json).</translation>
+    </message>
+    <message>
+        <source>--camera-image needs --camera-setup S.json: it says where the markers are.</source>
+        <translation>--camera-image necesita --camera-setup S.json: dice dónde están los marcadores.</translation>
+    </message>
+    <message>
+        <source>--camera-setup goes with --camera-image FILE, the picture to measure.</source>
+        <translation>--camera-setup va con --camera-image ARCHIVO, la imagen que medir.</translation>
+    </message>
+    <message>
+        <source>--camera-image goes with --screenshot (in the window, use the Camera dock).</source>
+        <translation>--camera-image va con --screenshot (en la ventana, use el panel Cámara).</translation>
+    </message>
+    <message>
+        <source>--camera-image draws the camera layer: add camera to --layers.</source>
+        <translation>--camera-image dibuja la capa de cámara: añada camera a --layers.</translation>
+    </message>
+    <message>
+        <source>--layers camera needs --camera-image FILE and --camera-setup S.json: without a picture nothing is measured.</source>
+        <translation>--layers camera necesita --camera-image ARCHIVO y --camera-setup S.json: sin una imagen no se mide nada.</translation>
     </message>
 </context>
 </TS>

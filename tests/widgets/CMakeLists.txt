@@ -43,6 +43,11 @@ target_compile_definitions(test_studio_cli PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE
 target_include_directories(test_studio_cli SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(test_studio_cli PRIVATE opencv_core opencv_videoio)
 add_dependencies(test_studio_cli rrr-studio)
+# rrr-studio --screenshot with the camera layer measured in a rendered frame, run as a program.
+rrr_widget_test(test_studio_camera)
+target_compile_definitions(test_studio_camera PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
+target_include_directories(test_studio_camera PRIVATE ${PROJECT_SOURCE_DIR}/tests/vision)
+add_dependencies(test_studio_camera rrr-studio)
 # The ink in the headless video and screenshot of a path, read back.
 rrr_widget_test(test_headless_ink)
 target_compile_definitions(test_headless_ink PRIVATE RRR_STUDIO_EXE="$<TARGET_FILE:rrr-studio>")
