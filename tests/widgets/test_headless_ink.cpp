@@ -2,6 +2,7 @@
 // `--screenshot` with `--path` draw what the pen drew. The video is read back with OpenCV
 // and its last frame checked along the path: ink along the pen-down stretches, none along
 // the pen-up G0 between them.
+#include "studio_process.h"
 #include "image_export.h"
 #include "path_model.h"
 #include "robot_model.h"
@@ -26,21 +27,9 @@ const QByteArray kTwoStrokes = "G0 X-300 Y800 A150\nM3\nG1 X300 Y800\nM5\nG0 X30
 const QSize kSize(640, 480);
 
 int studio(const QStringList& args, const QTemporaryDir& home, QString* err) {
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    env.insert(QStringLiteral("HOME"), home.path());
-    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
-    QProcess p;
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(RRR_STUDIO_EXE), args);
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        return -1;
-    }
-    *err = QString::fromUtf8(p.readAllStandardError());
-    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    const rrr::test::StudioRun run = rrr::test::runStudio(args, home);
+    *err = run.err;
+    return run.code;
 }
 
 //! The ink's colour (#1f2937) survives the codec as a dark grey: every channel low. The

@@ -1,6 +1,7 @@
 // rrr-studio --screenshot with --camera-image and --camera-setup, run as a program: a frame
 // rendered with the platform at a known pose is measured and the camera layer drawn where
 // that pose projects in the picture, over the robot at its own pose; and the bad cases.
+#include "studio_process.h"
 #include "camera_layer.h"
 #include "image_export.h"
 #include "robot_model.h"
@@ -28,31 +29,9 @@ const Pose kSeen{12.5, 205.0, degToRad(17.0)};
 const Pose kModel{0.0, 250.0, degToRad(37.5)};
 const QSize kSize(900, 700);
 
-struct Run {
-    int code = -1;
-    QString err;
-    QString out;
-};
+using Run = rrr::test::StudioRun;
 
-Run studio(const QStringList& args, const QTemporaryDir& home) {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    env.insert(QStringLiteral("HOME"), home.path());
-    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
-    env.remove(QStringLiteral("LANGUAGE"));
-    env.remove(QStringLiteral("LC_ALL"));
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(RRR_STUDIO_EXE), args);
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        return {};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError()),
-            QString::fromUtf8(p.readAllStandardOutput())};
-}
+Run studio(const QStringList& args, const QTemporaryDir& home) { return rrr::test::runStudio(args, home); }
 
 bool layerColoured(const QColor& p) {
     const QColor c = measuredPlatformColour();

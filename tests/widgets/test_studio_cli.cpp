@@ -1,5 +1,6 @@
 // The headless command line of the real rrr-studio program.
 
+#include "studio_process.h"
 #include "path_model.h"
 #include "robot_model.h"
 
@@ -17,37 +18,11 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QString err;
-    QString out;
-};
-
-// Offscreen, in English, with the settings kept under `home` in `configDir`.
-QProcessEnvironment studioEnvironment(const QTemporaryDir& home, const QString& configDir) {
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    env.insert(QStringLiteral("HOME"), home.path());
-    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(configDir));
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
-    env.remove(QStringLiteral("LANGUAGE"));
-    env.remove(QStringLiteral("LC_ALL"));
-    return env;
-}
+using Run = rrr::test::StudioRun;
+using rrr::test::studioEnvironment;
 
 // Runs rrr-studio with its own empty settings, offscreen.
-Run studio(const QStringList& args, const QTemporaryDir& home) {
-    QProcess p;
-    p.setProcessEnvironment(studioEnvironment(home, QStringLiteral("config")));
-    p.start(QStringLiteral(RRR_STUDIO_EXE), args);
-    if (!p.waitForFinished(30000)) {
-        p.kill();
-        p.waitForFinished();
-        return {};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError()),
-            QString::fromUtf8(p.readAllStandardOutput())};
-}
+Run studio(const QStringList& args, const QTemporaryDir& home) { return rrr::test::runStudio(args, home, 30000); }
 
 // A text file in `dir`.
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {

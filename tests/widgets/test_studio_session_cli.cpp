@@ -1,6 +1,7 @@
 // rrr-studio FILE.rrr from outside: a session's screenshot, and bad sessions refused with the
 // field named and the documented exit status.
 
+#include "studio_process.h"
 #include "io/robot_file.h"
 #include "io/session_file.h"
 
@@ -12,29 +13,9 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QString err;
-};
+using Run = rrr::test::StudioRun;
 
-Run studio(const QStringList& args, const QTemporaryDir& home) {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    env.insert(QStringLiteral("HOME"), home.path());
-    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
-    env.insert(QStringLiteral("LANG"), QStringLiteral("C.UTF-8"));
-    env.remove(QStringLiteral("LANGUAGE"));
-    env.remove(QStringLiteral("LC_ALL"));
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(RRR_STUDIO_EXE), args);
-    if (!p.waitForFinished(30000)) {
-        p.kill();
-        p.waitForFinished();
-        return {};
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardError())};
-}
+Run studio(const QStringList& args, const QTemporaryDir& home) { return rrr::test::runStudio(args, home, 30000); }
 
 void write(const QString& path, const std::string& text) {
     QFile f(path);
