@@ -82,14 +82,15 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("rrr-studio"));
     QApplication::setApplicationVersion(QStringLiteral(RRR_VERSION));
 
-    QString error;
-    const std::optional<StudioArgs> parsed = rrr::studio::parseStudioArgs(app.arguments().mid(1), error);
+    // The language first: a refusal of the other arguments is said in it too.
     QSettings settings;
     Translations translations;
-    QString language = parsed && parsed->language ? *parsed->language
-                                                  : settings.value(QStringLiteral("language"), systemLanguage()).toString();
+    QString language = rrr::studio::askedLanguage(app.arguments().mid(1))
+                           .value_or(settings.value(QStringLiteral("language"), systemLanguage()).toString());
     if (language != QLatin1String("es")) language = QStringLiteral("en");
     translations.install(language);
+    QString error;
+    const std::optional<StudioArgs> parsed = rrr::studio::parseStudioArgs(app.arguments().mid(1), error);
     if (!parsed) {
         printError(error);
         std::fputs(qPrintable(rrr::studio::studioUsage()), stderr);

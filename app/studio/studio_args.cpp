@@ -49,6 +49,18 @@ QString studioUsage() {
                           "                  setup S.json) and draw it as the camera layer over the robot\n");
 }
 
+std::optional<QString> askedLanguage(const QStringList& args) {
+    std::optional<QString> asked;
+    for (int i = 0; i < args.size(); ++i) {
+        QString value;
+        if (args[i] == QLatin1String("--lang") && i + 1 < args.size()) value = args[++i];
+        else if (args[i].startsWith(QLatin1String("--lang="))) value = args[i].mid(7);
+        else continue;
+        asked = value == QLatin1String("en") || value == QLatin1String("es") ? std::optional<QString>(value) : std::nullopt;
+    }
+    return asked;
+}
+
 std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& error) {
     StudioArgs out;
     for (int i = 0; i < args.size(); ++i) {

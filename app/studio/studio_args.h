@@ -51,4 +51,8 @@ std::optional<StudioArgs> parseStudioArgs(const QStringList& args, QString& erro
 //! The usage text.
 QString studioUsage();
 
+//! The language asked for with --lang (en or es), looked for before the arguments are parsed,
+//! so that a refusal of the others is said in it; nullopt when absent or not one of those.
+std::optional<QString> askedLanguage(const QStringList& args);
+
 }  // namespace rrr::studio

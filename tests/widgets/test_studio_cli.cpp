@@ -49,6 +49,7 @@ private slots:
     void unassemblableRobotFails();
     void unreachablePoseStillOpensTheWindow();
     void spanishMessage();
+    void refusedArgumentsInTheAskedLanguage();
     void helpNeedsNoDisplay();
     void badArguments_data();
     void badArguments();
@@ -159,6 +160,23 @@ void TestStudioCli::spanishMessage() {
     QVERIFY(r.code != 0);
     QVERIFY2(r.err.contains(QStringLiteral("El sistema no tuvo solución")), qPrintable(r.err));
     QVERIFY2(r.err.contains(QStringLiteral("cadena")), qPrintable(r.err));
+}
+
+void TestStudioCli::refusedArgumentsInTheAskedLanguage() {
+    // The message naming the bad argument and the usage after it are both in the language
+    // asked for, wherever --lang stands.
+    Run r = studio({"--layers", "grid,nope", "--lang=es"}, m_home);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("--layers: capa desconocida «nope»")), qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("Uso: rrr-studio")), qPrintable(r.err));
+    r = studio({"--lang", "en", "--layers", "nope"}, m_home);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("--layers: unknown layer “nope”")), qPrintable(r.err));
+    QVERIFY2(r.err.contains(QStringLiteral("Usage: rrr-studio")), qPrintable(r.err));
+    // A --lang that is itself wrong is named in the saved (here the system's) language.
+    r = studio({"--lang", "fr"}, m_home);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("--lang “fr”: expected en or es.")), qPrintable(r.err));
 }
 
 void TestStudioCli::helpNeedsNoDisplay() {
