@@ -31,6 +31,8 @@ CameraFeed::CameraFeed(QObject* parent) : QObject(parent) {
 }
 
 CameraFeed::~CameraFeed() {
+    // Nothing is news to the observers now.
+    blockSignals(true);
     retireCurrent();
     const QDeadlineTimer deadline(kExitWait);
     for (const QPointer<CameraRun>& run : m_retiring) {
@@ -104,9 +106,11 @@ void CameraFeed::startWhenFree() {
                                   [&spec](const QPointer<CameraRun>& r) { return vision::sameSource(r->spec(), spec); });
     if (held) {
         if (!m_releaseTimer.isActive()) m_releaseTimer.start(m_releaseWait);
+        setWaiting(true);
         return;
     }
     m_releaseTimer.stop();
+    setWaiting(false);
     m_current->start();
 }
 
@@ -122,8 +126,15 @@ void CameraFeed::giveUpWaiting() {
                                 .arg(m_releaseWait.count() / 1000.0));
 }
 
+void CameraFeed::setWaiting(bool waiting) {
+    if (waiting == m_waiting) return;
+    m_waiting = waiting;
+    emit waitingChanged(waiting);
+}
+
 void CameraFeed::retireCurrent() {
     m_releaseTimer.stop();
+    setWaiting(false);
     if (!m_current) return;
     // What the old worker still has on its way (an end it reached meanwhile) is not news.
     ++m_run;

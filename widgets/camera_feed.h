@@ -91,6 +91,8 @@ public:
     int framesTaken() const { return m_taken; }
     //! Stopped workers whose read has not returned yet.
     int retiring() const;
+    //! Starting, but waiting for a stopped read of the same source to let it go.
+    bool waitingForRelease() const { return m_waiting; }
     std::chrono::milliseconds releaseWait() const { return m_releaseWait; }
     void setReleaseWait(std::chrono::milliseconds wait) { m_releaseWait = wait; }
 
@@ -100,6 +102,8 @@ signals:
     //! The latest measurement became too old to act on (freshPose() is now empty).
     void freshnessChanged();
     void phaseChanged(rrr::CameraFeed::Phase phase);
+    //! waitingForRelease() changed.
+    void waitingChanged(bool waiting);
 
 private:
     void setPhase(Phase phase, const QString& message = {});
@@ -107,12 +111,14 @@ private:
     void retireCurrent();
     void startWhenFree();
     void giveUpWaiting();
+    void setWaiting(bool waiting);
 
     std::optional<vision::CameraSetup> m_setup;
     QString m_setupPath;
     CameraRun* m_current = nullptr;                 // the run of the last start(), if still needed
     std::vector<QPointer<CameraRun>> m_retiring;    // stopped runs (they delete themselves)
     std::chrono::milliseconds m_releaseWait = kReleaseWait;
+    bool m_waiting = false;
     QTimer m_releaseTimer;
     Phase m_phase = Phase::Idle;
     QString m_message;

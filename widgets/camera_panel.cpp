@@ -154,6 +154,7 @@ CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineCont
     connect(m_feed, &CameraFeed::frameChanged, this, &CameraPanel::updateFrame);
     connect(m_feed, &CameraFeed::freshnessChanged, this, &CameraPanel::updateZero);
     connect(m_feed, &CameraFeed::phaseChanged, this, &CameraPanel::updateState);
+    connect(m_feed, &CameraFeed::waitingChanged, this, &CameraPanel::updateState);
     connect(m_model, &RobotModel::robotChanged, this, &CameraPanel::updateFrame);
     connect(m_model, &RobotModel::changed, this, &CameraPanel::updateZero);  // the working mode in its tooltip
     m_browse->setEnabled(false);
@@ -317,7 +318,11 @@ void CameraPanel::updateState() {
     QString state;
     switch (phase) {
     case Phase::Idle: state = m_feed->hasSetup() ? tr("Not started.") : tr("Choose a setup file, then a source."); break;
-    case Phase::Starting: state = tr("Opening the source…"); break;
+    case Phase::Starting:
+        state = m_feed->waitingForRelease()
+                    ? tr("Waiting for the stopped read of this source to return (at most %1 s)…").arg(m_feed->releaseWait().count() / 1000.0)
+                    : tr("Opening the source…");
+        break;
     case Phase::Running: state = tr("Running: %1.").arg(m_feed->sourceDescription()); break;
     case Phase::Paused: state = tr("Paused: %1.").arg(m_feed->sourceDescription()); break;
     case Phase::Stopped: state = tr("Stopped."); break;

@@ -527,6 +527,10 @@ Distortion: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
         <source>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</source>
         <translation>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</translation>
     </message>
+    <message>
+        <source>Waiting for the stopped read of this source to return (at most %1 s)…</source>
+        <translation>Waiting for the stopped read of this source to return (at most %1 s)…</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraSnapshot</name>

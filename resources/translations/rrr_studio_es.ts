@@ -527,6 +527,10 @@ Distorsión: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
         <source>Identify the robot&apos;s real geometry from camera samples (Tools → Calibrate robot…)</source>
         <translation>Identificar la geometría real del robot a partir de muestras de la cámara (Herramientas → Calibrar robot…)</translation>
     </message>
+    <message>
+        <source>Waiting for the stopped read of this source to return (at most %1 s)…</source>
+        <translation>Esperando a que vuelva la lectura detenida de esta fuente (a lo sumo %1 s)…</translation>
+    </message>
 </context>
 <context>
     <name>rrr::CameraSnapshot</name>

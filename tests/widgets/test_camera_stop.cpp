@@ -4,16 +4,20 @@
 // to the feed; a start on the same source waits for it; a feed destroyed, and a program
 // ending, while the read blocks must not hang.
 #include "camera_feed.h"
+#include "camera_panel.h"
 #include "camera_run.h"
+#include "robot_model.h"
 #include "scene_video.h"
 
 #include "vision/camera_setup.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QDeadlineTimer>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QLabel>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -176,9 +180,19 @@ void TestCameraStop::aStartWaitsForTheStoppedReadOfTheSameSource() {
     QCOMPARE(feed.loadSetup(m_scene.setup), std::nullopt);
     QVERIFY(startBlocked(feed, m_scene));
     feed.stop();
+    // The dock says why nothing opens.
+    RobotModel model;
+    CameraPanel panel(&feed, &model);
+    auto* status = panel.findChild<QLabel*>(QStringLiteral("cameraStatus"));
+    QVERIFY(status);
+    QSignalSpy waiting(&feed, &CameraFeed::waitingChanged);
     // The same folder again: its new reader waits for the old one to let go of the pipe.
     QCOMPARE(feed.start(folderOf(m_scene)), std::nullopt);
     QCOMPARE(feed.phase(), CameraFeed::Phase::Starting);
+    QVERIFY(feed.waitingForRelease());
+    QCOMPARE(waiting.count(), 1);
+    QVERIFY2(status->text().startsWith(QStringLiteral("Waiting for the stopped read of this source to return (at most 12 s)")),
+             qPrintable(status->text()));
     QTest::qWait(300);
     QCOMPARE(feed.phase(), CameraFeed::Phase::Starting);
     QCOMPARE(feed.framesTaken(), 0);
@@ -187,6 +201,9 @@ void TestCameraStop::aStartWaitsForTheStoppedReadOfTheSameSource() {
 
     QVERIFY(releaseReader(m_scene.fifo));
     QTRY_COMPARE_WITH_TIMEOUT(feed.phase(), CameraFeed::Phase::Running, 20000);
+    QVERIFY(!feed.waitingForRelease());
+    QCOMPARE(waiting.count(), 2);
+    QVERIFY2(status->text().startsWith(QStringLiteral("Running:")), qPrintable(status->text()));
     QTRY_VERIFY_WITH_TIMEOUT(feed.framesTaken() >= 1, 20000);
     QVERIFY(feed.measuredPose());
     // The new reader waits on the pipe in its turn.
@@ -278,7 +295,8 @@ static int exitWhileBlocked(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     if (argc == 3 && qstrcmp(argv[1], "--exit-while-blocked") == 0) return exitWhileBlocked(argc, argv);
-    QCoreApplication app(argc, argv);
+    // Widgets: the dock's status is checked too.
+    QApplication app(argc, argv);
     TestCameraStop test;
     return QTest::qExec(&test, argc, argv);
 }
