@@ -20,11 +20,13 @@
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <iostream>
+#include <thread>
 
 namespace rrr::cli {
 
@@ -212,7 +214,16 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
         c, robot, from, mode, static_cast<int>(count),
         [&setup, cam = *cameraPose](const Pose& p) { return vision::platformInView(setup, cam, p, 40); }, &why);
     if (!o) return stop(why, kNoSolution);
-    const CalibrationDesign design = designCalibrationPoses(robot, mode, *o);
+    // The planning may take a while: on its own thread, so that the machine's link (status
+    // polls, answer deadlines) keeps running meanwhile. The admissibility test holds copies.
+    CalibrationDesign design;
+    std::atomic<bool> planned{false};
+    std::thread planner([&] {
+        design = designCalibrationPoses(robot, mode, *o);
+        planned = true;
+    });
+    runUntil([&] { return planned.load(); }, 24 * 3600 * 1000);
+    planner.join();
     if (!design.ok) return stop("no poses to visit: " + design.message, kNoSolution);
     if (a.has("plan")) writePlan(a.required("plan"), design);
     if (a.has("plan-only")) {

@@ -116,11 +116,28 @@ std::vector<CalibrationPose> plannedFrom(const MachineController& controller, co
     return d.poses;
 }
 
-//! The thesis robot on a bench, in the first of its home assemblies, with 8 planned poses.
+//! Poses planned for a robot in one of its home assemblies.
+struct Plan {
+    Robot robot;
+    Configuration start;
+    std::vector<CalibrationPose> poses;
+};
+
+//! `count` poses of `robot` planned from its home assembly `assembly`, on a simulated bench
+//! like the test's. Planned before the test's bench connects: the planning holds the event
+//! loop for a while (long under the sanitizers), which a GRBL link would take for silence.
+Plan planAtHome(const Robot& robot = presetRobot("thesis"), std::size_t assembly = 0, int count = 8) {
+    Bench twin;
+    Plan plan{robot, homeAssemblies(robot).at(assembly), {}};
+    plan.poses = plannedFrom(twin.controller, robot, plan.start.pose, count);
+    return plan;
+}
+
+//! A planned collection on a bench: the platform, the camera that sees it and the collector.
 struct Collection {
-    explicit Collection(Bench& bench, const Robot& r = presetRobot("thesis"), std::size_t assembly = 0)
-        : robot(r), start(homeAssemblies(robot).at(assembly)), platform(bench, robot, start), camera(platform),
-          poses(plannedFrom(bench.controller, robot, start.pose, 8)), collector(&bench.controller, &camera) {}
+    Collection(Bench& bench, const Plan& plan)
+        : robot(plan.robot), start(plan.start), platform(bench, robot, start), camera(platform), poses(plan.poses),
+          collector(&bench.controller, &camera) {}
     [[nodiscard]] Refused begin() { return collector.start(robot, WorkingMode{{1, 1, 1}}, poses, 360, start.pose); }
     Robot robot;
     Configuration start;
@@ -133,8 +150,9 @@ struct Collection {
 }  // namespace
 
 TEST(CalibrationCollector, VisitsEveryPoseAndMeasuresAtItsTarget) {
+    const Plan plan = planAtHome();
     Bench b;
-    Collection c(b);
+    Collection c(b, plan);
     ASSERT_EQ(c.poses.size(), 8u);
     QSignalSpy done(&c.collector, &CalibrationCollector::finished);
     ASSERT_FALSE(c.begin());
@@ -170,9 +188,9 @@ TEST(CalibrationCollector, ChecksEachMoveFromTheAssemblyTheMachineIsIn) {
         ASSERT_EQ(homeAssemblies(robot).size(), 2u) << name;
         for (std::size_t assembly = 0; assembly < 2; ++assembly) {
             SCOPED_TRACE(std::string(name) + " assembly " + std::to_string(assembly));
+            const Plan plan = planAtHome(robot, assembly, 12);
             Bench b;
-            Collection c(b, robot, assembly);
-            c.poses = plannedFrom(b.controller, robot, c.start.pose, 12);
+            Collection c(b, plan);
             ASSERT_EQ(c.poses.size(), 12u);
             QSignalSpy done(&c.collector, &CalibrationCollector::finished);
             ASSERT_FALSE(c.begin());
@@ -194,8 +212,9 @@ TEST(CalibrationCollector, ChecksEachMoveFromTheAssemblyTheMachineIsIn) {
 }
 
 TEST(CalibrationCollector, AFailedMeasurementStopsAtItsPose) {
+    const Plan plan = planAtHome();
     Bench b;
-    Collection c(b);
+    Collection c(b, plan);
     c.camera.failAt = 3;
     QSignalSpy done(&c.collector, &CalibrationCollector::finished);
     ASSERT_FALSE(c.begin());
@@ -210,8 +229,9 @@ TEST(CalibrationCollector, AFailedMeasurementStopsAtItsPose) {
 }
 
 TEST(CalibrationCollector, ALostMachineStopsAtItsPose) {
+    const Plan plan = planAtHome();
     Bench b;
-    Collection c(b);
+    Collection c(b, plan);
     QObject::connect(&c.collector, &CalibrationCollector::progress, [&](int pose, int) {
         if (pose == 1) b.session.machine()->disconnectMachine();
     });
@@ -225,9 +245,10 @@ TEST(CalibrationCollector, ALostMachineStopsAtItsPose) {
 }
 
 TEST(CalibrationCollector, RunsOnTheGrblEmulator) {
+    const Plan plan = planAtHome();
     Bench b(true);
     ASSERT_TRUE(b.session.machine()->isConnected());
-    Collection c(b);
+    Collection c(b, plan);
     QSignalSpy done(&c.collector, &CalibrationCollector::finished);
     ASSERT_FALSE(c.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 60000));
@@ -243,9 +264,10 @@ TEST(CalibrationCollector, RunsOnTheGrblEmulator) {
 }
 
 TEST(CalibrationCollector, StopsWhenGrblIsUnplugged) {
+    const Plan plan = planAtHome();
     Bench b(true);
     ASSERT_TRUE(b.session.machine()->isConnected());
-    Collection c(b);
+    Collection c(b, plan);
     // The cable is pulled during the third move.
     QObject::connect(&c.collector, &CalibrationCollector::progress, [&](int pose, int) {
         if (pose == 1) QTimer::singleShot(20, [&] { b.emu->unplug(); });
@@ -260,8 +282,9 @@ TEST(CalibrationCollector, StopsWhenGrblIsUnplugged) {
 }
 
 TEST(CalibrationCollector, RefusesWhenTheCranksDoNotAssemble) {
+    const Plan plan = planAtHome();
     Bench b;
-    Collection c(b);
+    Collection c(b, plan);
     ASSERT_EQ(c.poses.size(), 8u);
     QSignalSpy zero(&b.controller, &MachineController::zeroFinished);
     ASSERT_FALSE(b.controller.setZero({0, 0, 0}));
@@ -319,9 +342,10 @@ class CollectorHostile : public ::testing::TestWithParam<CollectFault> {};
 
 TEST_P(CollectorHostile, EndsAtThePoseKeepingTheSamplesBefore) {
     const CollectFault& c = GetParam();
+    const Plan plan = planAtHome();
     Bench b(std::make_unique<rrr::test::GrblEmulator>(c.options));
     ASSERT_TRUE(b.session.machine()->isConnected());
-    Collection run(b);
+    Collection run(b, plan);
     CalibrationCollector& collector = run.collector;
     ExactCamera& cam = run.camera;
     QObject::connect(&collector, &CalibrationCollector::progress, [&](int pose, int) {
