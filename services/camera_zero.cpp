@@ -33,7 +33,7 @@ std::variant<drive::CrankDegrees, QString> CameraZero::cranksFor(const Robot& ro
     return deg;
 }
 
-std::optional<QString> CameraZero::unavailable(const drive::MachineController& controller, const CameraFeed& feed,
+std::optional<QString> CameraZero::unavailable(const control::MachineController& controller, const CameraFeed& feed,
                                                const Robot& robot) {
     const drive::Machine* machine = controller.machine();
     if (!machine || !machine->isConnected()) return tr("connect a machine first");
@@ -47,7 +47,7 @@ std::optional<QString> CameraZero::unavailable(const drive::MachineController& c
     return std::nullopt;
 }
 
-std::optional<QString> CameraZero::apply(drive::MachineController& controller, const CameraFeed& feed,
+std::optional<QString> CameraZero::apply(control::MachineController& controller, const CameraFeed& feed,
                                          const Robot& robot, const WorkingMode& mode) {
     if (const std::optional<QString> why = unavailable(controller, feed, robot)) return why;
     const auto cranks = cranksFor(robot, mode, feed.averagedPose()->pose);

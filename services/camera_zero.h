@@ -4,7 +4,7 @@
 //! machine's present position (the first turn, [0°, 360°), as Set zero at the model does).
 //! Refused while the average is not full or its σ is above vision::checkAverage's limits.
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 
 #include "kinematics/robot.h"
 #include "kinematics/types.h"
@@ -29,11 +29,11 @@ public:
                                                                 const Pose& measured);
     //! Why Set zero from camera cannot be done now (no machine, no fresh measurement, an
     //! average not yet full or too uncertain for `robot`), or nothing when it may be tried.
-    [[nodiscard]] static std::optional<QString> unavailable(const drive::MachineController& controller, const CameraFeed& feed,
+    [[nodiscard]] static std::optional<QString> unavailable(const control::MachineController& controller, const CameraFeed& feed,
                                               const Robot& robot);
     //! Checks, solves and calls setZero; the reason when refused (nothing was sent then).
     //! On success the controller's zeroFinished() tells how it ended.
-    [[nodiscard]] static std::optional<QString> apply(drive::MachineController& controller, const CameraFeed& feed,
+    [[nodiscard]] static std::optional<QString> apply(control::MachineController& controller, const CameraFeed& feed,
                                                       const Robot& robot, const WorkingMode& mode);
 };
 

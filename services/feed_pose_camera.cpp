@@ -6,8 +6,8 @@ namespace rrr {
 
 using Clock = std::chrono::steady_clock;
 
-drive::PoseReading poseReadingOf(const vision::Measurement& m) {
-    drive::PoseReading r;
+control::PoseReading poseReadingOf(const vision::Measurement& m) {
+    control::PoseReading r;
     r.ok = m.status == vision::MeasureStatus::Ok;
     r.message = m.message;
     if (!r.ok) {
@@ -21,8 +21,8 @@ drive::PoseReading poseReadingOf(const vision::Measurement& m) {
     return r;
 }
 
-drive::PoseReading poseReadingOf(const vision::AveragedPose& a) {
-    drive::PoseReading r;
+control::PoseReading poseReadingOf(const vision::AveragedPose& a) {
+    control::PoseReading r;
     r.ok = true;
     r.pose = a.pose;
     const Eigen::Matrix3d& c = a.covariance;
@@ -58,9 +58,9 @@ std::optional<QString> FeedPoseCamera::unavailable() const {
     return std::nullopt;
 }
 
-void FeedPoseCamera::measure(std::function<void(const drive::PoseReading&)> done) {
+void FeedPoseCamera::measure(std::function<void(const control::PoseReading&)> done) {
     if (const std::optional<QString> why = unavailable()) {
-        drive::PoseReading r;
+        control::PoseReading r;
         r.message = why->toStdString();
         done(r);
         return;
@@ -79,7 +79,7 @@ void FeedPoseCamera::onFrame() {
     if (!m_feed || m_pending.empty() || !m_feed->latest()) return;
     const CameraFrame& frame = *m_feed->latest();
     const bool measured = frame.measurement.status == vision::MeasureStatus::Ok;
-    std::vector<std::pair<Request, drive::PoseReading>> answered;
+    std::vector<std::pair<Request, control::PoseReading>> answered;
     bool restart = false;
     for (auto it = m_pending.begin(); it != m_pending.end();) {
         // Only frames grabbed after the request: the one on display may predate the move's end.
@@ -93,7 +93,7 @@ void FeedPoseCamera::onFrame() {
             ++it;
             continue;
         }
-        std::optional<drive::PoseReading> reading;
+        std::optional<control::PoseReading> reading;
         if (!measured && !it->counted) {
             reading = poseReadingOf(frame.measurement);  // why this frame gives no pose
         } else if (measured) {
@@ -105,7 +105,7 @@ void FeedPoseCamera::onFrame() {
                 if (check.verdict == vision::AverageVerdict::Ok) {
                     reading = poseReadingOf(*average);
                 } else {
-                    reading = drive::PoseReading{};
+                    reading = control::PoseReading{};
                     reading->message = check.message;
                 }
             }
@@ -150,7 +150,7 @@ void FeedPoseCamera::onTimer() {
                   .arg(m_feed->averageFrames())
                   .arg(QString::number(seconds, 'g', 3));
     if (m_feed && m_feed->phase() == CameraFeed::Phase::Paused) why += tr(" (it is paused)");
-    drive::PoseReading r;
+    control::PoseReading r;
     r.message = why.toStdString();
     for (const Request& q : late) q.done(r);
 }
@@ -159,7 +159,7 @@ void FeedPoseCamera::failAll(const QString& why) {
     std::vector<Request> all = std::move(m_pending);
     m_pending.clear();
     m_timer.stop();
-    drive::PoseReading r;
+    control::PoseReading r;
     r.message = why.toStdString();
     for (const Request& q : all) q.done(r);
 }

@@ -1,5 +1,5 @@
 #pragma once
-//! The studio's camera as the calibration collector measures with (drive::PoseCamera over
+//! The studio's camera as the calibration collector measures with (control::PoseCamera over
 //! CameraFeed, QtCore only): measure() starts the feed's average afresh and answers with the
 //! average of the feed's averageFrames() frames grabbed after the call, never with a frame
 //! already shown, which may be from before the machine stopped. A live camera's driver may
@@ -9,7 +9,7 @@
 //! vision::checkAverage's limits, when the source fails or stops meanwhile, or when the
 //! frames do not come within the timeout.
 
-#include "drive/calibration_collector.h"
+#include "control/calibration_collector.h"
 #include "vision/measure.h"
 #include "vision/pose_average.h"
 
@@ -27,7 +27,7 @@ namespace rrr {
 
 class CameraFeed;
 
-class FeedPoseCamera : public QObject, public drive::PoseCamera {
+class FeedPoseCamera : public QObject, public control::PoseCamera {
     Q_OBJECT
 public:
     //! How long measure() waits for a frame by default.
@@ -46,7 +46,7 @@ public:
     std::chrono::milliseconds timeout() const { return m_timeout; }
     //! Calls `done` once, on this object's thread: at once when the feed is not running,
     //! else when a frame grabbed after this call arrives, the source ends, or time runs out.
-    void measure(std::function<void(const drive::PoseReading&)> done) override;
+    void measure(std::function<void(const control::PoseReading&)> done) override;
     //! Measurements waiting for their frame.
     int pending() const { return static_cast<int>(m_pending.size()); }
     //! Why a measurement cannot be started now (the feed is idle, stopped, ended or failed),
@@ -55,7 +55,7 @@ public:
 
 private:
     struct Request {
-        std::function<void(const drive::PoseReading&)> done;
+        std::function<void(const control::PoseReading&)> done;
         std::chrono::steady_clock::time_point since;
         std::chrono::steady_clock::time_point deadline;
         int skip = 0;          //!< frames grabbed after `since` still to leave out
@@ -77,8 +77,8 @@ private:
 
 //! The reading of one measured frame: the platform's pose and covariance (when its variances
 //! are positive), or why there is none.
-drive::PoseReading poseReadingOf(const vision::Measurement& measurement);
+control::PoseReading poseReadingOf(const vision::Measurement& measurement);
 //! The reading of an average: its pose and the covariance of its mean.
-drive::PoseReading poseReadingOf(const vision::AveragedPose& average);
+control::PoseReading poseReadingOf(const vision::AveragedPose& average);
 
 }  // namespace rrr

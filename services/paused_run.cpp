@@ -2,10 +2,10 @@
 
 namespace rrr {
 
-PausedRun::PausedRun(drive::MachineController* controller, QObject* parent) : QObject(parent), m_controller(controller) {
-    connect(m_controller, &drive::MachineController::runProgress, this, &PausedRun::onProgress);
-    connect(m_controller, &drive::MachineController::runFinished, this, &PausedRun::onFinished);
-    connect(m_controller, &drive::MachineController::estopChanged, this, &PausedRun::onEstop);
+PausedRun::PausedRun(control::MachineController* controller, QObject* parent) : QObject(parent), m_controller(controller) {
+    connect(m_controller, &control::MachineController::runProgress, this, &PausedRun::onProgress);
+    connect(m_controller, &control::MachineController::runFinished, this, &PausedRun::onFinished);
+    connect(m_controller, &control::MachineController::estopChanged, this, &PausedRun::onEstop);
 }
 
 drive::Refused PausedRun::start(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples) {
@@ -18,7 +18,7 @@ drive::Refused PausedRun::start(const Robot& robot, const Path& path, const std:
     m_duration_s = samples.back().t;
     m_segments = static_cast<int>(path.segments().size());
     m_next = 0;
-    m_last = drive::RunProgress{};
+    m_last = control::RunProgress{};
     if (m_pieces.front().pauseBeforeLine > 0) {
         // Held before the first move: nothing has moved yet.
         m_phase = Phase::Paused;
@@ -61,10 +61,10 @@ void PausedRun::cancel() {
     }
 }
 
-drive::RunProgress PausedRun::whole(drive::RunProgress p) const {
+control::RunProgress PausedRun::whole(control::RunProgress p) const {
     if (m_next == 0) return p;
     const PathPiece& piece = m_pieces[m_next - 1];
-    if (p.phase != drive::RunProgress::Phase::Approach) {
+    if (p.phase != control::RunProgress::Phase::Approach) {
         p.t_s += piece.startTime_s;
         if (p.pathSegment >= 0) p.pathSegment += piece.firstSegment;
     }
@@ -73,13 +73,13 @@ drive::RunProgress PausedRun::whole(drive::RunProgress p) const {
     return p;
 }
 
-void PausedRun::onProgress(const drive::RunProgress& p) {
+void PausedRun::onProgress(const control::RunProgress& p) {
     if (!m_ours) return;
     m_last = whole(p);
     emit progress(m_last);
 }
 
-void PausedRun::onFinished(const drive::MotionOutcome& outcome, const drive::RunProgress& at) {
+void PausedRun::onFinished(const drive::MotionOutcome& outcome, const control::RunProgress& at) {
     if (!m_ours) return;
     m_ours = false;
     m_last = whole(at);
@@ -94,12 +94,12 @@ void PausedRun::onEstop(bool latched) {
         end(drive::MotionOutcome{drive::MotionEnd::Stopped, tr("E-stop at the pause"), -1, false, false}, m_last);
 }
 
-void PausedRun::end(const drive::MotionOutcome& outcome, const drive::RunProgress& at) {
+void PausedRun::end(const drive::MotionOutcome& outcome, const control::RunProgress& at) {
     m_phase = Phase::Idle;
     m_pieces.clear();
     m_next = 0;
-    drive::RunProgress last = at;
-    last.phase = drive::RunProgress::Phase::Finished;
+    control::RunProgress last = at;
+    last.phase = control::RunProgress::Phase::Finished;
     emit finished(outcome, last);
 }
 

@@ -7,7 +7,7 @@
 //! pauses is one piece: the controller's own run. `rrr run` does not stop at pauses. QtCore
 //! over the drive, no widgets.
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 #include "motion/path_pauses.h"
 
 #include <QObject>
@@ -27,7 +27,7 @@ public:
     };
 
     //! Runs through `controller` (not owned).
-    explicit PausedRun(drive::MachineController* controller, QObject* parent = nullptr);
+    explicit PausedRun(control::MachineController* controller, QObject* parent = nullptr);
 
     Phase phase() const { return m_phase; }
     //! The source line of the pause held at (Paused), else 0.
@@ -45,23 +45,23 @@ public:
 
 signals:
     //! Where the run is, in the whole path's time and segments.
-    void progress(const rrr::drive::RunProgress& progress);
+    void progress(const rrr::control::RunProgress& progress);
     //! The run reached the pause on source line `line` and holds there.
     void paused(int line);
     //! The run ended (done after its last piece, or how a piece or the pause ended), `at`
     //! in the whole path's time and segments.
-    void finished(const rrr::drive::MotionOutcome& outcome, const rrr::drive::RunProgress& at);
+    void finished(const rrr::drive::MotionOutcome& outcome, const rrr::control::RunProgress& at);
 
 private:
     drive::Refused runNext();
-    void onProgress(const drive::RunProgress& p);
-    void onFinished(const drive::MotionOutcome& outcome, const drive::RunProgress& at);
+    void onProgress(const control::RunProgress& p);
+    void onFinished(const drive::MotionOutcome& outcome, const control::RunProgress& at);
     void onEstop(bool latched);
     //! A piece's progress as the whole run's.
-    drive::RunProgress whole(drive::RunProgress p) const;
-    void end(const drive::MotionOutcome& outcome, const drive::RunProgress& at);
+    control::RunProgress whole(control::RunProgress p) const;
+    void end(const drive::MotionOutcome& outcome, const control::RunProgress& at);
 
-    drive::MachineController* m_controller;
+    control::MachineController* m_controller;
     Phase m_phase = Phase::Idle;
     Robot m_robot = Robot::thesis();
     std::vector<PathPiece> m_pieces;
@@ -69,7 +69,7 @@ private:
     int m_segments = 0;       // the whole path's
     std::size_t m_next = 0;   // the piece to run next (Paused) or running now + 1
     bool m_ours = false;      // the controller's run under way is one of our pieces
-    drive::RunProgress m_last;
+    control::RunProgress m_last;
 };
 
 }  // namespace rrr

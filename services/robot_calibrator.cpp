@@ -2,7 +2,7 @@
 
 #include "robot_text.h"
 
-#include "drive/calibration_plan.h"
+#include "control/calibration_plan.h"
 #include "io/robot_file.h"
 #include "io/samples_file.h"
 #include "io/text_file.h"
@@ -16,13 +16,13 @@
 
 namespace rrr {
 
-RobotCalibrator::RobotCalibrator(drive::MachineController* controller, drive::PoseCamera* camera, QObject* parent)
+RobotCalibrator::RobotCalibrator(control::MachineController* controller, control::PoseCamera* camera, QObject* parent)
     : QObject(parent), m_controller(controller), m_camera(camera) {
     qRegisterMetaType<rrr::RobotCalibrator::Phase>();
     if (m_controller && m_camera) {
-        m_collector = std::make_unique<drive::CalibrationCollector>(m_controller, m_camera);
-        connect(m_collector.get(), &drive::CalibrationCollector::progress, this, &RobotCalibrator::onCollected);
-        connect(m_collector.get(), &drive::CalibrationCollector::finished, this, &RobotCalibrator::onCollectorFinished);
+        m_collector = std::make_unique<control::CalibrationCollector>(m_controller, m_camera);
+        connect(m_collector.get(), &control::CalibrationCollector::progress, this, &RobotCalibrator::onCollected);
+        connect(m_collector.get(), &control::CalibrationCollector::finished, this, &RobotCalibrator::onCollectorFinished);
     }
 }
 
@@ -78,7 +78,7 @@ std::optional<QString> RobotCalibrator::takeSample() {
     setPhase(Phase::Measuring);
     const int generation = ++m_generation;
     QPointer<RobotCalibrator> self(this);
-    m_camera->measure([self, generation, commanded, steps](const drive::PoseReading& reading) {
+    m_camera->measure([self, generation, commanded, steps](const control::PoseReading& reading) {
         if (!self || self->m_generation != generation || self->m_phase != Phase::Measuring) return;
         self->setPhase(Phase::Idle);
         if (!reading.ok) {
@@ -118,7 +118,7 @@ std::optional<QString> RobotCalibrator::startCollection(const Robot& robot, cons
     if (!(speed_deg_s >= 0.1 && speed_deg_s <= 10000)) return tr("the crank speed must be from 0.1 to 10000 °/s");
     std::string why;
     const std::optional<CalibrationDesignOptions> options =
-        drive::machineDesignOptions(*m_controller, robot, hint, mode, count, std::move(inView), &why);
+        control::machineDesignOptions(*m_controller, robot, hint, mode, count, std::move(inView), &why);
     if (!options) return QString::fromStdString(why);
     joinWorker();
     m_plan = Plan{robot, mode, speed_deg_s, hint};
@@ -138,18 +138,18 @@ std::optional<QString> RobotCalibrator::startCollection(const Robot& robot, cons
 void RobotCalibrator::onPlanned(int generation, std::shared_ptr<CalibrationDesign> design) {
     if (generation != m_generation || m_phase != Phase::Planning) return;
     joinWorker();
-    drive::CollectOutcome outcome;
+    control::CollectOutcome outcome;
     outcome.pose = 0;
     if (m_cancel) {
         setPhase(Phase::Idle);
-        outcome.end = drive::CollectEnd::Cancelled;
+        outcome.end = control::CollectEnd::Cancelled;
         outcome.detail = "cancelled";
         emit collectionFinished(outcome, tr("Cancelled before the first move; no samples taken."));
         return;
     }
     if (!design->ok) {
         setPhase(Phase::Idle);
-        outcome.end = drive::CollectEnd::MoveRefused;
+        outcome.end = control::CollectEnd::MoveRefused;
         outcome.detail = design->message;
         emit collectionFinished(outcome, tr("No poses to visit: %1").arg(QString::fromStdString(design->message)));
         return;
@@ -157,7 +157,7 @@ void RobotCalibrator::onPlanned(int generation, std::shared_ptr<CalibrationDesig
     const int poses = static_cast<int>(design->poses.size());
     if (const drive::Refused r = m_collector->start(m_plan->robot, m_plan->mode, design->poses, m_plan->speed_deg_s, m_plan->from)) {
         setPhase(Phase::Idle);
-        outcome.end = drive::CollectEnd::MoveRefused;
+        outcome.end = control::CollectEnd::MoveRefused;
         outcome.detail = r->text.toStdString();
         emit collectionFinished(outcome, tr("The collection was refused: %1").arg(r->text));
         return;
@@ -169,7 +169,7 @@ void RobotCalibrator::onPlanned(int generation, std::shared_ptr<CalibrationDesig
 
 void RobotCalibrator::onCollected(int pose, int poses) {
     if (m_phase != Phase::Collecting) return;
-    const std::vector<drive::CollectedSample>& got = m_collector->samples();
+    const std::vector<control::CollectedSample>& got = m_collector->samples();
     // Each sample joins the list as soon as it is measured: nothing is lost if the collection fails later.
     for (std::size_t k = static_cast<std::size_t>(m_collected); k < got.size(); ++k) {
         CalibrationEntry e;
@@ -183,14 +183,14 @@ void RobotCalibrator::onCollected(int pose, int poses) {
     emit progress(pose + 1, poses);
 }
 
-void RobotCalibrator::onCollectorFinished(const drive::CollectOutcome& outcome) {
+void RobotCalibrator::onCollectorFinished(const control::CollectOutcome& outcome) {
     if (m_phase != Phase::Collecting) return;
     setPhase(Phase::Idle);
     QString text;
     const int total = m_collected;
-    if (outcome.end == drive::CollectEnd::Done) {
+    if (outcome.end == control::CollectEnd::Done) {
         text = tr("Collected %1 samples.").arg(total);
-    } else if (outcome.end == drive::CollectEnd::Cancelled) {
+    } else if (outcome.end == control::CollectEnd::Cancelled) {
         text = tr("Cancelled at pose %1; samples kept: %2.").arg(outcome.pose + 1).arg(total);
     } else {
         text = tr("Stopped at pose %1: %2; samples kept: %3.")

@@ -8,11 +8,11 @@
 //! and standing at the steps they round to — with a camera measurement taken after the
 //! request; the machine must still stand there when the measurement comes. Automatically,
 //! designCalibrationPoses plans the poses (on a worker thread) within what the machine can
-//! reach (drive/calibration_plan.h) and the camera sees, and drive::CalibrationCollector
+//! reach (drive/calibration_plan.h) and the camera sees, and control::CalibrationCollector
 //! visits them; every sample measured is kept, whatever ends the collection.
 
-#include "drive/calibration_collector.h"
-#include "drive/machine_controller.h"
+#include "control/calibration_collector.h"
+#include "control/machine_controller.h"
 
 #include "kinematics/calibration.h"
 #include "kinematics/calibration_design.h"
@@ -49,7 +49,7 @@ public:
 
     //! `controller` and `camera` may be null (no machine, no camera): then samples only come
     //! from files. Neither is owned.
-    RobotCalibrator(drive::MachineController* controller, drive::PoseCamera* camera, QObject* parent = nullptr);
+    RobotCalibrator(control::MachineController* controller, control::PoseCamera* camera, QObject* parent = nullptr);
     //! Waits for a worker thread still planning or identifying.
     ~RobotCalibrator() override;
 
@@ -112,7 +112,7 @@ signals:
     //! The poses are planned: the collection starts.
     void planned(int poses);
     //! A collection ended; `text` says how (which pose and why, how many samples were kept).
-    void collectionFinished(const rrr::drive::CollectOutcome& outcome, const QString& text);
+    void collectionFinished(const rrr::control::CollectOutcome& outcome, const QString& text);
     //! An identification ended: result() holds it (ok or not).
     void identified();
 
@@ -120,14 +120,14 @@ private:
     void setPhase(Phase phase);
     void onPlanned(int generation, std::shared_ptr<CalibrationDesign> design);
     void onCollected(int pose, int poses);
-    void onCollectorFinished(const drive::CollectOutcome& outcome);
+    void onCollectorFinished(const control::CollectOutcome& outcome);
     void onIdentified(int generation, std::shared_ptr<RobotCalibration> result, double ms);
     void changed();
     void joinWorker();
 
-    drive::MachineController* m_controller;
-    drive::PoseCamera* m_camera;
-    std::unique_ptr<drive::CalibrationCollector> m_collector;
+    control::MachineController* m_controller;
+    control::PoseCamera* m_camera;
+    std::unique_ptr<control::CalibrationCollector> m_collector;
     Phase m_phase = Phase::Idle;
     std::vector<CalibrationEntry> m_entries;
     std::optional<RobotCalibration> m_result;

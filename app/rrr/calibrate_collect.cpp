@@ -1,11 +1,11 @@
 // rrr calibrate collect: calibration samples taken automatically on a machine: designed poses
 // visited with checked moves, each measured in a frame of the camera source once the machine
-// stands at its target (core/kinematics/calibration_design, core/drive/calibration_collector).
+// stands at its target (core/kinematics/calibration_design, core/control/calibration_collector).
 #include "calibrate_samples.h"
 #include "machine_link.h"
 
-#include "drive/calibration_collector.h"
-#include "drive/calibration_plan.h"
+#include "control/calibration_collector.h"
+#include "control/calibration_plan.h"
 #include "drive/path_limits.h"
 #include "io/robot_file.h"
 #include "vision/camera_setup.h"
@@ -34,7 +34,7 @@ namespace {
 
 // Frames from a folder of pictures (one per pose, in name order), a video file (one frame per
 // pose) or a camera (index or /dev/videoN: a fresh frame per pose).
-class FrameCamera : public drive::PoseCamera {
+class FrameCamera : public control::PoseCamera {
 public:
     FrameCamera(const vision::CameraSetup& setup, const std::string& source) : m_setup(setup) {
         namespace fs = std::filesystem;
@@ -80,8 +80,8 @@ public:
     }
     //! A camera (index or /dev/videoN), whose first frame shows the platform where it stands.
     bool live() const { return m_live; }
-    void measure(std::function<void(const drive::PoseReading&)> done) override {
-        drive::PoseReading r;
+    void measure(std::function<void(const control::PoseReading&)> done) override {
+        control::PoseReading r;
         cv::Mat frame;
         const int n = m_frames++;
         if (!m_pending.empty() && n == 0 && !m_live) {
@@ -160,7 +160,7 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     FrameCamera camera(setup, a.required("camera"));
     std::optional<drive::CrankDegrees> zero;
     if (a.has("set-zero")) {
-        if (a.required("set-zero") == "home") zero = drive::MachineController::homeCranks();
+        if (a.required("set-zero") == "home") zero = control::MachineController::homeCranks();
         else {
             const auto v = a.bounded("set-zero", 3, kMaxAngleDeg, "1e6 degrees");
             zero = drive::CrankDegrees{v[0], v[1], v[2]};
@@ -172,7 +172,7 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     chooseBackend(a, link);
     if (!connectMachine(link)) return refuse(a.has("json"), "machine not available", kMachineLost);
     drive::Machine* m = link.session.machine();
-    drive::MachineController& c = link.controller;
+    control::MachineController& c = link.controller;
     auto stop = [&](const std::string& why, int code) {
         settle();
         m->disconnectMachine();
@@ -180,7 +180,7 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     };
     if (zero) {
         bool finished = false, ok = false;
-        QObject::connect(&c, &drive::MachineController::zeroFinished, [&](const drive::RequestOutcome& o) { finished = true, ok = o.confirmed(); });
+        QObject::connect(&c, &control::MachineController::zeroFinished, [&](const drive::RequestOutcome& o) { finished = true, ok = o.confirmed(); });
         if (const auto r = c.setZero(*zero)) return stop("set zero refused: " + r->text.toStdString(), kNoSolution);
         if (!runUntil([&] { return finished; }, 5000) || !ok) return stop("set zero failed", kMachineLost);
     }
@@ -211,7 +211,7 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
                         (camera.live() ? "the first frame does not show it: " + whyNoPlatform : std::string("the pictures are those of the poses")) + ")",
                     kNoSolution);
     else if (!assemblies.empty()) from = assemblies.front().pose;
-    const std::optional<CalibrationDesignOptions> o = drive::machineDesignOptions(
+    const std::optional<CalibrationDesignOptions> o = control::machineDesignOptions(
         c, robot, from, mode, static_cast<int>(count),
         [&setup, cam = *cameraPose](const Pose& p) { return vision::platformInView(setup, cam, p, 40); }, &why);
     if (!o) return stop(why, kNoSolution);
@@ -234,10 +234,10 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
         return kOk;
     }
 
-    drive::CalibrationCollector collector(&c, &camera);
-    std::optional<drive::CollectOutcome> outcome;
-    QObject::connect(&collector, &drive::CalibrationCollector::finished, [&](const drive::CollectOutcome& o2) { outcome = o2; });
-    QObject::connect(&collector, &drive::CalibrationCollector::progress, [](int pose, int poses) {
+    control::CalibrationCollector collector(&c, &camera);
+    std::optional<control::CollectOutcome> outcome;
+    QObject::connect(&collector, &control::CalibrationCollector::finished, [&](const control::CollectOutcome& o2) { outcome = o2; });
+    QObject::connect(&collector, &control::CalibrationCollector::progress, [](int pose, int poses) {
         std::cerr << g_prefix << ": pose " << pose + 1 << " of " << poses << " measured\n";
     });
     if (const auto r = collector.start(robot, mode, design.poses, speed, from)) return stop("refused: " + r->text.toStdString(), kNoSolution);
@@ -248,8 +248,8 @@ int runCalibrateCollect(const std::vector<std::string>& args) {
     }
     std::vector<CalibrationSample> samples;
     for (const auto& s : collector.samples()) samples.push_back(s.sample());
-    if (outcome->end != drive::CollectEnd::Done) {
-        const int code = outcome->end == drive::CollectEnd::MachineLost ? kMachineLost : kNoSolution;
+    if (outcome->end != control::CollectEnd::Done) {
+        const int code = outcome->end == control::CollectEnd::MachineLost ? kMachineLost : kNoSolution;
         return stop("stopped at pose " + std::to_string(outcome->pose + 1) + " of " + std::to_string(design.poses.size()) + ": " +
                         outcome->detail + " (" + std::to_string(samples.size()) + " samples taken, nothing written)",
                     code);

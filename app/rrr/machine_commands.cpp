@@ -38,7 +38,7 @@ constexpr double kMaxSpeed = 10000.0;
 //! "θ1,θ3,θ5" or "home".
 drive::CrankDegrees zeroAngles(const Args& a) {
     const std::string text = a.required("set-zero");
-    if (text == "home") return drive::MachineController::homeCranks();
+    if (text == "home") return control::MachineController::homeCranks();
     const auto v = parseNumbers(text, 3, "--set-zero");
     for (std::size_t i = 0; i < 3; ++i)
         checkMagnitude(v[i], kMaxAngleDeg, "--set-zero (value " + std::to_string(i + 1) + ")", "1e6 degrees");
@@ -66,7 +66,7 @@ int runMachine(const ArgList& args) {
     chooseBackend(a, link);
     const bool asJson = a.has("json");
     Machine* m = link.session.machine();
-    drive::MachineController& c = link.controller;
+    control::MachineController& c = link.controller;
     json extra = json::object();
 
     if (a.has("estop")) {
@@ -74,7 +74,7 @@ int runMachine(const ArgList& args) {
         bool finished = false;
         bool confirmed = false;
         QString detail;
-        QObject::connect(&c, &drive::MachineController::emergencyStopFinished, [&](const drive::RequestOutcome& outcome) {
+        QObject::connect(&c, &control::MachineController::emergencyStopFinished, [&](const drive::RequestOutcome& outcome) {
             finished = true;
             confirmed = outcome.confirmed();
             detail = outcome.detail;
@@ -118,7 +118,7 @@ int runMachine(const ArgList& args) {
         bool finished = false;
         bool ok = false;
         QString reason;
-        QObject::connect(&c, &drive::MachineController::zeroFinished, [&](const drive::RequestOutcome& outcome) {
+        QObject::connect(&c, &control::MachineController::zeroFinished, [&](const drive::RequestOutcome& outcome) {
             finished = true;
             ok = outcome.confirmed();
             reason = outcome.detail;
@@ -197,14 +197,14 @@ int runJog(const ArgList& args) {
     if (!degradedNote.empty()) std::cerr << g_prefix << ": warning: the target pose is " << degradedNote << "\n";
     if (!connectMachine(link)) return refuse(asJson, "machine not available", kMachineLost);
     Machine* m = link.session.machine();
-    drive::MachineController& c = link.controller;
+    control::MachineController& c = link.controller;
     const drive::MotorSet& motors = link.session.motors();
     double maxSpeed = motors[0].maxSpeed_deg_s;
     for (const auto& mo : motors) maxSpeed = std::min(maxSpeed, mo.maxSpeed_deg_s);
     const double speed_deg_s = speed.value_or(maxSpeed);
 
     std::optional<drive::MotionOutcome> outcome;
-    QObject::connect(&c, &drive::MachineController::motionFinished, [&](const drive::MotionOutcome& o) { outcome = o; });
+    QObject::connect(&c, &control::MachineController::motionFinished, [&](const drive::MotionOutcome& o) { outcome = o; });
     drive::CrankDegrees target{};
     drive::Refused refused;
     if (targetPose) {

@@ -95,11 +95,11 @@ void chooseBackend(const Args& a, Link& link) {
         link.backend = "simulated";
         link.session.useSimulated();
     }
-    QObject::connect(&link.session, &drive::MachineSession::error, [&link](const QString& e) {
+    QObject::connect(&link.session, &control::MachineSession::error, [&link](const QString& e) {
         link.errors << e;
         std::cerr << g_prefix << ": " << e.toStdString() << "\n";
     });
-    QObject::connect(&link.controller, &drive::MachineController::notice, [](const drive::Notice& notice) {
+    QObject::connect(&link.controller, &control::MachineController::notice, [](const drive::Notice& notice) {
         std::cerr << g_prefix << ": " << notice.text.toStdString() << "\n";
     });
 }
@@ -116,7 +116,7 @@ bool connectMachine(Link& link) {
     return false;
 }
 
-json motorsJson(const drive::MachineSession& session, const Steps& steps) {
+json motorsJson(const control::MachineSession& session, const Steps& steps) {
     json out = json::array();
     for (int i = 0; i < 3; ++i)
         out.push_back({{"motor", i + 1}, {"degrees", session.motors()[i].toDegrees(steps[i])}, {"steps", steps[i]}});
@@ -127,7 +127,7 @@ json degreesJson(const drive::CrankDegrees& d) { return json::array({d[0], d[1],
 
 void printPositions(const Link& link, bool asJson, json extra) {
     const Machine* m = link.session.machine();
-    const drive::MachineController& c = link.controller;
+    const control::MachineController& c = link.controller;
     if (asJson) {
         json out = std::move(extra);
         out["backend"] = link.backend;

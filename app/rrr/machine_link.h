@@ -6,8 +6,8 @@
 #include "args.h"
 
 #include "control/machine_log.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 
 #include <QStringList>
 
@@ -32,9 +32,9 @@ struct Link {
     Link();
     // First made, last gone: the log hears the machine's last words.
     control::MachineLog log{control::MachineLog::defaultPath()};
-    drive::MachineSession session{nullptr, true};
+    control::MachineSession session{nullptr, true};
     // Commanded positions, the E-stop latch and the zero state, kept per port between runs.
-    drive::MachineController controller{&session, drive::MachineMemoryStore{}};
+    control::MachineController controller{&session, control::MachineMemoryStore{}};
     QStringList errors;
     std::string backend;
     std::string where;
@@ -45,7 +45,7 @@ struct Link {
 void chooseBackend(const Args& a, Link& link);
 //! Connects and waits for the first report; false (message printed) when it fails.
 bool connectMachine(Link& link);
-nlohmann::json motorsJson(const drive::MachineSession& session, const drive::Steps& steps);
+nlohmann::json motorsJson(const control::MachineSession& session, const drive::Steps& steps);
 nlohmann::json degreesJson(const drive::CrankDegrees& d);
 //! State, positions and commanded angles, as text or JSON (`extra` merged in).
 void printPositions(const Link& link, bool asJson, nlohmann::json extra);

@@ -28,7 +28,7 @@ using drive::MachineState;
 // Progress lines on stderr: at most one per this many seconds, or per tenth of the run.
 constexpr double kProgressEvery_s = 2.0;
 
-std::string progressText(const drive::RunProgress& p) {
+std::string progressText(const control::RunProgress& p) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%3.0f %% (%.1f s of %.1f s, path segment %d%s%s)", 100.0 * p.fraction, p.t_s, p.duration_s,
                   p.pathSegment + 1, p.sourceLine > 0 ? ", line " : "", p.sourceLine > 0 ? std::to_string(p.sourceLine).c_str() : "");
@@ -61,7 +61,7 @@ int runRun(const ArgList& args) {
     chooseBackend(a, link);
     if (!connectMachine(link)) return refuse(asJson, "machine not available", kMachineLost);
     Machine* m = link.session.machine();
-    drive::MachineController& c = link.controller;
+    control::MachineController& c = link.controller;
     auto leave = [&](const std::string& why, int code, const char* outcome, json extra = json::object()) {
         settle();
         m->disconnectMachine();
@@ -113,16 +113,16 @@ int runRun(const ArgList& args) {
     out["samples"] = samples.size();
 
     std::optional<drive::MotionOutcome> outcome;
-    drive::RunProgress at;
-    QObject::connect(&c, &drive::MachineController::runFinished, [&](const drive::MotionOutcome& o, const drive::RunProgress& p) {
+    control::RunProgress at;
+    QObject::connect(&c, &control::MachineController::runFinished, [&](const drive::MotionOutcome& o, const control::RunProgress& p) {
         outcome = o;
         at = p;
     });
     QElapsedTimer lastPrint;
     double lastFraction = -1.0;
     bool approaching = false;
-    QObject::connect(&c, &drive::MachineController::runProgress, [&](const drive::RunProgress& p) {
-        if (p.phase == drive::RunProgress::Phase::Approach) {
+    QObject::connect(&c, &control::MachineController::runProgress, [&](const control::RunProgress& p) {
+        if (p.phase == control::RunProgress::Phase::Approach) {
             if (!approaching) std::cerr << g_prefix << ": moving to the path's start\n";
             approaching = true;
             return;
@@ -132,7 +132,7 @@ int runRun(const ArgList& args) {
         lastFraction = p.fraction;
         std::cerr << g_prefix << ": " << progressText(p) << "\n";
     });
-    drive::RunOptions options;
+    control::RunOptions options;
     options.segment_s = segment_ms / 1000.0;
     if (auto why = c.runPath(robot, path, samples, options)) return leave("refused: " + why->text.toStdString(), kNoSolution, "refused", out);
 

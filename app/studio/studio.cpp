@@ -24,16 +24,16 @@ Studio::Studio(RobotModel* model, Options options)
     m_log.attach(&m_controller);
     // The model shows where the machine reports its cranks.
     const auto report = [this] { m_model->setMachineCranks(m_session.reportedCranks()); };
-    QObject::connect(&m_session, &drive::MachineSession::positionChanged, m_model, report);
-    QObject::connect(&m_session, &drive::MachineSession::stateChanged, m_model, report);
-    QObject::connect(&m_session, &drive::MachineSession::machineChanged, m_model, report);
+    QObject::connect(&m_session, &control::MachineSession::positionChanged, m_model, report);
+    QObject::connect(&m_session, &control::MachineSession::stateChanged, m_model, report);
+    QObject::connect(&m_session, &control::MachineSession::machineChanged, m_model, report);
     // The path's crank limits are the motor settings'.
     const auto motorLimits = [this] {
         m_path.setRateLimits(drive::rateLimitsOf(m_session.motors()));
         m_path.setCrankLimits(drive::crankLimitsOf(m_session.motors()));
     };
     motorLimits();
-    QObject::connect(&m_session, &drive::MachineSession::motorsChanged, &m_path, motorLimits);
+    QObject::connect(&m_session, &control::MachineSession::motorsChanged, &m_path, motorLimits);
     // The history ends a gesture on every click, focus change and Return, and records nothing
     // while a path plays.
     qApp->installEventFilter(&m_history);

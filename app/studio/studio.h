@@ -15,9 +15,9 @@
 #include "robot_model.h"
 
 #include "control/machine_log.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_memory.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_memory.h"
+#include "control/machine_session.h"
 
 #include <QPointer>
 #include <QString>
@@ -36,7 +36,7 @@ public:
         //! Whether the machine session keeps its backend and settings between runs.
         bool persistSession = true;
         //! What the controller remembers of each port; none: nothing kept (tests).
-        std::optional<drive::MachineMemoryStore> memory = drive::MachineMemoryStore{};
+        std::optional<control::MachineMemoryStore> memory = control::MachineMemoryStore{};
         //! Installs a language's translations before a window is built in it; none: nothing.
         std::function<void(const QString&)> installLanguage;
     };
@@ -55,8 +55,8 @@ public:
 
     RobotModel& model() const { return *m_model; }
     control::MachineLog& machineLog() { return m_log; }
-    drive::MachineSession& session() { return m_session; }
-    drive::MachineController& controller() { return m_controller; }
+    control::MachineSession& session() { return m_session; }
+    control::MachineController& controller() { return m_controller; }
     EmergencyStop& emergencyStop() { return m_estop; }
     PathModel& path() { return m_path; }
     PathPlayer& player() { return m_player; }
@@ -69,8 +69,8 @@ private:
     std::function<void(const QString&)> m_installLanguage;
     // The machine log first, so that it hears the machine's last words when the session goes.
     control::MachineLog m_log;
-    drive::MachineSession m_session;
-    drive::MachineController m_controller;
+    control::MachineSession m_session;
+    control::MachineController m_controller;
     EmergencyStop m_estop;
     PathModel m_path;
     PathPlayer m_player;

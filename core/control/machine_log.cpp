@@ -1,8 +1,8 @@
 #include "control/machine_log.h"
 
-#include "drive/machine_controller.h"
-#include "drive/machine_memory.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_memory.h"
+#include "control/machine_session.h"
 
 #include <QDir>
 #include <QFile>
@@ -12,11 +12,11 @@ namespace rrr::control {
 
 namespace {
 
-QString backendWord(drive::Backend backend) {
+QString backendWord(control::Backend backend) {
     switch (backend) {
-    case drive::Backend::Simulated: return QStringLiteral("simulated");
-    case drive::Backend::Grbl: return QStringLiteral("grbl");
-    case drive::Backend::Parport: return QStringLiteral("parport");
+    case control::Backend::Simulated: return QStringLiteral("simulated");
+    case control::Backend::Grbl: return QStringLiteral("grbl");
+    case control::Backend::Parport: return QStringLiteral("parport");
     }
     return QStringLiteral("unknown");
 }
@@ -88,17 +88,17 @@ MachineLog::MachineLog(QString path, QObject* parent) : QObject(parent), m_path(
 
 MachineLog::~MachineLog() = default;
 
-QString MachineLog::defaultPath() { return drive::MachineMemoryStore::defaultDirectory() + QStringLiteral("/machine.log"); }
+QString MachineLog::defaultPath() { return control::MachineMemoryStore::defaultDirectory() + QStringLiteral("/machine.log"); }
 
 void MachineLog::setClock(Clock clock) {
     if (clock) m_clock = std::move(clock);
 }
 
-void MachineLog::attach(drive::MachineController* controller) {
-    using drive::MachineController;
-    drive::MachineSession* session = controller->session();
+void MachineLog::attach(control::MachineController* controller) {
+    using control::MachineController;
+    control::MachineSession* session = controller->session();
     attachMachine(session);
-    connect(session, &drive::MachineSession::machineChanged, this, [this, session] { attachMachine(session); });
+    connect(session, &control::MachineSession::machineChanged, this, [this, session] { attachMachine(session); });
     connect(controller, &MachineController::refused, this,
             [this](const QString& request, const drive::Refusal& r) { record(LogKind::Refusal, request + QStringLiteral(" refused: ") + r.text); });
     connect(controller, &MachineController::estopChanged, this, [this](bool latched) {
@@ -112,7 +112,7 @@ void MachineLog::attach(drive::MachineController* controller) {
     connect(controller, &MachineController::motionFinished, this,
             [this](const drive::MotionOutcome& o) { onOutcome(QStringLiteral("motion"), o); });
     connect(controller, &MachineController::runFinished, this,
-            [this](const drive::MotionOutcome& o, const drive::RunProgress&) { onOutcome(QStringLiteral("run"), o); });
+            [this](const drive::MotionOutcome& o, const control::RunProgress&) { onOutcome(QStringLiteral("run"), o); });
     connect(controller, &MachineController::zeroFinished, this, [this](const drive::RequestOutcome& o) {
         record(LogKind::Outcome, o.confirmed() ? QStringLiteral("set zero done") : QStringLiteral("set zero failed: ") + o.detail);
     });
@@ -124,7 +124,7 @@ void MachineLog::attach(drive::MachineController* controller) {
             [this](const drive::Notice& n) { record(n.problem() ? LogKind::Error : LogKind::Message, n.text); });
 }
 
-void MachineLog::attachMachine(drive::MachineSession* session) {
+void MachineLog::attachMachine(control::MachineSession* session) {
     using drive::Machine;
     if (m_machine) disconnect(m_machine, nullptr, this, nullptr);
     Machine* m = session->machine();

@@ -23,12 +23,10 @@
 #include <functional>
 #include <optional>
 
-namespace rrr::drive {
+namespace rrr::control {
+
 class MachineController;
 class MachineSession;
-}  // namespace rrr::drive
-
-namespace rrr::control {
 
 //! What an entry is about.
 enum class LogKind { Connection, Sent, Received, State, Refusal, Estop, Clear, Abort, Outcome, Message, Error };
@@ -80,7 +78,7 @@ public:
 
     //! Records what `controller`, its session and every machine the session drives do, for
     //! as long as they exist (the log may outlive them).
-    void attach(drive::MachineController* controller);
+    void attach(control::MachineController* controller);
 
     //! Adds an entry for the machine attached last; written, kept and signalled.
     void record(LogKind kind, const QString& text);
@@ -97,7 +95,7 @@ signals:
     void writeFailed(const QString& why);
 
 private:
-    void attachMachine(drive::MachineSession* session);
+    void attachMachine(control::MachineSession* session);
     void onState(drive::MachineState state);
     void onOutcome(const QString& what, const drive::MotionOutcome& outcome);
     void keep(const LogEntry& entry);

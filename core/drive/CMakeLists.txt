@@ -17,12 +17,7 @@ add_library(rrr_drive STATIC
   parport_machine.cpp
   parport_settings.cpp
   grbl_settings.cpp
-  machine_session.cpp
-  machine_memory.cpp
-  machine_controller.cpp
   path_limits.cpp
-  calibration_collector.cpp
-  calibration_plan.cpp
 )
 add_library(rrr::drive ALIAS rrr_drive)
 target_include_directories(rrr_drive PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -3961,6 +3961,209 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     </message>
 </context>
 <context>
+    <name>rrr::control::MachineController</name>
+    <message>
+        <source>%1 % of the way (cranks %2°, %3°, %4°)</source>
+        <translation>%1 % of the way (cranks %2°, %3°, %4°)</translation>
+    </message>
+    <message>
+        <source>the platform would lose its assembly branch at %1</source>
+        <translation>the platform would lose its assembly branch at %1</translation>
+    </message>
+    <message>
+        <source>it would come within the type II (platform) singularity threshold at %1</source>
+        <translation>it would come within the type II (platform) singularity threshold at %1</translation>
+    </message>
+    <message>
+        <source>chain %1 would pass a type I singularity (change working mode) at %2</source>
+        <translation>chain %1 would pass a type I singularity (change working mode) at %2</translation>
+    </message>
+    <message>
+        <source>crank %1 would leave its soft limits at %2</source>
+        <translation>crank %1 would leave its soft limits at %2</translation>
+    </message>
+    <message>
+        <source>the target pose is out of reach in the present working mode</source>
+        <translation>the target pose is out of reach in the present working mode</translation>
+    </message>
+    <message>
+        <source>the crank path would arrive in another assembly mode, not at the target pose</source>
+        <translation>the crank path would arrive in another assembly mode, not at the target pose</translation>
+    </message>
+    <message>
+        <source>the machine&apos;s cranks and the target do not make a valid move</source>
+        <translation>the machine&apos;s cranks and the target do not make a valid move</translation>
+    </message>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>the machine is not connected</translation>
+    </message>
+    <message>
+        <source>The controller has just started (an Arduino restarts when its port opens): its position is not known. Set zero or home before absolute moves.</source>
+        <translation>The controller has just started (an Arduino restarts when its port opens): its position is not known. Set zero or home before absolute moves.</translation>
+    </message>
+    <message>
+        <source>Cannot keep the machine state: %1</source>
+        <translation>Cannot keep the machine state: %1</translation>
+    </message>
+    <message>
+        <source>Position lost: %1</source>
+        <translation>Position lost: %1</translation>
+    </message>
+    <message>
+        <source>the E-stop is latched: clear it before moving the machine</source>
+        <translation>the E-stop is latched: clear it before moving the machine</translation>
+    </message>
+    <message>
+        <source>the machine&apos;s position is not known (it restarted or was reset): set zero or home first</source>
+        <translation>the machine&apos;s position is not known (it restarted or was reset): set zero or home first</translation>
+    </message>
+    <message>
+        <source>the jog must be a finite angle</source>
+        <translation>the jog must be a finite angle</translation>
+    </message>
+    <message>
+        <source>the speed must be a positive number</source>
+        <translation>the speed must be a positive number</translation>
+    </message>
+    <message>
+        <source>no such motor: %1</source>
+        <translation>no such motor: %1</translation>
+    </message>
+    <message>
+        <source>the jog direction must be +1 or -1</source>
+        <translation>the jog direction must be +1 or -1</translation>
+    </message>
+    <message>
+        <source>the target angles must be finite</source>
+        <translation>the target angles must be finite</translation>
+    </message>
+    <message>
+        <source>the machine&apos;s cranks do not assemble the robot (set zero first)</source>
+        <translation>the machine&apos;s cranks do not assemble the robot (set zero first)</translation>
+    </message>
+    <message>
+        <source>the zero angles must be finite</source>
+        <translation>the zero angles must be finite</translation>
+    </message>
+    <message>
+        <source>the machine is still moving</source>
+        <translation>the machine is still moving</translation>
+    </message>
+    <message>
+        <source>a set zero is still waiting for the controller</source>
+        <translation>a set zero is still waiting for the controller</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <source>E-stop cleared; the controller is in alarm: Unlock (or home) before moving</source>
+        <translation>E-stop cleared; the controller is in alarm: Unlock (or home) before moving</translation>
+    </message>
+    <message>
+        <source>the E-stop is latched: clear it before resuming</source>
+        <translation>the E-stop is latched: clear it before resuming</translation>
+    </message>
+    <message>
+        <source>the E-stop is latched: clear it before homing</source>
+        <translation>the E-stop is latched: clear it before homing</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start: %1</source>
+        <translation>the move to the path&apos;s start: %1</translation>
+    </message>
+    <message>
+        <source>run cancelled before the path started</source>
+        <translation>run cancelled before the path started</translation>
+    </message>
+    <message>
+        <source>the machine reported the run done but is not idle at its last point</source>
+        <translation>the machine reported the run done but is not idle at its last point</translation>
+    </message>
+    <message>
+        <source>the trajectory has fewer than two samples</source>
+        <translation>the trajectory has fewer than two samples</translation>
+    </message>
+    <message>
+        <source>the segment length must be above 0 and at most 10 s</source>
+        <translation>the segment length must be above 0 and at most 10 s</translation>
+    </message>
+    <message>
+        <source>the trajectory is not solved at %1 s (check the path first)</source>
+        <translation>the trajectory is not solved at %1 s (check the path first)</translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s samples are not finite or not in time order</source>
+        <translation>the trajectory&apos;s samples are not finite or not in time order</translation>
+    </message>
+    <message>
+        <source>the path moves no motor by a step</source>
+        <translation>the path moves no motor by a step</translation>
+    </message>
+    <message>
+        <source>at %1 s of the path: %2</source>
+        <translation>at %1 s of the path: %2</translation>
+    </message>
+    <message>
+        <source>a path run started</source>
+        <translation>a path run started</translation>
+    </message>
+    <message>
+        <source>the machine is at the path&apos;s first cranks but in another assembly mode</source>
+        <translation>the machine is at the path&apos;s first cranks but in another assembly mode</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start is refused: %1</source>
+        <translation>the move to the path&apos;s start is refused: %1</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</source>
+        <translation>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</translation>
+    </message>
+    <message>
+        <source>path segment %1</source>
+        <translation>path segment %1</translation>
+    </message>
+    <message>
+        <source>, line %1</source>
+        <translation>, line %1</translation>
+    </message>
+    <message>
+        <source>%1 (at %2, %3 s into the run)</source>
+        <translation>%1 (at %2, %3 s into the run)</translation>
+    </message>
+    <message>
+        <source>; the pen goes up with the E-stop</source>
+        <translation>; the pen goes up with the E-stop</translation>
+    </message>
+    <message>
+        <source>; the pen is still down</source>
+        <translation>; the pen is still down</translation>
+    </message>
+    <message>
+        <source>; the pen&apos;s state is not known (the machine could not be told to lift it)</source>
+        <translation>; the pen&apos;s state is not known (the machine could not be told to lift it)</translation>
+    </message>
+    <message>
+        <source>%1: first start, at the home cranks (%2°, %3°, %4°) and zeroed; it is kept as it is left from now on, until it is started afresh</source>
+        <translation>%1: first start, at the home cranks (%2°, %3°, %4°) and zeroed; it is kept as it is left from now on, until it is started afresh</translation>
+    </message>
+    <message>
+        <source>only the simulated machine can start afresh: real motors stand where they are</source>
+        <translation>only the simulated machine can start afresh: real motors stand where they are</translation>
+    </message>
+    <message>
+        <source>cannot forget the kept state: %1</source>
+        <translation>cannot forget the kept state: %1</translation>
+    </message>
+    <message>
+        <source>%1: started afresh; it stands at the home cranks, zeroed, when it connects</source>
+        <translation>%1: started afresh; it stands at the home cranks, zeroed, when it connects</translation>
+    </message>
+</context>
+<context>
     <name>rrr::control::MachineLog</name>
     <message>
         <source>cannot write the machine log %1: %2; the machine goes on, unlogged</source>
@@ -3973,6 +4176,68 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>cannot rotate it to %1</source>
         <translation>cannot rotate it to %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::control::MachineMemoryStore</name>
+    <message>
+        <source>ignoring %1: %2</source>
+        <translation>ignoring %1: %2</translation>
+    </message>
+    <message>
+        <source>not a regular file</source>
+        <translation>not a regular file</translation>
+    </message>
+    <message>
+        <source>larger than %1 bytes</source>
+        <translation>larger than %1 bytes</translation>
+    </message>
+    <message>
+        <source>not JSON (%1)</source>
+        <translation>not JSON (%1)</translation>
+    </message>
+    <message>
+        <source>it belongs to another machine</source>
+        <translation>it belongs to another machine</translation>
+    </message>
+    <message>
+        <source>commanded_deg must be three finite numbers</source>
+        <translation>commanded_deg must be three finite numbers</translation>
+    </message>
+    <message>
+        <source>reported_steps must be three integers</source>
+        <translation>reported_steps must be three integers</translation>
+    </message>
+    <message>
+        <source>zeroed and estop must be true or false</source>
+        <translation>zeroed and estop must be true or false</translation>
+    </message>
+    <message>
+        <source>cannot create %1</source>
+        <translation>cannot create %1</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>cannot write %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 did not read back as written%2</source>
+        <translation>%1 did not read back as written%2</translation>
+    </message>
+    <message>
+        <source>cannot remove %1: %2</source>
+        <translation>cannot remove %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::control::MachineSession</name>
+    <message>
+        <source>M%1: %2</source>
+        <translation>M%1: %2</translation>
+    </message>
+    <message>
+        <source>no parallel port device given</source>
+        <translation>no parallel port device given</translation>
     </message>
 </context>
 <context>
@@ -4332,271 +4597,6 @@ Wheel: zoom · Shift+wheel: turn the platform · drag empty space: pan</translat
     <message>
         <source>at %1 s of the trajectory: %2</source>
         <translation>at %1 s of the trajectory: %2</translation>
-    </message>
-</context>
-<context>
-    <name>rrr::drive::MachineController</name>
-    <message>
-        <source>%1 % of the way (cranks %2°, %3°, %4°)</source>
-        <translation>%1 % of the way (cranks %2°, %3°, %4°)</translation>
-    </message>
-    <message>
-        <source>the platform would lose its assembly branch at %1</source>
-        <translation>the platform would lose its assembly branch at %1</translation>
-    </message>
-    <message>
-        <source>it would come within the type II (platform) singularity threshold at %1</source>
-        <translation>it would come within the type II (platform) singularity threshold at %1</translation>
-    </message>
-    <message>
-        <source>chain %1 would pass a type I singularity (change working mode) at %2</source>
-        <translation>chain %1 would pass a type I singularity (change working mode) at %2</translation>
-    </message>
-    <message>
-        <source>crank %1 would leave its soft limits at %2</source>
-        <translation>crank %1 would leave its soft limits at %2</translation>
-    </message>
-    <message>
-        <source>the target pose is out of reach in the present working mode</source>
-        <translation>the target pose is out of reach in the present working mode</translation>
-    </message>
-    <message>
-        <source>the crank path would arrive in another assembly mode, not at the target pose</source>
-        <translation>the crank path would arrive in another assembly mode, not at the target pose</translation>
-    </message>
-    <message>
-        <source>the machine&apos;s cranks and the target do not make a valid move</source>
-        <translation>the machine&apos;s cranks and the target do not make a valid move</translation>
-    </message>
-    <message>
-        <source>the machine is not connected</source>
-        <translation>the machine is not connected</translation>
-    </message>
-    <message>
-        <source>The controller has just started (an Arduino restarts when its port opens): its position is not known. Set zero or home before absolute moves.</source>
-        <translation>The controller has just started (an Arduino restarts when its port opens): its position is not known. Set zero or home before absolute moves.</translation>
-    </message>
-    <message>
-        <source>Cannot keep the machine state: %1</source>
-        <translation>Cannot keep the machine state: %1</translation>
-    </message>
-    <message>
-        <source>Position lost: %1</source>
-        <translation>Position lost: %1</translation>
-    </message>
-    <message>
-        <source>the E-stop is latched: clear it before moving the machine</source>
-        <translation>the E-stop is latched: clear it before moving the machine</translation>
-    </message>
-    <message>
-        <source>the machine&apos;s position is not known (it restarted or was reset): set zero or home first</source>
-        <translation>the machine&apos;s position is not known (it restarted or was reset): set zero or home first</translation>
-    </message>
-    <message>
-        <source>the jog must be a finite angle</source>
-        <translation>the jog must be a finite angle</translation>
-    </message>
-    <message>
-        <source>the speed must be a positive number</source>
-        <translation>the speed must be a positive number</translation>
-    </message>
-    <message>
-        <source>no such motor: %1</source>
-        <translation>no such motor: %1</translation>
-    </message>
-    <message>
-        <source>the jog direction must be +1 or -1</source>
-        <translation>the jog direction must be +1 or -1</translation>
-    </message>
-    <message>
-        <source>the target angles must be finite</source>
-        <translation>the target angles must be finite</translation>
-    </message>
-    <message>
-        <source>the machine&apos;s cranks do not assemble the robot (set zero first)</source>
-        <translation>the machine&apos;s cranks do not assemble the robot (set zero first)</translation>
-    </message>
-    <message>
-        <source>the zero angles must be finite</source>
-        <translation>the zero angles must be finite</translation>
-    </message>
-    <message>
-        <source>the machine is still moving</source>
-        <translation>the machine is still moving</translation>
-    </message>
-    <message>
-        <source>a set zero is still waiting for the controller</source>
-        <translation>a set zero is still waiting for the controller</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>emergency stop</translation>
-    </message>
-    <message>
-        <source>E-stop cleared; the controller is in alarm: Unlock (or home) before moving</source>
-        <translation>E-stop cleared; the controller is in alarm: Unlock (or home) before moving</translation>
-    </message>
-    <message>
-        <source>the E-stop is latched: clear it before resuming</source>
-        <translation>the E-stop is latched: clear it before resuming</translation>
-    </message>
-    <message>
-        <source>the E-stop is latched: clear it before homing</source>
-        <translation>the E-stop is latched: clear it before homing</translation>
-    </message>
-    <message>
-        <source>the move to the path&apos;s start: %1</source>
-        <translation>the move to the path&apos;s start: %1</translation>
-    </message>
-    <message>
-        <source>run cancelled before the path started</source>
-        <translation>run cancelled before the path started</translation>
-    </message>
-    <message>
-        <source>the machine reported the run done but is not idle at its last point</source>
-        <translation>the machine reported the run done but is not idle at its last point</translation>
-    </message>
-    <message>
-        <source>the trajectory has fewer than two samples</source>
-        <translation>the trajectory has fewer than two samples</translation>
-    </message>
-    <message>
-        <source>the segment length must be above 0 and at most 10 s</source>
-        <translation>the segment length must be above 0 and at most 10 s</translation>
-    </message>
-    <message>
-        <source>the trajectory is not solved at %1 s (check the path first)</source>
-        <translation>the trajectory is not solved at %1 s (check the path first)</translation>
-    </message>
-    <message>
-        <source>the trajectory&apos;s samples are not finite or not in time order</source>
-        <translation>the trajectory&apos;s samples are not finite or not in time order</translation>
-    </message>
-    <message>
-        <source>the path moves no motor by a step</source>
-        <translation>the path moves no motor by a step</translation>
-    </message>
-    <message>
-        <source>at %1 s of the path: %2</source>
-        <translation>at %1 s of the path: %2</translation>
-    </message>
-    <message>
-        <source>a path run started</source>
-        <translation>a path run started</translation>
-    </message>
-    <message>
-        <source>the machine is at the path&apos;s first cranks but in another assembly mode</source>
-        <translation>the machine is at the path&apos;s first cranks but in another assembly mode</translation>
-    </message>
-    <message>
-        <source>the move to the path&apos;s start is refused: %1</source>
-        <translation>the move to the path&apos;s start is refused: %1</translation>
-    </message>
-    <message>
-        <source>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</source>
-        <translation>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</translation>
-    </message>
-    <message>
-        <source>path segment %1</source>
-        <translation>path segment %1</translation>
-    </message>
-    <message>
-        <source>, line %1</source>
-        <translation>, line %1</translation>
-    </message>
-    <message>
-        <source>%1 (at %2, %3 s into the run)</source>
-        <translation>%1 (at %2, %3 s into the run)</translation>
-    </message>
-    <message>
-        <source>; the pen goes up with the E-stop</source>
-        <translation>; the pen goes up with the E-stop</translation>
-    </message>
-    <message>
-        <source>; the pen is still down</source>
-        <translation>; the pen is still down</translation>
-    </message>
-    <message>
-        <source>; the pen&apos;s state is not known (the machine could not be told to lift it)</source>
-        <translation>; the pen&apos;s state is not known (the machine could not be told to lift it)</translation>
-    </message>
-    <message>
-        <source>%1: first start, at the home cranks (%2°, %3°, %4°) and zeroed; it is kept as it is left from now on, until it is started afresh</source>
-        <translation>%1: first start, at the home cranks (%2°, %3°, %4°) and zeroed; it is kept as it is left from now on, until it is started afresh</translation>
-    </message>
-    <message>
-        <source>only the simulated machine can start afresh: real motors stand where they are</source>
-        <translation>only the simulated machine can start afresh: real motors stand where they are</translation>
-    </message>
-    <message>
-        <source>cannot forget the kept state: %1</source>
-        <translation>cannot forget the kept state: %1</translation>
-    </message>
-    <message>
-        <source>%1: started afresh; it stands at the home cranks, zeroed, when it connects</source>
-        <translation>%1: started afresh; it stands at the home cranks, zeroed, when it connects</translation>
-    </message>
-</context>
-<context>
-    <name>rrr::drive::MachineMemoryStore</name>
-    <message>
-        <source>ignoring %1: %2</source>
-        <translation>ignoring %1: %2</translation>
-    </message>
-    <message>
-        <source>not a regular file</source>
-        <translation>not a regular file</translation>
-    </message>
-    <message>
-        <source>larger than %1 bytes</source>
-        <translation>larger than %1 bytes</translation>
-    </message>
-    <message>
-        <source>not JSON (%1)</source>
-        <translation>not JSON (%1)</translation>
-    </message>
-    <message>
-        <source>it belongs to another machine</source>
-        <translation>it belongs to another machine</translation>
-    </message>
-    <message>
-        <source>commanded_deg must be three finite numbers</source>
-        <translation>commanded_deg must be three finite numbers</translation>
-    </message>
-    <message>
-        <source>reported_steps must be three integers</source>
-        <translation>reported_steps must be three integers</translation>
-    </message>
-    <message>
-        <source>zeroed and estop must be true or false</source>
-        <translation>zeroed and estop must be true or false</translation>
-    </message>
-    <message>
-        <source>cannot create %1</source>
-        <translation>cannot create %1</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>cannot write %1: %2</translation>
-    </message>
-    <message>
-        <source>%1 did not read back as written%2</source>
-        <translation>%1 did not read back as written%2</translation>
-    </message>
-    <message>
-        <source>cannot remove %1: %2</source>
-        <translation>cannot remove %1: %2</translation>
-    </message>
-</context>
-<context>
-    <name>rrr::drive::MachineSession</name>
-    <message>
-        <source>M%1: %2</source>
-        <translation>M%1: %2</translation>
-    </message>
-    <message>
-        <source>no parallel port device given</source>
-        <translation>no parallel port device given</translation>
     </message>
 </context>
 <context>

@@ -3961,6 +3961,209 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     </message>
 </context>
 <context>
+    <name>rrr::control::MachineController</name>
+    <message>
+        <source>%1 % of the way (cranks %2°, %3°, %4°)</source>
+        <translation>%1 % del recorrido (manivelas %2°, %3°, %4°)</translation>
+    </message>
+    <message>
+        <source>the platform would lose its assembly branch at %1</source>
+        <translation>la plataforma perdería su rama de ensamble al %1</translation>
+    </message>
+    <message>
+        <source>it would come within the type II (platform) singularity threshold at %1</source>
+        <translation>entraría en el umbral de la singularidad de tipo II (de la plataforma) al %1</translation>
+    </message>
+    <message>
+        <source>chain %1 would pass a type I singularity (change working mode) at %2</source>
+        <translation>la cadena %1 pasaría por una singularidad de tipo I (cambio de modo de trabajo) al %2</translation>
+    </message>
+    <message>
+        <source>crank %1 would leave its soft limits at %2</source>
+        <translation>la manivela %1 saldría de sus límites por software al %2</translation>
+    </message>
+    <message>
+        <source>the target pose is out of reach in the present working mode</source>
+        <translation>la pose de destino está fuera de alcance en el modo de trabajo actual</translation>
+    </message>
+    <message>
+        <source>the crank path would arrive in another assembly mode, not at the target pose</source>
+        <translation>el recorrido de las manivelas llegaría a otro modo de ensamble, no a la pose de destino</translation>
+    </message>
+    <message>
+        <source>the machine&apos;s cranks and the target do not make a valid move</source>
+        <translation>las manivelas de la máquina y el destino no forman un movimiento válido</translation>
+    </message>
+    <message>
+        <source>the machine is not connected</source>
+        <translation>la máquina no está conectada</translation>
+    </message>
+    <message>
+        <source>The controller has just started (an Arduino restarts when its port opens): its position is not known. Set zero or home before absolute moves.</source>
+        <translation>El controlador acaba de arrancar (un Arduino se reinicia al abrir su puerto): su posición es desconocida. Fije el cero o vaya a origen antes de movimientos absolutos.</translation>
+    </message>
+    <message>
+        <source>Cannot keep the machine state: %1</source>
+        <translation>No se puede guardar el estado de la máquina: %1</translation>
+    </message>
+    <message>
+        <source>Position lost: %1</source>
+        <translation>Posición perdida: %1</translation>
+    </message>
+    <message>
+        <source>the E-stop is latched: clear it before moving the machine</source>
+        <translation>el paro de emergencia está activo: libérelo antes de mover la máquina</translation>
+    </message>
+    <message>
+        <source>the machine&apos;s position is not known (it restarted or was reset): set zero or home first</source>
+        <translation>la posición de la máquina es desconocida (arrancó de nuevo o se reinició): fije el cero o vaya a origen primero</translation>
+    </message>
+    <message>
+        <source>the jog must be a finite angle</source>
+        <translation>el movimiento debe ser un ángulo finito</translation>
+    </message>
+    <message>
+        <source>the speed must be a positive number</source>
+        <translation>la velocidad debe ser un número positivo</translation>
+    </message>
+    <message>
+        <source>no such motor: %1</source>
+        <translation>no existe el motor: %1</translation>
+    </message>
+    <message>
+        <source>the jog direction must be +1 or -1</source>
+        <translation>el sentido del movimiento debe ser +1 o -1</translation>
+    </message>
+    <message>
+        <source>the target angles must be finite</source>
+        <translation>los ángulos de destino deben ser finitos</translation>
+    </message>
+    <message>
+        <source>the machine&apos;s cranks do not assemble the robot (set zero first)</source>
+        <translation>con las manivelas de la máquina el robot no cierra (fije el cero primero)</translation>
+    </message>
+    <message>
+        <source>the zero angles must be finite</source>
+        <translation>los ángulos del cero deben ser finitos</translation>
+    </message>
+    <message>
+        <source>the machine is still moving</source>
+        <translation>la máquina aún se mueve</translation>
+    </message>
+    <message>
+        <source>a set zero is still waiting for the controller</source>
+        <translation>una orden de fijar cero aún espera al controlador</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>paro de emergencia</translation>
+    </message>
+    <message>
+        <source>E-stop cleared; the controller is in alarm: Unlock (or home) before moving</source>
+        <translation>Paro de emergencia liberado; el controlador está en alarma: desbloquéelo (o vaya a origen) antes de moverlo</translation>
+    </message>
+    <message>
+        <source>the E-stop is latched: clear it before resuming</source>
+        <translation>el paro de emergencia está activo: libérelo antes de reanudar</translation>
+    </message>
+    <message>
+        <source>the E-stop is latched: clear it before homing</source>
+        <translation>el paro de emergencia está activo: libérelo antes de ir a origen</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start: %1</source>
+        <translation>el movimiento al inicio de la trayectoria: %1</translation>
+    </message>
+    <message>
+        <source>run cancelled before the path started</source>
+        <translation>ejecución cancelada antes de empezar la trayectoria</translation>
+    </message>
+    <message>
+        <source>the machine reported the run done but is not idle at its last point</source>
+        <translation>la máquina dio la ejecución por terminada pero no está en reposo en su último punto</translation>
+    </message>
+    <message>
+        <source>the trajectory has fewer than two samples</source>
+        <translation>la trayectoria tiene menos de dos muestras</translation>
+    </message>
+    <message>
+        <source>the segment length must be above 0 and at most 10 s</source>
+        <translation>la duración de los segmentos debe ser mayor que 0 y de 10 s como máximo</translation>
+    </message>
+    <message>
+        <source>the trajectory is not solved at %1 s (check the path first)</source>
+        <translation>la trayectoria no tiene solución a %1 s (verifique primero la trayectoria)</translation>
+    </message>
+    <message>
+        <source>the trajectory&apos;s samples are not finite or not in time order</source>
+        <translation>las muestras de la trayectoria no son finitas o no están en orden temporal</translation>
+    </message>
+    <message>
+        <source>the path moves no motor by a step</source>
+        <translation>la trayectoria no mueve ningún motor ni un paso</translation>
+    </message>
+    <message>
+        <source>at %1 s of the path: %2</source>
+        <translation>a %1 s de la trayectoria: %2</translation>
+    </message>
+    <message>
+        <source>a path run started</source>
+        <translation>empezó la ejecución de una trayectoria</translation>
+    </message>
+    <message>
+        <source>the machine is at the path&apos;s first cranks but in another assembly mode</source>
+        <translation>la máquina está en las primeras manivelas de la trayectoria pero en otro modo de ensamble</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start is refused: %1</source>
+        <translation>se rechaza el movimiento al inicio de la trayectoria: %1</translation>
+    </message>
+    <message>
+        <source>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</source>
+        <translation>el movimiento al inicio de la trayectoria llegaría a otro modo de ensamble, no a la primera pose de la trayectoria</translation>
+    </message>
+    <message>
+        <source>path segment %1</source>
+        <translation>segmento %1 de la trayectoria</translation>
+    </message>
+    <message>
+        <source>, line %1</source>
+        <translation>, línea %1</translation>
+    </message>
+    <message>
+        <source>%1 (at %2, %3 s into the run)</source>
+        <translation>%1 (en el %2, a %3 s de la ejecución)</translation>
+    </message>
+    <message>
+        <source>; the pen goes up with the E-stop</source>
+        <translation>; la pluma sube con el paro de emergencia</translation>
+    </message>
+    <message>
+        <source>; the pen is still down</source>
+        <translation>; la pluma sigue abajo</translation>
+    </message>
+    <message>
+        <source>; the pen&apos;s state is not known (the machine could not be told to lift it)</source>
+        <translation>; no se sabe el estado de la pluma (no se pudo ordenar a la máquina que la levantara)</translation>
+    </message>
+    <message>
+        <source>%1: first start, at the home cranks (%2°, %3°, %4°) and zeroed; it is kept as it is left from now on, until it is started afresh</source>
+        <translation>%1: primer arranque, en las manivelas de origen (%2°, %3°, %4°) y con el cero fijado; desde ahora se conserva tal como se deje, hasta que empiece de nuevo</translation>
+    </message>
+    <message>
+        <source>only the simulated machine can start afresh: real motors stand where they are</source>
+        <translation>solo la máquina simulada puede empezar de nuevo: los motores reales están donde están</translation>
+    </message>
+    <message>
+        <source>cannot forget the kept state: %1</source>
+        <translation>no se puede olvidar el estado guardado: %1</translation>
+    </message>
+    <message>
+        <source>%1: started afresh; it stands at the home cranks, zeroed, when it connects</source>
+        <translation>%1: empieza de nuevo; al conectarse estará en las manivelas de origen, con el cero fijado</translation>
+    </message>
+</context>
+<context>
     <name>rrr::control::MachineLog</name>
     <message>
         <source>cannot write the machine log %1: %2; the machine goes on, unlogged</source>
@@ -3973,6 +4176,68 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>cannot rotate it to %1</source>
         <translation>no se puede rotar a %1</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::control::MachineMemoryStore</name>
+    <message>
+        <source>ignoring %1: %2</source>
+        <translation>se ignora %1: %2</translation>
+    </message>
+    <message>
+        <source>not a regular file</source>
+        <translation>no es un archivo normal</translation>
+    </message>
+    <message>
+        <source>larger than %1 bytes</source>
+        <translation>ocupa más de %1 bytes</translation>
+    </message>
+    <message>
+        <source>not JSON (%1)</source>
+        <translation>no es JSON (%1)</translation>
+    </message>
+    <message>
+        <source>it belongs to another machine</source>
+        <translation>pertenece a otra máquina</translation>
+    </message>
+    <message>
+        <source>commanded_deg must be three finite numbers</source>
+        <translation>commanded_deg debe ser tres números finitos</translation>
+    </message>
+    <message>
+        <source>reported_steps must be three integers</source>
+        <translation>reported_steps debe ser tres enteros</translation>
+    </message>
+    <message>
+        <source>zeroed and estop must be true or false</source>
+        <translation>zeroed y estop deben ser true o false</translation>
+    </message>
+    <message>
+        <source>cannot create %1</source>
+        <translation>no se puede crear %1</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>no se puede escribir %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 did not read back as written%2</source>
+        <translation>%1 no se leyó igual que se escribió%2</translation>
+    </message>
+    <message>
+        <source>cannot remove %1: %2</source>
+        <translation>no se puede borrar %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>rrr::control::MachineSession</name>
+    <message>
+        <source>M%1: %2</source>
+        <translation>M%1: %2</translation>
+    </message>
+    <message>
+        <source>no parallel port device given</source>
+        <translation>no se indicó el dispositivo del puerto paralelo</translation>
     </message>
 </context>
 <context>
@@ -4332,271 +4597,6 @@ Rueda: zoom · Mayús+rueda: girar la plataforma · arrastrar el fondo: desplaza
     <message>
         <source>at %1 s of the trajectory: %2</source>
         <translation>a %1 s de la trayectoria: %2</translation>
-    </message>
-</context>
-<context>
-    <name>rrr::drive::MachineController</name>
-    <message>
-        <source>%1 % of the way (cranks %2°, %3°, %4°)</source>
-        <translation>%1 % del recorrido (manivelas %2°, %3°, %4°)</translation>
-    </message>
-    <message>
-        <source>the platform would lose its assembly branch at %1</source>
-        <translation>la plataforma perdería su rama de ensamble al %1</translation>
-    </message>
-    <message>
-        <source>it would come within the type II (platform) singularity threshold at %1</source>
-        <translation>entraría en el umbral de la singularidad de tipo II (de la plataforma) al %1</translation>
-    </message>
-    <message>
-        <source>chain %1 would pass a type I singularity (change working mode) at %2</source>
-        <translation>la cadena %1 pasaría por una singularidad de tipo I (cambio de modo de trabajo) al %2</translation>
-    </message>
-    <message>
-        <source>crank %1 would leave its soft limits at %2</source>
-        <translation>la manivela %1 saldría de sus límites por software al %2</translation>
-    </message>
-    <message>
-        <source>the target pose is out of reach in the present working mode</source>
-        <translation>la pose de destino está fuera de alcance en el modo de trabajo actual</translation>
-    </message>
-    <message>
-        <source>the crank path would arrive in another assembly mode, not at the target pose</source>
-        <translation>el recorrido de las manivelas llegaría a otro modo de ensamble, no a la pose de destino</translation>
-    </message>
-    <message>
-        <source>the machine&apos;s cranks and the target do not make a valid move</source>
-        <translation>las manivelas de la máquina y el destino no forman un movimiento válido</translation>
-    </message>
-    <message>
-        <source>the machine is not connected</source>
-        <translation>la máquina no está conectada</translation>
-    </message>
-    <message>
-        <source>The controller has just started (an Arduino restarts when its port opens): its position is not known. Set zero or home before absolute moves.</source>
-        <translation>El controlador acaba de arrancar (un Arduino se reinicia al abrir su puerto): su posición es desconocida. Fije el cero o vaya a origen antes de movimientos absolutos.</translation>
-    </message>
-    <message>
-        <source>Cannot keep the machine state: %1</source>
-        <translation>No se puede guardar el estado de la máquina: %1</translation>
-    </message>
-    <message>
-        <source>Position lost: %1</source>
-        <translation>Posición perdida: %1</translation>
-    </message>
-    <message>
-        <source>the E-stop is latched: clear it before moving the machine</source>
-        <translation>el paro de emergencia está activo: libérelo antes de mover la máquina</translation>
-    </message>
-    <message>
-        <source>the machine&apos;s position is not known (it restarted or was reset): set zero or home first</source>
-        <translation>la posición de la máquina es desconocida (arrancó de nuevo o se reinició): fije el cero o vaya a origen primero</translation>
-    </message>
-    <message>
-        <source>the jog must be a finite angle</source>
-        <translation>el movimiento debe ser un ángulo finito</translation>
-    </message>
-    <message>
-        <source>the speed must be a positive number</source>
-        <translation>la velocidad debe ser un número positivo</translation>
-    </message>
-    <message>
-        <source>no such motor: %1</source>
-        <translation>no existe el motor: %1</translation>
-    </message>
-    <message>
-        <source>the jog direction must be +1 or -1</source>
-        <translation>el sentido del movimiento debe ser +1 o -1</translation>
-    </message>
-    <message>
-        <source>the target angles must be finite</source>
-        <translation>los ángulos de destino deben ser finitos</translation>
-    </message>
-    <message>
-        <source>the machine&apos;s cranks do not assemble the robot (set zero first)</source>
-        <translation>con las manivelas de la máquina el robot no cierra (fije el cero primero)</translation>
-    </message>
-    <message>
-        <source>the zero angles must be finite</source>
-        <translation>los ángulos del cero deben ser finitos</translation>
-    </message>
-    <message>
-        <source>the machine is still moving</source>
-        <translation>la máquina aún se mueve</translation>
-    </message>
-    <message>
-        <source>a set zero is still waiting for the controller</source>
-        <translation>una orden de fijar cero aún espera al controlador</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>paro de emergencia</translation>
-    </message>
-    <message>
-        <source>E-stop cleared; the controller is in alarm: Unlock (or home) before moving</source>
-        <translation>Paro de emergencia liberado; el controlador está en alarma: desbloquéelo (o vaya a origen) antes de moverlo</translation>
-    </message>
-    <message>
-        <source>the E-stop is latched: clear it before resuming</source>
-        <translation>el paro de emergencia está activo: libérelo antes de reanudar</translation>
-    </message>
-    <message>
-        <source>the E-stop is latched: clear it before homing</source>
-        <translation>el paro de emergencia está activo: libérelo antes de ir a origen</translation>
-    </message>
-    <message>
-        <source>the move to the path&apos;s start: %1</source>
-        <translation>el movimiento al inicio de la trayectoria: %1</translation>
-    </message>
-    <message>
-        <source>run cancelled before the path started</source>
-        <translation>ejecución cancelada antes de empezar la trayectoria</translation>
-    </message>
-    <message>
-        <source>the machine reported the run done but is not idle at its last point</source>
-        <translation>la máquina dio la ejecución por terminada pero no está en reposo en su último punto</translation>
-    </message>
-    <message>
-        <source>the trajectory has fewer than two samples</source>
-        <translation>la trayectoria tiene menos de dos muestras</translation>
-    </message>
-    <message>
-        <source>the segment length must be above 0 and at most 10 s</source>
-        <translation>la duración de los segmentos debe ser mayor que 0 y de 10 s como máximo</translation>
-    </message>
-    <message>
-        <source>the trajectory is not solved at %1 s (check the path first)</source>
-        <translation>la trayectoria no tiene solución a %1 s (verifique primero la trayectoria)</translation>
-    </message>
-    <message>
-        <source>the trajectory&apos;s samples are not finite or not in time order</source>
-        <translation>las muestras de la trayectoria no son finitas o no están en orden temporal</translation>
-    </message>
-    <message>
-        <source>the path moves no motor by a step</source>
-        <translation>la trayectoria no mueve ningún motor ni un paso</translation>
-    </message>
-    <message>
-        <source>at %1 s of the path: %2</source>
-        <translation>a %1 s de la trayectoria: %2</translation>
-    </message>
-    <message>
-        <source>a path run started</source>
-        <translation>empezó la ejecución de una trayectoria</translation>
-    </message>
-    <message>
-        <source>the machine is at the path&apos;s first cranks but in another assembly mode</source>
-        <translation>la máquina está en las primeras manivelas de la trayectoria pero en otro modo de ensamble</translation>
-    </message>
-    <message>
-        <source>the move to the path&apos;s start is refused: %1</source>
-        <translation>se rechaza el movimiento al inicio de la trayectoria: %1</translation>
-    </message>
-    <message>
-        <source>the move to the path&apos;s start would arrive in another assembly mode, not at the path&apos;s first pose</source>
-        <translation>el movimiento al inicio de la trayectoria llegaría a otro modo de ensamble, no a la primera pose de la trayectoria</translation>
-    </message>
-    <message>
-        <source>path segment %1</source>
-        <translation>segmento %1 de la trayectoria</translation>
-    </message>
-    <message>
-        <source>, line %1</source>
-        <translation>, línea %1</translation>
-    </message>
-    <message>
-        <source>%1 (at %2, %3 s into the run)</source>
-        <translation>%1 (en el %2, a %3 s de la ejecución)</translation>
-    </message>
-    <message>
-        <source>; the pen goes up with the E-stop</source>
-        <translation>; la pluma sube con el paro de emergencia</translation>
-    </message>
-    <message>
-        <source>; the pen is still down</source>
-        <translation>; la pluma sigue abajo</translation>
-    </message>
-    <message>
-        <source>; the pen&apos;s state is not known (the machine could not be told to lift it)</source>
-        <translation>; no se sabe el estado de la pluma (no se pudo ordenar a la máquina que la levantara)</translation>
-    </message>
-    <message>
-        <source>%1: first start, at the home cranks (%2°, %3°, %4°) and zeroed; it is kept as it is left from now on, until it is started afresh</source>
-        <translation>%1: primer arranque, en las manivelas de origen (%2°, %3°, %4°) y con el cero fijado; desde ahora se conserva tal como se deje, hasta que empiece de nuevo</translation>
-    </message>
-    <message>
-        <source>only the simulated machine can start afresh: real motors stand where they are</source>
-        <translation>solo la máquina simulada puede empezar de nuevo: los motores reales están donde están</translation>
-    </message>
-    <message>
-        <source>cannot forget the kept state: %1</source>
-        <translation>no se puede olvidar el estado guardado: %1</translation>
-    </message>
-    <message>
-        <source>%1: started afresh; it stands at the home cranks, zeroed, when it connects</source>
-        <translation>%1: empieza de nuevo; al conectarse estará en las manivelas de origen, con el cero fijado</translation>
-    </message>
-</context>
-<context>
-    <name>rrr::drive::MachineMemoryStore</name>
-    <message>
-        <source>ignoring %1: %2</source>
-        <translation>se ignora %1: %2</translation>
-    </message>
-    <message>
-        <source>not a regular file</source>
-        <translation>no es un archivo normal</translation>
-    </message>
-    <message>
-        <source>larger than %1 bytes</source>
-        <translation>ocupa más de %1 bytes</translation>
-    </message>
-    <message>
-        <source>not JSON (%1)</source>
-        <translation>no es JSON (%1)</translation>
-    </message>
-    <message>
-        <source>it belongs to another machine</source>
-        <translation>pertenece a otra máquina</translation>
-    </message>
-    <message>
-        <source>commanded_deg must be three finite numbers</source>
-        <translation>commanded_deg debe ser tres números finitos</translation>
-    </message>
-    <message>
-        <source>reported_steps must be three integers</source>
-        <translation>reported_steps debe ser tres enteros</translation>
-    </message>
-    <message>
-        <source>zeroed and estop must be true or false</source>
-        <translation>zeroed y estop deben ser true o false</translation>
-    </message>
-    <message>
-        <source>cannot create %1</source>
-        <translation>no se puede crear %1</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>no se puede escribir %1: %2</translation>
-    </message>
-    <message>
-        <source>%1 did not read back as written%2</source>
-        <translation>%1 no se leyó igual que se escribió%2</translation>
-    </message>
-    <message>
-        <source>cannot remove %1: %2</source>
-        <translation>no se puede borrar %1: %2</translation>
-    </message>
-</context>
-<context>
-    <name>rrr::drive::MachineSession</name>
-    <message>
-        <source>M%1: %2</source>
-        <translation>M%1: %2</translation>
-    </message>
-    <message>
-        <source>no parallel port device given</source>
-        <translation>no se indicó el dispositivo del puerto paralelo</translation>
     </message>
 </context>
 <context>

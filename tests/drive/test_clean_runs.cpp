@@ -22,6 +22,7 @@
 #include <string>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 using rrr::test::GrblEmulator;
 
 namespace {

@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "drive/machine_memory.h"
+#include "control/machine_memory.h"
 
 #include <fcntl.h>
 #include <termios.h>
@@ -262,7 +262,7 @@ TEST_F(CliJog, CommandedAnglesAreDroppedWhenTheMachineMovedMeanwhile) {
     GrblEmulator emu(booted());
     ASSERT_EQ(run(rrr::cli::runJog, {"--port", emu.slavePath(), "--move", "0.3,0,0", "--relative"}).rc, 0);
     {
-        rrr::drive::MachineMemoryStore store;
+        rrr::control::MachineMemoryStore store;
         const QString key = QStringLiteral("grbl:") + QString::fromStdString(emu.slavePath());
         auto saved = store.load(key);
         ASSERT_TRUE(saved);

@@ -2,10 +2,10 @@
 // moves, a camera asked once the machine is idle at each target, failures named by pose.
 #include "controller_bench.h"
 
-#include "drive/calibration_collector.h"
-#include "drive/calibration_plan.h"
+#include "control/calibration_collector.h"
+#include "control/calibration_plan.h"
 #include "drive/grbl_machine.h"
-#include "drive/machine_session.h"
+#include "control/machine_session.h"
 
 #include "io/robot_file.h"
 #include "kinematics/forward.h"
@@ -26,6 +26,7 @@
 
 using namespace rrr;
 using namespace rrr::drive;
+using namespace rrr::control;
 
 namespace {
 

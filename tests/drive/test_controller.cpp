@@ -1,8 +1,8 @@
 // The machine controller on the simulated machine: commanded positions, the E-stop latch,
 // the zero guard and what is remembered between runs.
-#include "drive/machine_controller.h"
-#include "drive/machine_memory.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_memory.h"
+#include "control/machine_session.h"
 
 #include "controller_bench.h"
 #include "skipped_time.h"
@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 
 namespace {
 

@@ -4,8 +4,8 @@
 #include "controller_bench.h"
 
 #include "control/machine_log.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "drive/simulated_machine.h"
 
 #include <QDir>
@@ -20,6 +20,7 @@
 #include <memory>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 using rrr::control::LogEntry;
 using rrr::control::LogKind;
 using rrr::control::MachineLog;

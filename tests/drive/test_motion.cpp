@@ -1,6 +1,6 @@
 // Motor settings, profiles and coordinated moves: the arithmetic every backend shares.
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "drive/motor_settings.h"
 #include "drive/profile.h"
 #include "drive/simulated_machine.h"
@@ -15,6 +15,7 @@
 #include <random>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 
 TEST(MotorSettings, DefaultsMatchThePrototype) {
     MotorSettings m;

@@ -1,7 +1,7 @@
 // Parallel port: the step generator against a recording port, decoded back into steps.
 #include "recording_output.h"
 
-#include "drive/machine_session.h"
+#include "control/machine_session.h"
 #include "drive/parport.h"
 #include "drive/parport_machine.h"
 #include "drive/parport_settings.h"
@@ -20,6 +20,7 @@
 #include <thread>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 using rrr::test::Decoded;
 using rrr::test::RecordingOutput;
 

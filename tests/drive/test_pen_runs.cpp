@@ -6,8 +6,8 @@
 
 #include "drive/grbl_machine.h"
 #include "drive/grbl_settings.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "drive/parport_machine.h"
 
 #include "io/robot_file.h"
@@ -29,6 +29,7 @@
 #include <ostream>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 using rrr::test::GrblEmulator;
 
 namespace {

@@ -9,8 +9,8 @@
 
 #include "drive/crank_run.h"
 #include "drive/grbl_machine.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "drive/parport_machine.h"
 #include "drive/path_limits.h"
 #include "drive/simulated_machine.h"
@@ -32,6 +32,7 @@
 #include <iostream>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 using rrr::test::GrblEmulator;
 
 namespace {

@@ -2,9 +2,9 @@
 // cranks over time, and the controller keeps it between runs (MachineMemoryStore, key
 // "simulated") from a first start at the home cranks until it is started afresh. Time is the
 // test's own clock: nothing here sleeps.
-#include "drive/machine_controller.h"
-#include "drive/machine_memory.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_memory.h"
+#include "control/machine_session.h"
 #include "drive/simulated_machine.h"
 
 #include <QFile>
@@ -16,6 +16,7 @@
 #include <memory>
 
 using namespace rrr::drive;
+using namespace rrr::control;
 
 namespace {
 

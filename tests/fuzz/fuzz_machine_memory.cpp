@@ -1,7 +1,7 @@
 // The machine memory file of one port, as the drive reads it at connect: any bytes are
 // either ignored with a reason or give a memory that saves and loads back unchanged.
 
-#include "drive/machine_memory.h"
+#include "control/machine_memory.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -10,8 +10,8 @@
 #include <cstdint>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    using rrr::drive::MachineMemory;
-    using rrr::drive::MachineMemoryStore;
+    using rrr::control::MachineMemory;
+    using rrr::control::MachineMemoryStore;
     static const QTemporaryDir dir;
     static const MachineMemoryStore store(dir.path());
     // The seed corpus's files belong to this key.

@@ -8,8 +8,8 @@
 #include "recording_output.h"
 
 #include "drive/grbl_machine.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "drive/parport_machine.h"
 
 #include <QSignalSpy>
@@ -39,8 +39,8 @@ inline drive::GrblOptions quickGrbl(double penSettle_s = 0.15) {
 }
 
 struct ControllerBench {
-    drive::MachineSession session{nullptr, false};
-    drive::MachineController controller{&session, std::nullopt};
+    control::MachineSession session{nullptr, false};
+    control::MachineController controller{&session, std::nullopt};
 
     //! Every motor limited to `speed_deg_s` and `accel_deg_s2`.
     ControllerBench(double speed_deg_s, double accel_deg_s2) {
@@ -62,13 +62,13 @@ struct ControllerBench {
     //! The parallel port on a recording output writing to `log`; true once connected.
     bool connectParport(const drive::ParportConfig& config, const std::shared_ptr<RecordingOutput::Log>& log) {
         session.useMachine(std::make_unique<drive::ParportMachine>(config, session.motors(), std::make_unique<RecordingOutput>(log)),
-                           drive::Backend::Parport);
+                           control::Backend::Parport);
         machine()->connectMachine();
         return machine()->state() == drive::MachineState::Idle;
     }
     //! Set zero at `deg` [°]; true once the controller confirmed it (at most 3 s).
     bool zero(const drive::CrankDegrees& deg) {
-        QSignalSpy done(&controller, &drive::MachineController::zeroFinished);
+        QSignalSpy done(&controller, &control::MachineController::zeroFinished);
         if (controller.setZero(deg)) return false;
         if (done.isEmpty() && !done.wait(3000)) return false;
         return done[0][0].value<drive::RequestOutcome>().confirmed() && QTest::qWaitFor([&] { return controller.commanded() == deg && !controller.busy(); }, 3000);

@@ -4,7 +4,7 @@
 //! moved" is checked without sleeping a second. Header only.
 
 #include "drive/clock.h"
-#include "drive/machine_session.h"
+#include "control/machine_session.h"
 #include "drive/simulated_machine.h"
 
 #include <QCoreApplication>
@@ -17,7 +17,7 @@ namespace rrr::test {
 class SkippedTime {
 public:
     //! From now on `session`'s simulation (and parallel port) run on this time.
-    explicit SkippedTime(drive::MachineSession& session) : m_session(session) { session.setClock(m_clock); }
+    explicit SkippedTime(control::MachineSession& session) : m_session(session) { session.setClock(m_clock); }
     //! `s` seconds go by at once: the simulated machine catches up with them now (a move in
     //! progress gets that much further, a hold stays where it is), and the events it posted
     //! are delivered.
@@ -29,7 +29,7 @@ public:
     const std::shared_ptr<drive::SteadyClock>& clock() const { return m_clock; }
 
 private:
-    drive::MachineSession& m_session;
+    control::MachineSession& m_session;
     std::shared_ptr<drive::SteadyClock> m_clock = std::make_shared<drive::SteadyClock>();
 };
 

@@ -14,7 +14,7 @@
 #include "robot_view.h"
 #include "scene_video.h"
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 #include "io/session_file.h"
 #include "kinematics/inverse.h"
 
@@ -185,8 +185,8 @@ void TestCameraDock::setZeroFromCameraOnTheSimulatedMachine() {
     RobotModel model;
     QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
     QVERIFY(model.setPose(kModel));
-    drive::MachineSession session(nullptr, false);
-    drive::MachineController controller(&session, std::nullopt);
+    control::MachineSession session(nullptr, false);
+    control::MachineController controller(&session, std::nullopt);
     CameraFeed feed;
     MainWindow w(&model, QStringLiteral("en"),
                  [&](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); }, {},
@@ -227,7 +227,7 @@ void TestCameraDock::setZeroFromCameraOnTheSimulatedMachine() {
     QTest::qWait(100);
     QVERIFY(feed.averagedPose() && feed.averagedPose()->frames == 10);
     const Pose measured = feed.averagedPose()->pose;
-    QSignalSpy finished(&controller, &drive::MachineController::zeroFinished);
+    QSignalSpy finished(&controller, &control::MachineController::zeroFinished);
     zero->click();
     QTRY_COMPARE(finished.count(), 1);
     QVERIFY2(finished.at(0).at(0).value<drive::RequestOutcome>().confirmed(), qPrintable(finished.at(0).at(0).value<drive::RequestOutcome>().detail));
@@ -278,8 +278,8 @@ void TestCameraDock::refusalsAreExplained() {
     QVERIFY(std::holds_alternative<drive::CrankDegrees>(near));
 
     // No measurement, no machine.
-    drive::MachineSession session(nullptr, false);
-    drive::MachineController controller(&session, std::nullopt);
+    control::MachineSession session(nullptr, false);
+    control::MachineController controller(&session, std::nullopt);
     CameraFeed feed;
     CameraPanel panel(&feed, &model, &controller);
     session.useSimulated();

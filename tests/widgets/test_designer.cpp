@@ -20,7 +20,7 @@
 #include "session_document.h"
 #include "view_hint.h"
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 #include "io/robot_file.h"
 #include "io/session_file.h"
 
@@ -483,8 +483,8 @@ private slots:
             }
             const QString text = ManualWindow(lang).browser()->toPlainText();
             Documents d;
-            drive::MachineSession session(nullptr, false);
-            drive::MachineController controller(&session, std::nullopt);
+            control::MachineSession session(nullptr, false);
+            control::MachineController controller(&session, std::nullopt);
             MainWindow w(&d.model, lang,
                          [&](QWidget* parent) -> QWidget* { return new MachinePanel(&d.model, &controller, parent); },
                          studio::PathDocument{&d.path, &d.player}, studio::DesignDocument{&d.history, &d.poses});

@@ -19,9 +19,9 @@
 #include "robot_model.h"
 #include "robot_view.h"
 
-#include "drive/calibration_collector.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/calibration_collector.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "io/robot_file.h"
 #include "kinematics/forward.h"
 
@@ -61,11 +61,11 @@ namespace {
 
 // A camera that sees the nominal prototype exactly where the commanded cranks put it (in
 // working mode +++), answering a little later as a camera would.
-class ExactCamera : public drive::PoseCamera {
+class ExactCamera : public control::PoseCamera {
 public:
-    explicit ExactCamera(const drive::MachineController& c) : m_controller(c) {}
-    void measure(std::function<void(const drive::PoseReading&)> done) override {
-        drive::PoseReading r;
+    explicit ExactCamera(const control::MachineController& c) : m_controller(c) {}
+    void measure(std::function<void(const control::PoseReading&)> done) override {
+        control::PoseReading r;
         Cranks commanded;
         for (int i = 0; i < 3; ++i) commanded.theta[i] = degToRad(m_controller.commanded()[static_cast<std::size_t>(i)]);
         for (const FkSolution& s : solveForward(m_robot, commanded).solutions)
@@ -79,7 +79,7 @@ public:
     }
 
 private:
-    const drive::MachineController& m_controller;
+    const control::MachineController& m_controller;
     Robot m_robot = presetRobot("prototype");
 };
 
@@ -98,8 +98,8 @@ struct Studio {
     QTemporaryDir logDir;
     RobotModel model;
     studio::Studio wiring{&model, testOptions(logDir)};
-    drive::MachineSession& session = wiring.session();
-    drive::MachineController& controller = wiring.controller();
+    control::MachineSession& session = wiring.session();
+    control::MachineController& controller = wiring.controller();
     EmergencyStop& estop = wiring.emergencyStop();
     PathModel& path = wiring.path();
     PathPlayer& player = wiring.player();
@@ -134,8 +134,8 @@ struct Studio {
     // it in +++), the window on screen: ready for a collection.
     bool zeroAtHomeOnThePrototype() {
         if (model.loadRobot(QStringLiteral("prototype")) || !show() || !connect()) return false;
-        QSignalSpy zero(&controller, &drive::MachineController::zeroFinished);
-        if (controller.setZero(drive::MachineController::homeCranks())) return false;
+        QSignalSpy zero(&controller, &control::MachineController::zeroFinished);
+        if (controller.setZero(control::MachineController::homeCranks())) return false;
         return zero.size() == 1 || zero.wait(2000);
     }
     // The Machine dock in a window of its own.
@@ -433,7 +433,7 @@ void TestEstopEverywhere::closingTheCollectionDialogStopsTheMoveAtOnce() {
     qInfo("collection dialog closed: stopped %lld ms after the close", t.elapsed());
     QVERIFY(t.elapsed() <= kStopWithin_ms);
     QVERIFY(finished.size() == 1 || finished.wait(2000));
-    QCOMPARE(finished.at(0).at(0).value<drive::CollectOutcome>().end, drive::CollectEnd::Cancelled);
+    QCOMPARE(finished.at(0).at(0).value<control::CollectOutcome>().end, control::CollectEnd::Cancelled);
     QVERIFY(s.controller.estopLatched());
     QVERIFY(!s.controller.driving());
     QVERIFY(staysStopped(s.machine()));
@@ -584,8 +584,8 @@ void TestEstopEverywhere::runEndReachesTheStatusBar() {
     QCOMPARE(s.path.state(), PathState::Ok);
     QVERIFY(s.show());
     QVERIFY(s.connect());
-    QSignalSpy zero(&s.controller, &drive::MachineController::zeroFinished);
-    QVERIFY(!s.controller.setZero(drive::MachineController::homeCranks()));
+    QSignalSpy zero(&s.controller, &control::MachineController::zeroFinished);
+    QVERIFY(!s.controller.setZero(control::MachineController::homeCranks()));
     QVERIFY(zero.size() == 1 || zero.wait(2000));
     // The run started from the Path dock, then the Camera tab in front of it.
     s.dock("pathDock")->raise();
@@ -618,8 +618,8 @@ PathRunPanel* runToThePause(Studio& s, const QTemporaryDir& dir) {
     }
     s.path.setFile(file);
     if (s.path.state() != PathState::Ok || !s.show() || !s.connect()) return nullptr;
-    QSignalSpy zero(&s.controller, &drive::MachineController::zeroFinished);
-    if (s.controller.setZero(drive::MachineController::homeCranks())) return nullptr;
+    QSignalSpy zero(&s.controller, &control::MachineController::zeroFinished);
+    if (s.controller.setZero(control::MachineController::homeCranks())) return nullptr;
     if (zero.size() != 1 && !zero.wait(2000)) return nullptr;
     s.dock("pathDock")->raise();
     PathRunPanel* run = s.window->pathRunPanel();

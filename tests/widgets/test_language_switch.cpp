@@ -13,8 +13,8 @@
 #include "path_player.h"
 #include "robot_model.h"
 
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -138,8 +138,8 @@ private slots:
             PathModel path(&model);
             PathPlayer player(&path);
             NamedPoseList poses;
-            drive::MachineSession session(nullptr, false);
-            drive::MachineController controller(&session, std::nullopt);
+            control::MachineSession session(nullptr, false);
+            control::MachineController controller(&session, std::nullopt);
             EmergencyStop estop(&controller);
             MainWindow w(&model, lang, [&](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); },
                          studio::PathDocument{&path, &player}, studio::DesignDocument{nullptr, &poses, nullptr, &estop});

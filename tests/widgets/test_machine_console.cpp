@@ -5,9 +5,9 @@
 #include "robot_model.h"
 
 #include "control/machine_log.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_memory.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_memory.h"
+#include "control/machine_session.h"
 
 #include <QAction>
 #include <QApplication>
@@ -35,7 +35,7 @@ private:
         explicit Fixture(const QString& logPath, const QString& stateDir = {})
             : log(logPath),
               controller(&session, stateDir.isEmpty() ? std::nullopt
-                                                      : std::optional<drive::MachineMemoryStore>(drive::MachineMemoryStore(stateDir))) {
+                                                      : std::optional<control::MachineMemoryStore>(control::MachineMemoryStore(stateDir))) {
             drive::MotorSet motors = session.motors();
             for (auto& m : motors) {
                 m.maxSpeed_deg_s = 180;
@@ -54,8 +54,8 @@ private:
         bool idle() const { return !controller.busy() && session.machine()->state() == drive::MachineState::Idle; }
         control::MachineLog log;
         RobotModel model;
-        drive::MachineSession session{nullptr, false};
-        drive::MachineController controller;
+        control::MachineSession session{nullptr, false};
+        control::MachineController controller;
         std::unique_ptr<MachinePanel> panel;
     };
 

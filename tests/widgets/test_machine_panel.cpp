@@ -8,8 +8,8 @@
 #include "machine_parport_dialog.h"
 #include "robot_model.h"
 
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 
 #include <QApplication>
 #include <QTemporaryDir>
@@ -58,8 +58,8 @@ class TestMachinePanel : public QObject {
 private:
     struct Fixture {
         RobotModel model;
-        drive::MachineSession session{nullptr, false};
-        drive::MachineController controller{&session, std::nullopt};
+        control::MachineSession session{nullptr, false};
+        control::MachineController controller{&session, std::nullopt};
         MachinePanel panel{&model, &controller};
         test::SkippedTime time{session};
         Fixture() {
@@ -154,7 +154,7 @@ private slots:
         Fixture f;
         QVERIFY(f.connectSimulated());
         f.panel.speedSpin()->setValue(180.0);
-        QSignalSpy finished(&f.controller, &drive::MachineController::motionFinished);
+        QSignalSpy finished(&f.controller, &control::MachineController::motionFinished);
         f.setStep(MachinePanel::JogStep::One);
         for (int k = 0; k < 10; ++k) {
             QTest::mouseClick(f.panel.jogButton(0, +1), Qt::LeftButton);
@@ -186,7 +186,7 @@ private slots:
         Fixture f;
         QVERIFY(f.connectSimulated());
         f.panel.speedSpin()->setValue(20.0);
-        QSignalSpy finished(&f.controller, &drive::MachineController::motionFinished);
+        QSignalSpy finished(&f.controller, &control::MachineController::motionFinished);
         f.setStep(MachinePanel::JogStep::One);
         for (int k = 0; k < 10; ++k) QTest::mouseClick(f.panel.jogButton(1, +1), Qt::LeftButton);
         QVERIFY(f.machine()->isMoving());
@@ -216,8 +216,8 @@ private slots:
             const double speed = 30.0;
             f.panel.speedSpin()->setValue(speed);
             f.panel.setFocus();
-            QSignalSpy finished(&f.controller, &drive::MachineController::motionFinished);
-            QSignalSpy states(&f.session, &drive::MachineSession::stateChanged);
+            QSignalSpy finished(&f.controller, &control::MachineController::motionFinished);
+            QSignalSpy states(&f.session, &control::MachineSession::stateChanged);
             sendKey(&f.panel, QEvent::KeyPress, Qt::Key_W, false);
             QElapsedTimer held;
             held.start();
@@ -265,7 +265,7 @@ private slots:
         QVERIFY(f.connectSimulated());
         f.setStep(MachinePanel::JogStep::Continuous);
         f.panel.speedSpin()->setValue(30.0);
-        QSignalSpy finished(&f.controller, &drive::MachineController::motionFinished);
+        QSignalSpy finished(&f.controller, &control::MachineController::motionFinished);
         QPushButton* plus = f.panel.jogButton(0, +1);
         plus->setFocus();
         sendKey(plus, QEvent::KeyPress, Qt::Key_Space, false);
@@ -316,7 +316,7 @@ private slots:
         QVERIFY(!f.panel.estopButton()->isEnabled());
         QVERIFY(f.connectSimulated());
         QVERIFY(f.panel.estopButton()->isEnabled());
-        QSignalSpy finished(&f.controller, &drive::MachineController::motionFinished);
+        QSignalSpy finished(&f.controller, &control::MachineController::motionFinished);
         f.setStep(MachinePanel::JogStep::Five);
         f.panel.speedSpin()->setValue(5.0);
         f.panel.jogButton(0, +1)->click();  // a second's move
@@ -406,8 +406,8 @@ private slots:
         Fixture f;
         QVERIFY(f.connectSimulated());
         f.panel.setZeroAtHome();
-        QCOMPARE(f.controller.commanded(), drive::MachineController::homeCranks());
-        QCOMPARE(f.machine()->position(), drive::stepsFor(f.session.motors(), drive::MachineController::homeCranks()));
+        QCOMPARE(f.controller.commanded(), control::MachineController::homeCranks());
+        QCOMPARE(f.machine()->position(), drive::stepsFor(f.session.motors(), control::MachineController::homeCranks()));
         QVERIFY2(f.message().startsWith("Zero set"), qPrintable(f.message()));
         // The model's cranks, wrapped to the first turn.
         Cranks c = f.model.cranks();
@@ -541,7 +541,7 @@ private slots:
         f.panel.unlockButton()->click();
         QVERIFY2(f.message().contains("nothing to unlock"), qPrintable(f.message()));
         // A reset during a move drops it, and says so.
-        QSignalSpy finished(&f.controller, &drive::MachineController::motionFinished);
+        QSignalSpy finished(&f.controller, &control::MachineController::motionFinished);
         f.setStep(MachinePanel::JogStep::Five);
         f.panel.speedSpin()->setValue(5.0);
         f.panel.jogButton(1, -1)->click();
@@ -637,7 +637,7 @@ private slots:
         QVERIFY(f.panel.goToModelButton()->isEnabled());
         QVERIFY(f.panel.cartesianButton(0, +1)->isEnabled());
         QTRY_VERIFY_WITH_TIMEOUT(f.message().startsWith("Zero set"), 2000);
-        QCOMPARE(f.machine()->position(), drive::stepsFor(f.session.motors(), drive::MachineController::homeCranks()));
+        QCOMPARE(f.machine()->position(), drive::stepsFor(f.session.motors(), control::MachineController::homeCranks()));
         f.panel.connectButton()->click();
         QCOMPARE(f.machine()->state(), MachineState::Disconnected);
         QVERIFY(!f.panel.zeroLabel()->isVisible());

@@ -3,7 +3,7 @@
 
 #include "main_window.h"
 #include "machine_panel.h"
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 #include "session_settings.h"
 
 #include "direct_panel.h"
@@ -282,8 +282,8 @@ void TestMainWindow::machinePanelIsDocked() {
 
 void TestMainWindow::estopStaysInViewBehindThePathDock() {
     RobotModel model;
-    drive::MachineSession session(nullptr, false);
-    drive::MachineController controller(&session, std::nullopt);
+    control::MachineSession session(nullptr, false);
+    control::MachineController controller(&session, std::nullopt);
     PathModel path(&model);
     PathPlayer player(&path);
     MainWindow w(&model, QStringLiteral("en"),
@@ -307,8 +307,8 @@ void TestMainWindow::estopStaysInViewBehindThePathDock() {
 
 void TestMainWindow::runOnMachineSitsInThePathDock() {
     RobotModel model;
-    drive::MachineSession session(nullptr, false);
-    drive::MachineController controller(&session, std::nullopt);
+    control::MachineSession session(nullptr, false);
+    control::MachineController controller(&session, std::nullopt);
     PathModel path(&model);
     PathPlayer player(&path);
     {
@@ -328,7 +328,7 @@ void TestMainWindow::runOnMachineSitsInThePathDock() {
     QVERIFY(!run->runButton()->isEnabled());
     // The Machine dock's controller: connected and zeroed there, the run may start here.
     session.machine()->connectMachine();
-    QVERIFY(!controller.setZero(drive::MachineController::homeCranks()));
+    QVERIFY(!controller.setZero(control::MachineController::homeCranks()));
     QTRY_VERIFY(run->runButton()->isEnabled());
     auto* trace = w.findChild<QAction*>(QStringLiteral("showTrace"));
     trace->setChecked(false);

@@ -15,8 +15,8 @@
 #include "robot_model.h"
 
 #include "drive/grbl_machine.h"
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "motion/path_pauses.h"
 
 #include <QAction>
@@ -75,8 +75,8 @@ private:
         RobotModel model;
         PathModel path{&model};
         PathPlayer player{&path};
-        drive::MachineSession session{nullptr, false};
-        drive::MachineController controller{&session, std::nullopt};
+        control::MachineSession session{nullptr, false};
+        control::MachineController controller{&session, std::nullopt};
         MachinePanel machinePanel{&model, &controller};
         PathRunPanel panel{&path, &controller, &player};
         InkModel ink{&path, &player};
@@ -121,8 +121,8 @@ private:
             return QTest::qWaitFor([&] { return machine()->state() == MachineState::Idle; }, 4000);
         }
         bool zeroAtHome() {
-            if (controller.setZero(drive::MachineController::homeCranks())) return false;
-            return QTest::qWaitFor([&] { return controller.commanded() == drive::MachineController::homeCranks(); }, 3000);
+            if (controller.setZero(control::MachineController::homeCranks())) return false;
+            return QTest::qWaitFor([&] { return controller.commanded() == control::MachineController::homeCranks(); }, 3000);
         }
         //! How far P moves, at most, for one step of one motor along the path [robot units]:
         //! the machine's reported poses are that coarse.

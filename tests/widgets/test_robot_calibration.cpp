@@ -15,8 +15,8 @@
 #include "robot_model.h"
 #include "scene_video.h"
 
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 #include "io/robot_file.h"
 #include "io/samples_file.h"
 #include "kinematics/forward.h"
@@ -45,8 +45,8 @@ namespace {
 // The simulated machine, fast, zeroed at the thesis home cranks (they assemble the prototype
 // in working mode +++ too).
 struct Machine {
-    drive::MachineSession session{nullptr, false};
-    drive::MachineController controller{&session, std::nullopt};
+    control::MachineSession session{nullptr, false};
+    control::MachineController controller{&session, std::nullopt};
     Machine() {
         drive::MotorSet motors = session.motors();
         for (auto& m : motors) {
@@ -57,8 +57,8 @@ struct Machine {
         session.useSimulated();
         session.machine()->connectMachine();
         QVERIFY(QTest::qWaitFor([&] { return session.machine()->state() == drive::MachineState::Idle; }, 5000));
-        QSignalSpy zero(&controller, &drive::MachineController::zeroFinished);
-        QVERIFY(!controller.setZero(drive::MachineController::homeCranks()));
+        QSignalSpy zero(&controller, &control::MachineController::zeroFinished);
+        QVERIFY(!controller.setZero(control::MachineController::homeCranks()));
         QVERIFY(zero.size() == 1 || zero.wait(2000));
         QVERIFY(controller.zeroed());
     }
@@ -67,11 +67,11 @@ struct Machine {
 // A camera over the perturbed ("real") prototype: where it stands at the machine's commanded
 // cranks (plus its crank zero offsets), with Gaussian noise of known σ, answered a little
 // later as a camera would. From measurement `failAt` on (counting from 0) it sees no platform.
-class SyntheticCamera : public drive::PoseCamera {
+class SyntheticCamera : public control::PoseCamera {
 public:
-    SyntheticCamera(const drive::MachineController& c, vision::testing::RealRobot real) : m_controller(c), m_real(std::move(real)) {}
-    void measure(std::function<void(const drive::PoseReading&)> done) override {
-        drive::PoseReading r;
+    SyntheticCamera(const control::MachineController& c, vision::testing::RealRobot real) : m_controller(c), m_real(std::move(real)) {}
+    void measure(std::function<void(const control::PoseReading&)> done) override {
+        control::PoseReading r;
         const int index = calls++;
         if (failAt >= 0 && index >= failAt) {
             r.message = "platform markers not found: 10, 11, 12";
@@ -99,7 +99,7 @@ public:
     int failAt = -1;
 
 private:
-    const drive::MachineController& m_controller;
+    const control::MachineController& m_controller;
     vision::testing::RealRobot m_real;
     Robot m_nominal = presetRobot("prototype");
     std::mt19937 m_rng{7};
@@ -228,8 +228,8 @@ void TestRobotCalibration::collectsIdentifiesSavesAndUses() {
     QVERIFY(planned.wait(120000));
     qInfo("planning %d poses: %lld ms", kPoses, static_cast<long long>(planning.elapsed()));
     QVERIFY(finished.wait(180000));
-    const auto outcome = finished.at(0).at(0).value<drive::CollectOutcome>();
-    QVERIFY2(outcome.end == drive::CollectEnd::Done, qPrintable(finished.at(0).at(1).toString()));
+    const auto outcome = finished.at(0).at(0).value<control::CollectOutcome>();
+    QVERIFY2(outcome.end == control::CollectEnd::Done, qPrintable(finished.at(0).at(1).toString()));
     QCOMPARE(dialog.samplesTable()->rowCount(), kPoses);
     QCOMPARE(dialog.progressBar()->value(), kPoses);
     QCOMPARE(dialog.progressBar()->maximum(), kPoses);
@@ -329,8 +329,8 @@ void TestRobotCalibration::cancelMidCollectionKeepsTheSamples() {
     QVERIFY(!m.session.machine()->isMoving());
     QVERIFY(m.controller.estopLatched());
     QVERIFY(finished.size() == 1 || finished.wait(30000));
-    const auto outcome = finished.at(0).at(0).value<drive::CollectOutcome>();
-    QCOMPARE(outcome.end, drive::CollectEnd::Cancelled);
+    const auto outcome = finished.at(0).at(0).value<control::CollectOutcome>();
+    QCOMPARE(outcome.end, control::CollectEnd::Cancelled);
     // What was measured stays.
     const int kept = dialog.samplesTable()->rowCount();
     QCOMPARE(kept, measured);
@@ -357,8 +357,8 @@ void TestRobotCalibration::aCameraFailureSaysWhichPoseAndKeepsTheSamples() {
     QSignalSpy finished(dialog.calibrator(), &RobotCalibrator::collectionFinished);
     QCOMPARE(dialog.collect(), std::nullopt);
     QVERIFY(finished.wait(180000));
-    const auto outcome = finished.at(0).at(0).value<drive::CollectOutcome>();
-    QCOMPARE(outcome.end, drive::CollectEnd::MeasureFailed);
+    const auto outcome = finished.at(0).at(0).value<control::CollectOutcome>();
+    QCOMPARE(outcome.end, control::CollectEnd::MeasureFailed);
     QCOMPARE(outcome.pose, 3);
     QCOMPARE(dialog.samplesTable()->rowCount(), 3);
     const QString text = dialog.messageLabel()->text();
@@ -381,8 +381,8 @@ void TestRobotCalibration::aLostMachineSaysWhichPose() {
     });
     QCOMPARE(dialog.collect(), std::nullopt);
     QVERIFY(finished.wait(180000));
-    const auto outcome = finished.at(0).at(0).value<drive::CollectOutcome>();
-    QVERIFY2(outcome.end == drive::CollectEnd::MachineLost || outcome.end == drive::CollectEnd::MoveFailed,
+    const auto outcome = finished.at(0).at(0).value<control::CollectOutcome>();
+    QVERIFY2(outcome.end == control::CollectEnd::MachineLost || outcome.end == control::CollectEnd::MoveFailed,
              qPrintable(finished.at(0).at(1).toString()));
     QCOMPARE(outcome.pose, 2);
     QCOMPARE(dialog.samplesTable()->rowCount(), 2);
@@ -413,10 +413,10 @@ void TestRobotCalibration::theFeedMeasuresTheNextFrame() {
     QTRY_VERIFY_WITH_TIMEOUT(feed.measuredPose().has_value(), 20000);
     FeedPoseCamera camera(&feed);
     QSignalSpy frames(&feed, &CameraFeed::frameChanged);
-    std::optional<drive::PoseReading> got;
+    std::optional<control::PoseReading> got;
     const auto asked = std::chrono::steady_clock::now();
     std::chrono::steady_clock::time_point grabbed;
-    camera.measure([&](const drive::PoseReading& r) {
+    camera.measure([&](const control::PoseReading& r) {
         got = r;
         grabbed = feed.latest()->grabbed;
     });
@@ -437,8 +437,8 @@ void TestRobotCalibration::theFeedMeasuresTheNextFrame() {
 void TestRobotCalibration::theFeedSaysWhyItCannotMeasure() {
     CameraFeed feed;
     FeedPoseCamera camera(&feed);
-    std::optional<drive::PoseReading> got;
-    const auto keep = [&](const drive::PoseReading& r) { got = r; };
+    std::optional<control::PoseReading> got;
+    const auto keep = [&](const control::PoseReading& r) { got = r; };
     // Not started: at once.
     camera.measure(keep);
     QVERIFY(got && !got->ok);

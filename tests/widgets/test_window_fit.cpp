@@ -6,7 +6,7 @@
 #include "machine_panel.h"
 #include "session_settings.h"
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 #include "io/robot_file.h"
 #include "path_model.h"
 #include "path_player.h"
@@ -102,8 +102,8 @@ QStringList cutTexts(const QWidget& root) {
 
 struct Studio {
     RobotModel model;
-    drive::MachineSession session{nullptr, false};
-    drive::MachineController controller{&session, std::nullopt};
+    control::MachineSession session{nullptr, false};
+    control::MachineController controller{&session, std::nullopt};
     PathModel path{&model};
     PathPlayer player{&path};
     MainWindow::PanelFactory factory() {

@@ -7,7 +7,7 @@
 #include "panel_util.h"
 #include "robot_model.h"
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -30,7 +30,7 @@ QString ids(const std::vector<int>& list) { return QString::fromStdString(vision
 
 }  // namespace
 
-CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineController* controller, QWidget* parent)
+CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, control::MachineController* controller, QWidget* parent)
     : QWidget(parent), m_feed(feed), m_model(model), m_controller(controller) {
     setObjectName(QStringLiteral("cameraPanel"));
     auto* column = new QVBoxLayout(this);
@@ -117,16 +117,16 @@ CameraPanel::CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineCont
         m_zero->setObjectName(QStringLiteral("cameraSetZero"));
         column->addWidget(m_zero);
         connect(m_zero, &QPushButton::clicked, this, [this] { static_cast<void>(setZeroFromCamera()); });
-        drive::MachineSession* session = m_controller->session();
-        connect(session, &drive::MachineSession::stateChanged, this, &CameraPanel::updateZero);
-        connect(session, &drive::MachineSession::machineChanged, this, &CameraPanel::updateZero);
+        control::MachineSession* session = m_controller->session();
+        connect(session, &control::MachineSession::stateChanged, this, &CameraPanel::updateZero);
+        connect(session, &control::MachineSession::machineChanged, this, &CameraPanel::updateZero);
         // Frames taken while the machine moves are of no still pose: the average starts again.
-        connect(session, &drive::MachineSession::positionChanged, m_feed, &CameraFeed::restartAverage);
-        connect(session, &drive::MachineSession::stateChanged, this, [this](drive::MachineState state) {
+        connect(session, &control::MachineSession::positionChanged, m_feed, &CameraFeed::restartAverage);
+        connect(session, &control::MachineSession::stateChanged, this, [this](drive::MachineState state) {
             if (state == drive::MachineState::Run || state == drive::MachineState::Jog || state == drive::MachineState::Home)
                 m_feed->restartAverage();
         });
-        connect(m_controller, &drive::MachineController::zeroFinished, this, [this](const drive::RequestOutcome& outcome) {
+        connect(m_controller, &control::MachineController::zeroFinished, this, [this](const drive::RequestOutcome& outcome) {
             if (!m_zeroPending) return;
             m_zeroPending = false;
             if (outcome.confirmed()) {

@@ -22,7 +22,7 @@ class CameraCalibrationDialog;
 class CameraImageView;
 class MarkerSheetDialog;
 class RobotModel;
-namespace drive {
+namespace control {
 class MachineController;
 }
 
@@ -30,7 +30,7 @@ class CameraPanel : public QWidget {
     Q_OBJECT
 public:
     //! `controller` null: no Set zero from camera.
-    CameraPanel(CameraFeed* feed, RobotModel* model, drive::MachineController* controller = nullptr,
+    CameraPanel(CameraFeed* feed, RobotModel* model, control::MachineController* controller = nullptr,
                 QWidget* parent = nullptr);
 
     //! Loads a setup file into the feed; the reason when refused (also shown in the panel).
@@ -82,7 +82,7 @@ private:
 
     CameraFeed* m_feed;
     RobotModel* m_model;
-    drive::MachineController* m_controller;
+    control::MachineController* m_controller;
     QLineEdit* m_setupEdit = nullptr;
     QComboBox* m_kind = nullptr;
     QLineEdit* m_location = nullptr;

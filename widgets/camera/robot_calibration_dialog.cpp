@@ -5,7 +5,7 @@
 #include "panel_util.h"
 #include "robot_model.h"
 
-#include "drive/machine_session.h"
+#include "control/machine_session.h"
 #include "kinematics/inverse.h"
 #include "vision/view_check.h"
 
@@ -43,8 +43,8 @@ QString number(double v, int decimals) { return QString::number(v + 0.0, 'f', de
 
 }  // namespace
 
-RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::MachineController* controller, CameraFeed* feed,
-                                               drive::PoseCamera* camera, QWidget* parent)
+RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, control::MachineController* controller, CameraFeed* feed,
+                                               control::PoseCamera* camera, QWidget* parent)
     : QDialog(parent), m_model(model), m_controller(controller), m_feed(feed) {
     setObjectName(QStringLiteral("robotCalibrationDialog"));
     setWindowTitle(tr("Calibrate robot"));
@@ -213,8 +213,8 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
         m_progress->setRange(0, poses);
         m_progress->setValue(done);
     });
-    connect(c, &RobotCalibrator::collectionFinished, this, [this](const drive::CollectOutcome& o, const QString& text) {
-        showMessage(text, o.end != drive::CollectEnd::Done && o.end != drive::CollectEnd::Cancelled);
+    connect(c, &RobotCalibrator::collectionFinished, this, [this](const control::CollectOutcome& o, const QString& text) {
+        showMessage(text, o.end != control::CollectEnd::Done && o.end != control::CollectEnd::Cancelled);
     });
     connect(c, &RobotCalibrator::identified, this, [this] {
         fillReport();
@@ -224,13 +224,13 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
         else showMessage(tr("The identification failed: %1").arg(QString::fromStdString(r.message)), true);
     });
     if (m_controller) {
-        drive::MachineSession* session = m_controller->session();
-        connect(session, &drive::MachineSession::stateChanged, this, &RobotCalibrationDialog::updateState);
-        connect(session, &drive::MachineSession::machineChanged, this, &RobotCalibrationDialog::updateState);
-        connect(m_controller, &drive::MachineController::commandedChanged, this, &RobotCalibrationDialog::updateState);
-        connect(m_controller, &drive::MachineController::zeroedChanged, this, &RobotCalibrationDialog::updateState);
-        connect(m_controller, &drive::MachineController::motionFinished, this, &RobotCalibrationDialog::updateState);
-        connect(m_controller, &drive::MachineController::estopChanged, this, &RobotCalibrationDialog::updateState);
+        control::MachineSession* session = m_controller->session();
+        connect(session, &control::MachineSession::stateChanged, this, &RobotCalibrationDialog::updateState);
+        connect(session, &control::MachineSession::machineChanged, this, &RobotCalibrationDialog::updateState);
+        connect(m_controller, &control::MachineController::commandedChanged, this, &RobotCalibrationDialog::updateState);
+        connect(m_controller, &control::MachineController::zeroedChanged, this, &RobotCalibrationDialog::updateState);
+        connect(m_controller, &control::MachineController::motionFinished, this, &RobotCalibrationDialog::updateState);
+        connect(m_controller, &control::MachineController::estopChanged, this, &RobotCalibrationDialog::updateState);
     }
     if (m_feed) connect(m_feed, &CameraFeed::phaseChanged, this, &RobotCalibrationDialog::updateState);
     connect(m_model, &RobotModel::changed, this, &RobotCalibrationDialog::updateState);

@@ -30,8 +30,8 @@ public:
     //! `controller` and `feed` may be null (no machine, no camera). `camera` measures the
     //! platform; when null, the feed does (FeedPoseCamera). The feed's latest camera pose, when
     //! there is one, keeps the planned poses in its view.
-    RobotCalibrationDialog(RobotModel* model, drive::MachineController* controller, CameraFeed* feed,
-                           drive::PoseCamera* camera = nullptr, QWidget* parent = nullptr);
+    RobotCalibrationDialog(RobotModel* model, control::MachineController* controller, CameraFeed* feed,
+                           control::PoseCamera* camera = nullptr, QWidget* parent = nullptr);
     ~RobotCalibrationDialog() override;
 
     RobotCalibrator* calibrator() const { return m_calibrator.get(); }
@@ -79,7 +79,7 @@ private:
     std::function<bool(const Pose&)> viewCheck() const;
 
     RobotModel* m_model;
-    drive::MachineController* m_controller;
+    control::MachineController* m_controller;
     CameraFeed* m_feed;
     std::unique_ptr<FeedPoseCamera> m_feedCamera;
     std::unique_ptr<RobotCalibrator> m_calibrator;

@@ -2,8 +2,8 @@
 
 #include "paused_run.h"
 
-#include "drive/machine_controller.h"
-#include "drive/machine_session.h"
+#include "control/machine_controller.h"
+#include "control/machine_session.h"
 
 #include <QAbstractItemView>
 #include <QAction>
@@ -38,21 +38,21 @@ bool isItemEditor(const QWidget* w) {
 
 }  // namespace
 
-EmergencyStop::EmergencyStop(drive::MachineController* controller, QObject* parent)
+EmergencyStop::EmergencyStop(control::MachineController* controller, QObject* parent)
     : QObject(parent), m_controller(controller), m_action(new QAction(this)) {
     m_action->setObjectName(QStringLiteral("estopAction"));
     connect(m_action, &QAction::triggered, this, &EmergencyStop::trigger);
-    connect(m_controller, &drive::MachineController::estopChanged, this, [this](bool latched) {
+    connect(m_controller, &control::MachineController::estopChanged, this, [this](bool latched) {
         updateAction();
         updateDialogs();
         emit latchChanged(latched);
     });
-    drive::MachineSession* session = m_controller->session();
-    connect(session, &drive::MachineSession::stateChanged, this, [this] {
+    control::MachineSession* session = m_controller->session();
+    connect(session, &control::MachineSession::stateChanged, this, [this] {
         updateAction();
         updateDialogs();
     });
-    connect(session, &drive::MachineSession::machineChanged, this, [this] {
+    connect(session, &control::MachineSession::machineChanged, this, [this] {
         updateAction();
         updateDialogs();
     });

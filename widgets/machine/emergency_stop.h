@@ -32,7 +32,7 @@ class QWidget;
 
 namespace rrr {
 
-namespace drive {
+namespace control {
 class MachineController;
 }
 class PausedRun;
@@ -41,10 +41,10 @@ class EmergencyStop : public QObject {
     Q_OBJECT
 public:
     //! Installs itself as the application's event filter (removed again when destroyed).
-    explicit EmergencyStop(drive::MachineController* controller, QObject* parent = nullptr);
+    explicit EmergencyStop(control::MachineController* controller, QObject* parent = nullptr);
     ~EmergencyStop() override;
 
-    drive::MachineController* controller() const { return m_controller; }
+    control::MachineController* controller() const { return m_controller; }
     //! "E-STOP (Esc)", or "E-STOP latched" while it is; enabled while a machine is connected.
     QAction* action() const { return m_action; }
     bool latched() const;
@@ -80,7 +80,7 @@ private:
     void updateDialogs();
     void updateAction();
 
-    drive::MachineController* m_controller;
+    control::MachineController* m_controller;
     QPointer<const PausedRun> m_run;
     QAction* m_action;
     std::vector<QPointer<QDialog>> m_dialogs;

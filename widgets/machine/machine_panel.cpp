@@ -68,7 +68,7 @@ std::optional<JogKey> jogKey(int key) {
 }
 }  // namespace
 
-MachinePanel::MachinePanel(RobotModel* model, drive::MachineController* controller, QWidget* parent)
+MachinePanel::MachinePanel(RobotModel* model, control::MachineController* controller, QWidget* parent)
     : QWidget(parent), m_model(model), m_controller(controller), m_session(controller->session()) {
     setObjectName(QStringLiteral("machinePanel"));
     setFocusPolicy(Qt::StrongFocus);
@@ -101,13 +101,13 @@ MachinePanel::MachinePanel(RobotModel* model, drive::MachineController* controll
     m_keyRelease.setSingleShot(true);
     connect(&m_keyRelease, &QTimer::timeout, this, &MachinePanel::releaseHeldKey);
 
-    using drive::MachineController;
+    using control::MachineController;
     connect(m_model, &RobotModel::changed, this, &MachinePanel::onModelChanged);
-    connect(m_session, &drive::MachineSession::stateChanged, this, &MachinePanel::onStateChanged);
-    connect(m_session, &drive::MachineSession::positionChanged, this, &MachinePanel::onPositionChanged);
-    connect(m_session, &drive::MachineSession::machineChanged, this, &MachinePanel::onStateChanged);
-    connect(m_session, &drive::MachineSession::error, this, [this](const QString& e) { showMessage(e, true); });
-    connect(m_session, &drive::MachineSession::message, this, [this](const QString& m) { showMessage(m, false); });
+    connect(m_session, &control::MachineSession::stateChanged, this, &MachinePanel::onStateChanged);
+    connect(m_session, &control::MachineSession::positionChanged, this, &MachinePanel::onPositionChanged);
+    connect(m_session, &control::MachineSession::machineChanged, this, &MachinePanel::onStateChanged);
+    connect(m_session, &control::MachineSession::error, this, [this](const QString& e) { showMessage(e, true); });
+    connect(m_session, &control::MachineSession::message, this, [this](const QString& m) { showMessage(m, false); });
     connect(m_controller, &MachineController::motionFinished, this, &MachinePanel::onMotionFinished);
     connect(m_controller, &MachineController::followChanged, this, &MachinePanel::onFollowChanged);
     connect(m_controller, &MachineController::estopChanged, this, [this](bool latched) {
@@ -142,7 +142,7 @@ MachinePanel::MachinePanel(RobotModel* model, drive::MachineController* controll
     onStateChanged();
 }
 
-MachinePanel::MachinePanel(RobotModel* model, drive::MachineController* controller, control::MachineLog* log, QWidget* parent)
+MachinePanel::MachinePanel(RobotModel* model, control::MachineController* controller, control::MachineLog* log, QWidget* parent)
     : MachinePanel(model, controller, parent) {
     if (log) addConsole(log);
 }
@@ -200,9 +200,9 @@ QWidget* MachinePanel::buildConnection() {
     auto* form = new QFormLayout(box);
     m_backend = new QComboBox(box);
     m_backend->setObjectName(QStringLiteral("machineBackend"));
-    m_backend->addItem(tr("Simulated"), static_cast<int>(drive::Backend::Simulated));
-    m_backend->addItem(tr("GRBL (serial)"), static_cast<int>(drive::Backend::Grbl));
-    m_backend->addItem(tr("Parallel port"), static_cast<int>(drive::Backend::Parport));
+    m_backend->addItem(tr("Simulated"), static_cast<int>(control::Backend::Simulated));
+    m_backend->addItem(tr("GRBL (serial)"), static_cast<int>(control::Backend::Grbl));
+    m_backend->addItem(tr("Parallel port"), static_cast<int>(control::Backend::Parport));
     form->addRow(tr("Drive"), m_backend);
 
     m_backendPages = new QStackedWidget(box);
@@ -413,11 +413,11 @@ QWidget* MachinePanel::buildActions() {
     });
     connect(m_zeroModel, &QPushButton::clicked, this, &MachinePanel::setZeroAtModel);
     connect(m_zeroHome, &QPushButton::clicked, this, &MachinePanel::setZeroAtHome);
-    connect(m_hold, &QPushButton::clicked, m_controller, &drive::MachineController::hold);
-    connect(m_resume, &QPushButton::clicked, m_controller, &drive::MachineController::resume);
-    connect(m_reset, &QPushButton::clicked, m_controller, &drive::MachineController::reset);
-    connect(m_unlock, &QPushButton::clicked, m_controller, &drive::MachineController::unlock);
-    connect(m_home, &QPushButton::clicked, m_controller, &drive::MachineController::home);
+    connect(m_hold, &QPushButton::clicked, m_controller, &control::MachineController::hold);
+    connect(m_resume, &QPushButton::clicked, m_controller, &control::MachineController::resume);
+    connect(m_reset, &QPushButton::clicked, m_controller, &control::MachineController::reset);
+    connect(m_unlock, &QPushButton::clicked, m_controller, &control::MachineController::unlock);
+    connect(m_home, &QPushButton::clicked, m_controller, &control::MachineController::home);
     connect(m_configure, &QPushButton::clicked, this, &MachinePanel::askToConfigure);
     connect(m_motors, &QPushButton::clicked, this, &MachinePanel::editMotors);
     return box;
@@ -486,12 +486,12 @@ void MachinePanel::toggleConnection() {
         machine()->disconnectMachine();
         return;
     }
-    const auto backend = static_cast<drive::Backend>(m_backend->currentData().toInt());
+    const auto backend = static_cast<control::Backend>(m_backend->currentData().toInt());
     switch (backend) {
-    case drive::Backend::Simulated:
-        if (m_session->backend() != drive::Backend::Simulated) m_session->useSimulated();
+    case control::Backend::Simulated:
+        if (m_session->backend() != control::Backend::Simulated) m_session->useSimulated();
         break;
-    case drive::Backend::Grbl: {
+    case control::Backend::Grbl: {
         // An item's data is its device path; typed text is taken as a path as it is.
         const int idx = m_port->findText(m_port->currentText());
         const QString path = idx >= 0 ? m_port->itemData(idx).toString() : m_port->currentText().trimmed();
@@ -505,7 +505,7 @@ void MachinePanel::toggleConnection() {
         m_session->useGrbl(path, options);
         break;
     }
-    case drive::Backend::Parport: {
+    case control::Backend::Parport: {
         drive::ParportConfig config = m_session->parportConfig();
         config.device = m_parport->text().trimmed().toStdString();
         if (config.device.empty()) {
@@ -633,7 +633,7 @@ void MachinePanel::setZeroAtModel() {
     accepted(m_controller->setZero(deg), tr("Set zero"));
 }
 
-void MachinePanel::setZeroAtHome() { accepted(m_controller->setZero(drive::MachineController::homeCranks()), tr("Set zero")); }
+void MachinePanel::setZeroAtHome() { accepted(m_controller->setZero(control::MachineController::homeCranks()), tr("Set zero")); }
 
 void MachinePanel::emergencyStop() {
     if (machine()->state() == drive::MachineState::Disconnected) return;
@@ -771,7 +771,7 @@ void MachinePanel::updateEnabled() {
     m_motors->setEnabled(!m_controller->busy());
     // Whenever a machine is on the line, whatever else is going on.
     m_estop->setEnabled(!disconnected);
-    m_startAfresh->setVisible(static_cast<drive::Backend>(m_backend->currentData().toInt()) == drive::Backend::Simulated);
+    m_startAfresh->setVisible(static_cast<control::Backend>(m_backend->currentData().toInt()) == control::Backend::Simulated);
     m_startAfresh->setEnabled(!m_controller->busy());
 }
 
@@ -784,7 +784,7 @@ void MachinePanel::editMotors() {
 
 void MachinePanel::startAfresh() {
     // The button stands for the simulated machine, whichever drive was used last.
-    if (machine()->state() == drive::MachineState::Disconnected && m_session->backend() != drive::Backend::Simulated)
+    if (machine()->state() == drive::MachineState::Disconnected && m_session->backend() != control::Backend::Simulated)
         m_session->useSimulated();
     if (accepted(m_controller->startAfresh(), tr("Start afresh"))) onStateChanged();
 }

@@ -1,14 +1,14 @@
 #pragma once
 //! Machine panel: connect to the stepper drive, jog the motors or the platform, send the
 //! robot to the model pose or let it follow, set zero, E-stop. Layout and wiring over a
-//! drive::MachineController, which owns every piece of machine behaviour (the E-stop
+//! control::MachineController, which owns every piece of machine behaviour (the E-stop
 //! latch, commanded positions, held jogs, follow, set zero, the platform-move check); the
 //! panel keeps only what the user is doing with it (which key or button is held) and what
 //! it shows. Never blocks: every drive call returns at once.
 
 #include "robot_model.h"
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 #include "drive/motion_outcome.h"
 
 #include <QTimer>
@@ -40,9 +40,9 @@ class MachinePanel : public QWidget {
 public:
     //! Keys while the panel has focus: Q/A, W/S, E/D jog M1, M2, M3 (+/−) while held. Esc is
     //! the studio's E-stop (EmergencyStop), from anywhere.
-    MachinePanel(RobotModel* model, drive::MachineController* controller, QWidget* parent = nullptr);
+    MachinePanel(RobotModel* model, control::MachineController* controller, QWidget* parent = nullptr);
     //! The same with a Console tab beside the controls, showing `log` (the machine log).
-    MachinePanel(RobotModel* model, drive::MachineController* controller, control::MachineLog* log, QWidget* parent = nullptr);
+    MachinePanel(RobotModel* model, control::MachineController* controller, control::MachineLog* log, QWidget* parent = nullptr);
     ~MachinePanel() override;
 
     //! Step sizes of the joint jog, in the order of stepBox().
@@ -100,7 +100,7 @@ public:
     //! Refusals, errors and controller messages.
     QLabel* messageLabel() const { return m_message; }
     //! The controller the panel lays out (shared with the path's Run on machine).
-    drive::MachineController* controller() const { return m_controller; }
+    control::MachineController* controller() const { return m_controller; }
     //! Starts the simulated machine afresh (shown while the Simulated drive is chosen).
     QPushButton* startAfreshButton() const { return m_startAfresh; }
     //! The Console tab, when the panel was given a log.
@@ -159,8 +159,8 @@ private:
     drive::Machine* machine() const { return m_controller->machine(); }
 
     RobotModel* m_model;
-    drive::MachineController* m_controller;
-    drive::MachineSession* m_session;
+    control::MachineController* m_controller;
+    control::MachineSession* m_session;
     QComboBox* m_backend = nullptr;
     QStackedWidget* m_backendPages = nullptr;
     QComboBox* m_port = nullptr;

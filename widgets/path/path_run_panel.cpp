@@ -22,7 +22,7 @@ namespace {
 constexpr int kBarSteps = 1000;  // the progress bar counts thousandths of the run
 }  // namespace
 
-PathRunPanel::PathRunPanel(PathModel* path, drive::MachineController* controller, PathPlayer* player, QWidget* parent)
+PathRunPanel::PathRunPanel(PathModel* path, control::MachineController* controller, PathPlayer* player, QWidget* parent)
     : QWidget(parent), m_path(path), m_controller(controller), m_pausedRun(new PausedRun(controller, this)),
       m_player(player) {
     setObjectName(QStringLiteral("pathRunPanel"));
@@ -76,8 +76,8 @@ PathRunPanel::PathRunPanel(PathModel* path, drive::MachineController* controller
     connect(m_resume, &QPushButton::clicked, this, &PathRunPanel::resume);
     connect(m_cancel, &QPushButton::clicked, this, &PathRunPanel::cancel);
 
-    using drive::MachineController;
-    using drive::MachineSession;
+    using control::MachineController;
+    using control::MachineSession;
     connect(m_pausedRun, &PausedRun::progress, this, &PathRunPanel::onProgress);
     connect(m_pausedRun, &PausedRun::finished, this, &PathRunPanel::onFinished);
     connect(m_pausedRun, &PausedRun::paused, this, &PathRunPanel::onPaused);
@@ -166,8 +166,8 @@ void PathRunPanel::onPaused(int line) {
     updateState();
 }
 
-void PathRunPanel::onProgress(const drive::RunProgress& p) {
-    using Phase = drive::RunProgress::Phase;
+void PathRunPanel::onProgress(const control::RunProgress& p) {
+    using Phase = control::RunProgress::Phase;
     if (p.phase == Phase::Approach) {
         m_bar->setValue(0);
         m_progress->setText(tr("Moving to the path's start…"));
@@ -186,7 +186,7 @@ void PathRunPanel::onProgress(const drive::RunProgress& p) {
     updateState();
 }
 
-void PathRunPanel::onFinished(const drive::MotionOutcome& outcome, const drive::RunProgress& at) {
+void PathRunPanel::onFinished(const drive::MotionOutcome& outcome, const control::RunProgress& at) {
     using drive::MotionEnd;
     if (outcome.done()) {
         m_bar->setValue(kBarSteps);

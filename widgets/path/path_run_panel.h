@@ -11,7 +11,7 @@
 #include "path_model.h"
 #include "paused_run.h"
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 
 #include <QWidget>
 
@@ -29,7 +29,7 @@ class PathRunPanel : public QWidget {
 public:
     //! `player` (optional) follows the run: its time is the run's, so the robot, the
     //! timeline cursor and the trace go along with the machine. Owns none of them.
-    PathRunPanel(PathModel* path, drive::MachineController* controller, PathPlayer* player = nullptr,
+    PathRunPanel(PathModel* path, control::MachineController* controller, PathPlayer* player = nullptr,
                  QWidget* parent = nullptr);
 
     //! Enabled only when the machine may take a run (connected, zeroed, idle, no E-stop)
@@ -70,14 +70,14 @@ signals:
 
 private:
     void updateState();
-    void onProgress(const drive::RunProgress& p);
-    void onFinished(const drive::MotionOutcome& outcome, const drive::RunProgress& at);
+    void onProgress(const control::RunProgress& p);
+    void onFinished(const drive::MotionOutcome& outcome, const control::RunProgress& at);
     void onPaused(int line);
     void showMessage(const QString& text, bool isError);
     void machineMoved();
 
     PathModel* m_path;
-    drive::MachineController* m_controller;
+    control::MachineController* m_controller;
     PausedRun* m_pausedRun;
     PathPlayer* m_player;
     InkModel* m_ink = nullptr;

@@ -12,8 +12,8 @@
 //! Between runs the commanded angles are kept per machine (MachineMemoryStore) and used
 //! again only while the machine still reports the steps they were saved with.
 
-#include "drive/machine_memory.h"
-#include "drive/machine_session.h"
+#include "control/machine_memory.h"
+#include "control/machine_session.h"
 #include "drive/motion_outcome.h"
 
 #include "motion/path.h"
@@ -29,7 +29,7 @@
 #include <optional>
 #include <vector>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 //! Where a path run is.
 struct RunProgress {
@@ -51,7 +51,7 @@ struct RunProgress {
 //! How a path is run.
 struct RunOptions {
     //! Length of the machine's linear segments [s] (drive/crank_run.h).
-    double segment_s = kRunSegment_s;
+    double segment_s = drive::kRunSegment_s;
     //! Crank speed of the move to the path's start [°/s]; 0: the slowest motor's limit.
     double approachSpeed_deg_s = 0.0;
 };
@@ -64,7 +64,7 @@ public:
     ~MachineController() override;
 
     MachineSession* session() const { return m_session; }
-    Machine* machine() const { return m_session->machine(); }
+    drive::Machine* machine() const { return m_session->machine(); }
 
     //! Latched by emergencyStop() until clearEstop(), across reconnects (and, for a
     //! remembered machine, across runs): every motion request is refused meanwhile.
@@ -73,9 +73,9 @@ public:
     //! hard-limit alarm) until Set zero or homing: absolute moves are refused meanwhile.
     bool zeroed() const { return m_zeroed; }
     //! Commanded crank angles [°], absolute and multi-turn (meaningful while connected).
-    const CrankDegrees& commanded() const { return m_commanded; }
+    const drive::CrankDegrees& commanded() const { return m_commanded; }
     //! Step targets of the commanded angles.
-    Steps commandedSteps() const;
+    drive::Steps commandedSteps() const;
     //! A step jog, move or held jog requested here is in progress.
     bool busy() const;
     //! Anything that can move the motors is under way: a jog, move or run (its approach
@@ -90,23 +90,23 @@ public:
 
     //! Step jog of one motor by `delta_deg` [°] from the commanded angle. While a step jog
     //! is still running the request is added to it (so quick clicks all count).
-    [[nodiscard]] Refused jogBy(int motor, double delta_deg, double speed_deg_s);
+    [[nodiscard]] drive::Refused jogBy(int motor, double delta_deg, double speed_deg_s);
     //! Step jog of exactly one motor step in `direction` (±1) of the crank.
-    [[nodiscard]] Refused jogOneStep(int motor, int direction, double speed_deg_s);
+    [[nodiscard]] drive::Refused jogOneStep(int motor, int direction, double speed_deg_s);
     //! Held jog: runs until releaseHeldJog(), at the soft limit at the latest. Pressing
     //! again while the previous one still decelerates restarts it once it has stopped.
-    [[nodiscard]] Refused startHeldJog(int motor, int direction, double speed_deg_s);
+    [[nodiscard]] drive::Refused startHeldJog(int motor, int direction, double speed_deg_s);
     void releaseHeldJog();
     //! Absolute coordinated move to multi-turn crank angles [°]; refused while not zeroed.
-    [[nodiscard]] Refused moveTo(const CrankDegrees& deg, double speed_deg_s);
+    [[nodiscard]] drive::Refused moveTo(const drive::CrankDegrees& deg, double speed_deg_s);
     //! Coordinated move by `delta` [°] from the commanded angles; allowed while not zeroed
     //! (it is how the machine is brought to a known pose).
-    [[nodiscard]] Refused moveBy(const CrankDegrees& delta, double speed_deg_s);
+    [[nodiscard]] drive::Refused moveBy(const drive::CrankDegrees& delta, double speed_deg_s);
     //! Absolute move to model crank angles [rad] (modulo a turn): each motor takes the
     //! turn nearest its commanded angle, inside its soft limits when possible.
-    [[nodiscard]] Refused moveToCranks(const Cranks& cranks, double speed_deg_s);
+    [[nodiscard]] drive::Refused moveToCranks(const Cranks& cranks, double speed_deg_s);
     //! The multi-turn angles [°] moveToCranks() would command.
-    CrankDegrees nearestTurn(const Cranks& cranks) const;
+    drive::CrankDegrees nearestTurn(const Cranks& cranks) const;
 
     //! The configuration of the commanded cranks nearest `hint` (the model's pose, say),
     //! in working mode `mode` when given; nullopt when they do not assemble the robot so.
@@ -120,11 +120,11 @@ public:
     //! move and why, when it loses the assembly branch, comes within the type II threshold,
     //! changes working mode or leaves the soft limits. `hint` picks the present assembly.
     //! `ends`, when given, gets the configuration the checked path ends in (a move started).
-    [[nodiscard]] Refused moveAlong(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s,
+    [[nodiscard]] drive::Refused moveAlong(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s,
                                     Configuration* ends = nullptr);
     //! Platform move to `target` in the present working mode, checked the same way along
     //! the crank path (motion/pose_move.h).
-    [[nodiscard]] Refused movePlatform(const Robot& robot, const Pose& hint, const Pose& target, double speed_deg_s);
+    [[nodiscard]] drive::Refused movePlatform(const Robot& robot, const Pose& hint, const Pose& target, double speed_deg_s);
 
     //! Runs a timed path (samples from motion/trajectory.h, in the path's working mode):
     //! refused while the E-stop is latched, the machine is not zeroed or busy, or when a
@@ -137,11 +137,11 @@ public:
     //! commanded angles are the last sample's cranks. Every run ends with the pen up: one
     //! that ends otherwise while the machine cannot confirm it (link lost, port failed)
     //! says so in the outcome (MotionOutcome::penUnknown).
-    [[nodiscard]] Refused runPath(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
+    [[nodiscard]] drive::Refused runPath(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
                                   const RunOptions& options = {});
     //! Why runPath() would be refused now whatever the path (E-stop, not connected, not
     //! zeroed, busy, in alarm or hold), or nullopt when a checked path may run.
-    [[nodiscard]] Refused mayRunPath() const;
+    [[nodiscard]] drive::Refused mayRunPath() const;
     //! Stops a run short: during the trajectory the machine decelerates and drops the rest
     //! (it ends Cancelled once stopped); during the move to the start, that move completes
     //! and the trajectory does not start. Hold and resume pause a run as they do a move.
@@ -157,13 +157,13 @@ public:
     void follow(const Robot& robot, const Pose& pose, const Cranks& cranks, double speed_deg_s);
 
     //! Declares the present physical position to be `deg` [°]; zeroFinished ends it.
-    [[nodiscard]] Refused setZero(const CrankDegrees& deg);
+    [[nodiscard]] drive::Refused setZero(const drive::CrankDegrees& deg);
     //! Starts a machine that can (the simulation, Machine::firstStart()) afresh: what is
     //! kept of it is forgotten, the E-stop latch ends and it stands at its first-start
     //! cranks, zeroed, as on its first start. Refused for hardware and while moving.
-    [[nodiscard]] Refused startAfresh();
+    [[nodiscard]] drive::Refused startAfresh();
     //! The thesis home cranks (9°, 115°, 235°).
-    static CrankDegrees homeCranks() { return kHomeCranks_deg; }
+    static drive::CrankDegrees homeCranks() { return drive::kHomeCranks_deg; }
 
     //! Stops everything and latches the E-stop; emergencyStopFinished says when the
     //! controller confirmed.
@@ -187,9 +187,9 @@ signals:
     void followChanged(bool on, const QString& why);
     void zeroFinished(const rrr::drive::RequestOutcome& outcome);
     void emergencyStopFinished(const rrr::drive::RequestOutcome& outcome);
-    void runProgress(const rrr::drive::RunProgress& progress);
+    void runProgress(const rrr::control::RunProgress& progress);
     //! A run ended; `at` says where (the segment and source line refused or reached).
-    void runFinished(const rrr::drive::MotionOutcome& outcome, const rrr::drive::RunProgress& at);
+    void runFinished(const rrr::drive::MotionOutcome& outcome, const rrr::control::RunProgress& at);
     //! Something the user should read (not an error of the machine's own).
     void notice(const rrr::drive::Notice& notice);
     //! A request made here was refused (`request`: "jog", "move", "run", ... for a log);
@@ -199,41 +199,41 @@ signals:
 private:
     enum class Request { None, StepJog, HeldJog, Move, RunApproach, Run };
     //! Runs the request `body` and reports its refusal (refused()) when it is the outer one.
-    template <class Body> Refused reported(const char* request, Body&& body);
-    [[nodiscard]] Refused jogByNow(int motor, double delta_deg, double speed_deg_s);
-    [[nodiscard]] Refused jogOneStepNow(int motor, int direction, double speed_deg_s);
-    [[nodiscard]] Refused startHeldJogNow(int motor, int direction, double speed_deg_s);
-    [[nodiscard]] Refused moveToCranksNow(const Cranks& cranks, double speed_deg_s);
-    [[nodiscard]] Refused moveAlongNow(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s,
+    template <class Body> drive::Refused reported(const char* request, Body&& body);
+    [[nodiscard]] drive::Refused jogByNow(int motor, double delta_deg, double speed_deg_s);
+    [[nodiscard]] drive::Refused jogOneStepNow(int motor, int direction, double speed_deg_s);
+    [[nodiscard]] drive::Refused startHeldJogNow(int motor, int direction, double speed_deg_s);
+    [[nodiscard]] drive::Refused moveToCranksNow(const Cranks& cranks, double speed_deg_s);
+    [[nodiscard]] drive::Refused moveAlongNow(const Robot& robot, const Pose& hint, const Cranks& cranks, double speed_deg_s,
                                        Configuration* ends);
-    [[nodiscard]] Refused movePlatformNow(const Robot& robot, const Pose& hint, const Pose& target, double speed_deg_s);
-    [[nodiscard]] Refused runPathNow(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
+    [[nodiscard]] drive::Refused movePlatformNow(const Robot& robot, const Pose& hint, const Pose& target, double speed_deg_s);
+    [[nodiscard]] drive::Refused runPathNow(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
                                      const RunOptions& options);
-    [[nodiscard]] Refused setZeroNow(const CrankDegrees& deg);
-    [[nodiscard]] Refused startAfreshNow();
+    [[nodiscard]] drive::Refused setZeroNow(const drive::CrankDegrees& deg);
+    [[nodiscard]] drive::Refused startAfreshNow();
     //! The first start of a machine that has one (nothing kept of it): at its first-start
     //! cranks, zeroed; false when it cannot take that position.
-    bool firstStart(CrankDegrees& commanded, bool& zeroed);
-    [[nodiscard]] Refused mayMove(bool absolute) const;
-    [[nodiscard]] Refused startStepJog(int motor, double newCommanded, double speed_deg_s);
-    [[nodiscard]] Refused startMove(const CrankDegrees& deg, double speed_deg_s, bool absolute, PenTravel pen = PenTravel::Keep);
+    bool firstStart(drive::CrankDegrees& commanded, bool& zeroed);
+    [[nodiscard]] drive::Refused mayMove(bool absolute) const;
+    [[nodiscard]] drive::Refused startStepJog(int motor, double newCommanded, double speed_deg_s);
+    [[nodiscard]] drive::Refused startMove(const drive::CrankDegrees& deg, double speed_deg_s, bool absolute, drive::PenTravel pen = drive::PenTravel::Keep);
     //! Soft limits as crank-angle limits [rad] for the move checks.
     std::array<std::array<double, 3>, 2> crankLimits() const;
     void attach();
     void onConnected();
-    void onStateChanged(MachineState state);
+    void onStateChanged(drive::MachineState state);
     void onPositionChanged();
-    void onMotionFinished(const MotionOutcome& outcome);
+    void onMotionFinished(const drive::MotionOutcome& outcome);
     void onPositionLost(const QString& why);
     void setZeroed(bool zeroed);
-    void setCommanded(const CrankDegrees& deg);
+    void setCommanded(const drive::CrankDegrees& deg);
     void syncToReported();
     void remember();
     void followTick();
     void startRunNow();
     void onRunProgress(int knot);
     RunProgress progressAt(int knot, RunProgress::Phase phase) const;
-    void finishRun(const MotionOutcome& outcome);
+    void finishRun(const drive::MotionOutcome& outcome);
     //! The source line of the pen command before the run segment after `knot`, 0 when none.
     int penLineAfter(int knot) const;
 
@@ -244,7 +244,7 @@ private:
     int m_requestDepth = 0;    //!< requests in progress (reported() nests)
     bool m_zeroed = true;
     bool m_connected = false;
-    CrankDegrees m_commanded{};
+    drive::CrankDegrees m_commanded{};
     Request m_request = Request::None;
     double m_stepSpeed = 0.0;
     struct HeldRestart {
@@ -253,7 +253,7 @@ private:
     };
     std::optional<HeldRestart> m_heldRestart;
     bool m_heldReleased = false;
-    std::optional<CrankDegrees> m_zeroPending;
+    std::optional<drive::CrankDegrees> m_zeroPending;
     bool m_follow = false;
     std::vector<const QObject*> m_claims;  //!< procedures driving the machine (claim())
     struct FollowTarget {
@@ -265,7 +265,7 @@ private:
     double m_followSpeed = 10.0;
     QTimer m_followTimer;
     struct RunPlan {
-        CrankRun run;
+        drive::CrankRun run;
         std::vector<int> sampleSegment;  //!< path segment of each sample
         std::vector<int> segmentLine;    //!< source line of each path segment
         std::vector<int> segmentPenLine; //!< source line of the pen command of each path segment
@@ -275,4 +275,4 @@ private:
     std::optional<RunPlan> m_run;
 };
 
-}  // namespace rrr::drive
+}  // namespace rrr::control

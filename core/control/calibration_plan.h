@@ -6,7 +6,7 @@
 //! sees the platform).
 //! What `rrr calibrate collect` and the studio's robot calibration both plan with.
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 
 #include "kinematics/calibration_design.h"
 
@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 //! The options, or nullopt (with `why`) when the machine's commanded cranks do not assemble
 //! the robot in `mode`. `hint` picks the assembly they stand in (they may assemble the robot
@@ -26,4 +26,4 @@ std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineContro
                                                              const Pose& hint, const WorkingMode& mode, int count,
                                                              std::function<bool(const Pose&)> alsoAdmissible, std::string* why);
 
-}  // namespace rrr::drive
+}  // namespace rrr::control

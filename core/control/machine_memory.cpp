@@ -1,4 +1,4 @@
-#include "drive/machine_memory.h"
+#include "control/machine_memory.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -12,22 +12,22 @@
 
 #include <cmath>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("rrr::drive::MachineMemory", text); }
+QString tr(const char* text) { return QCoreApplication::translate("rrr::control::MachineMemory", text); }
 
 // A state file is a few hundred bytes; anything much larger is not one.
 constexpr qint64 kMaxFileSize = 64 * 1024;
 
-QJsonArray toArray(const CrankDegrees& v) { return {v[0], v[1], v[2]}; }
-QJsonArray toArray(const Steps& v) {
+QJsonArray toArray(const drive::CrankDegrees& v) { return {v[0], v[1], v[2]}; }
+QJsonArray toArray(const drive::Steps& v) {
     // As decimal text: JSON numbers are doubles, step counts are 64-bit.
     return {QString::number(v[0]), QString::number(v[1]), QString::number(v[2])};
 }
 
-bool readDegrees(const QJsonValue& value, CrankDegrees& out) {
+bool readDegrees(const QJsonValue& value, drive::CrankDegrees& out) {
     const QJsonArray a = value.toArray();
     if (!value.isArray() || a.size() != 3) return false;
     for (int i = 0; i < 3; ++i) {
@@ -37,7 +37,7 @@ bool readDegrees(const QJsonValue& value, CrankDegrees& out) {
     return true;
 }
 
-bool readSteps(const QJsonValue& value, Steps& out) {
+bool readSteps(const QJsonValue& value, drive::Steps& out) {
     const QJsonArray a = value.toArray();
     if (!value.isArray() || a.size() != 3) return false;
     for (int i = 0; i < 3; ++i) {
@@ -119,4 +119,4 @@ std::optional<QString> MachineMemoryStore::forget(const QString& key) const {
     return std::nullopt;
 }
 
-}  // namespace rrr::drive
+}  // namespace rrr::control

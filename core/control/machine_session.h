@@ -15,7 +15,7 @@
 #include <memory>
 #include <optional>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 //! Which kind of machine the session drives.
 enum class Backend { Simulated, Grbl, Parport };
@@ -29,41 +29,41 @@ public:
     ~MachineSession() override;
 
     //! The current backend; never null.
-    Machine* machine() const { return m_machine.get(); }
+    drive::Machine* machine() const { return m_machine.get(); }
     Backend backend() const { return m_backend; }
 
     //! Replace the backend (the old one is disconnected first). Not connected yet.
     void useSimulated();
-    void useGrbl(const QString& port, const GrblOptions& options = {});
-    void useParport(const ParportConfig& config);
+    void useGrbl(const QString& port, const drive::GrblOptions& options = {});
+    void useParport(const drive::ParportConfig& config);
     //! For tests and tools: any machine built on this session's motor settings.
-    void useMachine(std::unique_ptr<Machine> machine, Backend backend);
+    void useMachine(std::unique_ptr<drive::Machine> machine, Backend backend);
     //! The time the simulation and the parallel port's steps run on (drive/clock.h), for the
     //! present simulated machine when nothing moves and for every useSimulated() and
     //! useParport() after; null: the steady clock. Tests skip theirs instead of sleeping.
-    void setClock(std::shared_ptr<Clock> clock);
+    void setClock(std::shared_ptr<drive::Clock> clock);
 
-    const MotorSet& motors() const { return m_motors; }
+    const drive::MotorSet& motors() const { return m_motors; }
     //! Validates, stores (QSettings) and hands the settings to the backend.
-    [[nodiscard]] std::optional<QString> setMotors(const MotorSet& motors);
+    [[nodiscard]] std::optional<QString> setMotors(const drive::MotorSet& motors);
 
     //! Parallel-port pins and timing (persisted like the motors).
-    const ParportConfig& parportConfig() const { return m_parport; }
+    const drive::ParportConfig& parportConfig() const { return m_parport; }
     //! Validates and stores; the next useParport() takes it.
-    [[nodiscard]] std::optional<QString> setParportConfig(const ParportConfig& config);
+    [[nodiscard]] std::optional<QString> setParportConfig(const drive::ParportConfig& config);
 
     //! The GRBL backend's stored settings (persisted like the motors); callers of
     //! useGrbl() put them in its options.
-    const GrblSettings& grblSettings() const { return m_grbl; }
+    const drive::GrblSettings& grblSettings() const { return m_grbl; }
     //! Validates and stores; the next useGrbl() takes it.
-    [[nodiscard]] std::optional<QString> setGrblSettings(const GrblSettings& grbl);
+    [[nodiscard]] std::optional<QString> setGrblSettings(const drive::GrblSettings& grbl);
     //! GRBL options with the stored settings in them.
-    GrblOptions grblOptions(GrblOptions options = {}) const;
+    drive::GrblOptions grblOptions(drive::GrblOptions options = {}) const;
 
     //! Reported crank angles [rad] while connected.
     std::optional<Cranks> reportedCranks() const;
     //! Crank angles [rad] of motor positions.
-    Cranks cranksFor(const Steps& steps) const;
+    Cranks cranksFor(const drive::Steps& steps) const;
 
 signals:
     //! The backend object was replaced (reconnect signal handlers to machine()).
@@ -77,15 +77,15 @@ signals:
     void motorsChanged();
 
 private:
-    void install(std::unique_ptr<Machine> machine, Backend backend);
+    void install(std::unique_ptr<drive::Machine> machine, Backend backend);
 
-    std::unique_ptr<Machine> m_machine;
-    std::shared_ptr<Clock> m_clock;
+    std::unique_ptr<drive::Machine> m_machine;
+    std::shared_ptr<drive::Clock> m_clock;
     Backend m_backend = Backend::Simulated;
-    MotorSet m_motors;
-    ParportConfig m_parport;
-    GrblSettings m_grbl;
+    drive::MotorSet m_motors;
+    drive::ParportConfig m_parport;
+    drive::GrblSettings m_grbl;
     bool m_persist = true;
 };
 
-}  // namespace rrr::drive
+}  // namespace rrr::control

@@ -8,15 +8,15 @@
 
 #include <optional>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 //! The remembered state of one machine.
 struct MachineMemory {
     //! Commanded crank angles [°]: exact, never rounded to steps.
-    CrankDegrees commanded{};
+    drive::CrankDegrees commanded{};
     //! The step counts the machine reported when this was saved: the commanded angles
     //! are used again only while the machine still reports these.
-    Steps reported{};
+    drive::Steps reported{};
     //! False after a fresh boot or reset until Set zero or homing.
     bool zeroed = true;
     //! The E-stop latch.
@@ -48,4 +48,4 @@ private:
     QString m_dir;
 };
 
-}  // namespace rrr::drive
+}  // namespace rrr::control

@@ -4,7 +4,7 @@
 
 #include <QPointer>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 CalibrationSample CollectedSample::sample() const {
     CalibrationSample s;
@@ -19,14 +19,14 @@ CalibrationCollector::CalibrationCollector(MachineController* controller, PoseCa
     connect(m_controller, &MachineController::motionFinished, this, &CalibrationCollector::onMotionFinished);
 }
 
-Refused CalibrationCollector::start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s,
+drive::Refused CalibrationCollector::start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s,
                                     const Pose& from) {
-    if (running()) return Refusal{Refusal::Reason::Busy, QStringLiteral("a collection is already running")};
-    if (poses.empty()) return Refusal{Refusal::Reason::BadRequest, QStringLiteral("no poses to visit")};
-    if (const Refused r = m_controller->mayRunPath()) return r;
+    if (running()) return drive::Refusal{drive::Refusal::Reason::Busy, QStringLiteral("a collection is already running")};
+    if (poses.empty()) return drive::Refusal{drive::Refusal::Reason::BadRequest, QStringLiteral("no poses to visit")};
+    if (const drive::Refused r = m_controller->mayRunPath()) return r;
     const std::optional<Configuration> present = m_controller->presentConfiguration(robot, from, mode);
     if (!present)
-        return Refusal{Refusal::Reason::PathRefused, QStringLiteral("the machine's cranks do not assemble the robot in working mode %1 (set zero first)")
+        return drive::Refusal{drive::Refusal::Reason::PathRefused, QStringLiteral("the machine's cranks do not assemble the robot in working mode %1 (set zero first)")
                                                          .arg(QString::fromStdString(mode.toString()))};
     m_hub = *present;
     m_at = m_hub.pose;
@@ -74,23 +74,23 @@ void CalibrationCollector::next() {
     m_phase = Phase::Moving;
     m_toHub = false;
     Configuration ends;
-    Refused r = m_controller->moveAlong(*m_robot, present->pose, target.cranks, m_speed, &ends);
+    drive::Refused r = m_controller->moveAlong(*m_robot, present->pose, target.cranks, m_speed, &ends);
     // A straight crank move between two poses may cross a singularity where one through the
     // start configuration does not: go back there first.
-    if (r && r->reason == Refusal::Reason::PathRefused && !m_atHub) {
+    if (r && r->reason == drive::Refusal::Reason::PathRefused && !m_atHub) {
         r = m_controller->moveAlong(*m_robot, present->pose, Cranks{m_hub.angles.crank}, m_speed, &ends);
         m_toHub = !r;
     }
     m_moving = ends.pose;
     if (r) {
-        const bool lost = r->reason == Refusal::Reason::NotConnected || r->reason == Refusal::Reason::NotZeroed;
+        const bool lost = r->reason == drive::Refusal::Reason::NotConnected || r->reason == drive::Refusal::Reason::NotZeroed;
         finish(lost ? CollectEnd::MachineLost : CollectEnd::MoveRefused, "move refused: " + r->text.toStdString());
     }
 }
 
-void CalibrationCollector::onMotionFinished(const MotionOutcome& outcome) {
+void CalibrationCollector::onMotionFinished(const drive::MotionOutcome& outcome) {
     if (m_phase != Phase::Moving) return;
-    if (outcome.end == MotionEnd::Lost) return finish(CollectEnd::MachineLost, "machine lost: " + outcome.detail.toStdString());
+    if (outcome.end == drive::MotionEnd::Lost) return finish(CollectEnd::MachineLost, "machine lost: " + outcome.detail.toStdString());
     // An alarm that loses the position (a hard limit) ends the move: no pose is known now.
     if (!m_controller->zeroed())
         return finish(CollectEnd::MachineLost, "the machine's position was lost: " + outcome.detail.toStdString());
@@ -101,10 +101,10 @@ void CalibrationCollector::onMotionFinished(const MotionOutcome& outcome) {
         return next();
     }
     m_atHub = false;
-    Machine* m = m_controller->machine();
+    drive::Machine* m = m_controller->machine();
     // Done means idle at the target steps; checked again here, the sample depends on it.
-    const Steps target = m_controller->commandedSteps();
-    if (m->state() != MachineState::Idle || m->position() != target)
+    const drive::Steps target = m_controller->commandedSteps();
+    if (m->state() != drive::MachineState::Idle || m->position() != target)
         return finish(CollectEnd::MoveFailed, "the machine does not report Idle at the target steps");
     CollectedSample s;
     s.pose = m_index;
@@ -143,4 +143,4 @@ void CalibrationCollector::finish(CollectEnd end, const std::string& detail) {
     emit finished(o);
 }
 
-}  // namespace rrr::drive
+}  // namespace rrr::control

@@ -7,12 +7,12 @@
 
 #include <cmath>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineController& controller, const Robot& robot,
                                                              const Pose& hint, const WorkingMode& mode, int count,
                                                              std::function<bool(const Pose&)> alsoAdmissible, std::string* why) {
-    const MotorSet& motors = controller.session()->motors();
+    const drive::MotorSet& motors = controller.session()->motors();
     CalibrationDesignOptions o;
     o.count = count;
     for (std::size_t i = 0; i < 3; ++i)
@@ -23,8 +23,8 @@ std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineContro
         return std::nullopt;
     }
     const Cranks start = controller.session()->cranksFor(controller.machine()->position());
-    const CrankDegrees startDeg = controller.commanded();
-    const CrankLimits limits = crankLimitsOf(motors);
+    const drive::CrankDegrees startDeg = controller.commanded();
+    const CrankLimits limits = drive::crankLimitsOf(motors);
     o.admissible = [robot, mode, present = *present, start, startDeg, limits, also = std::move(alsoAdmissible)](const Pose& p) {
         if (also && !also(p)) return false;
         const IkModeResult ik = solveInverse(robot, p, mode);
@@ -48,4 +48,4 @@ std::optional<CalibrationDesignOptions> machineDesignOptions(const MachineContro
     return o;
 }
 
-}  // namespace rrr::drive
+}  // namespace rrr::control

@@ -7,7 +7,7 @@
 //! the start do not). A refused or failed move, a lost machine or a failed measurement ends the
 //! collection at that pose, saying which and why; what was collected before is kept.
 
-#include "drive/machine_controller.h"
+#include "control/machine_controller.h"
 
 #include "kinematics/calibration.h"
 #include "kinematics/calibration_design.h"
@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace rrr::drive {
+namespace rrr::control {
 
 //! One camera measurement of the platform's pose.
 struct PoseReading {
@@ -43,8 +43,8 @@ public:
 
 struct CollectedSample {
     int pose = 0;              //!< index in the poses given to start()
-    CrankDegrees commanded{};  //!< [°], absolute, multi-turn
-    Steps steps{};             //!< where the machine reported it stood
+    drive::CrankDegrees commanded{};  //!< [°], absolute, multi-turn
+    drive::Steps steps{};             //!< where the machine reported it stood
     PoseReading reading;
     //! The sample for calibrateRobot().
     CalibrationSample sample() const;
@@ -78,7 +78,7 @@ public:
     //! assembly the machine stands in (the one nearest it, as for the planning: see
     //! machineDesignOptions()). Each move after is checked from where the one before ended.
     //! finished() ends it exactly once.
-    [[nodiscard]] Refused start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s,
+    [[nodiscard]] drive::Refused start(const Robot& robot, const WorkingMode& mode, std::vector<CalibrationPose> poses, double speed_deg_s,
                                 const Pose& from);
     //! Stops at once: a move in progress is cut short by the controller's E-stop (the one stop
     //! every backend makes at once; it stays latched until cleared), a measurement under way
@@ -90,12 +90,12 @@ public:
 signals:
     //! Pose `pose` of `poses` was measured.
     void progress(int pose, int poses);
-    void finished(const rrr::drive::CollectOutcome& outcome);
+    void finished(const rrr::control::CollectOutcome& outcome);
 
 private:
     enum class Phase { Idle, Moving, Measuring };
     void next();
-    void onMotionFinished(const MotionOutcome& outcome);
+    void onMotionFinished(const drive::MotionOutcome& outcome);
     void onReading(int pose, const PoseReading& reading);
     void finish(CollectEnd end, const std::string& detail);
 
@@ -119,6 +119,6 @@ private:
     unsigned m_generation = 0;  //!< readings of an earlier collection are ignored
 };
 
-}  // namespace rrr::drive
+}  // namespace rrr::control
 
-Q_DECLARE_METATYPE(rrr::drive::CollectOutcome)
+Q_DECLARE_METATYPE(rrr::control::CollectOutcome)
