@@ -1,17 +1,14 @@
-# Drive module tests: GRBL against a pty emulator, parallel port against a recording port.
-add_library(rrr_drive_testkit STATIC grbl_emulator.cpp recording_output.cpp)
-target_include_directories(rrr_drive_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(rrr_drive_testkit PUBLIC rrr::drive PRIVATE util)
-rrr_target_warnings(rrr_drive_testkit)
-
-add_executable(test_drive test_main.cpp test_motion.cpp test_grbl.cpp test_parport.cpp test_controller.cpp test_grbl_link.cpp test_run.cpp
-               test_pen_runs.cpp test_clean_runs.cpp test_collector.cpp test_simulated.cpp test_machine_log.cpp)
-target_link_libraries(test_drive PRIVATE rrr_drive_testkit rrr::drive rrr::control rrr::io Qt6::Test GTest::gtest)
+# Drive module tests: GRBL against a pty emulator, parallel port against a recording port
+# (the emulator and the port are in tests/support). Runs go through the controller, as the
+# studio's and `rrr`'s do.
+add_executable(test_drive test_motion.cpp test_grbl.cpp test_parport.cpp test_grbl_link.cpp test_run.cpp
+               test_pen_runs.cpp test_clean_runs.cpp test_simulated.cpp)
+target_link_libraries(test_drive PRIVATE rrr_qt_gtest_main rrr_drive_testkit rrr::drive rrr::control rrr::io Qt6::Test GTest::gtest)
 rrr_target_warnings(test_drive)
 # Runs in real time (trajectories streamed to the emulator, step pulses timed, pen dwells)
 # measure deadlines and an emulator planner that must never run dry: they get the machine to
 # themselves, as a real run would, and the rest run in parallel.
-set(_rrr_real_time "GrblRun.*:ParportRun.*:PenRun.*:*/PenRunApproach.*:*/CollectorHostile.*:StepGenerator.*")
+set(_rrr_real_time "GrblRun.*:ParportRun.*:PenRun.*:*/PenRunApproach.*:StepGenerator.*")
 gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60 TEST_FILTER "-${_rrr_real_time}"
   PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 gtest_discover_tests(test_drive DISCOVERY_TIMEOUT 60 TEST_FILTER "${_rrr_real_time}"

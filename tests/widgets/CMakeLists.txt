@@ -94,7 +94,7 @@ set_tests_properties(widgets.estop_under_xvfb PROPERTIES TIMEOUT 300 LABELS widg
 rrr_widget_test(test_language_switch)
 
 # The machine panel offscreen over a MachineController, on the simulated machine and the GRBL
-# emulator (rrr_drive_testkit, tests/drive).
+# emulator (rrr_drive_testkit, tests/support).
 if(TARGET rrr_widgets)
   add_executable(test_machine_panel test_machine_panel.cpp)
   target_link_libraries(test_machine_panel PRIVATE rrr_drive_testkit rrr::widgets Qt6::Test)
