@@ -105,6 +105,7 @@ std::optional<QString> MachineSession::setGrblSettings(const drive::GrblSettings
 
 drive::GrblOptions MachineSession::grblOptions(drive::GrblOptions options) const {
     options.penSettle_s = m_grbl.penSettle_s;
+    options.keepDtr = m_grbl.keepDtr;
     return options;
 }
 

@@ -20,12 +20,14 @@ GrblSettings loadGrblSettings(QSettings& settings) {
     const double settle = settings.value(QStringLiteral("drive/grbl/penSettle_s"), g.penSettle_s).toDouble(&ok);
     GrblSettings read = g;
     read.penSettle_s = settle;
+    read.keepDtr = settings.value(QStringLiteral("drive/grbl/keepDtr"), g.keepDtr).toBool();
     // A hand-edited file must not make the drive misbehave.
     return ok && !read.validate() ? read : g;
 }
 
 void saveGrblSettings(QSettings& settings, const GrblSettings& grbl) {
     settings.setValue(QStringLiteral("drive/grbl/penSettle_s"), grbl.penSettle_s);
+    settings.setValue(QStringLiteral("drive/grbl/keepDtr"), grbl.keepDtr);
 }
 
 }  // namespace rrr::drive

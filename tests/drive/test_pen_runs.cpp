@@ -351,6 +351,27 @@ TEST(GrblSettingsFile, RoundTripAndBadValuesKeepTheDefault) {
     EXPECT_EQ(session.grblOptions().penSettle_s, 0.3);
 }
 
+TEST(GrblSettingsFile, KeepDtrIsKeptWithThemAndReachesTheOptions) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    QSettings settings(dir.filePath(QStringLiteral("rrr.ini")), QSettings::IniFormat);
+    EXPECT_FALSE(loadGrblSettings(settings).keepDtr);
+    GrblSettings grbl;
+    grbl.keepDtr = true;
+    saveGrblSettings(settings, grbl);
+    EXPECT_TRUE(loadGrblSettings(settings).keepDtr);
+    EXPECT_EQ(loadGrblSettings(settings), grbl);
+    MachineSession session(nullptr, false);
+    EXPECT_FALSE(session.grblOptions().keepDtr);
+    ASSERT_FALSE(session.setGrblSettings(grbl));
+    EXPECT_TRUE(session.grblOptions().keepDtr);
+    // The pen's settle time and DTR are set apart: one leaves the other as it was.
+    GrblSettings settle = session.grblSettings();
+    settle.penSettle_s = 0.5;
+    ASSERT_FALSE(session.setGrblSettings(settle));
+    EXPECT_TRUE(session.grblOptions().keepDtr);
+}
+
 TEST(PenRun, ParportCancelAndEstopWithThePenDownEndWithItUp) {
     for (const bool estop : {false, true}) {
         auto log = std::make_shared<rrr::test::RecordingOutput::Log>();

@@ -726,6 +726,8 @@ private slots:
         f.panel.backendBox()->setCurrentIndex(1);
         f.panel.portBox()->setEditText(QString::fromStdString(emu.slavePath()));
         f.panel.keepDtrCheck()->setChecked(true);
+        // Kept by the session with the other GRBL settings, as the pen's settle time is.
+        QVERIFY(f.session.grblSettings().keepDtr);
         f.panel.connectButton()->click();
         QTRY_COMPARE_WITH_TIMEOUT(f.machine()->state(), MachineState::Idle, 4000);
         const int fd = ::open(emu.slavePath().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
@@ -735,6 +737,7 @@ private slots:
         ::close(fd);
         QCOMPARE(t.c_cflag & HUPCL, tcflag_t(0));
         f.panel.keepDtrCheck()->setChecked(false);
+        QVERIFY(!f.session.grblSettings().keepDtr);
     }
 
     void penSettleIsKeptAndTakenByTheNextConnection() {

@@ -9,7 +9,6 @@
 
 #include <QAction>
 #include <QCheckBox>
-#include <QSettings>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -230,8 +229,12 @@ QWidget* MachinePanel::buildConnection() {
     m_keepDtr->setObjectName(QStringLiteral("machineKeepDtr"));
     m_keepDtr->setToolTip(tr("Keep DTR up when the port closes, so that an Arduino does not reboot (and lose its "
                              "position) on every reconnect; the first connection after plugging in still reboots it"));
-    m_keepDtr->setChecked(QSettings().value(QStringLiteral("drive/grbl/keepDtr"), false).toBool());
-    connect(m_keepDtr, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue(QStringLiteral("drive/grbl/keepDtr"), on); });
+    m_keepDtr->setChecked(m_session->grblSettings().keepDtr);
+    connect(m_keepDtr, &QCheckBox::toggled, this, [this](bool on) {
+        drive::GrblSettings grbl = m_session->grblSettings();
+        grbl.keepDtr = on;
+        if (auto why = m_session->setGrblSettings(grbl)) showMessage(*why, true);
+    });
     serialLayout->addWidget(m_keepDtr, 2, 0, 1, 3);
     m_penSettle = new QDoubleSpinBox(serial);
     m_penSettle->setObjectName(QStringLiteral("machinePenSettle"));
@@ -243,7 +246,9 @@ QWidget* MachinePanel::buildConnection() {
                                "electromagnet to settle (0 to 5 s; the next connection uses it)"));
     m_penSettle->setValue(m_session->grblSettings().penSettle_s);
     connect(m_penSettle, &QDoubleSpinBox::valueChanged, this, [this](double s) {
-        if (auto why = m_session->setGrblSettings(drive::GrblSettings{s})) showMessage(*why, true);
+        drive::GrblSettings grbl = m_session->grblSettings();
+        grbl.penSettle_s = s;
+        if (auto why = m_session->setGrblSettings(grbl)) showMessage(*why, true);
     });
     serialLayout->addWidget(new QLabel(tr("Pen settle"), serial), 3, 0);
     serialLayout->addWidget(m_penSettle, 3, 1);
@@ -501,7 +506,6 @@ void MachinePanel::toggleConnection() {
         }
         drive::GrblOptions options = m_session->grblOptions();
         options.baud = m_baud->currentData().toInt();
-        options.keepDtr = m_keepDtr->isChecked();
         m_session->useGrbl(path, options);
         break;
     }
