@@ -71,8 +71,13 @@ void DocumentHistory::retranslate() {
 bool DocumentHistory::eventFilter(QObject* watched, QEvent* event) {
     switch (event->type()) {
         case QEvent::MouseButtonPress:
-        case QEvent::MouseButtonRelease:
-        case QEvent::FocusIn: endGesture(); break;
+        case QEvent::MouseButtonRelease: endGesture(); break;
+        // Focus moving to another field; not the focus a graphics scene or a window is given
+        // when something is redrawn (a chart's scene takes focus as its plot is rebuilt in the
+        // middle of a drag).
+        case QEvent::FocusIn:
+            if (watched->isWidgetType()) endGesture();
+            break;
         case QEvent::KeyPress: {
             const int key = static_cast<QKeyEvent*>(event)->key();
             if (key == Qt::Key_Return || key == Qt::Key_Enter) endGesture();

@@ -6,7 +6,9 @@
 
 #include "io/robot_file.h"
 
+#include <QFocusEvent>
 #include <QGuiApplication>
+#include <QMouseEvent>
 #include <QTest>
 
 #if defined(QT_WIDGETS_LIB)
@@ -131,6 +133,23 @@ private slots:
         QCOMPARE(m_path->sourceKind(), PathSourceKind::None);
         m_history->stack()->redo();
         QCOMPARE(m_path->shape().radius, 120.0);
+    }
+
+    void focusGivenToSomethingOtherThanAFieldKeepsTheGesture() {
+        const Pose start = m_model->pose();
+        QVERIFY(m_model->setPose(Pose{start.x + 1, start.y, start.phi}));
+        // A chart's graphics scene (a QObject, not a widget) takes focus as its plot is rebuilt.
+        QObject scene;
+        scene.installEventFilter(m_history);
+        QFocusEvent focusIn(QEvent::FocusIn);
+        QCoreApplication::sendEvent(&scene, &focusIn);
+        QVERIFY(m_model->setPose(Pose{start.x + 2, start.y, start.phi}));
+        QCOMPARE(m_history->stack()->count(), 1);
+        // A click ends it.
+        QMouseEvent press(QEvent::MouseButtonPress, QPointF(1, 1), QPointF(1, 1), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&scene, &press);
+        QVERIFY(m_model->setPose(Pose{start.x + 3, start.y, start.phi}));
+        QCOMPARE(m_history->stack()->count(), 2);
     }
 
     void aDragIsOneStep() {
