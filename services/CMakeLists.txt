@@ -1,7 +1,8 @@
 # The studio's services on QtCore alone: the camera feed (frames grabbed and measured on a
 # worker thread), Set zero from the camera, the camera calibration job, the camera as the
 # robot calibration's PoseCamera and the robot calibrator, the camera layer of one picture, and
-# a path run that halts at the program's pauses (M0/M1) until resumed.
+# a path run that halts at the program's pauses (M0/M1) until resumed, and the ink such a run
+# draws where the machine reports it went.
 add_library(rrr_services STATIC
   camera_worker.cpp
   camera_run.cpp
@@ -12,6 +13,7 @@ add_library(rrr_services STATIC
   feed_pose_camera.cpp
   robot_calibrator.cpp
   paused_run.cpp
+  run_ink.cpp
 )
 add_library(rrr::services ALIAS rrr_services)
 target_include_directories(rrr_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,6 +22,7 @@ drive::Refused PausedRun::start(const Robot& robot, const Path& path, const std:
     if (m_pieces.front().pauseBeforeLine > 0) {
         // Held before the first move: nothing has moved yet.
         m_phase = Phase::Paused;
+        emit started();
         emit paused(m_pieces.front().pauseBeforeLine);
         return std::nullopt;
     }
@@ -29,6 +30,7 @@ drive::Refused PausedRun::start(const Robot& robot, const Path& path, const std:
         m_pieces.clear();
         return why;
     }
+    emit started();
     return std::nullopt;
 }
 

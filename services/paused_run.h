@@ -29,6 +29,7 @@ public:
     //! Runs through `controller` (not owned).
     explicit PausedRun(control::MachineController* controller, QObject* parent = nullptr);
 
+    control::MachineController* controller() const { return m_controller; }
     Phase phase() const { return m_phase; }
     //! The source line of the pause held at (Paused), else 0.
     int pauseLine() const { return m_phase == Phase::Paused ? m_pieces[m_next].pauseBeforeLine : 0; }
@@ -44,6 +45,8 @@ public:
     void cancel();
 
 signals:
+    //! start() took the run (the machine moves, or holds at a first pause).
+    void started();
     //! Where the run is, in the whole path's time and segments.
     void progress(const rrr::control::RunProgress& progress);
     //! The run reached the pause on source line `line` and holds there.

@@ -51,6 +51,7 @@
 #include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoView>
@@ -123,9 +124,9 @@ QIcon icon(const char* name) { return QIcon(QStringLiteral(":/icons/%1.svg").arg
 
 }  // namespace
 
-MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory machinePanel, PathDocument paths,
-                       DesignDocument design, QWidget* parent)
-    : QMainWindow(parent), m_model(model), m_design(design), m_language(language) {
+MainWindow::MainWindow(RobotModel* model, const QString& language, WindowDocuments documents, WindowMachine machine,
+                       QWidget* parent)
+    : QMainWindow(parent), m_model(model), m_documents(documents), m_controller(machine.controller), m_language(language) {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowTitle(tr("RRR Studio") + QStringLiteral("[*]"));
     setWindowIcon(icon("rrr-studio"));
@@ -150,32 +151,28 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     tabifyDockWidget(directDock, mapDock);
     directDock->raise();
     QDockWidget* machineDock = nullptr;
-    if (machinePanel) {
-        m_machine = machinePanel(nullptr);
-        if (m_machine) {
-            if (auto* machine = qobject_cast<MachinePanel*>(m_machine))
-                m_estop = m_design.emergencyStop ? m_design.emergencyStop : new EmergencyStop(machine->controller(), this);
-            machineDock = dock(this, m_machine, tr("Machine"), QStringLiteral("machineDock"));
-            addDockWidget(Qt::LeftDockWidgetArea, machineDock);
-        }
+    if (m_controller) {
+        m_machine = new MachinePanel(m_model, m_controller, machine.log);
+        m_estop = machine.emergencyStop ? machine.emergencyStop : new EmergencyStop(m_controller, this);
+        machineDock = dock(this, m_machine, tr("Machine"), QStringLiteral("machineDock"));
+        addDockWidget(Qt::LeftDockWidgetArea, machineDock);
     }
-    if (paths.path && paths.player) {
-        m_pathModel = paths.path;
-        m_view->setPathModel(paths.path);
-        m_ink = new InkModel(paths.path, paths.player, this);
-        m_view->setInkModel(m_ink);
-        m_pathPanel = new PathPanel(paths.path);
+    if (m_documents.path && m_documents.player) {
+        m_pathModel = m_documents.path;
+        m_view->setPathModel(m_documents.path);
+        m_ink = m_documents.ink;
+        if (m_ink) m_view->setInkModel(m_ink);
+        m_pathPanel = new PathPanel(m_documents.path);
         QWidget* pathContent = m_pathPanel;
-        if (auto* machine = qobject_cast<MachinePanel*>(m_machine)) {
+        if (m_controller && machine.run) {
             // Run on machine under the path, over the Machine dock's controller.
             pathContent = new QWidget;
             auto* column = new QVBoxLayout(pathContent);
             column->setContentsMargins(0, 0, 0, 0);
             column->addWidget(m_pathPanel);
-            m_pathRun = new PathRunPanel(paths.path, machine->controller(), paths.player, pathContent);
-            m_pathRun->setInkModel(m_ink);
+            m_pathRun = new PathRunPanel(m_documents.path, machine.run, m_documents.player, pathContent);
             // Paused at an M0, the run is still under way: Esc stops it from any dialog too.
-            if (m_estop) m_estop->watchRun(m_pathRun->pausedRun());
+            m_estop->watchRun(machine.run);
             // The run's end where the eye is, whichever dock is in front.
             connect(m_pathRun, &PathRunPanel::resultShown, this,
                     [this](const QString& text) { statusBar()->showMessage(text, 20000); });
@@ -188,7 +185,7 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         // The machine panel in front: its E-stop and state are what must be seen first.
         if (machineDock) machineDock->raise();
         // Why a path gives nothing, in the status bar too (the dock's message may be scrolled away).
-        connect(paths.path, &PathModel::changed, this, [this] {
+        connect(m_documents.path, &PathModel::changed, this, [this] {
             if (m_pathModel->state() == PathState::Invalid) statusBar()->showMessage(tr("Path: %1").arg(m_pathModel->error()), 10000);
         });
         connect(m_pathPanel, &PathPanel::exported, this, [this](const QString& file, int rows) {
@@ -202,8 +199,8 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         auto* column = new QVBoxLayout(bottom);
         column->setContentsMargins(0, 0, 0, 0);
         column->setSpacing(0);
-        m_timeline = new PathTimeline(paths.player, paths.path, bottom);
-        m_plots = new PathPlots(paths.path, paths.player, bottom);
+        m_timeline = new PathTimeline(m_documents.player, m_documents.path, bottom);
+        m_plots = new PathPlots(m_documents.path, m_documents.player, bottom);
         column->addWidget(m_timeline);
         column->addWidget(m_plots, 1);
         auto* timelineDock = new QDockWidget(tr("Timeline and plots"), this);
@@ -227,20 +224,20 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     connect(m_geometry, &GeometryPanel::messageShown, this, [this](const QString& text) {
         if (!text.isEmpty()) statusBar()->showMessage(text, 10000);
     });
-    if (m_design.poses) {
-        m_posesPanel = new NamedPosesPanel(m_design.poses, m_model);
+    if (m_documents.poses) {
+        m_posesPanel = new NamedPosesPanel(m_documents.poses, m_model);
         QDockWidget* posesDock = dock(this, m_posesPanel, tr("Poses"), QStringLiteral("posesDock"));
         addDockWidget(Qt::RightDockWidgetArea, posesDock);
         tabifyDockWidget(geometryDock, posesDock);
         directDock->raise();
     }
-    if (m_design.history) {
+    if (m_documents.history) {
         // Each accepted geometry value is a step of its own, however quickly the next follows.
-        connect(m_geometry, &GeometryPanel::edited, m_design.history, &DocumentHistory::endGesture);
-        if (m_design.poses) m_design.history->setNamedPoses(m_design.poses);
+        connect(m_geometry, &GeometryPanel::edited, m_documents.history, &DocumentHistory::endGesture);
+        if (m_documents.poses) m_documents.history->setNamedPoses(m_documents.poses);
         auto* historyDock = new QDockWidget(tr("History"), this);
         historyDock->setObjectName(QStringLiteral("historyDock"));
-        auto* undoView = new QUndoView(m_design.history->stack(), historyDock);
+        auto* undoView = new QUndoView(m_documents.history->stack(), historyDock);
         undoView->setObjectName(QStringLiteral("historyView"));
         undoView->setEmptyLabel(tr("<opened>"));
         historyDock->setWidget(undoView);
@@ -248,9 +245,8 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
         historyDock->hide();
     }
     // The camera: its dock beside the machine's, its measured platform over the robot.
-    m_camera = m_design.camera ? m_design.camera : new CameraFeed(this);
-    auto* machineForCamera = qobject_cast<MachinePanel*>(m_machine);
-    m_cameraPanel = new CameraPanel(m_camera, m_model, machineForCamera ? machineForCamera->controller() : nullptr);
+    m_camera = m_documents.camera ? m_documents.camera : new CameraFeed(this);
+    m_cameraPanel = new CameraPanel(m_camera, m_model, m_controller);
     QDockWidget* cameraDock = dock(this, m_cameraPanel, tr("Camera"), QStringLiteral("cameraDock"));
     addDockWidget(machineDock ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea, cameraDock);
     tabifyDockWidget(machineDock ? machineDock : directDock, cameraDock);
@@ -284,9 +280,9 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, PanelFactory 
     });
 
     buildActions(language);
-    if (paths.player) {
+    if (m_documents.player) {
         // The robot animates along the path with its trace.
-        connect(paths.player, &PathPlayer::phaseChanged, this, [this](PathPlayer::Phase phase) {
+        connect(m_documents.player, &PathPlayer::phaseChanged, this, [this](PathPlayer::Phase phase) {
             if (phase != PathPlayer::Phase::Playing) return;
             if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
             if (auto* a = findChild<QAction*>(QStringLiteral("showInk"))) a->setChecked(true);
@@ -620,8 +616,7 @@ void MainWindow::updateStatus() {
 RobotCalibrationDialog* MainWindow::showRobotCalibration() {
     // One dialog for the window's life: its samples stay when it is closed and opened again.
     if (!m_calibration) {
-        auto* machine = qobject_cast<MachinePanel*>(m_machine);
-        m_calibration = new RobotCalibrationDialog(m_model, machine ? machine->controller() : nullptr, m_camera, nullptr, this);
+        m_calibration = new RobotCalibrationDialog(m_model, m_controller, m_camera, nullptr, this);
     }
     m_calibration->show();
     m_calibration->raise();
@@ -691,6 +686,19 @@ void MainWindow::saveLayout() {
         }
     }
     saveSession(s, *m_model);
+}
+
+bool MainWindow::event(QEvent* event) {
+    // Tabbed docks keep their whole titles: with more tabs than a narrow dock has room for,
+    // the tab bar scrolls instead of shortening them to "D…" (the main window makes a tab bar
+    // whenever docks are tabbed together, also later by the user).
+    if (event->type() == QEvent::ChildPolished) {
+        if (auto* bar = qobject_cast<QTabBar*>(static_cast<QChildEvent*>(event)->child())) {
+            bar->setElideMode(Qt::ElideNone);
+            bar->setUsesScrollButtons(true);
+        }
+    }
+    return QMainWindow::event(event);
 }
 
 void MainWindow::resizeEvent(QResizeEvent* event) {

@@ -4,7 +4,6 @@
 
 #include <QMainWindow>
 
-#include <functional>
 #include <optional>
 
 class QActionGroup;
@@ -26,6 +25,8 @@ struct Session;
 class PathModel;
 class PathPanel;
 class InkModel;
+class MachinePanel;
+class PausedRun;
 class PathPlayer;
 class PathPlots;
 class PathRunPanel;
@@ -36,35 +37,45 @@ class RobotView;
 class InversePanel;
 class DirectPanel;
 class EmergencyStop;
+namespace control {
+class MachineController;
+class MachineLog;
+}  // namespace control
 }  // namespace rrr
 
 namespace rrr::studio {
 
-//! The path document and its timeline (both or neither), owned by the caller like the model.
-struct PathDocument {
+//! The documents a window shows, owned by the caller like the model (the Studio), so that
+//! they outlive a window rebuilt in another language. Each may be null: the window leaves
+//! out what would show it. Without a camera feed the window makes its own.
+struct WindowDocuments {
+    //! The path and its timeline: both or neither (the Path dock, the timeline and plots).
     PathModel* path = nullptr;
     PathPlayer* player = nullptr;
-};
-
-//! The undo history, the named poses and the camera (each may be null), owned by the caller like
-//! the model, so that they outlive a window rebuilt in another language. Without a camera
-//! feed the window makes its own.
-struct DesignDocument {
+    //! The ink of the path played or run (the view's ink, File → Export drawing).
+    InkModel* ink = nullptr;
     DocumentHistory* history = nullptr;
     NamedPoseList* poses = nullptr;
     CameraFeed* camera = nullptr;
-    //! The studio's E-stop (beside the machine controller); a window with a machine panel and
-    //! none given makes its own over the panel's controller.
+};
+
+//! The machine a window drives, owned by the caller. Without a controller there is no
+//! Machine dock and nothing moves; with one the window shows its panel.
+struct WindowMachine {
+    control::MachineController* controller = nullptr;
+    //! Where the machine panel's console reads the log from (may be null).
+    control::MachineLog* log = nullptr;
+    //! The studio's E-stop over the controller; without one the window makes its own.
     EmergencyStop* emergencyStop = nullptr;
+    //! The path runs over the controller (Run on machine in the Path dock, with a path).
+    PausedRun* run = nullptr;
 };
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    //! Builds a machine panel for a parent widget (the MachinePanel), or none.
-    using PanelFactory = std::function<QWidget*(QWidget* parent)>;
-    MainWindow(RobotModel* model, const QString& language, PanelFactory machinePanel = {},
-               PathDocument paths = {}, DesignDocument design = {}, QWidget* parent = nullptr);
+    MainWindow(RobotModel* model, const QString& language, WindowDocuments documents = {}, WindowMachine machine = {},
+               QWidget* parent = nullptr);
 
     GeometryPanel* geometryPanel() const { return m_geometry; }
     BaseJointDrag* baseJointDrag() const { return m_baseDrag; }
@@ -137,6 +148,7 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    bool event(QEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 
 private:
@@ -169,7 +181,7 @@ private:
     RobotView* m_view;
     InversePanel* m_inverse;
     DirectPanel* m_direct;
-    QWidget* m_machine = nullptr;
+    MachinePanel* m_machine = nullptr;
     PathPanel* m_pathPanel = nullptr;
     PathTimeline* m_timeline = nullptr;
     PathPlots* m_plots = nullptr;
@@ -184,7 +196,8 @@ private:
     QToolButton* m_estopButton = nullptr;
     CameraFeed* m_camera = nullptr;
     CameraPanel* m_cameraPanel = nullptr;
-    DesignDocument m_design;
+    WindowDocuments m_documents;
+    control::MachineController* m_controller = nullptr;
     PathModel* m_pathModel = nullptr;
     InkModel* m_ink = nullptr;
     QString m_language;

@@ -59,8 +59,8 @@ void MainWindow::buildDocumentActions(QMenu* file, QMenu* edit) {
         saveAs->setObjectName(QStringLiteral("saveSessionAs"));
         saveAs->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
     }
-    if (edit && m_design.history) {
-        QUndoStack* stack = m_design.history->stack();
+    if (edit && m_documents.history) {
+        QUndoStack* stack = m_documents.history->stack();
         QAction* undo = stack->createUndoAction(this, tr("&Undo"));
         undo->setObjectName(QStringLiteral("undo"));
         undo->setShortcut(QKeySequence(tr("Ctrl+Z")));
@@ -72,7 +72,7 @@ void MainWindow::buildDocumentActions(QMenu* file, QMenu* edit) {
         // The keys reach them from a focused field too, once it has no typing to undo.
         qApp->installEventFilter(new UndoShortcutRouter(this));
         // The title's [*] while the session has changes not saved.
-        setWindowModified(m_design.history->modified());
+        setWindowModified(m_documents.history->modified());
         connect(stack, &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
         if (auto* historyDock = findChild<QDockWidget*>(QStringLiteral("historyDock"))) {
             QAction* show = historyDock->toggleViewAction();
@@ -110,7 +110,7 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 Session MainWindow::currentSession() const {
-    Session s = captureSession(*m_model, m_pathModel, m_design.poses);
+    Session s = captureSession(*m_model, m_pathModel, m_documents.poses);
     for (const auto& [layer, action] : kLayers) {
         if (const auto* a = findChild<QAction*>(QLatin1String(action))) s.overlays.emplace_back(layer, a->isChecked());
     }
@@ -136,12 +136,12 @@ std::optional<QString> MainWindow::openSessionFile(const QString& path) {
         return tr("Cannot open the session “%1”:\n%2").arg(QFileInfo(path).fileName(), robotErrorText(e));
     }
     if (const std::optional<QString> refusal =
-            applySession(session, *m_model, m_pathModel, m_design.poses)) {
+            applySession(session, *m_model, m_pathModel, m_documents.poses)) {
         return tr("Cannot open the session “%1”:\n%2").arg(QFileInfo(path).fileName(), *refusal);
     }
     applySessionView(session);
     // The opened session is where undo starts.
-    if (m_design.history) m_design.history->clear();
+    if (m_documents.history) m_documents.history->clear();
     m_sessionPath = QFileInfo(path).absoluteFilePath();
     QSettings settings;
     addRecentFile(settings, RecentKind::Session, m_sessionPath);
@@ -157,7 +157,7 @@ std::optional<QString> MainWindow::saveSessionFile(const QString& path) {
         return tr("Cannot save the session:\n%1").arg(robotErrorText(e));
     }
     m_sessionPath = QFileInfo(path).absoluteFilePath();
-    if (m_design.history) m_design.history->markSaved();
+    if (m_documents.history) m_documents.history->markSaved();
     QSettings settings;
     addRecentFile(settings, RecentKind::Session, m_sessionPath);
     rebuildRecentMenu();
@@ -177,9 +177,9 @@ std::optional<QString> MainWindow::saveRobotFile(const QString& path) {
         return tr("Cannot save the robot:\n%1").arg(robotErrorText(e));
     }
     // The robot now comes from that file; the pose stays. Saving is no edit: no undo step.
-    if (m_design.history) m_design.history->setRecording(false);
+    if (m_documents.history) m_documents.history->setRecording(false);
     const bool taken = m_model->setRobotAt(robot, RobotSource::file(path), m_model->configuration());
-    if (m_design.history) m_design.history->setRecording(true);
+    if (m_documents.history) m_documents.history->setRecording(true);
     if (!taken) return tr("The robot was saved, but the model refused it.");
     QSettings settings;
     addRecentFile(settings, RecentKind::Robot, path);
@@ -212,7 +212,7 @@ bool MainWindow::saveSessionDialog(bool askPath) {
 }
 
 bool MainWindow::confirmDiscard() {
-    if (!m_design.history || !m_design.history->modified()) return true;
+    if (!m_documents.history || !m_documents.history->modified()) return true;
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
                     tr("The session has changes that are not saved."), QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
                     this);

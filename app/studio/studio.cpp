@@ -1,6 +1,5 @@
 #include "studio.h"
 
-#include "machine_panel.h"
 #include "session_settings.h"
 
 #include "drive/path_limits.h"
@@ -20,7 +19,12 @@ Studio::Studio(RobotModel* model, Options options)
       m_estop(&m_controller),
       m_path(model),
       m_player(&m_path),
+      m_ink(&m_path, &m_player),
+      m_run(&m_controller),
+      m_runInk(&m_run, &m_path, &m_ink),
       m_history(model, &m_path) {
+    // Paused at an M0, a run is still under way: Esc stops it from any window or dialog too.
+    m_estop.watchRun(&m_run);
     m_log.attach(&m_controller);
     // The model shows where the machine reports its cranks.
     const auto report = [this] { m_model->setMachineCranks(m_session.reportedCranks()); };
@@ -47,6 +51,14 @@ Studio::~Studio() {
     qApp->removeEventFilter(&m_history);
 }
 
+WindowDocuments Studio::documents() {
+    return {.path = &m_path, .player = &m_player, .ink = &m_ink, .history = &m_history, .poses = &m_poses, .camera = &m_camera};
+}
+
+WindowMachine Studio::machine() {
+    return {.controller = &m_controller, .log = &m_log, .emergencyStop = &m_estop, .run = &m_run};
+}
+
 MainWindow* Studio::openWindow(const QString& language) {
     const QPointer<MainWindow> previous = m_window;
     if (previous) {
@@ -55,11 +67,7 @@ MainWindow* Studio::openWindow(const QString& language) {
     }
     if (m_installLanguage) m_installLanguage(language);
     m_estop.retranslate();
-    const MainWindow::PanelFactory machinePanel = [this](QWidget* parent) -> QWidget* {
-        return new MachinePanel(m_model, &m_controller, &m_log, parent);
-    };
-    m_window = new MainWindow(m_model, language, machinePanel, {&m_path, &m_player},
-                              {&m_history, &m_poses, &m_camera, &m_estop});
+    m_window = new MainWindow(m_model, language, documents(), machine());
     m_window->setAttribute(Qt::WA_DeleteOnClose);
     m_window->restoreLayout();
     // In the old window's place, not the saved frame's (a window manager would put it a title

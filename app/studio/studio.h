@@ -1,7 +1,8 @@
 #pragma once
 //! The studio's composition root: the documents beside the robot model (path and timeline,
-//! named poses, undo history), the machine (session, controller, log) with its E-stop, the
-//! camera feed, and the main window over them, wired once. main() makes one for the window;
+//! the ink, named poses, undo history), the machine (session, controller, log, the path runs
+//! and the ink they draw) with its E-stop, the camera feed, and the main window over them,
+//! wired once. main() makes one for the window;
 //! the window tests make one too, so that they run the program's own wiring.
 
 #include "main_window.h"
@@ -9,10 +10,13 @@
 #include "camera_feed.h"
 #include "document_history.h"
 #include "emergency_stop.h"
+#include "ink_model.h"
 #include "named_poses.h"
 #include "path_model.h"
 #include "path_player.h"
+#include "paused_run.h"
 #include "robot_model.h"
+#include "run_ink.h"
 
 #include "control/machine_log.h"
 #include "control/machine_controller.h"
@@ -52,6 +56,10 @@ public:
     //! and shows another through the same call.
     MainWindow* openWindow(const QString& language);
     MainWindow* window() const { return m_window; }
+    //! The documents and the machine as a window takes them (openWindow()'s), for a window of
+    //! one's own (a test leaving a part out).
+    WindowDocuments documents();
+    WindowMachine machine();
 
     RobotModel& model() const { return *m_model; }
     control::MachineLog& machineLog() { return m_log; }
@@ -60,6 +68,8 @@ public:
     EmergencyStop& emergencyStop() { return m_estop; }
     PathModel& path() { return m_path; }
     PathPlayer& player() { return m_player; }
+    InkModel& ink() { return m_ink; }
+    PausedRun& run() { return m_run; }
     NamedPoseList& poses() { return m_poses; }
     CameraFeed& camera() { return m_camera; }
     DocumentHistory& history() { return m_history; }
@@ -74,6 +84,9 @@ private:
     EmergencyStop m_estop;
     PathModel m_path;
     PathPlayer m_player;
+    InkModel m_ink;
+    PausedRun m_run;
+    RunInk m_runInk;
     NamedPoseList m_poses;
     CameraFeed m_camera;
     DocumentHistory m_history;

@@ -2,6 +2,7 @@
 function(rrr_widget_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE rrr::studio_window rrr::widgets rrr::io Qt6::Svg Qt6::Test)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   rrr_target_warnings(${name})
   add_test(NAME widgets.${name} COMMAND ${name})

@@ -105,7 +105,7 @@ void TestCameraDock::measuresTheVideoAndDrawsTheLayer() {
     QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
     QVERIFY(model.setPose(kModel));
     CameraFeed feed;
-    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.resize(1400, 900);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -188,9 +188,7 @@ void TestCameraDock::setZeroFromCameraOnTheSimulatedMachine() {
     control::MachineSession session(nullptr, false);
     control::MachineController controller(&session, std::nullopt);
     CameraFeed feed;
-    MainWindow w(&model, QStringLiteral("en"),
-                 [&](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); }, {},
-                 {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed}, {.controller = &controller});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     CameraPanel* panel = w.cameraPanel();
@@ -358,7 +356,7 @@ void TestCameraDock::closingStopsTheWorker() {
     QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
     CameraFeed feed;
     {
-        MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+        MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
         w.show();
         QCOMPARE(w.cameraPanel()->openSetup(m_setup), std::nullopt);
         w.cameraPanel()->setSource(vision::SourceKind::Video, m_video);

@@ -139,7 +139,7 @@ void TestCameraTools::calibratesAndWritesTheSetup() {
     RobotModel model;
     QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
     CameraFeed feed;
-    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     CameraPanel* panel = w.cameraPanel();
@@ -253,7 +253,7 @@ void TestCameraTools::calibratesAndWritesTheSetup() {
 void TestCameraTools::badFoldersAndTooFewViewsSaySo() {
     RobotModel model;
     CameraFeed feed;
-    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.show();
     CameraCalibrationDialog* d = w.cameraPanel()->showCalibrationDialog();
 
@@ -281,7 +281,7 @@ void TestCameraTools::badFoldersAndTooFewViewsSaySo() {
 void TestCameraTools::cancelStopsTheRun() {
     RobotModel model;
     CameraFeed feed;
-    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.show();
     CameraCalibrationDialog* d = w.cameraPanel()->showCalibrationDialog();
     d->folderEdit()->setText(m_shots);
@@ -306,7 +306,7 @@ void TestCameraTools::savesFramesAndReloadsARunningFeed() {
     RobotModel model;
     QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
     CameraFeed feed;
-    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.show();
     CameraPanel* panel = w.cameraPanel();
     QCOMPARE(panel->openSetup(setup), std::nullopt);
@@ -345,7 +345,7 @@ void TestCameraTools::printsTheSetupsMarkers() {
     QVERIFY(!model.loadRobot(QStringLiteral("prototype")));
     CameraFeed feed;
     QVERIFY(!feed.loadSetup(m_setup));
-    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.show();
     QAction* fromMenu = toolsAction(w, "printMarkerSheets");
     QVERIFY(fromMenu);
@@ -414,7 +414,7 @@ void TestCameraTools::printsTheBoardAndRefusesBadInput() {
     QSettings().remove(QStringLiteral("camera/setup"));  // no setup to start from
     RobotModel model;  // the thesis robot, in "program units"
     CameraFeed feed;
-    MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.show();
     QTest::mouseClick(w.cameraPanel()->sheetButton(), Qt::LeftButton);
     auto* d = w.findChild<MarkerSheetDialog*>(QStringLiteral("markerSheetDialog"));

@@ -4,6 +4,7 @@
 // naming the window's own labels), the shortcuts and the view's hint.
 
 #include "main_window.h"
+#include "test_studio.h"
 
 #include "base_joint_drag.h"
 #include "camera_panel.h"
@@ -57,19 +58,17 @@ using rrr::studio::MainWindow;
 
 namespace {
 
-// The documents a window works on, owned here as main() owns them.
-struct Documents {
-    RobotModel model;
-    PathModel path{&model};
-    PathPlayer player{&path};
-    NamedPoseList poses;
-    DocumentHistory history{&model, &path};
+// The studio as main() wires it (tests/support/test_studio.h): the documents a window
+// works on, the history watching every click and key, the machine and the camera.
+struct Documents : test::TestStudio {
+    PathModel& path = studio.path();
+    PathPlayer& player = studio.player();
+    NamedPoseList& poses = studio.poses();
+    DocumentHistory& history = studio.history();
 };
 
 std::unique_ptr<MainWindow> window(Documents& d, const QString& lang = QStringLiteral("en")) {
-    auto w = std::make_unique<MainWindow>(&d.model, lang, MainWindow::PanelFactory{},
-                                          studio::PathDocument{&d.path, &d.player},
-                                          studio::DesignDocument{&d.history, &d.poses});
+    auto w = std::make_unique<MainWindow>(&d.model, lang, d.studio.documents(), d.studio.machine());
     w->show();
     return w;
 }
@@ -483,11 +482,7 @@ private slots:
             }
             const QString text = ManualWindow(lang).browser()->toPlainText();
             Documents d;
-            control::MachineSession session(nullptr, false);
-            control::MachineController controller(&session, std::nullopt);
-            MainWindow w(&d.model, lang,
-                         [&](QWidget* parent) -> QWidget* { return new MachinePanel(&d.model, &controller, parent); },
-                         studio::PathDocument{&d.path, &d.player}, studio::DesignDocument{&d.history, &d.poses});
+            MainWindow w(&d.model, lang, d.studio.documents(), d.studio.machine());
             w.show();
             QStringList labels;
             const auto label = [&labels, &lang](const QString& l) {

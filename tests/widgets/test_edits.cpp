@@ -6,6 +6,7 @@
 // sample), and errors said where the eye is.
 
 #include "main_window.h"
+#include "test_studio.h"
 
 #include "map_panel.h"
 #include "path_plots.h"
@@ -63,19 +64,17 @@ using rrr::studio::MainWindow;
 
 namespace {
 
-// The documents a window works on, owned here as main() owns them.
-struct Documents {
-    RobotModel model;
-    PathModel path{&model};
-    PathPlayer player{&path};
-    NamedPoseList poses;
-    DocumentHistory history{&model, &path};
+// The studio as main() wires it (tests/support/test_studio.h): the documents a window
+// works on, the history watching every click and key, the machine and the camera.
+struct Documents : test::TestStudio {
+    PathModel& path = studio.path();
+    PathPlayer& player = studio.player();
+    NamedPoseList& poses = studio.poses();
+    DocumentHistory& history = studio.history();
 };
 
 std::unique_ptr<MainWindow> activeWindow(Documents& d) {
-    auto w = std::make_unique<MainWindow>(&d.model, QStringLiteral("en"), MainWindow::PanelFactory{},
-                                          studio::PathDocument{&d.path, &d.player},
-                                          studio::DesignDocument{&d.history, &d.poses});
+    auto w = std::make_unique<MainWindow>(&d.model, QStringLiteral("en"), d.studio.documents(), d.studio.machine());
     w->show();
     QApplication::setActiveWindow(w.get());
     if (!QTest::qWaitForWindowActive(w.get())) qWarning("the window did not become active");

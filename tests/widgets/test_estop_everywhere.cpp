@@ -7,6 +7,7 @@
 // every dialog carries an E-STOP of its own while a machine is connected.
 #include "main_window.h"
 #include "studio.h"
+#include "test_studio.h"
 
 #include "emergency_stop.h"
 #include "machine_panel.h"
@@ -83,21 +84,9 @@ private:
     Robot m_robot = presetRobot("prototype");
 };
 
-// The studio as main() wires it (rrr::studio::Studio): the model, the machine with its
-// controller, log and E-stop, the path, the named poses, the camera, and the window over them;
-// nothing kept between runs.
-studio::Studio::Options testOptions(const QTemporaryDir& logDir) {
-    studio::Studio::Options o;
-    o.machineLog = logDir.filePath(QStringLiteral("machine.log"));
-    o.persistSession = false;
-    o.memory = std::nullopt;
-    return o;
-}
-
-struct Studio {
-    QTemporaryDir logDir;
-    RobotModel model;
-    studio::Studio wiring{&model, testOptions(logDir)};
+// The studio as main() wires it (tests/support/test_studio.h), with the window over it.
+struct Studio : test::TestStudio {
+    studio::Studio& wiring = studio;
     control::MachineSession& session = wiring.session();
     control::MachineController& controller = wiring.controller();
     EmergencyStop& estop = wiring.emergencyStop();

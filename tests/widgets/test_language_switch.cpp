@@ -141,8 +141,8 @@ private slots:
             control::MachineSession session(nullptr, false);
             control::MachineController controller(&session, std::nullopt);
             EmergencyStop estop(&controller);
-            MainWindow w(&model, lang, [&](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); },
-                         studio::PathDocument{&path, &player}, studio::DesignDocument{nullptr, &poses, nullptr, &estop});
+            MainWindow w(&model, lang, {.path = &path, .player = &player, .poses = &poses},
+                         {.controller = &controller, .emergencyStop = &estop});
             auto* panel = w.findChild<MachinePanel*>();
             QVERIFY(panel);
             QStringList labels;

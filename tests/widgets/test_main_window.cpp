@@ -3,6 +3,7 @@
 
 #include "main_window.h"
 #include "machine_panel.h"
+#include "paused_run.h"
 #include "control/machine_controller.h"
 #include "session_settings.h"
 
@@ -239,7 +240,7 @@ void TestMainWindow::pathDocksAnimateWithTrace() {
     RobotModel model;
     PathModel path(&model);
     PathPlayer player(&path);
-    MainWindow w(&model, QStringLiteral("en"), {}, {&path, &player});
+    MainWindow w(&model, QStringLiteral("en"), {.path = &path, .player = &player});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("pathDock")));
@@ -270,14 +271,21 @@ void TestMainWindow::pathDocksAnimateWithTrace() {
 
 void TestMainWindow::machinePanelIsDocked() {
     RobotModel model;
-    QPointer<QLabel> panel;
-    MainWindow w(&model, QStringLiteral("en"), [&panel](QWidget* parent) {
-        panel = new QLabel(QStringLiteral("machine"), parent);
-        return panel.data();
-    });
-    QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("machineDock")));
+    {
+        MainWindow bare(&model, QStringLiteral("en"));
+        QVERIFY(!bare.findChild<QDockWidget*>(QStringLiteral("machineDock")));  // nothing to drive
+    }
+    control::MachineSession session(nullptr, false);
+    control::MachineController controller(&session, std::nullopt);
+    MainWindow w(&model, QStringLiteral("en"), {}, {.controller = &controller});
+    auto* dock = w.findChild<QDockWidget*>(QStringLiteral("machineDock"));
+    QVERIFY(dock);
+    auto* panel = w.findChild<MachinePanel*>();
     QVERIFY(panel);
-    QVERIFY(w.isAncestorOf(panel));
+    QVERIFY(dock->isAncestorOf(panel));
+    QCOMPARE(panel->controller(), &controller);
+    // Without an E-stop of the studio's the window makes its own, over the same controller.
+    QVERIFY(w.emergencyStop());
 }
 
 void TestMainWindow::estopStaysInViewBehindThePathDock() {
@@ -286,8 +294,8 @@ void TestMainWindow::estopStaysInViewBehindThePathDock() {
     control::MachineController controller(&session, std::nullopt);
     PathModel path(&model);
     PathPlayer player(&path);
-    MainWindow w(&model, QStringLiteral("en"),
-                 [&](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); }, {&path, &player});
+    PausedRun pausedRun(&controller);
+    MainWindow w(&model, QStringLiteral("en"), {.path = &path, .player = &player}, {.controller = &controller, .run = &pausedRun});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     auto* stop = w.findChild<QToolButton*>(QStringLiteral("toolbarEstop"));
@@ -312,11 +320,11 @@ void TestMainWindow::runOnMachineSitsInThePathDock() {
     PathModel path(&model);
     PathPlayer player(&path);
     {
-        MainWindow bare(&model, QStringLiteral("en"), {}, {&path, &player});
+        MainWindow bare(&model, QStringLiteral("en"), {.path = &path, .player = &player});
         QVERIFY(!bare.pathRunPanel());  // no machine, nothing to run on
     }
-    MainWindow w(&model, QStringLiteral("en"),
-                 [&](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); }, {&path, &player});
+    PausedRun pausedRun(&controller);
+    MainWindow w(&model, QStringLiteral("en"), {.path = &path, .player = &player}, {.controller = &controller, .run = &pausedRun});
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     PathRunPanel* run = w.pathRunPanel();

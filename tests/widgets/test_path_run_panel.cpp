@@ -12,6 +12,7 @@
 #include "path_player.h"
 #include "path_run_panel.h"
 #include "paused_run.h"
+#include "run_ink.h"
 #include "robot_model.h"
 
 #include "drive/grbl_machine.h"
@@ -78,8 +79,11 @@ private:
         control::MachineSession session{nullptr, false};
         control::MachineController controller{&session, std::nullopt};
         MachinePanel machinePanel{&model, &controller};
-        PathRunPanel panel{&path, &controller, &player};
+        PausedRun run{&controller};
+        PathRunPanel panel{&path, &run, &player};
+        // The run's ink, as the studio records it (services/run_ink.h).
         InkModel ink{&path, &player};
+        RunInk runInk{&run, &path, &ink};
         QTemporaryDir dir;
         test::SkippedTime time{session};
         explicit Fixture(double speed_deg_s = 60.0) {
@@ -96,7 +100,6 @@ private:
                 rates.accel[i] = degToRad(motors[i].accel_deg_s2);
             }
             path.setRateLimits(rates);
-            panel.setInkModel(&ink);
             machinePanel.show();
             panel.show();
         }

@@ -480,7 +480,7 @@ void TestRobotCalibration::theFeedSaysWhyItCannotMeasure() {
 void TestRobotCalibration::theWindowOpensTheDialog() {
     RobotModel model;
     CameraFeed feed;
-    studio::MainWindow w(&model, QStringLiteral("en"), {}, {}, {nullptr, nullptr, &feed});
+    studio::MainWindow w(&model, QStringLiteral("en"), {.camera = &feed});
     w.show();
     QAction* action = w.findChild<QAction*>(QStringLiteral("calibrateRobot"));
     QVERIFY(action);

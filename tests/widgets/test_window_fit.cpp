@@ -3,6 +3,7 @@
 // screen; the title and the robot chooser name a robot read from a file.
 
 #include "main_window.h"
+#include "test_studio.h"
 #include "machine_panel.h"
 #include "session_settings.h"
 
@@ -100,15 +101,14 @@ QStringList cutTexts(const QWidget& root) {
     return cut;
 }
 
-struct Studio {
-    RobotModel model;
-    control::MachineSession session{nullptr, false};
-    control::MachineController controller{&session, std::nullopt};
-    PathModel path{&model};
-    PathPlayer player{&path};
-    MainWindow::PanelFactory factory() {
-        return [this](QWidget* parent) -> QWidget* { return new MachinePanel(&model, &controller, parent); };
+// The studio's own parts (tests/support/test_studio.h), the path's left out on request.
+struct Studio : test::TestStudio {
+    studio::WindowDocuments documents(bool paths = true) {
+        studio::WindowDocuments d = studio.documents();
+        if (!paths) d.path = nullptr, d.player = nullptr, d.ink = nullptr;
+        return d;
     }
+    studio::WindowMachine machine() { return studio.machine(); }
 };
 
 }  // namespace
@@ -164,7 +164,7 @@ void TestWindowFit::noTextIsCutInAnyLanguage() {
     QStringList cut;
     {
         Studio s;
-        MainWindow w(&s.model, language, s.factory(), paths ? studio::PathDocument{&s.path, &s.player} : studio::PathDocument{});
+        MainWindow w(&s.model, language, s.documents(paths), s.machine());
         w.resize(1400, 900);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -177,7 +177,7 @@ void TestWindowFit::noTextIsCutInAnyLanguage() {
             if (step < panel->backendBox()->count()) panel->backendBox()->setCurrentIndex(step);
             if (step == panel->backendBox()->count()) panel->backendBox()->setCurrentIndex(0);
             if (step == panel->backendBox()->count() + 1) {
-                s.session.machine()->connectMachine();
+                s.studio.session().machine()->connectMachine();
                 QTest::qWait(50);
             }
             for (const char* front : {"machineDock", "pathDock"}) {
@@ -225,7 +225,7 @@ void TestWindowFit::scaleBarShowsTheWholeUnitsName() {
 
 void TestWindowFit::languageSwitchKeepsThePlace() {
     Studio s;
-    auto* first = new MainWindow(&s.model, QStringLiteral("en"), s.factory(), {&s.path, &s.player});
+    auto* first = new MainWindow(&s.model, QStringLiteral("en"), s.documents(), s.machine());
     const QRect area = QGuiApplication::primaryScreen()->availableGeometry();
     first->setGeometry(area.left() + 30, area.top() + 50, area.width() * 3 / 4, area.height() * 3 / 4);
     first->show();
@@ -236,7 +236,7 @@ void TestWindowFit::languageSwitchKeepsThePlace() {
         QSettings settings;
         settings.setValue(QStringLiteral("window/geometry"), first->saveGeometry());
         settings.setValue(QStringLiteral("window/state"), first->saveState());
-        auto* next = new MainWindow(&s.model, QLatin1String(language), s.factory(), {&s.path, &s.player});
+        auto* next = new MainWindow(&s.model, QLatin1String(language), s.documents(), s.machine());
         next->restoreLayout();
         rrr::studio::placeLike(*next, *first);
         delete first;
@@ -311,7 +311,7 @@ void TestWindowFit::theViewKeepsHalfTheWidth() {
     }
     const auto removeTranslator = qScopeGuard([&translator] { QCoreApplication::removeTranslator(&translator); });
     Studio s;
-    MainWindow w(&s.model, language, s.factory(), studio::PathDocument{&s.path, &s.player});
+    MainWindow w(&s.model, language, s.documents(), s.machine());
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.resize(size);

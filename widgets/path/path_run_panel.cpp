@@ -1,10 +1,8 @@
 #include "path_run_panel.h"
 
-#include "ink_model.h"
 
 #include "path_player.h"
 
-#include "kinematics/tool_point.h"
 #include "motion/path_pauses.h"
 
 #include <QGroupBox>
@@ -22,9 +20,8 @@ namespace {
 constexpr int kBarSteps = 1000;  // the progress bar counts thousandths of the run
 }  // namespace
 
-PathRunPanel::PathRunPanel(PathModel* path, control::MachineController* controller, PathPlayer* player, QWidget* parent)
-    : QWidget(parent), m_path(path), m_controller(controller), m_pausedRun(new PausedRun(controller, this)),
-      m_player(player) {
+PathRunPanel::PathRunPanel(PathModel* path, PausedRun* run, PathPlayer* player, QWidget* parent)
+    : QWidget(parent), m_path(path), m_controller(run->controller()), m_pausedRun(run), m_player(player) {
     setObjectName(QStringLiteral("pathRunPanel"));
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(0, 0, 0, 0);
@@ -87,13 +84,6 @@ PathRunPanel::PathRunPanel(PathModel* path, control::MachineController* controll
     connect(m_controller, &MachineController::motionFinished, this, &PathRunPanel::updateState);
     connect(m_controller->session(), &MachineSession::stateChanged, this, &PathRunPanel::updateState);
     connect(m_controller->session(), &MachineSession::machineChanged, this, &PathRunPanel::updateState);
-    connect(m_path->robotModel(), &RobotModel::machineCranksChanged, this, &PathRunPanel::machineMoved);
-    // The pen moves at rest: a stroke starts (or ends) exactly where the machine stands.
-    const auto watchPen = [this] {
-        connect(m_controller->machine(), &drive::Machine::penChanged, this, &PathRunPanel::machineMoved, Qt::UniqueConnection);
-    };
-    watchPen();
-    connect(m_controller->session(), &MachineSession::machineChanged, this, watchPen);
     connect(m_path, &PathModel::changed, this, [this] {
         m_followsPath = false;
         updateState();
@@ -134,10 +124,6 @@ void PathRunPanel::run() {
     // The animation gives way to the machine: the player's time becomes the run's.
     if (m_player) m_player->pause();
     m_path->robotModel()->clearTrace();
-    if (m_ink) {
-        m_ink->beginRun();
-        machineMoved();
-    }
     showMessage(QString(), false);
     updateState();
     emit runStarted();
@@ -209,19 +195,8 @@ void PathRunPanel::onFinished(const drive::MotionOutcome& outcome, const control
         showMessage(tr("%1: %2").arg(how, detail), outcome.end != MotionEnd::Cancelled);
         emit resultShown(m_message->text());
     }
-    if (m_ink && m_followsPath) m_ink->endRun();
     m_followsPath = false;
     updateState();
-}
-
-void PathRunPanel::machineMoved() {
-    if (!m_ink || !m_followsPath || !m_ink->collecting()) return;
-    const std::optional<Configuration> at = m_path->robotModel()->machineConfiguration();
-    if (!at) return;
-    const std::optional<bool> pen = m_controller->machine()->penDown();
-    // The pen is at the tool point.
-    const Pose pen_at = toolPose(at->pose, m_path->robotModel()->toolOffset());
-    m_ink->addReported(Vec2(pen_at.x, pen_at.y), pen.value_or(false));
 }
 
 void PathRunPanel::updateState() {

@@ -21,16 +21,15 @@ class QPushButton;
 
 namespace rrr {
 
-class InkModel;
 class PathPlayer;
 
 class PathRunPanel : public QWidget {
     Q_OBJECT
 public:
-    //! `player` (optional) follows the run: its time is the run's, so the robot, the
-    //! timeline cursor and the trace go along with the machine. Owns none of them.
-    PathRunPanel(PathModel* path, control::MachineController* controller, PathPlayer* player = nullptr,
-                 QWidget* parent = nullptr);
+    //! Runs `path` through `run` (and its controller). `player` (optional) follows the run:
+    //! its time is the run's, so the robot, the timeline cursor and the trace go along with
+    //! the machine. Owns none of them; the run's ink is RunInk's (services/run_ink.h).
+    PathRunPanel(PathModel* path, PausedRun* run, PathPlayer* player = nullptr, QWidget* parent = nullptr);
 
     //! Enabled only when the machine may take a run (connected, zeroed, idle, no E-stop)
     //! and the path passes its check.
@@ -47,10 +46,6 @@ public:
     QLabel* messageLabel() const { return m_message; }
     //! The run under way, which holds at the path's pauses.
     PausedRun* pausedRun() const { return m_pausedRun; }
-
-    //! `ink` (optional) collects the run's ink from the poses the machine reports, with the
-    //! pen as the machine set it; not owned.
-    void setInkModel(InkModel* ink) { m_ink = ink; }
 
     //! Why a run cannot start now (translated), or nullopt.
     [[nodiscard]] std::optional<QString> whyNotReady() const;
@@ -74,13 +69,11 @@ private:
     void onFinished(const drive::MotionOutcome& outcome, const control::RunProgress& at);
     void onPaused(int line);
     void showMessage(const QString& text, bool isError);
-    void machineMoved();
 
     PathModel* m_path;
     control::MachineController* m_controller;
     PausedRun* m_pausedRun;
     PathPlayer* m_player;
-    InkModel* m_ink = nullptr;
     QPushButton* m_run;
     QPushButton* m_hold;
     QPushButton* m_resume;
