@@ -150,6 +150,48 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, WindowDocumen
     addDockWidget(Qt::RightDockWidgetArea, mapDock);
     tabifyDockWidget(directDock, mapDock);
     directDock->raise();
+    QDockWidget* machineDock = buildMachineAndPathDocks(machine);
+    buildDesignerDocks(directDock);
+    buildCameraDock(machineDock, directDock);
+    new ViewHint(m_view, m_model);
+    buildStatusBar();
+
+    buildActions(language);
+    if (m_documents.player) {
+        // The robot animates along the path with its trace.
+        connect(m_documents.player, &PathPlayer::phaseChanged, this, [this](PathPlayer::Phase phase) {
+            if (phase != PathPlayer::Phase::Playing) return;
+            if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
+            if (auto* a = findChild<QAction*>(QStringLiteral("showInk"))) a->setChecked(true);
+        });
+    }
+    if (m_pathRun) {
+        // So does a run on the machine, the machine's reported pose beside it.
+        connect(m_pathRun, &PathRunPanel::runStarted, this, [this] {
+            if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
+            if (auto* a = findChild<QAction*>(QStringLiteral("showInk"))) a->setChecked(true);
+        });
+    }
+    connect(m_model, &RobotModel::changed, this, &MainWindow::updateStatus);
+    connect(m_model, &RobotModel::changed, this, &MainWindow::updateCameraStatus);
+    connect(m_model, &RobotModel::issueChanged, this, &MainWindow::updateStatus);
+    connect(m_model, &RobotModel::robotChanged, this, &MainWindow::updateRobotChooser);
+    updateStatus();
+    updateRobotChooser();
+    m_view->setMeasuredPose(m_camera->measuredPose());
+    resize(1400, 900);
+    // The inverse panel needs only its own height; the rest goes to the direct panel, whose
+    // assembly-mode list would otherwise be cut.
+    // (Setting one direction before the window is shown collapses the other: set both.)
+    resizeDocks({inverseDock}, {std::max(inverseDock->sizeHint().width(), directDock->sizeHint().width())},
+                Qt::Horizontal);
+    // The sizes are proportions of the dock area (about the window less its bars).
+    const int inverseHeight = inverseDock->sizeHint().height();
+    resizeDocks({inverseDock, directDock}, {inverseHeight, std::max(inverseHeight, height() - 150 - inverseHeight)},
+                Qt::Vertical);
+}
+
+QDockWidget* MainWindow::buildMachineAndPathDocks(const WindowMachine& machine) {
     QDockWidget* machineDock = nullptr;
     if (m_controller) {
         m_machine = new MachinePanel(m_model, m_controller, machine.log);
@@ -208,7 +250,10 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, WindowDocumen
         timelineDock->setWidget(bottom);
         addDockWidget(Qt::BottomDockWidgetArea, timelineDock);
     }
+    return machineDock;
+}
 
+void MainWindow::buildDesignerDocks(QDockWidget* directDock) {
     // The designer's docks: geometry (with the base joints' drag mode), named poses, history.
     m_geometry = new GeometryPanel(m_model);
     QDockWidget* geometryDock = dock(this, m_geometry, tr("Geometry"), QStringLiteral("geometryDock"));
@@ -244,6 +289,9 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, WindowDocumen
         addDockWidget(Qt::LeftDockWidgetArea, historyDock);
         historyDock->hide();
     }
+}
+
+void MainWindow::buildCameraDock(QDockWidget* machineDock, QDockWidget* directDock) {
     // The camera: its dock beside the machine's, its measured platform over the robot.
     m_camera = m_documents.camera ? m_documents.camera : new CameraFeed(this);
     m_cameraPanel = new CameraPanel(m_camera, m_model, m_controller);
@@ -259,8 +307,9 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, WindowDocumen
     connect(m_camera, &CameraFeed::freshnessChanged, this, &MainWindow::updateCameraStatus);
     connect(m_cameraPanel, &CameraPanel::calibrateRobotRequested, this, &MainWindow::showRobotCalibration);
     connect(m_model, &RobotModel::machineCranksChanged, this, &MainWindow::updateCameraStatus);
-    new ViewHint(m_view, m_model);
+}
 
+void MainWindow::buildStatusBar() {
     m_poseLabel = new QLabel(this);
     m_poseLabel->setTextFormat(Qt::RichText);  // θ<sub>pot</sub>: an underscore gets clipped
     m_modeLabel = new QLabel(this);
@@ -279,39 +328,6 @@ MainWindow::MainWindow(RobotModel* model, const QString& language, WindowDocumen
                                  8000);
     });
 
-    buildActions(language);
-    if (m_documents.player) {
-        // The robot animates along the path with its trace.
-        connect(m_documents.player, &PathPlayer::phaseChanged, this, [this](PathPlayer::Phase phase) {
-            if (phase != PathPlayer::Phase::Playing) return;
-            if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
-            if (auto* a = findChild<QAction*>(QStringLiteral("showInk"))) a->setChecked(true);
-        });
-    }
-    if (m_pathRun) {
-        // So does a run on the machine, the machine's reported pose beside it.
-        connect(m_pathRun, &PathRunPanel::runStarted, this, [this] {
-            if (auto* a = findChild<QAction*>(QStringLiteral("showTrace"))) a->setChecked(true);
-            if (auto* a = findChild<QAction*>(QStringLiteral("showInk"))) a->setChecked(true);
-        });
-    }
-    connect(m_model, &RobotModel::changed, this, &MainWindow::updateStatus);
-    connect(m_model, &RobotModel::changed, this, &MainWindow::updateCameraStatus);
-    connect(m_model, &RobotModel::issueChanged, this, &MainWindow::updateStatus);
-    connect(m_model, &RobotModel::robotChanged, this, &MainWindow::updateRobotChooser);
-    updateStatus();
-    updateRobotChooser();
-    m_view->setMeasuredPose(m_camera->measuredPose());
-    resize(1400, 900);
-    // The inverse panel needs only its own height; the rest goes to the direct panel, whose
-    // assembly-mode list would otherwise be cut.
-    // (Setting one direction before the window is shown collapses the other: set both.)
-    resizeDocks({inverseDock}, {std::max(inverseDock->sizeHint().width(), directDock->sizeHint().width())},
-                Qt::Horizontal);
-    // The sizes are proportions of the dock area (about the window less its bars).
-    const int inverseHeight = inverseDock->sizeHint().height();
-    resizeDocks({inverseDock, directDock}, {inverseHeight, std::max(inverseHeight, height() - 150 - inverseHeight)},
-                Qt::Vertical);
 }
 
 void MainWindow::buildActions(const QString& language) {

@@ -8,6 +8,7 @@
 
 class QActionGroup;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QToolBar;
@@ -152,6 +153,13 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    //! The constructor's parts, in order: the Machine dock (returned, or null without a
+    //! controller) and the Path dock with its run panel, timeline and plots; the designer's
+    //! Geometry, Poses and History docks; the Camera dock; the status bar's labels.
+    QDockWidget* buildMachineAndPathDocks(const WindowMachine& machine);
+    void buildDesignerDocks(QDockWidget* directDock);
+    void buildCameraDock(QDockWidget* machineDock, QDockWidget* directDock);
+    void buildStatusBar();
     void buildActions(const QString& language);
     void buildDocumentActions(QMenu* file, QMenu* edit);
     void rebuildRecentMenu();
