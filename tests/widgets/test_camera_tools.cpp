@@ -365,7 +365,8 @@ void TestCameraTools::printsTheSetupsMarkers() {
     QSignalSpy finished(d, &MarkerSheetDialog::finished);
     QTest::mouseClick(d->writeButton(), Qt::LeftButton);
     QVERIFY(finished.wait(60000) || finished.count() == 1);
-    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+    QVERIFY2(finished.at(0).at(0).value<MarkerSheetDialog::WriteEnd>() == MarkerSheetDialog::WriteEnd::Written,
+             qPrintable(finished.at(0).at(1).toString()));
     QCOMPARE(d->files(), QStringList{pdf});
     d->grab().save(QDir(QDir::tempPath()).filePath(QStringLiteral("rrr_marker_sheets.png")));
     QCOMPARE(d->check()->pages, 1);
@@ -373,6 +374,16 @@ void TestCameraTools::printsTheSetupsMarkers() {
     QVERIFY2(d->messageLabel()->text().contains(QStringLiteral("210.0 × 297.0 mm")), qPrintable(d->messageLabel()->text()));
     QVERIFY2(d->messageLabel()->text().contains(QStringLiteral("Read back: pages 1, every marker decoded (7)")),
              qPrintable(d->messageLabel()->text()));
+    // A file that cannot be written (a folder has its name) ends NotWritten, saying why.
+    const QString taken = m_dir.filePath(QStringLiteral("taken.pdf"));
+    QVERIFY(QDir().mkpath(taken));
+    d->outputEdit()->setText(taken);
+    QSignalSpy failed(d, &MarkerSheetDialog::finished);
+    QTest::mouseClick(d->writeButton(), Qt::LeftButton);
+    QVERIFY(failed.wait(60000) || failed.count() == 1);
+    QCOMPARE(failed.at(0).at(0).value<MarkerSheetDialog::WriteEnd>(), MarkerSheetDialog::WriteEnd::NotWritten);
+    QVERIFY2(failed.at(0).at(1).toString().startsWith(QStringLiteral("Not written:")), qPrintable(failed.at(0).at(1).toString()));
+    d->outputEdit()->setText(pdf);
     const std::string bytes = readAll(pdf);
     QVERIFY(bytes.rfind("%PDF-1.4", 0) == 0);
     QVERIFY(bytes.find("/Count 1 ") != std::string::npos);
@@ -386,7 +397,8 @@ void TestCameraTools::printsTheSetupsMarkers() {
     finished.clear();
     QTest::mouseClick(d->writeButton(), Qt::LeftButton);
     QVERIFY(finished.wait(60000) || finished.count() == 1);
-    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+    QVERIFY2(finished.at(0).at(0).value<MarkerSheetDialog::WriteEnd>() == MarkerSheetDialog::WriteEnd::Written,
+             qPrintable(finished.at(0).at(1).toString()));
     const cv::Mat png = cv::imread(m_dir.filePath(QStringLiteral("markers.png")).toStdString(), cv::IMREAD_GRAYSCALE);
     QCOMPARE(png.cols, 1240);  // 210 mm at 150 dpi
     QCOMPARE(png.rows, 1754);
@@ -400,7 +412,8 @@ void TestCameraTools::printsTheSetupsMarkers() {
     finished.clear();
     QTest::mouseClick(d->writeButton(), Qt::LeftButton);
     QVERIFY(finished.wait(60000) || finished.count() == 1);
-    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+    QVERIFY2(finished.at(0).at(0).value<MarkerSheetDialog::WriteEnd>() == MarkerSheetDialog::WriteEnd::Written,
+             qPrintable(finished.at(0).at(1).toString()));
     QCOMPARE(d->files().size(), d->check()->pages);
     QVERIFY(QFileInfo::exists(d->files().value(0)));
     QCOMPARE(d->check()->markers, 7);
@@ -438,7 +451,8 @@ void TestCameraTools::printsTheBoardAndRefusesBadInput() {
     QSignalSpy finished(d, &MarkerSheetDialog::finished);
     QTest::mouseClick(d->writeButton(), Qt::LeftButton);
     QVERIFY(finished.wait(60000) || finished.count() == 1);
-    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(finished.at(0).at(1).toString()));
+    QVERIFY2(finished.at(0).at(0).value<MarkerSheetDialog::WriteEnd>() == MarkerSheetDialog::WriteEnd::Written,
+             qPrintable(finished.at(0).at(1).toString()));
     QCOMPARE(d->check()->markers, 12);  // 6 × 4 squares, half of them with a marker
     QCOMPARE(static_cast<int>(vision::detectMarkers(cv::imread(png.toStdString(), cv::IMREAD_GRAYSCALE)).size()), 12);
     QVERIFY2(d->messageLabel()->text().contains(QStringLiteral("ChArUco board 6×4")), qPrintable(d->messageLabel()->text()));

@@ -285,7 +285,7 @@ void MarkerSheetDialog::end() {
     if (!out.error.empty()) {
         const QString text = tr("Not written: %1").arg(QString::fromStdString(out.error));
         showMessage(text, true);
-        emit finished(false, text);
+        emit finished(WriteEnd::NotWritten, text);
         return;
     }
     QStringList names;
@@ -302,7 +302,7 @@ void MarkerSheetDialog::end() {
                              .arg(out.check.pages)
                              .arg(out.check.markers);
     showMessage(text, false);
-    emit finished(true, text);
+    emit finished(WriteEnd::Written, text);
 }
 
 }  // namespace rrr

@@ -62,9 +62,16 @@ public:
     QPushButton* writeButton() const { return m_write; }
     QLabel* messageLabel() const { return m_message; }
 
+    //! How a write ended.
+    enum class WriteEnd {
+        Written,     //!< written and read back: every page, every marker decoded
+        NotWritten,  //!< refused, failed, or the read-back did not find what was written
+    };
+    Q_ENUM(WriteEnd)
+
 signals:
-    //! A write ended: `ok` when written and read back; the sentence shown.
-    void finished(bool ok, const QString& message);
+    //! A write ended, with the sentence shown.
+    void finished(rrr::MarkerSheetDialog::WriteEnd end, const QString& message);
 
 private:
     struct Outcome {
