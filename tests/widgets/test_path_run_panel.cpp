@@ -286,9 +286,9 @@ private slots:
                  qPrintable(QStringLiteral("(%1, %2), tolerance %3").arg(at->pose.x).arg(at->pose.y).arg(tol)));
         const int bar = f.panel.progressBar()->value();
         QVERIFY2(bar > 300 && bar < 700, qPrintable(QString::number(bar)));  // half the square
-        // Nothing moves while it is paused.
+        // Nothing moves while it is paused: a second of the simulation goes by at once.
         const drive::Steps held = f.machine()->position();
-        QTest::qWait(200);
+        f.time.pass(1.0);
         QCOMPARE(f.machine()->position(), held);
         QCOMPARE(f.panel.pausedRun()->phase(), PausedRun::Phase::Paused);
         // Resume runs the rest from there, to the path's last point.
