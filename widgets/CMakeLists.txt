@@ -64,7 +64,7 @@ file(GLOB _tr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp ${CMAKE_CURRENT_SOURCE
      ${PROJECT_SOURCE_DIR}/app/studio/*.cpp ${PROJECT_SOURCE_DIR}/app/studio/*.h
      ${PROJECT_SOURCE_DIR}/core/drive/*.cpp ${PROJECT_SOURCE_DIR}/core/drive/*.h
      ${PROJECT_SOURCE_DIR}/core/control/*.cpp ${PROJECT_SOURCE_DIR}/core/control/*.h
-     ${PROJECT_SOURCE_DIR}/core/kinematics/robot.cpp ${PROJECT_SOURCE_DIR}/core/io/robot_file.cpp
+     ${PROJECT_SOURCE_DIR}/core/kinematics/robot.cpp ${PROJECT_SOURCE_DIR}/core/io/json_fields.cpp ${PROJECT_SOURCE_DIR}/core/io/robot_file.cpp
      ${PROJECT_SOURCE_DIR}/core/io/session_file.cpp ${PROJECT_SOURCE_DIR}/core/io/text_file.cpp)
 qt_add_translations(rrr_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/rrr_studio_en.ts

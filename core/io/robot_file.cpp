@@ -1,6 +1,6 @@
 #include "robot_file.h"
 
-#include "json_error.h"
+#include "json_fields.h"
 #include "presets_data.h"
 
 #include <nlohmann/json.hpp>
@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 namespace rrr {
@@ -16,97 +15,53 @@ namespace rrr {
 namespace {
 
 using nlohmann::json;
-
-const json& member(const json& doc, const char* key) {
-    if (!doc.contains(key)) throw RobotError(key, RRR_TRANSLATE_NOOP("rrr::RobotError", "missing"));
-    return doc.at(key);
-}
-
-// A key as a field name: an empty key would leave the message without one.
-std::string keyField(const std::string& key) { return key.empty() ? "\"\"" : key; }
-
-double number(const json& v, const std::string& field) {
-    if (!v.is_number()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a number, got %1"), {v.type_name()});
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be finite"));
-    return d;
-}
-
-const json& array(const json& v, const std::string& field, std::size_t n) {
-    if (!v.is_array()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be an array of %1"), {std::to_string(n)});
-    if (v.size() != n)
-        throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must have %1 entries, has %2"),
-                         {std::to_string(n), std::to_string(v.size())});
-    return v;
-}
+using namespace json_fields;
 
 std::array<double, 3> lengths(const json& doc, const char* key) {
-    const json& a = array(member(doc, key), key, 3);
+    const json& a = array(member(doc, "", key), key, 3);
     std::array<double, 3> out{};
-    for (int i = 0; i < 3; ++i) out[i] = number(a[i], std::string(key) + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < 3; ++i) out[i] = number(a[i], item(key, i));
     return out;
 }
 
 std::array<Vec2, 3> points(const json& doc, const char* key) {
-    const json& a = array(member(doc, key), key, 3);
+    const json& a = array(member(doc, "", key), key, 3);
     std::array<Vec2, 3> out;
-    for (int i = 0; i < 3; ++i) {
-        const std::string field = std::string(key) + "[" + std::to_string(i) + "]";
-        const json& p = array(a[i], field, 2);
-        out[i] = Vec2(number(p[0], field + "[0]"), number(p[1], field + "[1]"));
-    }
+    for (std::size_t i = 0; i < 3; ++i) out[i] = point(a[i], item(key, i));
     return out;
 }
 
-std::string text(const json& doc, const char* key, const std::string& fallback) {
-    if (!doc.contains(key)) return fallback;
-    if (!doc.at(key).is_string()) throw RobotError(key, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a string"));
-    return doc.at(key).get<std::string>();
+std::string textOr(const json& doc, const char* key, const std::string& fallback) {
+    return doc.contains(key) ? text(doc.at(key), key) : fallback;
 }
 
 // "tools": {"pen": [x, y], ...}, in the platform frame relative to P.
 std::vector<ToolPoint> tools(const json& v) {
     if (!v.is_object()) throw RobotError("tools", RRR_TRANSLATE_NOOP("rrr::RobotError", "must be an object of named [x, y] points"));
     std::vector<ToolPoint> out;
-    for (auto it = v.begin(); it != v.end(); ++it) {
-        const std::string field = "tools." + keyField(it.key());
-        const json& p = array(it.value(), field, 2);
-        out.push_back({it.key(), Vec2(number(p[0], field + "[0]"), number(p[1], field + "[1]"))});
-    }
+    for (auto it = v.begin(); it != v.end(); ++it) out.push_back({it.key(), point(it.value(), "tools." + keyField(it.key()))});
     return out;
+}
+
+Robot parseRobotDocument(const std::string& jsonText) {
+    // JSON allows a key twice and the parser keeps the last one; in a robot file that is
+    // almost certainly a mistake, so it is reported.
+    const json doc = parseStrict(jsonText);
+    onlyKeys(doc, "", {"name", "units", "base", "crank", "link", "platform", "tools"});
+    Robot robot(textOr(doc, "name", "unnamed"), textOr(doc, "units", "units"), points(doc, "base"), lengths(doc, "crank"),
+                lengths(doc, "link"), points(doc, "platform"));
+    if (doc.contains("tools")) robot.setTools(tools(doc.at("tools")));
+    return robot;
 }
 
 }  // namespace
 
 Robot parseRobot(const std::string& jsonText) {
-    json doc;
-    // JSON allows a key twice and the parser keeps the last one; in a robot file that is
-    // almost certainly a mistake, so it is reported.
-    std::vector<std::set<std::string>> keysAtDepth;
-    const json::parser_callback_t noDuplicates = [&](int, json::parse_event_t event, json& parsed) {
-        if (event == json::parse_event_t::object_start) keysAtDepth.emplace_back();
-        else if (event == json::parse_event_t::object_end && !keysAtDepth.empty()) keysAtDepth.pop_back();
-        else if (event == json::parse_event_t::key && !keysAtDepth.empty()) {
-            const std::string key = parsed.get<std::string>();
-            if (!keysAtDepth.back().insert(key).second)
-                throw RobotError(keyField(key), RRR_TRANSLATE_NOOP("rrr::RobotError", "given twice"));
-        }
-        return true;
-    };
     try {
-        doc = json::parse(jsonText, noDuplicates);
-    } catch (const json::exception& e) {  // syntax errors and out-of-range numbers
-        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"),
-                         {io_detail::jsonErrorText(e)});
+        return parseRobotDocument(jsonText);
+    } catch (const FieldError& e) {
+        throw RobotError(e.field(), e.problem(), e.args());
     }
-    if (!doc.is_object()) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "must hold a JSON object"));
-    static const std::set<std::string> known = {"name", "units", "base", "crank", "link", "platform", "tools"};
-    for (auto it = doc.begin(); it != doc.end(); ++it)
-        if (!known.count(it.key())) throw RobotError(keyField(it.key()), RRR_TRANSLATE_NOOP("rrr::RobotError", "unknown key"));
-    Robot robot(text(doc, "name", "unnamed"), text(doc, "units", "units"), points(doc, "base"), lengths(doc, "crank"),
-                lengths(doc, "link"), points(doc, "platform"));
-    if (doc.contains("tools")) robot.setTools(tools(doc.at("tools")));
-    return robot;
 }
 
 std::string robotToJson(const Robot& robot) {

@@ -1,105 +1,25 @@
 #include "session_file.h"
 
 #include "robot_file.h"
+#include "json_fields.h"
 #include "text_file.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <set>
 
 namespace rrr {
 
 namespace {
 
 using nlohmann::json;
+using namespace json_fields;
 
 constexpr const char* kFormatName = "rrr-studio session";
 // A session holds a few dozen poses; these bound what a damaged or hostile file can ask for.
 constexpr std::size_t kMaxNamedPoses = 10000;
 constexpr std::size_t kMaxWaypoints = 1000000;
 constexpr std::size_t kMaxNameLength = 1000;
-constexpr int kMaxDepth = 32;
-
-std::string sub(const std::string& field, const char* key) { return field.empty() ? key : field + "." + key; }
-std::string item(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
-
-// The same rule as robot files: a key given twice is a mistake, not "the last one wins".
-json parseStrict(std::string_view bytes) {
-    std::vector<std::set<std::string>> keysAtDepth;
-    const json::parser_callback_t noDuplicates = [&](int depth, json::parse_event_t event, json& parsed) {
-        // A session is a few levels deep; deeper nesting is no session, and would make the
-        // recursive writer of the embedded robot's text run out of stack.
-        if (depth > kMaxDepth) throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "nested deeper than %1 levels"), {std::to_string(kMaxDepth)});
-        if (event == json::parse_event_t::object_start) keysAtDepth.emplace_back();
-        else if (event == json::parse_event_t::object_end && !keysAtDepth.empty()) keysAtDepth.pop_back();
-        else if (event == json::parse_event_t::key && !keysAtDepth.empty()) {
-            const std::string key = parsed.get<std::string>();
-            if (!keysAtDepth.back().insert(key).second)
-                throw RobotError(key.empty() ? "\"\"" : key, RRR_TRANSLATE_NOOP("rrr::RobotError", "given twice"));
-        }
-        return true;
-    };
-    try {
-        return json::parse(bytes.begin(), bytes.end(), noDuplicates);
-    } catch (const json::exception& e) {
-        std::string why = e.what();
-        if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
-            why = why.substr(why.find("] ") + 2);
-        throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "not valid JSON (%1)"), {why});
-    }
-}
-
-void onlyKeys(const json& object, const std::string& field, std::initializer_list<const char*> keys) {
-    if (!object.is_object()) throw RobotError(field.empty() ? "file" : field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a JSON object"));
-    for (auto it = object.begin(); it != object.end(); ++it) {
-        bool known = false;
-        for (const char* k : keys) known = known || it.key() == k;
-        if (!known) throw RobotError(sub(field, it.key().empty() ? "\"\"" : it.key().c_str()),
-                                     RRR_TRANSLATE_NOOP("rrr::RobotError", "unknown key"));
-    }
-}
-
-const json& member(const json& object, const std::string& field, const char* key) {
-    if (!object.contains(key)) throw RobotError(sub(field, key), RRR_TRANSLATE_NOOP("rrr::RobotError", "missing"));
-    return object.at(key);
-}
-
-double number(const json& v, const std::string& field) {
-    if (!v.is_number()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a number, got %1"), {v.type_name()});
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be finite"));
-    return d;
-}
-
-double positive(const json& v, const std::string& field) {
-    const double d = number(v, field);
-    if (!(d > 0.0)) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be positive"));
-    return d;
-}
-
-bool boolean(const json& v, const std::string& field) {
-    if (!v.is_boolean()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be true or false"));
-    return v.get<bool>();
-}
-
-std::string text(const json& v, const std::string& field) {
-    if (!v.is_string()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a string"));
-    return v.get<std::string>();
-}
-
-const json& array(const json& v, const std::string& field, std::size_t n) {
-    if (!v.is_array()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be an array of %1"), {std::to_string(n)});
-    if (v.size() != n)
-        throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must have %1 entries, has %2"),
-                         {std::to_string(n), std::to_string(v.size())});
-    return v;
-}
-
-Vec2 point(const json& v, const std::string& field) {
-    const json& a = array(v, field, 2);
-    return {number(a[0], item(field, 0)), number(a[1], item(field, 1))};
-}
 
 // [x, y, φ in degrees].
 Pose pose(const json& v, const std::string& field) {
@@ -121,28 +41,28 @@ SessionShape shape(const json& v, const std::string& field) {
     onlyKeys(v, field, {"kind", "center", "radius", "width", "height", "sides", "start", "sweep", "rotation", "ccw",
                         "from", "to", "phi"});
     SessionShape s;
-    s.kind = text(member(v, field, "kind"), sub(field, "kind"));
+    s.kind = text(member(v, field, "kind"), child(field, "kind"));
     bool known = false;
     for (const char* k : kShapeKinds) known = known || s.kind == k;
     if (!known)
-        throw RobotError(sub(field, "kind"),
+        throw RobotError(child(field, "kind"),
                          RRR_TRANSLATE_NOOP("rrr::RobotError", "must be line, arc, circle, rectangle or polygon, not '%1'"),
                          {s.kind});
-    s.centre = point(member(v, field, "center"), sub(field, "center"));
-    s.radius = positive(member(v, field, "radius"), sub(field, "radius"));
-    s.width = positive(member(v, field, "width"), sub(field, "width"));
-    s.height = positive(member(v, field, "height"), sub(field, "height"));
+    s.centre = point(member(v, field, "center"), child(field, "center"));
+    s.radius = positive(member(v, field, "radius"), child(field, "radius"));
+    s.width = positive(member(v, field, "width"), child(field, "width"));
+    s.height = positive(member(v, field, "height"), child(field, "height"));
     const json& sides = member(v, field, "sides");
     if (!sides.is_number_integer() || sides.get<long long>() < 3 || sides.get<long long>() > 1000)
-        throw RobotError(sub(field, "sides"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a whole number from 3 to 1000"));
+        throw RobotError(child(field, "sides"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a whole number from 3 to 1000"));
     s.sides = static_cast<int>(sides.get<long long>());
-    s.start = degToRad(number(member(v, field, "start"), sub(field, "start")));
-    s.sweep = degToRad(number(member(v, field, "sweep"), sub(field, "sweep")));
-    s.rotation = degToRad(number(member(v, field, "rotation"), sub(field, "rotation")));
-    s.ccw = boolean(member(v, field, "ccw"), sub(field, "ccw"));
-    s.from = point(member(v, field, "from"), sub(field, "from"));
-    s.to = point(member(v, field, "to"), sub(field, "to"));
-    const Vec2 phi = point(member(v, field, "phi"), sub(field, "phi"));
+    s.start = degToRad(number(member(v, field, "start"), child(field, "start")));
+    s.sweep = degToRad(number(member(v, field, "sweep"), child(field, "sweep")));
+    s.rotation = degToRad(number(member(v, field, "rotation"), child(field, "rotation")));
+    s.ccw = boolean(member(v, field, "ccw"), child(field, "ccw"));
+    s.from = point(member(v, field, "from"), child(field, "from"));
+    s.to = point(member(v, field, "to"), child(field, "to"));
+    const Vec2 phi = point(member(v, field, "phi"), child(field, "phi"));
     s.phi0 = degToRad(phi.x());
     s.phi1 = degToRad(phi.y());
     return s;
@@ -178,37 +98,37 @@ SessionPlacement placement(const json& v, const std::string& field) {
     if (!v.is_object()) throw RobotError(field, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a JSON object"));
     onlyKeys(v, field, {"x", "y", "rotation", "scale"});
     SessionPlacement p;
-    p.x = number(member(v, field, "x"), sub(field, "x"));
-    p.y = number(member(v, field, "y"), sub(field, "y"));
-    const double rotation_deg = number(member(v, field, "rotation"), sub(field, "rotation"));
+    p.x = number(member(v, field, "x"), child(field, "x"));
+    p.y = number(member(v, field, "y"), child(field, "y"));
+    const double rotation_deg = number(member(v, field, "rotation"), child(field, "rotation"));
     // Bounded so that it comes back from radians as the same finite number of degrees.
     if (std::abs(rotation_deg) > 1e6)
-        throw RobotError(sub(field, "rotation"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be from -1e6 to 1e6 degrees"));
+        throw RobotError(child(field, "rotation"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be from -1e6 to 1e6 degrees"));
     p.rotation = degToRad(rotation_deg);
-    p.scale = positive(member(v, field, "scale"), sub(field, "scale"));
+    p.scale = positive(member(v, field, "scale"), child(field, "scale"));
     return p;
 }
 
 SessionPath path(const json& v, const std::string& field) {
     onlyKeys(v, field, {"source", "shape", "waypoints", "file", "mode", "timing", "feed", "pen", "placement"});
     SessionPath p;
-    const std::string source = text(member(v, field, "source"), sub(field, "source"));
+    const std::string source = text(member(v, field, "source"), child(field, "source"));
     if (source == "shape") {
         p.source = SessionPath::Source::Shape;
-        p.shape = shape(member(v, field, "shape"), sub(field, "shape"));
+        p.shape = shape(member(v, field, "shape"), child(field, "shape"));
     } else if (source == "waypoints") {
         p.source = SessionPath::Source::Waypoints;
-        const std::string f = sub(field, "waypoints");
+        const std::string f = child(field, "waypoints");
         const json& w = member(v, field, "waypoints");
         if (!w.is_array()) throw RobotError(f, RRR_TRANSLATE_NOOP("rrr::RobotError", "must be an array of [x, y, phi]"));
         if (w.size() > kMaxWaypoints) throw RobotError(f, RRR_TRANSLATE_NOOP("rrr::RobotError", "has more than %1 entries"), {std::to_string(kMaxWaypoints)});
         for (std::size_t i = 0; i < w.size(); ++i) p.waypoints.push_back(pose(w[i], item(f, i)));
     } else if (source == "file") {
         p.source = SessionPath::Source::File;
-        p.file = text(member(v, field, "file"), sub(field, "file"));
-        if (p.file.empty()) throw RobotError(sub(field, "file"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must not be empty"));
+        p.file = text(member(v, field, "file"), child(field, "file"));
+        if (p.file.empty()) throw RobotError(child(field, "file"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must not be empty"));
     } else if (source != "none") {
-        throw RobotError(sub(field, "source"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be none, shape, waypoints or file, not '%1'"),
+        throw RobotError(child(field, "source"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be none, shape, waypoints or file, not '%1'"),
                          {source});
     }
     // Keys that belong to another source are refused: they would be silently ignored.
@@ -217,23 +137,23 @@ SessionPath path(const json& v, const std::string& field) {
                                      std::pair{"file", SessionPath::Source::File},
                                      std::pair{"placement", SessionPath::Source::File}}) {
         if (v.contains(key) && p.source != owner)
-            throw RobotError(sub(field, key), RRR_TRANSLATE_NOOP("rrr::RobotError", "not used by the source '%1'"), {source});
+            throw RobotError(child(field, key), RRR_TRANSLATE_NOOP("rrr::RobotError", "not used by the source '%1'"), {source});
     }
-    if (v.contains("mode") && !v.at("mode").is_null()) p.mode = mode(v.at("mode"), sub(field, "mode"));
+    if (v.contains("mode") && !v.at("mode").is_null()) p.mode = mode(v.at("mode"), child(field, "mode"));
     if (v.contains("timing")) {
-        const std::string timing = text(v.at("timing"), sub(field, "timing"));
+        const std::string timing = text(v.at("timing"), child(field, "timing"));
         if (timing != "optimal" && timing != "feed")
-            throw RobotError(sub(field, "timing"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be optimal or feed, not '%1'"), {timing});
+            throw RobotError(child(field, "timing"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be optimal or feed, not '%1'"), {timing});
         p.feedTiming = timing == "feed";
     }
-    if (v.contains("feed") && !v.at("feed").is_null()) p.feed_units_per_min = positive(v.at("feed"), sub(field, "feed"));
+    if (v.contains("feed") && !v.at("feed").is_null()) p.feed_units_per_min = positive(v.at("feed"), child(field, "feed"));
     if (v.contains("pen")) {
-        const std::string pen = text(v.at("pen"), sub(field, "pen"));
+        const std::string pen = text(v.at("pen"), child(field, "pen"));
         if (pen != "m" && pen != "z")
-            throw RobotError(sub(field, "pen"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be m (M3/M5) or z (Z too), not '%1'"), {pen});
+            throw RobotError(child(field, "pen"), RRR_TRANSLATE_NOOP("rrr::RobotError", "must be m (M3/M5) or z (Z too), not '%1'"), {pen});
         p.penFromZ = pen == "z";
     }
-    if (v.contains("placement")) p.placement = placement(v.at("placement"), sub(field, "placement"));
+    if (v.contains("placement")) p.placement = placement(v.at("placement"), child(field, "placement"));
     return p;
 }
 
@@ -268,9 +188,7 @@ std::string name(const json& v, const std::string& field) {
     return n;
 }
 
-}  // namespace
-
-Session parseSession(std::string_view bytes) {
+Session parseSessionDocument(std::string_view bytes) {
     if (bytes.size() > kMaxSessionBytes)
         throw RobotError("file", RRR_TRANSLATE_NOOP("rrr::RobotError", "is larger than %1 bytes"), {std::to_string(kMaxSessionBytes)});
     const json doc = parseStrict(bytes);
@@ -309,7 +227,7 @@ Session parseSession(std::string_view bytes) {
     if (doc.contains("overlays")) {
         const json& o = doc.at("overlays");
         if (!o.is_object()) throw RobotError("overlays", RRR_TRANSLATE_NOOP("rrr::RobotError", "must be a JSON object"));
-        for (auto it = o.begin(); it != o.end(); ++it) s.overlays.emplace_back(it.key(), boolean(it.value(), sub("overlays", it.key().c_str())));
+        for (auto it = o.begin(); it != o.end(); ++it) s.overlays.emplace_back(it.key(), boolean(it.value(), child("overlays", it.key())));
     }
     if (doc.contains("namedPoses")) {
         const json& list = doc.at("namedPoses");
@@ -319,8 +237,8 @@ Session parseSession(std::string_view bytes) {
         for (std::size_t i = 0; i < list.size(); ++i) {
             const std::string f = item("namedPoses", i);
             onlyKeys(list[i], f, {"name", "pose", "mode"});
-            s.namedPoses.push_back(NamedPose{name(member(list[i], f, "name"), sub(f, "name")), pose(member(list[i], f, "pose"), sub(f, "pose")),
-                                             mode(member(list[i], f, "mode"), sub(f, "mode"))});
+            s.namedPoses.push_back(NamedPose{name(member(list[i], f, "name"), child(f, "name")), pose(member(list[i], f, "pose"), child(f, "pose")),
+                                             mode(member(list[i], f, "mode"), child(f, "mode"))});
         }
     }
     if (doc.contains("path")) s.path = path(doc.at("path"), "path");
@@ -333,6 +251,16 @@ Session parseSession(std::string_view bytes) {
         s.view = view;
     }
     return s;
+}
+
+}  // namespace
+
+Session parseSession(std::string_view bytes) {
+    try {
+        return parseSessionDocument(bytes);
+    } catch (const FieldError& e) {
+        throw RobotError(e.field(), e.problem(), e.args());
+    }
 }
 
 std::string sessionToJson(const Session& s) {

@@ -22,7 +22,7 @@ add_library(rrr_vision STATIC
 add_library(rrr::vision ALIAS rrr_vision)
 target_include_directories(rrr_vision PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_include_directories(rrr_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(rrr_vision PUBLIC rrr::kinematics Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(rrr_vision PUBLIC rrr::kinematics Eigen3::Eigen ${OpenCV_LIBS} PRIVATE rrr::json_fields nlohmann_json::nlohmann_json)
 target_compile_features(rrr_vision PUBLIC cxx_std_20)
 set_target_properties(rrr_vision PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)
 rrr_target_warnings(rrr_vision)

@@ -1,5 +1,7 @@
 #include "camera_setup.h"
 
+#include "io/json_fields.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -15,34 +17,24 @@ namespace rrr::vision {
 namespace {
 
 using nlohmann::json;
+using json_fields::array;
+using json_fields::boolean;
+using json_fields::integer;
+using json_fields::member;
+using json_fields::onlyKeys;
+using json_fields::FieldError;
+using json_fields::parseStrict;
+using json_fields::child;
+using json_fields::item;
 
 constexpr double kPi = std::numbers::pi;
 // Positions and sizes beyond this are typing mistakes, not a robot under a camera.
 constexpr double kMaxCoordinate = 1e9;
 
-std::string keyField(const std::string& key) { return key.empty() ? "\"\"" : key; }
-
-std::string at(const std::string& field, std::size_t i) { return field + "[" + std::to_string(i) + "]"; }
-
-const json& member(const json& obj, const std::string& parent, const char* key) {
-    const std::string field = parent.empty() ? key : parent + "." + key;
-    if (!obj.contains(key)) throw SetupError(field, "missing");
-    return obj.at(key);
-}
-
-std::string fieldOf(const std::string& parent, const char* key) { return parent.empty() ? key : parent + "." + key; }
-
-void onlyKeys(const json& obj, const std::string& field, const std::set<std::string>& known) {
-    if (!obj.is_object()) throw SetupError(field.empty() ? "file" : field, "must be a JSON object");
-    for (auto it = obj.begin(); it != obj.end(); ++it)
-        if (!known.count(it.key()))
-            throw SetupError(field.empty() ? keyField(it.key()) : field + "." + keyField(it.key()), "unknown key");
-}
-
+// A setup's own readers on top of the shared ones: numbers bounded, so that a typing mistake
+// is not taken for a robot under a camera.
 double number(const json& v, const std::string& field, double limit = kMaxCoordinate) {
-    if (!v.is_number()) throw SetupError(field, std::string("must be a number, got ") + v.type_name());
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) throw SetupError(field, "must be finite");
+    const double d = json_fields::number(v, field);
     if (std::abs(d) > limit) throw SetupError(field, "must be at most " + json(limit).dump() + " in size");
     return d;
 }
@@ -53,54 +45,34 @@ double positive(const json& v, const std::string& field) {
     return d;
 }
 
-int integer(const json& v, const std::string& field, int lo, int hi) {
-    if (!v.is_number_integer() && !v.is_number_unsigned())
-        throw SetupError(field, std::string("must be an integer, got ") + v.type_name());
-    const auto i = v.get<long long>();
-    if (i < lo || i > hi) throw SetupError(field, "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
-    return static_cast<int>(i);
-}
-
-const json& array(const json& v, const std::string& field, std::size_t n) {
-    if (!v.is_array()) throw SetupError(field, "must be an array of " + std::to_string(n));
-    if (v.size() != n)
-        throw SetupError(field, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
-    return v;
-}
-
 Eigen::Vector2d point(const json& v, const std::string& field) {
     const json& a = array(v, field, 2);
-    return {number(a[0], at(field, 0)), number(a[1], at(field, 1))};
+    return {number(a[0], item(field, 0)), number(a[1], item(field, 1))};
 }
 
 CameraModel camera(const json& obj, const std::string& field) {
     onlyKeys(obj, field, {"matrix", "distortion", "size"});
     CameraModel cam;
-    const std::string mf = fieldOf(field, "matrix");
+    const std::string mf = child(field, "matrix");
     const json& m = array(member(obj, field, "matrix"), mf, 3);
     for (std::size_t r = 0; r < 3; ++r) {
-        const json& row = array(m[r], at(mf, r), 3);
-        for (std::size_t c = 0; c < 3; ++c) cam.matrix(r, c) = number(row[c], at(at(mf, r), c));
+        const json& row = array(m[r], item(mf, r), 3);
+        for (std::size_t c = 0; c < 3; ++c) cam.matrix(r, c) = number(row[c], item(item(mf, r), c));
     }
-    if (!(cam.matrix(0, 0) > 0)) throw SetupError(at(at(mf, 0), 0), "fx must be positive");
-    if (!(cam.matrix(1, 1) > 0)) throw SetupError(at(at(mf, 1), 1), "fy must be positive");
+    if (!(cam.matrix(0, 0) > 0)) throw SetupError(item(item(mf, 0), 0), "fx must be positive");
+    if (!(cam.matrix(1, 1) > 0)) throw SetupError(item(item(mf, 1), 1), "fy must be positive");
     static constexpr std::array<std::tuple<int, int, double>, 4> kFixed{{{1, 0, 0.0}, {2, 0, 0.0}, {2, 1, 0.0}, {2, 2, 1.0}}};
     for (const auto& [r, c, want] : kFixed)
         if (cam.matrix(r, c) != want)
-            throw SetupError(at(at(mf, r), c), "must be " + std::to_string(static_cast<int>(want)));
-    const std::string df = fieldOf(field, "distortion");
+            throw SetupError(item(item(mf, r), c), "must be " + std::to_string(static_cast<int>(want)));
+    const std::string df = child(field, "distortion");
     const json& d = array(member(obj, field, "distortion"), df, 5);
-    for (std::size_t i = 0; i < 5; ++i) cam.distortion[i] = number(d[i], at(df, i), 1e6);
-    const std::string sf = fieldOf(field, "size");
+    for (std::size_t i = 0; i < 5; ++i) cam.distortion[i] = number(d[i], item(df, i), 1e6);
+    const std::string sf = child(field, "size");
     const json& s = array(member(obj, field, "size"), sf, 2);
-    cam.width = integer(s[0], at(sf, 0), 1, 100000);
-    cam.height = integer(s[1], at(sf, 1), 1, 100000);
+    cam.width = integer(s[0], item(sf, 0), 1, 100000);
+    cam.height = integer(s[1], item(sf, 1), 1, 100000);
     return cam;
-}
-
-bool boolean(const json& v, const std::string& field) {
-    if (!v.is_boolean()) throw SetupError(field, std::string("must be true or false, got ") + v.type_name());
-    return v.get<bool>();
 }
 
 double bounded(const json& v, const std::string& field, double lo, double hi) {
@@ -118,7 +90,7 @@ DetectorSettings detector(const json& obj, const std::string& field) {
               "corner_refinement", "corner_window", "min_marker_perimeter_px", "bit_cell_margin", "edge_refinement", "min_sharpness",
               "max_clipped_fraction", "min_contrast"});
     DetectorSettings d;
-    const auto f = [&field](const char* key) { return fieldOf(field, key); };
+    const auto f = [&field](const char* key) { return child(field, key); };
     if (obj.contains("threshold_window_min"))
         d.thresholdWindowMin = integer(obj.at("threshold_window_min"), f("threshold_window_min"), 3, 255);
     if (obj.contains("threshold_window_max"))
@@ -165,49 +137,16 @@ json detectorJson(const DetectorSettings& d) {
             {"min_contrast", d.minContrast}};
 }
 
-// `Json` is json, or ordered_json where the members' order is kept (a file rewritten in part).
-template <class Json = json>
-Json parseStrict(const std::string& text) {
-    // A key given twice is kept once by the parser, silently; in a setup file it is a mistake.
-    std::vector<std::set<std::string>> keys;
-    const typename Json::parser_callback_t noDuplicates = [&](int, typename Json::parse_event_t event, Json& parsed) {
-        if (event == Json::parse_event_t::object_start) keys.emplace_back();
-        else if (event == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-        else if (event == Json::parse_event_t::key && !keys.empty()) {
-            const std::string key = parsed.template get<std::string>();
-            if (!keys.back().insert(key).second) throw SetupError(keyField(key), "given twice");
-        }
-        return true;
-    };
-    try {
-        return Json::parse(text, noDuplicates);
-    } catch (const typename Json::exception& e) {
-        std::string why = e.what();
-        if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
-            why = why.substr(why.find("] ") + 2);
-        throw SetupError("file", "not valid JSON (" + why + ")");
-    }
-}
-
 json cameraJson(const CameraModel& cam) {
     json m = json::array();
     for (int r = 0; r < 3; ++r) m.push_back({cam.matrix(r, 0), cam.matrix(r, 1), cam.matrix(r, 2)});
     return {{"matrix", m}, {"distortion", cam.distortion}, {"size", {cam.width, cam.height}}};
 }
 
-}  // namespace
+// The shared readers' error as a setup file's, the same text.
+SetupError setupError(const FieldError& e) { return SetupError(e.field(), e.filledProblem()); }
 
-std::string_view toString(CornerRefinement refinement) {
-    switch (refinement) {
-    case CornerRefinement::None: return "none";
-    case CornerRefinement::Subpixel: return "subpixel";
-    case CornerRefinement::Contour: return "contour";
-    case CornerRefinement::AprilTag: return "apriltag";
-    }
-    return "unknown";
-}
-
-CameraSetup parseSetup(const std::string& jsonText) {
+CameraSetup parseSetupDocument(const std::string& jsonText) {
     const json doc = parseStrict(jsonText);
     onlyKeys(doc, "", {"camera", "dictionary", "detector", "base_markers", "platform_markers"});
     CameraSetup setup;
@@ -228,7 +167,7 @@ CameraSetup parseSetup(const std::string& jsonText) {
     if (!base.is_array()) throw SetupError("base_markers", "must be an array");
     if (base.size() < 3) throw SetupError("base_markers", "needs at least 3 markers, has " + std::to_string(base.size()));
     for (std::size_t i = 0; i < base.size(); ++i) {
-        const std::string f = at("base_markers", i);
+        const std::string f = item("base_markers", i);
         onlyKeys(base[i], f, {"id", "center", "size"});
         BaseMarker m;
         m.id = checkId(member(base[i], f, "id"), f + ".id");
@@ -240,7 +179,7 @@ CameraSetup parseSetup(const std::string& jsonText) {
     if (!plat.is_array()) throw SetupError("platform_markers", "must be an array");
     if (plat.empty()) throw SetupError("platform_markers", "needs at least 1 marker");
     for (std::size_t i = 0; i < plat.size(); ++i) {
-        const std::string f = at("platform_markers", i);
+        const std::string f = item("platform_markers", i);
         onlyKeys(plat[i], f, {"id", "center", "angle", "size", "height"});
         PlatformMarker m;
         m.id = checkId(member(plat[i], f, "id"), f + ".id");
@@ -253,11 +192,35 @@ CameraSetup parseSetup(const std::string& jsonText) {
     return setup;
 }
 
+}  // namespace
+
+std::string_view toString(CornerRefinement refinement) {
+    switch (refinement) {
+    case CornerRefinement::None: return "none";
+    case CornerRefinement::Subpixel: return "subpixel";
+    case CornerRefinement::Contour: return "contour";
+    case CornerRefinement::AprilTag: return "apriltag";
+    }
+    return "unknown";
+}
+
+CameraSetup parseSetup(const std::string& jsonText) {
+    try {
+        return parseSetupDocument(jsonText);
+    } catch (const FieldError& e) {
+        throw setupError(e);
+    }
+}
+
 CameraModel parseCameraSection(const std::string& jsonText) {
-    const json doc = parseStrict(jsonText);
-    if (!doc.is_object()) throw SetupError("file", "must be a JSON object");
-    // Either a camera file (camera plus the calibration's report) or a whole setup file.
-    return camera(member(doc, "", "camera"), "camera");
+    try {
+        const json doc = parseStrict(jsonText);
+        if (!doc.is_object()) throw SetupError("file", "must hold a JSON object");
+        // Either a camera file (camera plus the calibration's report) or a whole setup file.
+        return camera(member(doc, "", "camera"), "camera");
+    } catch (const FieldError& e) {
+        throw setupError(e);
+    }
 }
 
 std::string setupToJson(const CameraSetup& setup) {
@@ -293,8 +256,13 @@ std::string withCameraSection(const std::string& existingJsonText, const CameraM
     using ordered = nlohmann::ordered_json;
     const ordered section = ordered::parse(cameraJson(camera).dump());
     if (existingJsonText.find_first_not_of(" \t\r\n") == std::string::npos) return ordered{{"camera", section}}.dump(2) + "\n";
-    ordered doc = parseStrict<ordered>(existingJsonText);
-    if (!doc.is_object()) throw SetupError("file", "must be a JSON object");
+    ordered doc;
+    try {
+        doc = json_fields::parseStrictOrdered(existingJsonText);
+    } catch (const FieldError& e) {
+        throw setupError(e);
+    }
+    if (!doc.is_object()) throw SetupError("file", "must hold a JSON object");
     if (doc.contains("camera")) {
         doc["camera"] = section;  // in its place
         return doc.dump(2) + "\n";

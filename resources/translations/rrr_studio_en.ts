@@ -3473,8 +3473,16 @@ Distortion: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
         <translation>must be a JSON object</translation>
     </message>
     <message>
-        <source>must be true or false</source>
-        <translation>must be true or false</translation>
+        <source>must be true or false, got %1</source>
+        <translation>must be true or false, got %1</translation>
+    </message>
+    <message>
+        <source>must be an integer, got %1</source>
+        <translation>must be an integer, got %1</translation>
+    </message>
+    <message>
+        <source>must be between %1 and %2</source>
+        <translation>must be between %1 and %2</translation>
     </message>
     <message>
         <source>must be a working mode such as &quot;+-+&quot;</source>

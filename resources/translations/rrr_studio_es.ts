@@ -3473,8 +3473,16 @@ Distorsión: k1 %14, k2 %15, p1 %16, p2 %17, k3 %18.</translation>
         <translation>debe ser un objeto JSON</translation>
     </message>
     <message>
-        <source>must be true or false</source>
-        <translation>debe ser true o false</translation>
+        <source>must be true or false, got %1</source>
+        <translation>debe ser true o false, pero es %1</translation>
+    </message>
+    <message>
+        <source>must be an integer, got %1</source>
+        <translation>debe ser un número entero, pero es %1</translation>
+    </message>
+    <message>
+        <source>must be between %1 and %2</source>
+        <translation>debe estar entre %1 y %2</translation>
     </message>
     <message>
         <source>must be a working mode such as &quot;+-+&quot;</source>
