@@ -9,6 +9,7 @@
 #include "drive/path_limits.h"
 #include "io/robot_file.h"
 #include "vision/camera_setup.h"
+#include "vision/frame_source.h"
 #include "vision/measure.h"
 #include "vision/view_check.h"
 
@@ -40,14 +41,9 @@ public:
         namespace fs = std::filesystem;
         std::error_code ec;
         if (fs::is_directory(source, ec)) {
-            for (const auto& e : fs::directory_iterator(source, ec)) {
-                std::string ext = e.path().extension().string();
-                std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-                if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff"))
-                    m_files.push_back(e.path().string());
-            }
-            std::sort(m_files.begin(), m_files.end());
-            if (m_files.empty()) throw UsageError("--camera: no pictures in " + quoted(source));
+            std::string why;
+            m_files = vision::FrameSource::folderImages(source, &why);
+            if (m_files.empty()) throw UsageError("--camera: " + why);
             return;
         }
         const bool index = !source.empty() && std::all_of(source.begin(), source.end(), [](char c) { return c >= '0' && c <= '9'; });

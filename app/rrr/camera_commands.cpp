@@ -6,6 +6,7 @@
 #include "kinematics/number_text.h"
 #include "vision/camera_calibration.h"
 #include "vision/camera_file.h"
+#include "vision/frame_source.h"
 #include "vision/measure.h"
 #include "vision/sheet.h"
 #include "vision/sheet_check.h"
@@ -185,17 +186,9 @@ int calibrate(const ArgList& args) {
     if (cols < 3 || rows < 3 || cols * rows / 2 > kDictionaryMarkers) throw UsageError("--board: 3x3 up to 50 markers (DICT_4X4_50)");
     if (spec.marker >= spec.square) throw UsageError("--marker: must be smaller than --square");
     const std::string& out = a.required("out");
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw UsageError("--images: " + quoted(dir) + " is not a folder");
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-        std::string ext = entry.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        if (entry.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" || ext == ".tiff"))
-            names.push_back(entry.path().string());
-    }
-    std::sort(names.begin(), names.end());
-    if (names.empty()) throw UsageError("--images: no .png, .jpg, .bmp or .tif pictures in " + quoted(dir));
+    std::string why;
+    const std::vector<std::string> names = FrameSource::folderImages(dir, &why);
+    if (names.empty()) throw UsageError("--images: " + why);
     std::vector<std::pair<std::string, cv::Mat>> images;
     for (const auto& n : names) {
         cv::Mat img = cv::imread(n, cv::IMREAD_GRAYSCALE);

@@ -108,6 +108,12 @@ run(calibrate_wrong_board 3 camera calibrate --images ${WORK}/charuco --board 5x
 expect_contains(calibrate_wrong_board "${ERR}" "do not match the board")
 run(calibrate_no_dir 2 camera calibrate --images ${WORK}/nothing --board 7x5 --square 30 --marker 22 --out ${WORK}/c.json)
 expect_contains(calibrate_no_dir "${ERR}" "--images")
+expect_contains(calibrate_no_dir "${ERR}" "no such folder")
+# A folder without pictures: the same listing (and message) as a folder camera source.
+file(MAKE_DIRECTORY ${WORK}/no_pictures)
+file(WRITE ${WORK}/no_pictures/notes.txt "not a picture")
+run(calibrate_no_pictures 2 camera calibrate --images ${WORK}/no_pictures --board 7x5 --square 30 --marker 22 --out ${WORK}/c.json)
+expect_contains(calibrate_no_pictures "${ERR}" "--images: folder ${WORK}/no_pictures: no images in it (.png, .jpg, .jpeg, .bmp, .tif, .tiff)")
 
 # --- rrr calibrate on the rendered samples ---
 run(calibrate_robot 0 calibrate --robot prototype --samples ${WORK}/samples.csv --out ${WORK}/calibrated.json --json)

@@ -5,6 +5,7 @@
 #include "panel_util.h"
 
 #include "vision/camera_file.h"
+#include "vision/frame_source.h"
 
 #include <QDialogButtonBox>
 #include <QDir>
@@ -172,10 +173,8 @@ void CameraCalibrationDialog::saveFrame() {
         ok = false;
     }
     if (!ok) return showMessage(tr("Cannot write %1.").arg(path), true);
-    const int count = static_cast<int>(dir.entryList({QStringLiteral("*.png"), QStringLiteral("*.jpg"), QStringLiteral("*.jpeg"),
-                                                      QStringLiteral("*.bmp"), QStringLiteral("*.tif"), QStringLiteral("*.tiff")},
-                                                     QDir::Files)
-                                           .size());
+    // Counted as the calibration will read them.
+    const int count = static_cast<int>(vision::FrameSource::folderImages(folder.toStdString(), nullptr).size());
     showMessage(tr("Saved %1 (%2×%3 px); %4 pictures in the folder.")
                     .arg(QFileInfo(path).fileName())
                     .arg(frame->image.cols)
