@@ -2,6 +2,7 @@
 
 #include "geometry.h"
 
+#include <Eigen/LU>
 
 namespace rrr {
 
@@ -18,16 +19,25 @@ Jacobians jacobians(const std::array<Vec2, 3>& crankVecs, const std::array<Vec2,
     return j;
 }
 
-Jacobians jacobians(const Robot& robot, const Configuration& config) {
+ChainVectors chainVectors(const Robot& robot, const Configuration& config) {
+    ChainVectors v;
     double s, c;
     fastSinCos(config.pose.phi, s, c);
-    std::array<Vec2, 3> crankVecs, linkVecs, arms;
     for (int i = 0; i < 3; ++i) {
-        crankVecs[i] = robot.crank(i) * unit(config.angles.crank[i]);
-        linkVecs[i] = robot.link(i) * unit(config.angles.link[i]);
-        arms[i] = rotate(robot.platform(i), c, s);
+        v.crank[i] = robot.crank(i) * unit(config.angles.crank[i]);
+        v.link[i] = robot.link(i) * unit(config.angles.link[i]);
+        v.arm[i] = rotate(robot.platform(i), c, s);
     }
-    return jacobians(crankVecs, linkVecs, arms);
+    return v;
+}
+
+Jacobians jacobians(const Robot& robot, const Configuration& config) {
+    const ChainVectors v = chainVectors(robot, config);
+    return jacobians(v.crank, v.link, v.arm);
+}
+
+Eigen::Vector3d platformRate(const Jacobians& j, const Eigen::Vector3d& crankRates) {
+    return j.A.partialPivLu().solve(j.B * crankRates);
 }
 
 }  // namespace rrr

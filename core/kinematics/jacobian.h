@@ -20,6 +20,15 @@ struct Jacobians {
     Eigen::Matrix3d B;  //!< diag(c_i × L_i)
 };
 
+//! The vectors the model is written in, per chain: crank c_i = C_i − A_i, link
+//! L_i = B_i − C_i and platform arm e_i = R(φ)·b_i [robot units].
+struct ChainVectors {
+    std::array<Vec2, 3> crank, link, arm;
+};
+
+//! The chain vectors of a configuration, from its crank and link angles and φ.
+ChainVectors chainVectors(const Robot& robot, const Configuration& config);
+
 //! A and B for a configuration. Uses the link angles, so it is valid for any
 //! configuration that closes (from either position solver).
 Jacobians jacobians(const Robot& robot, const Configuration& config);
@@ -27,6 +36,10 @@ Jacobians jacobians(const Robot& robot, const Configuration& config);
 //! A and B from the crank vectors c_i, link vectors L_i and platform arms e_i = R(φ)·b_i.
 Jacobians jacobians(const std::array<Vec2, 3>& crankVecs, const std::array<Vec2, 3>& linkVecs,
                     const std::array<Vec2, 3>& arms);
+
+//! The platform rate ẋ = A⁻¹·B·θ̇ for crank rates θ̇ (LU with partial pivoting). Not finite,
+//! or meaningless, where A is singular: check singularityMeasure() first.
+Eigen::Vector3d platformRate(const Jacobians& j, const Eigen::Vector3d& crankRates);
 
 //! Unit-free closeness to the two singularity types, each in [0, 1]; 0 is singular.
 struct SingularityMeasure {

@@ -12,22 +12,6 @@ namespace {
 // are unbounded there, so no number is returned.
 constexpr double kSolvable = 1e-10;
 
-struct Vectors {
-    std::array<Vec2, 3> crank, link, arm;
-};
-
-Vectors vectorsOf(const Robot& robot, const Configuration& config) {
-    Vectors v;
-    double s, c;
-    fastSinCos(config.pose.phi, s, c);
-    for (int i = 0; i < 3; ++i) {
-        v.crank[i] = robot.crank(i) * unit(config.angles.crank[i]);
-        v.link[i] = robot.link(i) * unit(config.angles.link[i]);
-        v.arm[i] = rotate(robot.platform(i), c, s);
-    }
-    return v;
-}
-
 Vec2 perp(const Vec2& v) { return {-v.y(), v.x()}; }
 
 Status statusOf(const SingularityMeasure& m) {
@@ -35,7 +19,7 @@ Status statusOf(const SingularityMeasure& m) {
 }
 
 // Link angular rates from the platform twist and crank rates: L̇_i = Ḃ_i − Ċ_i.
-void linkRates(const Vectors& v, const Robot& robot, const Twist& tw, JointRates& rates) {
+void linkRates(const ChainVectors& v, const Robot& robot, const Twist& tw, JointRates& rates) {
     for (int i = 0; i < 3; ++i) {
         const Vec2 rel = Vec2(tw.vx, tw.vy) + tw.omega * perp(v.arm[i]) - rates.crank[i] * perp(v.crank[i]);
         rates.link[i] = cross(v.link[i], rel) / (robot.link(i) * robot.link(i));
@@ -43,7 +27,7 @@ void linkRates(const Vectors& v, const Robot& robot, const Twist& tw, JointRates
 }
 
 // Quadratic velocity terms of the differentiated closure: A·ẍ − B·θ̈ = q.
-Eigen::Vector3d quadraticTerms(const Vectors& v, const Robot& robot, const Twist& tw,
+Eigen::Vector3d quadraticTerms(const ChainVectors& v, const Robot& robot, const Twist& tw,
                                const JointRates& rates) {
     Eigen::Vector3d q;
     for (int i = 0; i < 3; ++i) {
@@ -54,7 +38,7 @@ Eigen::Vector3d quadraticTerms(const Vectors& v, const Robot& robot, const Twist
     return q;
 }
 
-void linkAccels(const Vectors& v, const Robot& robot, const Twist& tw, const Twist& acc,
+void linkAccels(const ChainVectors& v, const Robot& robot, const Twist& tw, const Twist& acc,
                 const JointRates& rates, JointRates& accels) {
     for (int i = 0; i < 3; ++i) {
         const Vec2 bdd = Vec2(acc.vx, acc.vy) + acc.omega * perp(v.arm[i]) - tw.omega * tw.omega * v.arm[i];
@@ -68,7 +52,7 @@ void linkAccels(const Vectors& v, const Robot& robot, const Twist& tw, const Twi
 VelocityResult inverseVelocity(const Robot& robot, const Configuration& config, const Twist& twist) {
     VelocityResult r;
     if (!isFinite(config) || !isFinite(twist)) return r;
-    const Vectors v = vectorsOf(robot, config);
+    const ChainVectors v = chainVectors(robot, config);
     const Jacobians j = jacobians(v.crank, v.link, v.arm);
     const SingularityMeasure m = singularityMeasure(robot, j);
     if (m.typeI < kSolvable) {
@@ -87,15 +71,14 @@ VelocityResult directVelocity(const Robot& robot, const Configuration& config,
                               const std::array<double, 3>& crankRates) {
     VelocityResult r;
     if (!isFinite(config) || !isFinite(crankRates)) return r;
-    const Vectors v = vectorsOf(robot, config);
+    const ChainVectors v = chainVectors(robot, config);
     const Jacobians j = jacobians(v.crank, v.link, v.arm);
     const SingularityMeasure m = singularityMeasure(robot, j);
     if (m.typeII < kSolvable) {
         r.status = Status::Unreachable;
         return r;
     }
-    const Eigen::Vector3d x =
-        j.A.partialPivLu().solve(j.B * Eigen::Vector3d(crankRates[0], crankRates[1], crankRates[2]));
+    const Eigen::Vector3d x = platformRate(j, Eigen::Vector3d(crankRates[0], crankRates[1], crankRates[2]));
     r.twist = {x[0], x[1], x[2]};
     r.rates.crank = crankRates;
     linkRates(v, robot, r.twist, r.rates);
@@ -112,7 +95,7 @@ AccelerationResult inverseAcceleration(const Robot& robot, const Configuration& 
         r.status = Status::Unreachable;
         return r;
     }
-    const Vectors v = vectorsOf(robot, config);
+    const ChainVectors v = chainVectors(robot, config);
     const Jacobians j = jacobians(v.crank, v.link, v.arm);
     const Eigen::Vector3d rhs =
         j.A * Eigen::Vector3d(accel.vx, accel.vy, accel.omega) - quadraticTerms(v, robot, twist, vel.rates);
@@ -133,7 +116,7 @@ AccelerationResult directAcceleration(const Robot& robot, const Configuration& c
         r.status = Status::Unreachable;
         return r;
     }
-    const Vectors v = vectorsOf(robot, config);
+    const ChainVectors v = chainVectors(robot, config);
     const Jacobians j = jacobians(v.crank, v.link, v.arm);
     const Eigen::Vector3d rhs = j.B * Eigen::Vector3d(crankAccels[0], crankAccels[1], crankAccels[2]) +
                                 quadraticTerms(v, robot, vel.twist, vel.rates);

@@ -3,8 +3,6 @@
 #include "kinematics/geometry.h"
 #include "kinematics/tracking.h"
 
-#include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -47,15 +45,7 @@ Point makePoint(const Robot& robot, double t, const Configuration& config) {
     Point p;
     p.t = t;
     p.config = config;
-    double s, c;
-    fastSinCos(config.pose.phi, s, c);
-    std::array<Vec2, 3> crankVecs, linkVecs, arms;
-    for (int i = 0; i < 3; ++i) {
-        crankVecs[i] = robot.crank(i) * unit(config.angles.crank[i]);
-        linkVecs[i] = robot.link(i) * unit(config.angles.link[i]);
-        arms[i] = rotate(robot.platform(i), c, s);
-    }
-    p.jac = jacobians(crankVecs, linkVecs, arms);
+    p.jac = jacobians(robot, config);
     p.measure = singularityMeasure(robot, p.jac);
     for (int i = 0; i < 3; ++i) {
         p.sinElbow[i] = p.jac.B(i, i) * robot.table().invCrankLink[i];
@@ -104,7 +94,7 @@ public:
     // Platform velocity per unit of t at a point: A·ẋ = B·θ̇ with θ̇ = the crank change.
     Eigen::Vector3d rate(const Point& p) const {
         const Eigen::Vector3d dTheta(m_delta[0], m_delta[1], m_delta[2]);
-        return p.jac.A.partialPivLu().solve(p.jac.B * dTheta);
+        return platformRate(p.jac, dTheta);
     }
 
     // Largest step in t from p allowed by the crank and the predicted platform motion.
