@@ -54,8 +54,8 @@ CalibrationRun CameraCalibrationJob::work(QString folder, vision::CharucoBoardSp
     const int n = static_cast<int>(files.size());
     for (int i = 0; i < n; ++i) {
         if (m_cancel) {
-            run.calibration.cancelled = true;
             run.calibration.status = vision::CalibrationStatus::Cancelled;
+            run.calibration.message = "cancelled";
             return run;
         }
         report(Stage::Reading, i, n);
@@ -83,9 +83,8 @@ CalibrationRun CameraCalibrationJob::work(QString folder, vision::CharucoBoardSp
     });
     if (m_cancel && run.calibration.status == vision::CalibrationStatus::Ok) {
         // Cancelled during the solve: its result is dropped, as the user asked.
-        run.calibration.ok = false;
-        run.calibration.cancelled = true;
         run.calibration.status = vision::CalibrationStatus::Cancelled;
+        run.calibration.message = "cancelled";
     }
     return run;
 }

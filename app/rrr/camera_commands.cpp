@@ -199,7 +199,7 @@ int calibrate(const ArgList& args) {
     json perImage = json::array();
     for (const auto& img : cal.images)
         perImage.push_back({{"file", img.name}, {"corners", img.corners}, {"used", img.corners >= kMinCharucoCorners}, {"rms_px", img.rmsPx}});
-    if (!cal.ok) {
+    if (cal.status != CalibrationStatus::Ok) {
         if (a.has("json")) std::cout << json{{"status", "failed"}, {"message", cal.message}, {"images", perImage}}.dump(2) << "\n";
         std::cerr << "rrr camera calibrate: " << cal.message << "\n";
         return kNoSolution;

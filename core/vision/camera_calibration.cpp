@@ -33,7 +33,6 @@ CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, cv::
     const int total = static_cast<int>(images.size());
     const auto carryOn = [&](int done) {
         if (!progress || progress(done, total)) return true;
-        out.cancelled = true;
         out.status = CalibrationStatus::Cancelled;
         out.message = "cancelled";
         return false;
@@ -108,16 +107,17 @@ CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, cv::
     for (int i = 0; i < 5; ++i) out.camera.distortion[static_cast<std::size_t>(i)] = static_cast<std::size_t>(i) < dist.total() ? dist.at<double>(i) : 0.0;
     out.camera.width = size.width;
     out.camera.height = size.height;
-    out.ok = std::isfinite(out.rmsPx) && out.camera.matrix.allFinite();
-    out.status = out.ok ? CalibrationStatus::Ok : CalibrationStatus::NotConverged;
-    if (!out.ok) out.message = "the calibration did not converge";
-    else if (out.rmsPx > kMaxCalibrationRmsPx) {
-        out.ok = false;
+    if (!std::isfinite(out.rmsPx) || !out.camera.matrix.allFinite()) {
+        out.status = CalibrationStatus::NotConverged;
+        out.message = "the calibration did not converge";
+    } else if (out.rmsPx > kMaxCalibrationRmsPx) {
         out.status = CalibrationStatus::NotTheBoard;
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.2f", out.rmsPx);
         out.message = std::string("reprojection error ") + buf +
                       " px: the pictures do not match the board (check --board, --square and --marker)";
+    } else {
+        out.status = CalibrationStatus::Ok;
     }
     return out;
 }

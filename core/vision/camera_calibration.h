@@ -42,13 +42,13 @@ enum class CalibrationStatus {
     TooFewViews,     //!< fewer than three pictures show the board well enough
     NotConverged,    //!< the solver gave no finite camera
     NotTheBoard,     //!< the reprojection error is above kMaxCalibrationRmsPx
-    Cancelled,
+    Cancelled,       //!< the progress callback asked to stop
 };
 
-struct CameraCalibration {
+//! A calibration's outcome: `status` alone says how it ended; the camera and its error are
+//! the result when it is Ok (and what was reached, for the report, when NotTheBoard).
+struct [[nodiscard]] CameraCalibration {
     CalibrationStatus status = CalibrationStatus::BadBoard;
-    bool ok = false;
-    bool cancelled = false;  //!< the progress callback asked to stop
     std::string message;     //!< why it failed
     CameraModel camera;
     double rmsPx = 0.0;      //!< overall reprojection error
@@ -66,7 +66,7 @@ constexpr int kMinCharucoCorners = 8;
 constexpr double kMaxCalibrationRmsPx = 3.0;
 
 //! Called after each picture is searched (done of total) and once more before the solve
-//! (total of total); returning false stops the calibration (`cancelled`).
+//! (total of total); returning false stops the calibration (status Cancelled).
 using CalibrationProgress = std::function<bool(int done, int total)>;
 
 //! Calibrates from named pictures (all one size) of the board; needs at least three usable.

@@ -12,7 +12,7 @@ TEST(CameraCalibration, RecoversTheCamera) {
     const CameraModel truth = testing::sceneCamera();
     const auto views = testing::charucoViews(truth, 7, 5, 30, 22, 20);
     const CameraCalibration cal = calibrateCharuco(views, {7, 5, 30, 22});
-    ASSERT_TRUE(cal.ok) << cal.message;
+    ASSERT_EQ(cal.status, CalibrationStatus::Ok) << cal.message;
     EXPECT_EQ(cal.imagesUsed, 20);
     EXPECT_LT(cal.rmsPx, 0.5);
     std::printf("rms %.3f px, fx %.2f fy %.2f cx %.2f cy %.2f k %.4f %.4f %.5f %.5f %.4f\n", cal.rmsPx, cal.camera.matrix(0, 0),
@@ -39,7 +39,7 @@ TEST(CameraCalibration, TooFewPicturesSaySo) {
     auto views = testing::charucoViews(cam, 7, 5, 30, 22, 2);
     views.emplace_back("blank.png", cv::Mat(720, 1280, CV_8U, cv::Scalar(200)));
     const CameraCalibration cal = calibrateCharuco(views, {7, 5, 30, 22});
-    EXPECT_FALSE(cal.ok);
+    EXPECT_EQ(cal.status, CalibrationStatus::TooFewViews);
     EXPECT_EQ(cal.imagesUsed, 2);
     EXPECT_NE(cal.message.find("only 2 of 3 pictures"), std::string::npos) << cal.message;
     EXPECT_EQ(cal.images.back().corners, 0);
@@ -49,7 +49,7 @@ TEST(CameraCalibration, MixedSizesAreRefused) {
     auto views = testing::charucoViews(testing::sceneCamera(), 7, 5, 30, 22, 1);
     views.emplace_back("small.png", cv::Mat(480, 640, CV_8U, cv::Scalar(200)));
     const CameraCalibration cal = calibrateCharuco(views, {7, 5, 30, 22});
-    EXPECT_FALSE(cal.ok);
+    EXPECT_EQ(cal.status, CalibrationStatus::MixedSizes);
     EXPECT_NE(cal.message.find("'small.png' is 640x480"), std::string::npos) << cal.message;
 }
 
@@ -67,7 +67,7 @@ TEST(CameraCalibration, ProgressCountsEveryPictureAndCancels) {
         seen.push_back(done);
         return true;
     });
-    ASSERT_TRUE(cal.ok) << cal.message;
+    ASSERT_EQ(cal.status, CalibrationStatus::Ok) << cal.message;
     EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4, 4}));
     for (const auto& img : cal.images) {
         EXPECT_GE(img.markers, 4) << img.name;  // the corners found need markers beside them
@@ -76,8 +76,8 @@ TEST(CameraCalibration, ProgressCountsEveryPictureAndCancels) {
     for (double s : cal.sigmaIntrinsics) EXPECT_GT(s, 0.0);
 
     const CameraCalibration stopped = calibrateCharuco(views, {7, 5, 30, 22}, [](int done, int) { return done < 2; });
-    EXPECT_FALSE(stopped.ok);
-    EXPECT_TRUE(stopped.cancelled);
+    EXPECT_EQ(stopped.status, CalibrationStatus::Cancelled);
+    EXPECT_EQ(stopped.message, "cancelled");
     EXPECT_EQ(stopped.images.size(), 2u);
 }
 
@@ -88,7 +88,7 @@ TEST(CameraCalibration, BadBoardIsNamed) {
     EXPECT_NE(charucoBoardProblem({7, 5, 30, 30})->find("marker:"), std::string::npos);
     EXPECT_NE(charucoBoardProblem({7, 5, 0, 0})->find("square:"), std::string::npos);
     const CameraCalibration cal = calibrateCharuco({}, {7, 5, 20, 22});
-    EXPECT_FALSE(cal.ok);
+    EXPECT_EQ(cal.status, CalibrationStatus::BadBoard);
     EXPECT_NE(cal.message.find("marker:"), std::string::npos) << cal.message;
 }
 
