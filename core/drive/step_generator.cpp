@@ -413,40 +413,18 @@ void StepGenerator::execute(const Request& req) {
         std::int64_t when = next;
         if (stepDir) when = std::max(when, m_lastStepFall + m_config.stepSpace_ns);
         if (!waitUntil(when, !cancelled)) continue;
-        const std::int64_t rise = m_clock->now_ns();
         std::array<bool, 3> fire{};
-        for (int i = 0; i < 3; ++i) fire[i] = due[i] <= rise + kCoincide_ns;
-        for (int i = 0; i < 3; ++i) {
-            if (!fire[i]) continue;
-            if (stepDir) {
-                setPin(m_config.step[i], true);
-            } else {
-                m_phaseIndex[i] += sign[i];
-                writePhase(i);
-            }
-        }
-        flush();
+        for (int i = 0; i < 3; ++i) fire[i] = due[i] <= m_clock->now_ns() + kCoincide_ns;
+        // The directions were set above, before the first step: pulse() only steps here.
+        const std::int64_t rise = pulse(fire, sign);
         m_samples.push_back(static_cast<std::int32_t>(std::min<std::int64_t>(rise - next, INT32_MAX)));
-        if (stepDir) {
-            // Timed from the end of the write, so the pulse is at least as long as asked.
-            sleepUntil(m_clock->now_ns() + m_config.stepLength_ns);
-            for (int i = 0; i < 3; ++i)
-                if (fire[i]) setPin(m_config.step[i], false);
-            flush();
-            m_lastStepFall = m_clock->now_ns();
-        }
         for (int i = 0; i < 3; ++i) {
             if (!fire[i]) continue;
-            m_pos[i].fetch_add(sign[i]);
             ++k[i];
             schedule(i);
         }
     }
 }
-
-}  // namespace rrr::drive
-
-namespace rrr::drive {
 
 std::int64_t StepGenerator::pulse(const std::array<bool, 3>& fire, const std::array<int, 3>& sign) {
     const bool stepDir = m_config.mode == DriveMode::StepDir;
