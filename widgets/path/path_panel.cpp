@@ -49,7 +49,24 @@ double cell(const QTableWidget* table, int row, int column, bool* ok) {
 PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path(path) {
     setObjectName(QStringLiteral("pathPanel"));
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(buildSourceBox());
+    layout->addWidget(buildOptionsBox());
+    layout->addWidget(buildResultsBox());
+    m_message = panel::messageLabel(this, QStringLiteral("message"));
+    layout->addWidget(m_message);
+    layout->addStretch();
+    wireModel();
 
+    m_shapeKind->setCurrentIndex(static_cast<int>(PathShape::Kind::Circle));
+    m_ccw->setChecked(true);
+    m_phi1->setEnabled(false);
+    configureForRobot();
+    showShapeRows();
+    refresh();
+}
+
+// The path's source: a shape, a waypoint table or a file, one page each.
+QGroupBox* PathPanel::buildSourceBox() {
     auto* sourceBox = new QGroupBox(tr("Path"), this);
     auto* sourceLayout = new QVBoxLayout(sourceBox);
     m_source = new QComboBox(sourceBox);
@@ -58,8 +75,15 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     sourceLayout->addWidget(m_source);
     m_pages = new QStackedWidget(sourceBox);
     sourceLayout->addWidget(m_pages);
+    m_pages->addWidget(buildShapePage());
+    m_pages->addWidget(buildWaypointPage());
+    m_pages->addWidget(buildFilePage());
+    connect(m_source, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
+    return sourceBox;
+}
 
-    // Shape page: every parameter, the rows of the chosen kind shown.
+// Every parameter of every shape kind; showShapeRows() shows those of the chosen kind.
+QWidget* PathPanel::buildShapePage() {
     auto* shapePage = new QWidget(m_pages);
     m_shapeForm = new QFormLayout(shapePage);
     m_shapeForm->setContentsMargins(0, 0, 0, 0);
@@ -111,9 +135,15 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     auto* create = new QPushButton(tr("Create"), shapePage);
     create->setObjectName(QStringLiteral("createShape"));
     m_shapeForm->addRow(create);
-    m_pages->addWidget(shapePage);
 
-    // Waypoints page: a table of x, y, φ.
+    connect(m_shapeKind, &QComboBox::currentIndexChanged, this, &PathPanel::showShapeRows);
+    connect(m_interpolate, &QCheckBox::toggled, m_phi1, &QWidget::setEnabled);
+    connect(create, &QPushButton::clicked, this, &PathPanel::createShape);
+    return shapePage;
+}
+
+// A table of x, y, φ with its row buttons.
+QWidget* PathPanel::buildWaypointPage() {
     auto* waypointPage = new QWidget(m_pages);
     auto* waypointLayout = new QVBoxLayout(waypointPage);
     waypointLayout->setContentsMargins(0, 0, 0, 0);
@@ -135,9 +165,15 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     rowButtons->addStretch();
     rowButtons->addWidget(use);
     waypointLayout->addLayout(rowButtons);
-    m_pages->addWidget(waypointPage);
 
-    // File page.
+    connect(add, &QPushButton::clicked, this, &PathPanel::addWaypoint);
+    connect(remove, &QPushButton::clicked, this, &PathPanel::removeWaypoint);
+    connect(use, &QPushButton::clicked, this, &PathPanel::useWaypoints);
+    return waypointPage;
+}
+
+// An imported file: its pen convention and its placement on the robot's plane.
+QWidget* PathPanel::buildFilePage() {
     auto* filePage = new QWidget(m_pages);
     auto* fileLayout = new QVBoxLayout(filePage);
     fileLayout->setContentsMargins(0, 0, 0, 0);
@@ -195,9 +231,22 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     fileLayout->addWidget(m_fit);
     fileLayout->addWidget(m_placementLabel);
     fileLayout->addStretch();
-    m_pages->addWidget(filePage);
-    layout->addWidget(sourceBox);
+    connect(import, &QPushButton::clicked, this, [this] { importFile(); });
+    connect(m_pen, &QComboBox::activated, this, [this](int index) { m_path->setPenFromZ(index == 1); });
+    connect(m_fit, &QPushButton::clicked, this, [this] { static_cast<void>(fitDrawing()); });
+    for (GeometryField* f : {m_placeX, m_placeY, m_placeRotation, m_placeScale}) {
+        // valueChanged comes only when the text is accepted (or the arrows step it).
+        connect(f, &QDoubleSpinBox::valueChanged, this, &PathPanel::applyPlacement);
+        connect(f, &GeometryField::refused, this, [this, f](const QString& text) {
+            panel::showMessage(m_message, tr("%1 is out of range for this field (%2 to %3).")
+                                              .arg(text, f->textFromValue(f->minimum()), f->textFromValue(f->maximum())));
+        });
+    }
+    connect(m_path, &PathModel::placementMoved, this, &PathPanel::showPlacement);
+    return filePage;
+}
 
+QGroupBox* PathPanel::buildOptionsBox() {
     auto* options = new QGroupBox(tr("Mode and timing"), this);
     auto* optionForm = new QFormLayout(options);
     m_mode = new QComboBox(options);
@@ -226,8 +275,15 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     m_accel->setToolTip(tr("Crank acceleration limit of every motor"));
     optionForm->addRow(tr("Crank speed"), m_speed);
     optionForm->addRow(tr("Crank acceleration"), m_accel);
-    layout->addWidget(options);
 
+    for (QComboBox* box : {m_mode, m_timing}) connect(box, &QComboBox::activated, this, &PathPanel::applyOptions);
+    for (QDoubleSpinBox* spin : {m_feed, m_speed, m_accel}) {
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &PathPanel::applyOptions);
+    }
+    return options;
+}
+
+QGroupBox* PathPanel::buildResultsBox() {
     auto* results = new QGroupBox(tr("Trajectory"), this);
     auto* resultForm = new QFormLayout(results);
     m_length = panel::valueLabel(results, QStringLiteral("pathLength"));
@@ -249,47 +305,17 @@ PathPanel::PathPanel(PathModel* path, QWidget* parent) : QWidget(parent), m_path
     m_exportVideo->setObjectName(QStringLiteral("exportVideo"));
     m_exportVideo->setToolTip(tr("The animation as MP4 (or AVI), at a chosen size and frame rate"));
     resultForm->addRow(m_exportVideo);
-    layout->addWidget(results);
-    m_message = panel::messageLabel(this, QStringLiteral("message"));
-    layout->addWidget(m_message);
-    layout->addStretch();
-
-    connect(m_source, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
-    connect(m_shapeKind, &QComboBox::currentIndexChanged, this, &PathPanel::showShapeRows);
-    connect(m_interpolate, &QCheckBox::toggled, m_phi1, &QWidget::setEnabled);
-    connect(create, &QPushButton::clicked, this, &PathPanel::createShape);
-    connect(add, &QPushButton::clicked, this, &PathPanel::addWaypoint);
-    connect(remove, &QPushButton::clicked, this, &PathPanel::removeWaypoint);
-    connect(use, &QPushButton::clicked, this, &PathPanel::useWaypoints);
-    connect(import, &QPushButton::clicked, this, [this] { importFile(); });
-    connect(m_pen, &QComboBox::activated, this, [this](int index) { m_path->setPenFromZ(index == 1); });
-    connect(m_fit, &QPushButton::clicked, this, [this] { static_cast<void>(fitDrawing()); });
-    for (GeometryField* f : {m_placeX, m_placeY, m_placeRotation, m_placeScale}) {
-        // valueChanged comes only when the text is accepted (or the arrows step it).
-        connect(f, &QDoubleSpinBox::valueChanged, this, &PathPanel::applyPlacement);
-        connect(f, &GeometryField::refused, this, [this, f](const QString& text) {
-            panel::showMessage(m_message, tr("%1 is out of range for this field (%2 to %3).")
-                                              .arg(text, f->textFromValue(f->minimum()), f->textFromValue(f->maximum())));
-        });
-    }
-    connect(m_path, &PathModel::placementMoved, this, &PathPanel::showPlacement);
     // A refusal is shown in the panel by the export itself.
     connect(m_export, &QPushButton::clicked, this, [this] { (void)exportCsv(); });
     connect(m_exportVideo, &QPushButton::clicked, this, [this] { (void)exportVideo(); });
-    for (QComboBox* box : {m_mode, m_timing}) connect(box, &QComboBox::activated, this, &PathPanel::applyOptions);
-    for (QDoubleSpinBox* spin : {m_feed, m_speed, m_accel}) {
-        connect(spin, &QDoubleSpinBox::valueChanged, this, &PathPanel::applyOptions);
-    }
+    return results;
+}
+
+// The panel follows the path model and the robot.
+void PathPanel::wireModel() {
     connect(m_path, &PathModel::changed, this, &PathPanel::refresh);
     connect(m_path, &PathModel::waypointMoved, this, &PathPanel::showMovedWaypoint);
     connect(m_path->robotModel(), &RobotModel::robotChanged, this, &PathPanel::configureForRobot);
-
-    m_shapeKind->setCurrentIndex(static_cast<int>(PathShape::Kind::Circle));
-    m_ccw->setChecked(true);
-    m_phi1->setEnabled(false);
-    configureForRobot();
-    showShapeRows();
-    refresh();
 }
 
 void PathPanel::configureForRobot() {

@@ -15,6 +15,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -89,6 +90,15 @@ signals:
     void videoExported(const QString& file, int frames);
 
 private:
+    // The constructor's parts, in the order it calls them.
+    QGroupBox* buildSourceBox();
+    QWidget* buildShapePage();
+    QWidget* buildWaypointPage();
+    QWidget* buildFilePage();
+    QGroupBox* buildOptionsBox();
+    QGroupBox* buildResultsBox();
+    void wireModel();
+
     void refresh();
     //! The table follows a waypoint moved in the view.
     void showMovedWaypoint(int index);
