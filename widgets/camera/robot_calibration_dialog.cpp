@@ -64,8 +64,26 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
 
     auto* splitter = new QSplitter(Qt::Vertical, this);
     column->addWidget(splitter, 1);
+    buildSamplesBox(splitter);
+    buildIdentificationBox(splitter);
 
-    // The samples.
+    m_message = panel::messageLabel(this, QStringLiteral("calibrationMessage"));
+    column->addWidget(m_message);
+    column->addLayout(buildCloseRow());
+
+    wireButtons();
+    wireCalibrator();
+    wireMachine();
+
+    fillTable();
+    fillReport();
+    updateState();
+    resize(900, 760);
+}
+
+// The samples: their table, the buttons that take, remove, load and save them, and the
+// automatic collection's row.
+void RobotCalibrationDialog::buildSamplesBox(QSplitter* splitter) {
     auto* samplesBox = new QGroupBox(tr("Samples"), splitter);
     auto* samplesColumn = new QVBoxLayout(samplesBox);
     m_table = new QTableWidget(0, 10, samplesBox);
@@ -124,8 +142,10 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
     collectRow->addWidget(m_progress, 1);
     collectRow->addWidget(m_cancel);
     samplesColumn->addLayout(collectRow);
+}
 
-    // The identification.
+// The identification: its buttons, the report and the parameter table.
+void RobotCalibrationDialog::buildIdentificationBox(QSplitter* splitter) {
     auto* resultBox = new QGroupBox(tr("Identification"), splitter);
     auto* resultColumn = new QVBoxLayout(resultBox);
     auto* identifyRow = new QHBoxLayout;
@@ -151,17 +171,19 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
     m_params->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_params->setSelectionMode(QAbstractItemView::NoSelection);
     resultColumn->addWidget(m_params, 1);
+}
 
-    m_message = panel::messageLabel(this, QStringLiteral("calibrationMessage"));
-    column->addWidget(m_message);
+QHBoxLayout* RobotCalibrationDialog::buildCloseRow() {
     auto* closeRow = new QHBoxLayout;
     closeRow->addStretch();
     auto* close = new QPushButton(tr("Close"), this);
     close->setObjectName(QStringLiteral("calibrationClose"));
     closeRow->addWidget(close);
-    column->addLayout(closeRow);
-
     connect(close, &QPushButton::clicked, this, &QDialog::reject);
+    return closeRow;
+}
+
+void RobotCalibrationDialog::wireButtons() {
     connect(m_take, &QPushButton::clicked, this, [this] { static_cast<void>(takeSample()); });
     connect(m_collect, &QPushButton::clicked, this, [this] { static_cast<void>(collect()); });
     connect(m_cancel, &QPushButton::clicked, m_calibrator.get(), &RobotCalibrator::cancel);
@@ -192,7 +214,10 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
         if (!path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) path += QStringLiteral(".json");
         static_cast<void>(saveRobot(path));
     });
+}
 
+// The calibrator's reports shown: the table, the report, the progress and the messages.
+void RobotCalibrationDialog::wireCalibrator() {
     RobotCalibrator* c = m_calibrator.get();
     connect(c, &RobotCalibrator::samplesChanged, this, [this] {
         fillTable();
@@ -223,6 +248,10 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
         if (r.ok) showMessage(tr("Identified from %1 samples.").arg(m_calibrator->entries().size()), false);
         else showMessage(tr("The identification failed: %1").arg(QString::fromStdString(r.message)), true);
     });
+}
+
+// The buttons follow the machine, the camera and the robot.
+void RobotCalibrationDialog::wireMachine() {
     if (m_controller) {
         drive::MachineSession* session = m_controller->session();
         connect(session, &drive::MachineSession::stateChanged, this, &RobotCalibrationDialog::updateState);
@@ -235,11 +264,6 @@ RobotCalibrationDialog::RobotCalibrationDialog(RobotModel* model, drive::Machine
     if (m_feed) connect(m_feed, &CameraFeed::phaseChanged, this, &RobotCalibrationDialog::updateState);
     connect(m_model, &RobotModel::changed, this, &RobotCalibrationDialog::updateState);
     connect(m_model, &RobotModel::machineCranksChanged, this, &RobotCalibrationDialog::updateState);
-
-    fillTable();
-    fillReport();
-    updateState();
-    resize(900, 760);
 }
 
 RobotCalibrationDialog::~RobotCalibrationDialog() {

@@ -12,10 +12,12 @@
 #include <memory>
 
 class QDoubleSpinBox;
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
+class QSplitter;
 class QTableWidget;
 
 namespace rrr {
@@ -72,6 +74,14 @@ protected:
     void reject() override;
 
 private:
+    // The constructor's parts, in the order it calls them.
+    void buildSamplesBox(QSplitter* splitter);
+    void buildIdentificationBox(QSplitter* splitter);
+    QHBoxLayout* buildCloseRow();
+    void wireButtons();
+    void wireCalibrator();
+    void wireMachine();
+
     void fillTable();
     void fillReport();
     void updateState();
