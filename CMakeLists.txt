@@ -15,6 +15,15 @@ option(RRR_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz (clang; im
 # The core alone: kinematics, analysis, motion and io, the `rrr` program (its kinematics, path
 # and batch commands) and their tests, with neither Qt nor OpenCV installed.
 option(RRR_CORE_ONLY "Build only the Qt-free and OpenCV-free core, rrr and their tests" OFF)
+# The widget library's Qt Widgets and Eigen headers precompiled: about half the CPU time of its
+# compiles (measured over its 30 files). ccache cannot cache a compile that uses one without
+# further settings, so they are off by default when ccache launches the compiler (.ci/setup).
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(_rrr_pch_default OFF)
+else()
+  set(_rrr_pch_default ON)
+endif()
+option(RRR_PRECOMPILED_HEADERS "Precompile the widget library's Qt Widgets and Eigen headers" ${_rrr_pch_default})
 
 if(RRR_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

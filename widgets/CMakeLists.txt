@@ -43,6 +43,13 @@ target_link_libraries(rrr_widgets PUBLIC rrr::render rrr::services rrr::document
 target_compile_features(rrr_widgets PUBLIC cxx_std_20)
 set_target_properties(rrr_widgets PROPERTIES AUTOMOC ON)
 rrr_target_warnings(rrr_widgets)
+if(RRR_PRECOMPILED_HEADERS)
+  # The headers most of its files include (RRR_PRECOMPILED_HEADERS in the top CMakeLists).
+  target_precompile_headers(rrr_widgets PRIVATE
+    <QCheckBox> <QComboBox> <QDialog> <QDialogButtonBox> <QDoubleSpinBox> <QFileDialog> <QFormLayout>
+    <QGridLayout> <QGroupBox> <QHBoxLayout> <QLabel> <QLineEdit> <QPushButton> <QSpinBox> <QVBoxLayout>
+    <QWidget> <Eigen/Dense>)
+endif()
 
 # Toolbar and window icons, :/icons/<name>.svg.
 set(_icons rrr-studio open export home fit ghosts trace workspace)
