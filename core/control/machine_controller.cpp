@@ -180,7 +180,7 @@ void MachineController::onStateChanged(drive::MachineState state) {
         if (m_run) finishRun(drive::MotionOutcome{drive::MotionEnd::Lost, tr("the machine is not connected")});
         if (m_follow) {
             m_follow = false;
-            emit followChanged(false, tr("the machine is not connected"));
+            emit followChanged(FollowChange{FollowChange::Kind::Ended, tr("the machine is not connected")});
         }
     }
     // Out of a homing cycle (done or interrupted): where the machine now stands counts.
@@ -545,7 +545,7 @@ drive::Refused MachineController::runPathNow(const Robot& robot, const Path& pat
         m_follow = false;
         m_followTarget.reset();
         m_followTimer.stop();
-        emit followChanged(false, tr("a path run started"));
+        emit followChanged(FollowChange{FollowChange::Kind::Ended, tr("a path run started")});
     };
     if (knot0.steps == machine()->position()) {
         if (poseDistance(present->pose, startPose, robot.size()) > kSameAssembly)
@@ -674,7 +674,7 @@ void MachineController::setFollow(bool on) {
         m_followTarget.reset();
         m_followTimer.stop();
     }
-    emit followChanged(on, {});
+    emit followChanged(FollowChange{on ? FollowChange::Kind::On : FollowChange::Kind::Off, {}});
 }
 
 void MachineController::follow(const Robot& robot, const Pose& pose, const Cranks& cranks, double speed_deg_s) {
@@ -692,7 +692,7 @@ void MachineController::followTick() {
     if (drive::stepsFor(m_session->motors(), nearestTurn(target.cranks)) == machine()->position()) return;
     if (auto why = moveAlong(target.robot, target.pose, target.cranks, m_followSpeed)) {
         m_follow = false;
-        emit followChanged(false, why->text);
+        emit followChanged(FollowChange{FollowChange::Kind::Ended, why->text});
     }
 }
 
@@ -773,7 +773,7 @@ void MachineController::emergencyStop() {
         m_follow = false;
         m_followTarget.reset();
         m_followTimer.stop();
-        emit followChanged(false, tr("emergency stop"));
+        emit followChanged(FollowChange{FollowChange::Kind::Ended, tr("emergency stop")});
     }
     m_heldRestart.reset();
     m_estopping = true;

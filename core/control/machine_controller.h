@@ -48,6 +48,18 @@ struct RunProgress {
     int sourceLine = 0;       //!< its source line (G-code, CSV), 0 when none
 };
 
+//! Follow turned on or off, and why when the controller ended it.
+struct FollowChange {
+    enum class Kind {
+        On,     //!< setFollow(true)
+        Off,    //!< setFollow(false)
+        Ended,  //!< the controller ended it: the machine lost, a path run, a refused move, the E-stop
+    };
+    Kind kind = Kind::Off;
+    QString why;  //!< Ended: what ended it (translated); empty otherwise
+    bool on() const { return kind == Kind::On; }
+};
+
 //! How a path is run.
 struct RunOptions {
     //! Length of the machine's linear segments [s] (drive/crank_run.h).
@@ -184,7 +196,7 @@ signals:
     //! A motion requested here ended (a coalesced step jog ends once, at its last target).
     void motionFinished(const rrr::drive::MotionOutcome& outcome);
     //! Follow was switched off; `why` empty when by the user.
-    void followChanged(bool on, const QString& why);
+    void followChanged(const rrr::control::FollowChange& change);
     void zeroFinished(const rrr::drive::RequestOutcome& outcome);
     void emergencyStopFinished(const rrr::drive::RequestOutcome& outcome);
     void runProgress(const rrr::control::RunProgress& progress);

@@ -116,9 +116,12 @@ void MachineLog::attach(control::MachineController* controller) {
     connect(controller, &MachineController::zeroFinished, this, [this](const drive::RequestOutcome& o) {
         record(LogKind::Outcome, o.confirmed() ? QStringLiteral("set zero done") : QStringLiteral("set zero failed: ") + o.detail);
     });
-    connect(controller, &MachineController::followChanged, this, [this](bool on, const QString& why) {
-        if (on) record(LogKind::State, QStringLiteral("follow on"));
-        else record(LogKind::State, why.isEmpty() ? QStringLiteral("follow off") : QStringLiteral("follow off: ") + why);
+    connect(controller, &MachineController::followChanged, this, [this](const FollowChange& change) {
+        switch (change.kind) {
+        case FollowChange::Kind::On: record(LogKind::State, QStringLiteral("follow on")); break;
+        case FollowChange::Kind::Off: record(LogKind::State, QStringLiteral("follow off")); break;
+        case FollowChange::Kind::Ended: record(LogKind::State, QStringLiteral("follow off: ") + change.why); break;
+        }
     });
     connect(controller, &MachineController::notice, this,
             [this](const drive::Notice& n) { record(n.problem() ? LogKind::Error : LogKind::Message, n.text); });

@@ -499,14 +499,17 @@ TEST(ControllerRun, ARunEndsFollowAndMayRunPathSaysWhyNot) {
     const TimedPath tp(kSquare, b.session.motors());
     EXPECT_FALSE(b.controller.mayRunPath());
     std::vector<QString> followEnds;
-    QObject::connect(&b.controller, &MachineController::followChanged, [&](bool on, const QString& why) {
-        if (!on) followEnds.push_back(why);
+    std::vector<FollowChange::Kind> kinds;
+    QObject::connect(&b.controller, &MachineController::followChanged, [&](const FollowChange& change) {
+        kinds.push_back(change.kind);
+        if (change.kind == FollowChange::Kind::Ended) followEnds.push_back(change.why);
     });
     b.controller.setFollow(true);
     ASSERT_FALSE(b.controller.runPath(tp.robot, *tp.path, tp.samples));
     EXPECT_FALSE(b.controller.following());
     ASSERT_EQ(followEnds.size(), 1u);
     EXPECT_EQ(followEnds[0], QStringLiteral("a path run started"));
+    EXPECT_EQ(kinds, (std::vector<FollowChange::Kind>{FollowChange::Kind::On, FollowChange::Kind::Ended}));
     // While it runs, mayRunPath() gives runPath()'s own refusal.
     const auto busy = b.controller.mayRunPath();
     ASSERT_TRUE(busy);

@@ -657,12 +657,12 @@ void MachinePanel::onModelChanged() {
         m_controller->follow(m_model->robot(), m_model->pose(), m_model->cranks(), jogSpeed());
 }
 
-void MachinePanel::onFollowChanged(bool on, const QString& why) {
+void MachinePanel::onFollowChanged(const control::FollowChange& change) {
     {
         const QSignalBlocker block(m_follow);
-        m_follow->setChecked(on);
+        m_follow->setChecked(change.on());
     }
-    if (!on && !why.isEmpty()) showMessage(tr("Follow stopped: %1").arg(why), true);
+    if (change.kind == control::FollowChange::Kind::Ended) showMessage(tr("Follow stopped: %1").arg(change.why), true);
 }
 
 void MachinePanel::onStateChanged() {

@@ -141,7 +141,7 @@ private:
     void releaseHeldKey();
     void cartesianJog(int axis, int direction);
     void onModelChanged();
-    void onFollowChanged(bool on, const QString& why);
+    void onFollowChanged(const control::FollowChange& change);
     void onStateChanged();
     void onPositionChanged();
     void onMotionFinished(const drive::MotionOutcome& outcome);
