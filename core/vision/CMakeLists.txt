@@ -18,6 +18,7 @@ add_library(rrr_vision STATIC
   frame_quality.cpp
   joint_pose.cpp
   pose_average.cpp
+  image.cpp
 )
 add_library(rrr::vision ALIAS rrr_vision)
 target_include_directories(rrr_vision PUBLIC ${PROJECT_SOURCE_DIR}/core)
