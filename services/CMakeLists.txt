@@ -16,7 +16,6 @@ add_library(rrr_services STATIC
 add_library(rrr::services ALIAS rrr_services)
 target_include_directories(rrr_services PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rrr_services PUBLIC rrr::document rrr::vision rrr::drive rrr::control rrr::io rrr::motion Qt6::Core)
-target_link_libraries(rrr_services PRIVATE opencv_imgcodecs)
 target_compile_features(rrr_services PUBLIC cxx_std_20)
 set_target_properties(rrr_services PROPERTIES AUTOMOC ON)
 rrr_target_warnings(rrr_services)

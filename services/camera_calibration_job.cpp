@@ -4,8 +4,6 @@
 
 #include <QFileInfo>
 
-#include <opencv2/imgcodecs.hpp>
-
 namespace rrr {
 
 CameraCalibrationJob::CameraCalibrationJob(QObject* parent) : QObject(parent) {
@@ -50,7 +48,7 @@ CalibrationRun CameraCalibrationJob::work(QString folder, vision::CharucoBoardSp
     CalibrationRun run;
     run.folder = std::move(folder);
     run.board = board;
-    std::vector<std::pair<std::string, cv::Mat>> images;
+    std::vector<std::pair<std::string, vision::Image>> images;
     const int n = static_cast<int>(files.size());
     for (int i = 0; i < n; ++i) {
         if (m_cancel) {
@@ -61,17 +59,18 @@ CalibrationRun CameraCalibrationJob::work(QString folder, vision::CharucoBoardSp
         report(Stage::Reading, i, n);
         const std::string& file = files[static_cast<std::size_t>(i)];
         const QString name = QFileInfo(QString::fromStdString(file)).fileName();
-        cv::Mat image = cv::imread(file, cv::IMREAD_GRAYSCALE);
+        vision::Image image = vision::readImage(file, vision::ReadAs::Grey);
         if (image.empty()) {
             run.unreadable.push_back({name, tr("cannot be read as an image")});
             continue;
         }
-        if (!images.empty() && image.size() != images.front().second.size()) {
+        const vision::Image& first = images.empty() ? image : images.front().second;
+        if (image.width() != first.width() || image.height() != first.height()) {
             run.unreadable.push_back({name, tr("is %1×%2 px, the first picture %3×%4")
-                                                .arg(image.cols)
-                                                .arg(image.rows)
-                                                .arg(images.front().second.cols)
-                                                .arg(images.front().second.rows)});
+                                                .arg(image.width())
+                                                .arg(image.height())
+                                                .arg(first.width())
+                                                .arg(first.height())});
             continue;
         }
         images.emplace_back(name.toStdString(), std::move(image));

@@ -1,10 +1,9 @@
 #include "camera_snapshot.h"
 
 #include "vision/camera_setup.h"
+#include "vision/image.h"
 
 #include <QFileInfo>
-
-#include <opencv2/imgcodecs.hpp>
 
 namespace rrr {
 
@@ -22,7 +21,7 @@ CameraSnapshot CameraSnapshot::measure(const QString& imageFile, const QString& 
         out.message = tr("The camera image “%1” is not a file.").arg(imageFile);
         return out;
     }
-    const cv::Mat image = cv::imread(imageFile.toStdString(), cv::IMREAD_GRAYSCALE);
+    const vision::Image image = vision::readImage(imageFile.toStdString(), vision::ReadAs::Grey);
     if (image.empty()) {
         out.message = tr("The camera image “%1” cannot be read as an image.").arg(imageFile);
         return out;

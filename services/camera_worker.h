@@ -7,6 +7,7 @@
 
 #include "vision/camera_setup.h"
 #include "vision/frame_source.h"
+#include "vision/image.h"
 #include "vision/measure.h"
 
 #include <QObject>
@@ -22,7 +23,7 @@ namespace rrr {
 
 //! One measured frame, as the GUI gets it.
 struct CameraFrame {
-    cv::Mat image;  //!< 8-bit BGR or grey, as grabbed
+    vision::Image image;  //!< 8-bit BGR or grey, as grabbed
     vision::Measurement measurement;
     int index = -1;  //!< 0 for the source's first frame
     QString name;    //!< the image file of a folder's frame

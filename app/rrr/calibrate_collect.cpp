@@ -9,6 +9,7 @@
 #include "drive/path_limits.h"
 #include "io/robot_file.h"
 #include "vision/camera_setup.h"
+#include "vision/image_cv.h"
 #include "vision/measure.h"
 #include "vision/view_check.h"
 
@@ -68,7 +69,7 @@ public:
             return std::nullopt;
         }
         if (frame.channels() == 3) cv::cvtColor(frame, frame, cv::COLOR_BGR2GRAY);
-        const vision::Measurement m = vision::measureImage(m_setup, frame);
+        const vision::Measurement m = vision::measureImage(m_setup, vision::imageOf(frame));
         // Only a missing platform leaves the camera's pose usable (a blurred or dark frame does not).
         if (m.status != vision::MeasureStatus::Ok && m.status != vision::MeasureStatus::NoPlatform) {
             why = m.message;
@@ -97,7 +98,7 @@ public:
         }
         if (!frame.empty()) {
             if (frame.channels() == 3) cv::cvtColor(frame, frame, cv::COLOR_BGR2GRAY);
-            const vision::Measurement m = vision::measureImage(m_setup, frame);
+            const vision::Measurement m = vision::measureImage(m_setup, vision::imageOf(frame));
             r.ok = m.status == vision::MeasureStatus::Ok;
             r.message = m.message;
             if (r.ok) {

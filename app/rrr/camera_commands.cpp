@@ -6,12 +6,12 @@
 #include "kinematics/number_text.h"
 #include "vision/camera_calibration.h"
 #include "vision/camera_file.h"
+#include "vision/image.h"
 #include "vision/measure.h"
 #include "vision/sheet.h"
 #include "vision/sheet_check.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -62,7 +62,7 @@ int measure(const ArgList& args) {
     const std::string& file = a.required("image");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) throw UsageError("--image: " + quoted(file) + " is not a file");
-    const cv::Mat image = cv::imread(file, cv::IMREAD_GRAYSCALE);
+    const Image image = readImage(file, ReadAs::Grey);
     if (image.empty()) throw UsageError("--image: cannot read " + quoted(file) + " as an image");
     const Measurement m = measureImage(setup, image);
     if (m.status == MeasureStatus::WrongImageSize) throw UsageError("--image: " + m.message);
@@ -196,9 +196,9 @@ int calibrate(const ArgList& args) {
     }
     std::sort(names.begin(), names.end());
     if (names.empty()) throw UsageError("--images: no .png, .jpg, .bmp or .tif pictures in " + quoted(dir));
-    std::vector<std::pair<std::string, cv::Mat>> images;
+    std::vector<std::pair<std::string, Image>> images;
     for (const auto& n : names) {
-        cv::Mat img = cv::imread(n, cv::IMREAD_GRAYSCALE);
+        Image img = readImage(n, ReadAs::Grey);
         if (img.empty()) throw UsageError("--images: cannot read " + quoted(n) + " as an image");
         images.emplace_back(std::filesystem::path(n).filename().string(), std::move(img));
     }

@@ -6,6 +6,8 @@
 #include "scene.h"
 
 #include "vision/frame_quality.h"
+#include "vision/image_cv.h"
+#include "vision/markers.h"
 #include "vision/measure.h"
 
 #include <benchmark/benchmark.h>
@@ -38,7 +40,7 @@ const cv::Mat& lightFrame(int which) {
 
 void BM_DetectAndPose(benchmark::State& state) {
     const CameraSetup setup = testing::sceneSetup();
-    const cv::Mat& f = frame();
+    const Image f = imageOf(frame());
     for (auto _ : state) {
         const Measurement m = measureImage(setup, f);
         if (m.status != MeasureStatus::Ok) state.SkipWithError(m.message.c_str());
@@ -51,7 +53,7 @@ BENCHMARK(BM_DetectAndPose)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTim
 
 void BM_DetectAndPoseThesisLight(benchmark::State& state) {
     const CameraSetup setup = testing::lightSetup(1.0);
-    const cv::Mat& f = lightFrame(static_cast<int>(state.range(0)));
+    const Image f = imageOf(lightFrame(static_cast<int>(state.range(0))));
     for (auto _ : state) {
         const Measurement m = measureImage(setup, f);
         if (m.status != MeasureStatus::Ok) state.SkipWithError(m.message.c_str());
@@ -70,7 +72,8 @@ BENCHMARK(BM_DetectOnly)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()
 void BM_FrameQuality(benchmark::State& state) {
     const cv::Mat& f = frame();
     const auto markers = detectMarkers(f);
-    for (auto _ : state) benchmark::DoNotOptimize(frameQuality(f, markers));
+    const Image grey = imageOf(f);
+    for (auto _ : state) benchmark::DoNotOptimize(frameQuality(grey, markers));
 }
 BENCHMARK(BM_FrameQuality)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 

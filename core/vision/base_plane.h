@@ -2,7 +2,7 @@
 //! The camera's pose over the base plane, from the base markers' corners (planar PnP).
 
 #include "camera_setup.h"
-#include "markers.h"
+#include "detected_marker.h"
 #include "projection.h"
 
 #include <vector>

@@ -1,5 +1,6 @@
 #include "camera_calibration.h"
 
+#include "image_cv.h"
 #include "markers.h"
 
 #include <opencv2/aruco/charuco.hpp>
@@ -22,7 +23,7 @@ std::optional<std::string> charucoBoardProblem(const CharucoBoardSpec& b) {
     return std::nullopt;
 }
 
-CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, cv::Mat>>& images, const CharucoBoardSpec& spec,
+CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, Image>>& images, const CharucoBoardSpec& spec,
                                    const CalibrationProgress& progress) {
     CameraCalibration out;
     if (std::optional<std::string> problem = charucoBoardProblem(spec)) {
@@ -45,7 +46,8 @@ CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, cv::
     cv::Size size;
     auto params = cv::aruco::DetectorParameters::create();
     for (std::size_t i = 0; i < images.size(); ++i) {
-        const auto& [name, image] = images[i];
+        const auto& [name, picture] = images[i];
+        const cv::Mat image = matOf(picture);
         ImageCorners info;
         info.name = name;
         cv::Mat grey;

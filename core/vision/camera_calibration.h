@@ -3,7 +3,7 @@
 
 #include "camera_setup.h"
 
-#include <opencv2/core.hpp>
+#include "image.h"
 
 #include <array>
 #include <functional>
@@ -70,7 +70,7 @@ constexpr double kMaxCalibrationRmsPx = 3.0;
 using CalibrationProgress = std::function<bool(int done, int total)>;
 
 //! Calibrates from named pictures (all one size) of the board; needs at least three usable.
-CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, cv::Mat>>& images, const CharucoBoardSpec& board,
+CameraCalibration calibrateCharuco(const std::vector<std::pair<std::string, Image>>& images, const CharucoBoardSpec& board,
                                    const CalibrationProgress& progress = {});
 
 }  // namespace rrr::vision

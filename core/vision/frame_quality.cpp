@@ -1,4 +1,5 @@
 #include "frame_quality.h"
+#include "image_cv.h"
 #include "kinematics/number_text.h"
 
 #include <opencv2/imgproc.hpp>
@@ -8,7 +9,8 @@
 
 namespace rrr::vision {
 
-FrameQuality frameQuality(const cv::Mat& grey, const std::vector<DetectedMarker>& markers) {
+FrameQuality frameQuality(const Image& greyImage, const std::vector<DetectedMarker>& markers) {
+    const cv::Mat grey = matOf(greyImage);
     FrameQuality q;
     cv::Mat mask(grey.size(), CV_8U, cv::Scalar(0));
     const cv::Rect frame(0, 0, grey.cols, grey.rows);

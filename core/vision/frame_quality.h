@@ -9,9 +9,8 @@
 //! pixels at 255, where the sensor saturates and an edge's profile is cut.
 
 #include "camera_setup.h"
-#include "markers.h"
-
-#include <opencv2/core.hpp>
+#include "detected_marker.h"
+#include "image.h"
 
 #include <string>
 #include <vector>
@@ -34,7 +33,7 @@ enum class FrameVerdict {
 
 //! The quality of an 8-bit grey frame over the detected markers (each with a margin of a
 //! third of its size), or over the whole frame when none was detected.
-FrameQuality frameQuality(const cv::Mat& grey, const std::vector<DetectedMarker>& markers);
+FrameQuality frameQuality(const Image& grey, const std::vector<DetectedMarker>& markers);
 
 //! The first check of `settings` that `quality` fails, and a message naming the measure,
 //! its limit and the setup field ("" when Ok). A frame without detected markers passes:

@@ -1,6 +1,9 @@
 #include "frame_source.h"
 
+#include "image_cv.h"
+
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -43,6 +46,13 @@ Frame failed(std::string message) {
 }
 
 }  // namespace
+
+struct FrameSource::Capture {
+    cv::VideoCapture video;
+};
+
+FrameSource::FrameSource() : m_capture(std::make_unique<Capture>()) {}
+FrameSource::~FrameSource() = default;
 
 std::string_view toString(SourceKind kind) {
     switch (kind) {
@@ -104,13 +114,13 @@ std::optional<std::string> FrameSource::open(const SourceSpec& spec) {
         m_spec.location = device;
         if (!fs::exists(device, ec)) return "camera " + device + ": no such device (is the camera plugged in?)";
         if (!fs::is_character_file(device, ec)) return "camera " + device + ": not a video device";
-        if (!m_capture.open(device, cv::CAP_V4L2)) {
+        if (!m_capture->video.open(device, cv::CAP_V4L2)) {
             return "camera " + device + ": cannot be opened (in use by another program, or no permission?)";
         }
         if (m_width > 0 && m_height > 0) {
             // Ask for the calibrated size; whether the camera gave it is checked on each frame.
-            m_capture.set(cv::CAP_PROP_FRAME_WIDTH, m_width);
-            m_capture.set(cv::CAP_PROP_FRAME_HEIGHT, m_height);
+            m_capture->video.set(cv::CAP_PROP_FRAME_WIDTH, m_width);
+            m_capture->video.set(cv::CAP_PROP_FRAME_HEIGHT, m_height);
         }
         break;
     }
@@ -119,7 +129,7 @@ std::optional<std::string> FrameSource::open(const SourceSpec& spec) {
         if (file.empty()) return std::string("video: no file given");
         if (!fs::exists(file, ec)) return "video " + file + ": no such file";
         if (!fs::is_regular_file(file, ec)) return "video " + file + ": not a regular file";
-        if (!openVideo(m_capture, file)) return "video " + file + ": cannot be decoded as a video";
+        if (!openVideo(m_capture->video, file)) return "video " + file + ": cannot be decoded as a video";
         break;
     }
     case SourceKind::Folder: {
@@ -148,9 +158,9 @@ void FrameSource::setExpectedSize(int width, int height) {
     m_height = std::max(0, height);
 }
 
-std::optional<std::string> FrameSource::checkSize(const cv::Mat& image, const std::string& what) const {
-    if (m_width <= 0 || m_height <= 0 || (image.cols == m_width && image.rows == m_height)) return std::nullopt;
-    return what + " is " + sizeText(image.cols, image.rows) + " pixels; the setup's camera is calibrated at " +
+std::optional<std::string> FrameSource::checkSize(const Image& image, const std::string& what) const {
+    if (m_width <= 0 || m_height <= 0 || (image.width() == m_width && image.height() == m_height)) return std::nullopt;
+    return what + " is " + sizeText(image.width(), image.height()) + " pixels; the setup's camera is calibrated at " +
            sizeText(m_width, m_height);
 }
 
@@ -160,27 +170,28 @@ Frame FrameSource::grab() {
     Frame f;
     f.index = m_index;
     const std::string what = "frame " + std::to_string(m_index + 1) + " of " + description();
+    cv::Mat image;
     if (m_spec.kind == SourceKind::Folder) {
         if (m_next >= m_files.size()) {
             m_ended = true;
             return Frame{FrameStatus::End, {}, m_index, {}, {}};
         }
         f.name = m_files[m_next++];
-        f.image = cv::imread(f.name, cv::IMREAD_COLOR);
-        if (f.image.empty()) return failed("image " + f.name + " (" + what + "): cannot be read as an image");
+        image = cv::imread(f.name, cv::IMREAD_COLOR);
+        if (image.empty()) return failed("image " + f.name + " (" + what + "): cannot be read as an image");
     } else {
-        cv::Mat image;
-        if (!m_capture.read(image) || image.empty()) {
+        if (!m_capture->video.read(image) || image.empty()) {
             if (live()) return failed(description() + " stopped delivering frames (unplugged?)");
             m_ended = true;
             return Frame{FrameStatus::End, {}, m_index, {}, {}};
         }
         // The capture may reuse its buffer: the frame is handed to another thread.
-        f.image = image.clone();
+        image = image.clone();
     }
-    if (f.image.depth() != CV_8U || (f.image.channels() != 1 && f.image.channels() != 3)) {
+    if (image.dims != 2 || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
         return failed(what + ": not an 8-bit grey or colour image");
     }
+    f.image = imageOf(image);
     if (const auto wrong = checkSize(f.image, what)) return failed(*wrong);
     f.status = FrameStatus::Ok;
     ++m_index;
@@ -206,8 +217,8 @@ bool FrameSource::rewind() {
         return true;
     }
     // Seeking is not exact in every container: reopen, which is.
-    m_capture.release();
-    if (!openVideo(m_capture, m_spec.location)) {
+    m_capture->video.release();
+    if (!openVideo(m_capture->video, m_spec.location)) {
         m_open = false;
         return false;
     }
@@ -215,7 +226,7 @@ bool FrameSource::rewind() {
 }
 
 void FrameSource::close() {
-    m_capture.release();
+    m_capture->video.release();
     m_files.clear();
     m_next = 0;
     m_index = 0;
@@ -228,13 +239,13 @@ int FrameSource::frameCount() const {
     if (!m_open) return -1;
     if (m_spec.kind == SourceKind::Folder) return static_cast<int>(m_files.size());
     if (live()) return -1;
-    const double n = m_capture.get(cv::CAP_PROP_FRAME_COUNT);
+    const double n = m_capture->video.get(cv::CAP_PROP_FRAME_COUNT);
     return n >= 1 && std::isfinite(n) ? static_cast<int>(std::lround(n)) : -1;
 }
 
 double FrameSource::nominalRate_hz() const {
     if (!m_open || m_spec.kind == SourceKind::Folder) return 0.0;
-    const double fps = m_capture.get(cv::CAP_PROP_FPS);
+    const double fps = m_capture->video.get(cv::CAP_PROP_FPS);
     return fps > 0 && std::isfinite(fps) ? fps : 0.0;
 }
 

@@ -7,9 +7,9 @@
 //! as fast as it is read. When an expected size is set, a frame of another size ends the
 //! source with a message (the setup's camera matrix holds for one size only).
 
-#include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
+#include "image.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,7 +36,7 @@ enum class FrameStatus {
 
 struct Frame {
     FrameStatus status = FrameStatus::Failed;
-    cv::Mat image;        //!< 8-bit BGR or grey, owned
+    Image image;          //!< 8-bit BGR or grey, shared with nobody else when read
     int index = -1;       //!< 0 for the first frame since opening (or the last rewind)
     std::string name;     //!< the image file of a folder's frame; empty otherwise
     std::string message;  //!< why, when Failed
@@ -44,7 +44,8 @@ struct Frame {
 
 class FrameSource {
 public:
-    FrameSource() = default;
+    FrameSource();
+    ~FrameSource();
     FrameSource(const FrameSource&) = delete;
     FrameSource& operator=(const FrameSource&) = delete;
 
@@ -77,12 +78,14 @@ public:
     static std::string cameraDevice(const std::string& location);
 
 private:
+    struct Capture;  // OpenCV's reader of cameras and videos
+
     Frame grab();
-    std::optional<std::string> checkSize(const cv::Mat& image, const std::string& what) const;
+    std::optional<std::string> checkSize(const Image& image, const std::string& what) const;
 
     SourceSpec m_spec;
     bool m_open = false;
-    cv::VideoCapture m_capture;
+    std::unique_ptr<Capture> m_capture;
     std::vector<std::string> m_files;
     std::size_t m_next = 0;  // the next folder image
     int m_index = 0;         // the next frame's index

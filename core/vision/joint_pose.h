@@ -22,7 +22,7 @@
 
 #include "camera_setup.h"
 #include "kinematics/types.h"
-#include "markers.h"
+#include "detected_marker.h"
 #include "platform_pose.h"
 #include "projection.h"
 

@@ -1,5 +1,8 @@
 #include "measure.h"
 
+#include "image_cv.h"
+#include "markers.h"
+
 #include <cstdio>
 
 namespace rrr::vision {
@@ -64,7 +67,8 @@ Measurement measureMarkers(const CameraSetup& setup, std::vector<DetectedMarker>
     return m;
 }
 
-Measurement measureImage(const CameraSetup& setup, const cv::Mat& image) {
+Measurement measureImage(const CameraSetup& setup, const Image& frame) {
+    const cv::Mat image = matOf(frame);
     if (image.cols != setup.camera.width || image.rows != setup.camera.height) {
         Measurement m;
         m.status = MeasureStatus::WrongImageSize;
@@ -75,7 +79,7 @@ Measurement measureImage(const CameraSetup& setup, const cv::Mat& image) {
     }
     const cv::Mat grey = greyOf(image);
     std::vector<DetectedMarker> markers = grey.empty() ? std::vector<DetectedMarker>{} : detectMarkers(grey, setup.detector);
-    const FrameQuality quality = grey.empty() ? FrameQuality{} : frameQuality(grey, markers);
+    const FrameQuality quality = grey.empty() ? FrameQuality{} : frameQuality(imageOf(grey), markers);
     const FrameCheck check = checkFrame(quality, setup.detector);
     if (check.verdict != FrameVerdict::Ok) {
         // A frame that cannot be trusted gives no pose, even where its markers were found.

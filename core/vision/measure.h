@@ -4,12 +4,11 @@
 
 #include "base_plane.h"
 #include "camera_setup.h"
+#include "detected_marker.h"
 #include "frame_quality.h"
+#include "image.h"
 #include "joint_pose.h"
-#include "markers.h"
 #include "platform_pose.h"
-
-#include <opencv2/core.hpp>
 
 #include <string>
 #include <string_view>
@@ -45,7 +44,7 @@ struct Measurement {
 Measurement measureMarkers(const CameraSetup& setup, std::vector<DetectedMarker> markers);
 //! Detects the markers in an image with the setup's detector settings, checks the frame
 //! (size, sharpness, exposure) and measures.
-Measurement measureImage(const CameraSetup& setup, const cv::Mat& image);
+Measurement measureImage(const CameraSetup& setup, const Image& image);
 
 //! "3, 7" for a list of ids.
 std::string idList(const std::vector<int>& ids);

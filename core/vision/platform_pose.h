@@ -10,8 +10,8 @@
 //! cov(P, φ) = −σφ²·g with g = ∂(R(φ)·q̄)/∂φ (the covariance of the rigid fit).
 
 #include "camera_setup.h"
+#include "detected_marker.h"
 #include "kinematics/types.h"
-#include "markers.h"
 #include "projection.h"
 
 #include <Eigen/Core>

@@ -1,6 +1,7 @@
 #include "sheet.h"
 #include "kinematics/number_text.h"
 
+#include "image_cv.h"
 #include "markers.h"
 
 #include <opencv2/aruco/charuco.hpp>
@@ -135,7 +136,7 @@ Sheet charucoSheet(int cols, int rows, double squareMm, double markerMm) {
     return sheet;
 }
 
-cv::Mat rasterise(const Sheet& sheet, int page, double dpi) {
+Image rasterise(const Sheet& sheet, int page, double dpi) {
     const double k = dpi / 25.4;  // px per mm
     cv::Mat img(static_cast<int>(std::lround(sheet.heightMm * k)), static_cast<int>(std::lround(sheet.widthMm * k)), CV_8U,
                 cv::Scalar(255));
@@ -151,7 +152,7 @@ cv::Mat rasterise(const Sheet& sheet, int page, double dpi) {
         cv::putText(img, t.text, cv::Point(static_cast<int>(t.x * k), static_cast<int>(t.y * k)), cv::FONT_HERSHEY_SIMPLEX,
                     scale, cv::Scalar(0), std::max(1, static_cast<int>(scale * 1.5)), cv::LINE_AA);
     }
-    return img;
+    return imageOf(img);
 }
 
 namespace {
@@ -268,7 +269,7 @@ std::vector<std::string> writeSheet(const Sheet& sheet, const std::string& path,
     std::vector<std::string> written;
     for (std::size_t i = 0; i < sheet.pages.size(); ++i) {
         const std::string name = i == 0 ? path : path.substr(0, dot) + "-" + std::to_string(i + 1) + path.substr(dot);
-        const auto bytes = pngWithResolution(rasterise(sheet, static_cast<int>(i), dpi), dpi);
+        const auto bytes = pngWithResolution(matOf(rasterise(sheet, static_cast<int>(i), dpi)), dpi);
         writeBytes(name, reinterpret_cast<const char*>(bytes.data()), bytes.size());
         written.push_back(name);
     }

@@ -5,7 +5,7 @@
 
 #include "camera_setup.h"
 
-#include <opencv2/core.hpp>
+#include "image.h"
 
 #include <string>
 #include <vector>
@@ -46,6 +46,6 @@ Sheet charucoSheet(int cols, int rows, double squareMm, double markerMm);
 std::vector<std::string> writeSheet(const Sheet& sheet, const std::string& path, double dpi = 300);
 
 //! One page rasterised at `dpi` (8-bit grey, white paper).
-cv::Mat rasterise(const Sheet& sheet, int page, double dpi);
+Image rasterise(const Sheet& sheet, int page, double dpi);
 
 }  // namespace rrr::vision

@@ -1,5 +1,6 @@
 #include "sheet_check.h"
 
+#include "image_cv.h"
 #include "markers.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -222,7 +223,7 @@ SheetCheck verifyPdf(const std::string& file, const Sheet& sheet) {
         // The page as the file draws it, decoded: the markers are what the detector will see.
         Sheet page = back;
         page.pages = {back.pages[i]};
-        check.markers += decodeMarkers(rasterise(page, 0, checkDpi(page, 0)), sheet.pages[i].markerIds, where);
+        check.markers += decodeMarkers(matOf(rasterise(page, 0, checkDpi(page, 0))), sheet.pages[i].markerIds, where);
         ++check.pages;
     }
     return check;

@@ -3,6 +3,7 @@
 
 #include "scene.h"
 
+#include "vision/image_cv.h"
 #include "vision/markers.h"
 
 #include <opencv2/aruco/charuco.hpp>
@@ -15,8 +16,8 @@ namespace rrr::vision::testing {
 
 //! `count` views of a cols × rows board of `square` mm squares, lying in the base plane with
 //! its top-left corner at the origin, from tilted cameras around it.
-inline std::vector<std::pair<std::string, cv::Mat>> charucoViews(const CameraModel& camera, int cols, int rows, double square,
-                                                                 double marker, int count) {
+inline std::vector<std::pair<std::string, Image>> charucoViews(const CameraModel& camera, int cols, int rows, double square,
+                                                               double marker, int count) {
     const auto board = cv::aruco::CharucoBoard::create(cols, rows, static_cast<float>(square), static_cast<float>(marker),
                                                        markerDictionary());
     constexpr int kPx = 80;  // per square
@@ -28,7 +29,7 @@ inline std::vector<std::pair<std::string, cv::Mat>> charucoViews(const CameraMod
     tex.dv = Eigen::Vector3d(0, -pixel, 0);
     const Eigen::Vector3d centre(cols * square / 2, -rows * square / 2, 0);
     const SyntheticCamera synth(camera);
-    std::vector<std::pair<std::string, cv::Mat>> out;
+    std::vector<std::pair<std::string, Image>> out;
     for (int i = 0; i < count; ++i) {
         const double tilt = degToRad(12.0 + 28.0 * (i % 4) / 3.0), azimuth = 2 * kPi * i / count;
         const double distance = 1.15 * cols * square;
@@ -37,7 +38,7 @@ inline std::vector<std::pair<std::string, cv::Mat>> charucoViews(const CameraMod
         const Eigen::Vector3d aim = centre + Eigen::Vector3d(1.6 * square * ((i % 3) - 1), 0.9 * square * ((i % 5) - 2), 0);
         RenderOptions opt;
         opt.seed = static_cast<unsigned>(100 + i);
-        out.emplace_back("view" + std::to_string(i) + ".png", synth.render(lookAt(aim + distance * dir, aim), {tex}, opt));
+        out.emplace_back("view" + std::to_string(i) + ".png", imageOf(synth.render(lookAt(aim + distance * dir, aim), {tex}, opt)));
     }
     return out;
 }

@@ -9,6 +9,7 @@
 
 #include "io/robot_file.h"
 #include "vision/marker_geometry.h"
+#include "vision/image_cv.h"
 #include "vision/measure.h"
 #include "vision/synthetic.h"
 
@@ -168,7 +169,8 @@ inline double angleErrorDeg(const Pose& a, const Pose& b) { return std::abs(wrap
 //! Measures the frames (with `measure`, the studio's measureImage by default) against the views.
 inline LightRow lightRow(const CameraSetup& setup, const std::vector<LightView>& views, const std::vector<cv::Mat>& frames,
                          double robotSize,
-                         const std::function<Measurement(const CameraSetup&, const cv::Mat&)>& measure = measureImage) {
+                         const std::function<Measurement(const CameraSetup&, const cv::Mat&)>& measure =
+                             [](const CameraSetup& s, const cv::Mat& frame) { return measureImage(s, imageOf(frame)); }) {
     LightRow row;
     for (std::size_t k = 0; k < frames.size(); ++k) {
         ++row.frames;

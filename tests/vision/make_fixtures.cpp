@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     oneBase.baseMarkers = {setup.baseMarkers[2]};
     ok = ok && cv::imwrite((dir / "one_base.png").string(), synth.render(cam, sceneTextures(oneBase, pose)));
     for (const auto& [name, image] : testing::charucoViews(setup.camera, 7, 5, 30, 22, 16))
-        ok = ok && cv::imwrite((dir / "charuco" / name).string(), image);
+        ok = ok && cv::imwrite((dir / "charuco" / name).string(), matOf(image));
     std::mt19937 rng(42);
     const auto real = testing::perturbedPrototype(rng);
     const auto samples = testing::cameraSamples(real, 30, 0.1, rng);

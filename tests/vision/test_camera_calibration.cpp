@@ -37,7 +37,7 @@ TEST(CameraCalibration, RecoversTheCamera) {
 TEST(CameraCalibration, TooFewPicturesSaySo) {
     const CameraModel cam = testing::sceneCamera();
     auto views = testing::charucoViews(cam, 7, 5, 30, 22, 2);
-    views.emplace_back("blank.png", cv::Mat(720, 1280, CV_8U, cv::Scalar(200)));
+    views.emplace_back("blank.png", imageOf(cv::Mat(720, 1280, CV_8U, cv::Scalar(200))));
     const CameraCalibration cal = calibrateCharuco(views, {7, 5, 30, 22});
     EXPECT_FALSE(cal.ok);
     EXPECT_EQ(cal.imagesUsed, 2);
@@ -47,7 +47,7 @@ TEST(CameraCalibration, TooFewPicturesSaySo) {
 
 TEST(CameraCalibration, MixedSizesAreRefused) {
     auto views = testing::charucoViews(testing::sceneCamera(), 7, 5, 30, 22, 1);
-    views.emplace_back("small.png", cv::Mat(480, 640, CV_8U, cv::Scalar(200)));
+    views.emplace_back("small.png", imageOf(cv::Mat(480, 640, CV_8U, cv::Scalar(200))));
     const CameraCalibration cal = calibrateCharuco(views, {7, 5, 30, 22});
     EXPECT_FALSE(cal.ok);
     EXPECT_NE(cal.message.find("'small.png' is 640x480"), std::string::npos) << cal.message;

@@ -3,6 +3,7 @@
 #include "scene_video.h"
 
 #include "vision/frame_source.h"
+#include "vision/image_cv.h"
 #include "vision/measure.h"
 
 #include <gtest/gtest.h>
@@ -66,7 +67,7 @@ TEST(FrameSource, FolderIsReadInNameOrder) {
             ASSERT_EQ(f.status, FrameStatus::Ok) << f.message;
             EXPECT_EQ(f.index, i);
             EXPECT_EQ(fs::path(f.name).filename().string(), names[i]);
-            EXPECT_EQ(f.image.at<cv::Vec3b>(5, 5)[0], greys[i]);
+            EXPECT_EQ(matOf(f.image).at<cv::Vec3b>(5, 5)[0], greys[i]);
         }
         EXPECT_EQ(source.read().status, FrameStatus::End);
         EXPECT_EQ(source.read().status, FrameStatus::End);
@@ -114,8 +115,8 @@ TEST(FrameSource, VideoFramesInOrderThenEnd) {
             const Frame f = source.read();
             ASSERT_EQ(f.status, FrameStatus::Ok) << f.message;
             EXPECT_EQ(f.index, i);
-            EXPECT_EQ(f.image.size(), cv::Size(64, 48));
-            EXPECT_NEAR(f.image.at<cv::Vec3b>(24, 32)[1], 20 + 40 * i, 4);  // Motion JPEG is lossy
+            EXPECT_EQ(matOf(f.image).size(), cv::Size(64, 48));
+            EXPECT_NEAR(matOf(f.image).at<cv::Vec3b>(24, 32)[1], 20 + 40 * i, 4);  // Motion JPEG is lossy
         }
         EXPECT_EQ(source.read().status, FrameStatus::End);
         ASSERT_TRUE(source.rewind());

@@ -4,6 +4,7 @@
 
 #include "vision/joint_pose.h"
 #include "vision/marker_geometry.h"
+#include "vision/markers.h"
 #include "vision/measure.h"
 
 #include <gtest/gtest.h>

@@ -70,7 +70,7 @@ TEST(Light, TenNoisyFramesAveragedWithinATenthOfAPercent) {
             PoseAverage average;
             for (int k = 0; k < PoseAverage::kDefaultFrames; ++k) {
                 noisy.seed = static_cast<unsigned>(100 + k);
-                const Measurement m = measureImage(setup, synth.render(v.camera, sceneTextures(setup, v.truth), noisy));
+                const Measurement m = measureImage(setup, imageOf(synth.render(v.camera, sceneTextures(setup, v.truth), noisy)));
                 ASSERT_EQ(m.status, MeasureStatus::Ok) << m.message;
                 EXPECT_NE(average.add(m), PoseAverage::Added::Restarted) << "frame " << k << " of a still platform";
             }
@@ -91,22 +91,22 @@ TEST(Light, BlurredDarkAndBurntFramesAreRefusedNotMismeasured) {
     const auto textures = sceneTextures(setup, v.truth);
     RenderOptions o;
     o.blurSigmaPx = 3;  // some markers still found, their edges too soft to place
-    Measurement m = measureImage(setup, synth.render(v.camera, textures, o));
+    Measurement m = measureImage(setup, imageOf(synth.render(v.camera, textures, o)));
     EXPECT_EQ(m.status, MeasureStatus::TooBlurred) << m.message;
     EXPECT_NE(m.message.find("detector.min_sharpness"), std::string::npos) << m.message;
     EXPECT_EQ(toString(m.status), "too_blurred");
     o = RenderOptions{};
     o.lightStart = o.lightEnd = 0.12;
-    m = measureImage(setup, synth.render(v.camera, textures, o));
+    m = measureImage(setup, imageOf(synth.render(v.camera, textures, o)));
     EXPECT_EQ(m.status, MeasureStatus::TooDark) << m.message;
     EXPECT_NE(m.message.find("detector.min_contrast"), std::string::npos) << m.message;
     o = RenderOptions{};
     o.lightStart = o.lightEnd = 2.5;
-    m = measureImage(setup, synth.render(v.camera, textures, o));
+    m = measureImage(setup, imageOf(synth.render(v.camera, textures, o)));
     EXPECT_EQ(m.status, MeasureStatus::Overexposed) << m.message;
     EXPECT_NE(m.message.find("detector.max_clipped_fraction"), std::string::npos) << m.message;
     // The same view in good light is measured.
-    m = measureImage(setup, synth.render(v.camera, textures));
+    m = measureImage(setup, imageOf(synth.render(v.camera, textures)));
     EXPECT_EQ(m.status, MeasureStatus::Ok) << m.message;
     EXPECT_GT(m.quality.sharpness, setup.detector.minSharpness);
     EXPECT_TRUE(m.quality.markerRegions);

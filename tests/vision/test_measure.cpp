@@ -3,7 +3,9 @@
 #include "scene.h"
 
 #include "io/robot_file.h"
+#include "vision/image_cv.h"
 #include "vision/marker_geometry.h"
+#include "vision/markers.h"
 #include "vision/measure.h"
 
 #include <gtest/gtest.h>
@@ -71,7 +73,7 @@ TEST(Measure, AccurateOverRandomPosesAndTilts) {
         maxTilt = std::max(maxTilt, t);
         RenderOptions opt;
         opt.seed = static_cast<unsigned>(trial + 1);
-        const Measurement m = measureImage(setup, synth.render(cam, sceneTextures(setup, truth), opt));
+        const Measurement m = measureImage(setup, imageOf(synth.render(cam, sceneTextures(setup, truth), opt)));
         ASSERT_EQ(m.status, MeasureStatus::Ok) << m.message;
         const double ePos = std::hypot(m.platform.pose.x - truth.x, m.platform.pose.y - truth.y);
         const double ePhi = angleError(m.platform.pose.phi, truth.phi);
@@ -100,10 +102,10 @@ TEST(Measure, HeightIsCorrected) {
     const CameraPose cam = tiltedCamera(degToRad(25), 0.4);
     const Pose truth{-30, 220, -0.3};
     const cv::Mat frame = synth.render(cam, sceneTextures(setup, truth));
-    const Measurement right = measureImage(setup, frame);
+    const Measurement right = measureImage(setup, imageOf(frame));
     ASSERT_EQ(right.status, MeasureStatus::Ok) << right.message;
     for (auto& m : setup.platformMarkers) m.height = 0;
-    const Measurement flat = measureImage(setup, frame);
+    const Measurement flat = measureImage(setup, imageOf(frame));
     ASSERT_EQ(flat.status, MeasureStatus::Ok) << flat.message;
     const double eRight = std::hypot(right.platform.pose.x - truth.x, right.platform.pose.y - truth.y);
     const double eFlat = std::hypot(flat.platform.pose.x - truth.x, flat.platform.pose.y - truth.y);
@@ -118,7 +120,7 @@ TEST(Measure, MissingBaseMarkersAreNamed) {
     CameraSetup shown = setup;
     shown.baseMarkers = {setup.baseMarkers[2]};  // only marker 2 in the picture
     const cv::Mat frame = synth.render(tiltedCamera(0.1, 0), sceneTextures(shown, truth));
-    const Measurement m = measureImage(setup, frame);
+    const Measurement m = measureImage(setup, imageOf(frame));
     EXPECT_EQ(m.status, MeasureStatus::NoBasePlane);
     EXPECT_EQ(m.base.missing, (std::vector<int>{0, 1, 3}));
     EXPECT_NE(m.message.find("base markers not found: 0, 1, 3"), std::string::npos) << m.message;
@@ -131,14 +133,14 @@ TEST(Measure, MissingPlatformMarkersAreNamed) {
     CameraSetup shown = setup;
     shown.platformMarkers.clear();
     const cv::Mat frame = synth.render(tiltedCamera(0.1, 0), sceneTextures(shown, Pose{0, 200, 0}));
-    const Measurement m = measureImage(setup, frame);
+    const Measurement m = measureImage(setup, imageOf(frame));
     EXPECT_EQ(m.status, MeasureStatus::NoPlatform);
     EXPECT_NE(m.message.find("platform markers not found: 10, 11, 12"), std::string::npos) << m.message;
 
     // One platform marker is enough for a pose; the others are listed as missing.
     shown.platformMarkers = {setup.platformMarkers[1]};
     const Pose truth{20, 190, 0.5};
-    const Measurement one = measureImage(setup, synth.render(tiltedCamera(0.1, 0), sceneTextures(shown, truth)));
+    const Measurement one = measureImage(setup, imageOf(synth.render(tiltedCamera(0.1, 0), sceneTextures(shown, truth))));
     ASSERT_EQ(one.status, MeasureStatus::Ok) << one.message;
     EXPECT_EQ(one.platform.missing, (std::vector<int>{10, 12}));
     EXPECT_LT(std::hypot(one.platform.pose.x - truth.x, one.platform.pose.y - truth.y), 0.5);
@@ -147,7 +149,7 @@ TEST(Measure, MissingPlatformMarkersAreNamed) {
 
 TEST(Measure, WrongImageSizeIsRefused) {
     const CameraSetup setup = sceneSetup();
-    const Measurement m = measureImage(setup, cv::Mat(480, 640, CV_8U, cv::Scalar(128)));
+    const Measurement m = measureImage(setup, imageOf(cv::Mat(480, 640, CV_8U, cv::Scalar(128))));
     EXPECT_EQ(m.status, MeasureStatus::WrongImageSize);
     EXPECT_NE(m.message.find("640x480"), std::string::npos);
     EXPECT_NE(m.message.find("1280x720"), std::string::npos);
@@ -155,7 +157,7 @@ TEST(Measure, WrongImageSizeIsRefused) {
 
 TEST(Measure, BlankFrameFindsNothing) {
     const CameraSetup setup = sceneSetup();
-    const Measurement m = measureImage(setup, cv::Mat(720, 1280, CV_8U, cv::Scalar(128)));
+    const Measurement m = measureImage(setup, imageOf(cv::Mat(720, 1280, CV_8U, cv::Scalar(128))));
     EXPECT_EQ(m.status, MeasureStatus::NoBasePlane);
     EXPECT_TRUE(m.markers.empty());
     EXPECT_EQ(m.base.missing.size(), 4u);

@@ -1,6 +1,7 @@
 // Marker sheets and ChArUco boards: what is printed is what the detector finds, at scale.
 #include "scene.h"
 
+#include "vision/image_cv.h"
 #include "vision/markers.h"
 #include "vision/sheet.h"
 
@@ -72,7 +73,7 @@ TEST(Sheet, PdfIsWellFormed) {
 
 TEST(Sheet, CharucoBoardRasterMatchesOpenCvBoard) {
     const Sheet sheet = charucoSheet(7, 5, 30, 22);
-    const cv::Mat img = rasterise(sheet, 0, 100);
+    const cv::Mat img = matOf(rasterise(sheet, 0, 100));
     const auto found = detectMarkers(img);
     EXPECT_EQ(found.size(), 17u);  // 7 × 5 squares, half of them white with a marker
     for (const auto& d : found) EXPECT_LT(d.id, 17);

@@ -105,12 +105,12 @@ void TestCameraTools::initTestCase() {
     m_few = m_dir.filePath(QStringLiteral("few"));
     QVERIFY(QDir().mkpath(m_shots) && QDir().mkpath(m_few));
     const auto views = vision::testing::charucoViews(truth, 7, 5, 30, 22, 20);
-    for (const auto& [name, image] : views) QVERIFY(cv::imwrite(QDir(m_shots).filePath(QString::fromStdString(name)).toStdString(), image));
+    for (const auto& [name, image] : views) QVERIFY(cv::imwrite(QDir(m_shots).filePath(QString::fromStdString(name)).toStdString(), vision::matOf(image)));
     const cv::Mat blank(720, 1280, CV_8U, cv::Scalar(180));
     QVERIFY(cv::imwrite(QDir(m_shots).filePath(QStringLiteral("blank.png")).toStdString(), blank));
     std::ofstream(QDir(m_shots).filePath(QStringLiteral("broken.png")).toStdString()) << "not a picture";
     QVERIFY(cv::imwrite(QDir(m_shots).filePath(QStringLiteral("small.png")).toStdString(), cv::Mat(480, 640, CV_8U, cv::Scalar(90))));
-    for (int i = 0; i < 2; ++i) QVERIFY(cv::imwrite(QDir(m_few).filePath(QString::fromStdString(views[static_cast<std::size_t>(i)].first)).toStdString(), views[static_cast<std::size_t>(i)].second));
+    for (int i = 0; i < 2; ++i) QVERIFY(cv::imwrite(QDir(m_few).filePath(QString::fromStdString(views[static_cast<std::size_t>(i)].first)).toStdString(), vision::matOf(views[static_cast<std::size_t>(i)].second)));
     QVERIFY(cv::imwrite(QDir(m_few).filePath(QStringLiteral("blank.png")).toStdString(), blank));
 
     vision::CameraSetup setup = vision::testing::sceneSetup();

@@ -5,6 +5,7 @@
 #include "panel_util.h"
 
 #include "vision/camera_file.h"
+#include "vision/image.h"
 
 #include <QDialogButtonBox>
 #include <QDir>
@@ -21,7 +22,6 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include <opencv2/imgcodecs.hpp>
 
 namespace rrr {
 
@@ -165,21 +165,15 @@ void CameraCalibrationDialog::saveFrame() {
     const QString path = dir.filePath(QStringLiteral("charuco-%1.png").arg(n, 3, 10, QLatin1Char('0')));
     const std::string file = path.toStdString();
     // Written means read back at the frame's size.
-    bool ok = false;
-    try {
-        ok = cv::imwrite(file, frame->image) && cv::imread(file, cv::IMREAD_UNCHANGED).size() == frame->image.size();
-    } catch (const cv::Exception&) {
-        ok = false;
-    }
-    if (!ok) return showMessage(tr("Cannot write %1.").arg(path), true);
+    if (vision::writeImage(frame->image, file)) return showMessage(tr("Cannot write %1.").arg(path), true);
     const int count = static_cast<int>(dir.entryList({QStringLiteral("*.png"), QStringLiteral("*.jpg"), QStringLiteral("*.jpeg"),
                                                       QStringLiteral("*.bmp"), QStringLiteral("*.tif"), QStringLiteral("*.tiff")},
                                                      QDir::Files)
                                            .size());
     showMessage(tr("Saved %1 (%2×%3 px); %4 pictures in the folder.")
                     .arg(QFileInfo(path).fileName())
-                    .arg(frame->image.cols)
-                    .arg(frame->image.rows)
+                    .arg(frame->image.width())
+                    .arg(frame->image.height())
                     .arg(count),
                 false);
 }

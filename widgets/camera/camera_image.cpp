@@ -11,15 +11,10 @@ CameraImageView::CameraImageView(QWidget* parent) : QWidget(parent) {
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
 }
 
-QImage CameraImageView::toImage(const cv::Mat& mat) {
-    if (mat.empty() || mat.depth() != CV_8U) return {};
-    if (mat.channels() == 1) {
-        return QImage(mat.data, mat.cols, mat.rows, static_cast<qsizetype>(mat.step), QImage::Format_Grayscale8).copy();
-    }
-    if (mat.channels() == 3) {
-        return QImage(mat.data, mat.cols, mat.rows, static_cast<qsizetype>(mat.step), QImage::Format_BGR888).copy();
-    }
-    return {};
+QImage CameraImageView::toImage(const vision::Image& frame) {
+    if (frame.empty()) return {};
+    const QImage::Format format = frame.format() == vision::PixelFormat::Grey8 ? QImage::Format_Grayscale8 : QImage::Format_BGR888;
+    return QImage(frame.data(), frame.width(), frame.height(), static_cast<qsizetype>(frame.stride()), format).copy();
 }
 
 void CameraImageView::setFrame(const CameraFrame* frame, const vision::CameraSetup* setup) {

@@ -28,8 +28,8 @@ public:
     static QColor baseColour() { return {0x25, 0x63, 0xeb}; }
     static QColor platformColour() { return {0xea, 0x58, 0x0c}; }
 
-    //! An 8-bit grey or BGR matrix as a QImage (deep copy).
-    static QImage toImage(const cv::Mat& mat);
+    //! An 8-bit grey or BGR frame as a QImage (deep copy).
+    static QImage toImage(const vision::Image& frame);
 
     QSize sizeHint() const override { return {480, 270}; }
     QSize minimumSizeHint() const override { return {240, 135}; }
