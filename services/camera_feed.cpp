@@ -80,6 +80,12 @@ std::optional<QString> CameraFeed::start(const vision::SourceSpec& spec, bool lo
     connect(worker, &CameraWorker::frameReady, this, [this, run] {
         if (run == m_run) takeFrame();
     });
+    // Queued behind the frameReady() of the frame the worker had in hand.
+    connect(worker, &CameraWorker::holding, this, [this, run] {
+        if (run != m_run || m_phase != Phase::Paused) return;
+        takeFrame();
+        emit holding();
+    });
     connect(worker, &CameraWorker::finished, this, [this, run](CameraEnd end, const QString& message) {
         if (run != m_run) return;
         // Frames measured before the end are still shown.

@@ -121,6 +121,9 @@ signals:
     void waitingChanged(bool waiting);
     //! averagedPose() changed (a frame added, a restart, another count).
     void averageChanged();
+    //! Paused, and the frame the worker had in hand when it paused has been taken: latest()
+    //! and averagedPose() stay as they are until the feed is resumed.
+    void holding();
 
 private:
     void setPhase(Phase phase, const QString& message = {});

@@ -3,6 +3,7 @@
 #include <QThread>
 
 #include <exception>
+#include <utility>
 
 namespace rrr {
 
@@ -58,12 +59,15 @@ void CameraWorker::runSource() {
         return;
     }
     emit opened(QString::fromStdString(source.description()), source.frameCount(), source.nominalRate_hz());
+    bool held = false;
     while (!m_stop) {
         if (m_paused) {
+            if (!std::exchange(held, true)) emit holding();
             // Off the GUI thread: waiting here blocks nothing but this loop.
             QThread::msleep(20);
             continue;
         }
+        held = false;
         vision::Frame f = source.read();
         if (f.status == vision::FrameStatus::End) {
             if (m_loop && source.rewind()) continue;
@@ -81,6 +85,7 @@ void CameraWorker::runSource() {
         frame.index = f.index;
         frame.name = QString::fromStdString(f.name);
         frame.rate_hz = rate(Clock::now());
+        ++m_measured;
         publish(std::move(frame));
     }
     emit finished(CameraEnd::Stopped, {});

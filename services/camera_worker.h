@@ -51,6 +51,8 @@ public:
     void setPaused(bool paused) { m_paused = paused; }
     //! From any thread: the latest measured frame, once (then nothing until the next).
     std::optional<CameraFrame> take();
+    //! From any thread: frames measured since run() began, taken or dropped.
+    qint64 measured() const { return m_measured.load(); }
 
 public slots:
     //! Opens the source and runs until stopped, ended or failed (then finished()).
@@ -61,6 +63,9 @@ signals:
     void opened(const QString& description, int frames, double rate_hz);
     //! A frame waits in take() (emitted when there was none waiting).
     void frameReady();
+    //! Paused, with the frame that was in hand already published (its frameReady() emitted
+    //! before this): no frame comes until resumed. Once each time the worker pauses.
+    void holding();
     void finished(rrr::CameraEnd end, const QString& message);
 
 private:
@@ -73,6 +78,7 @@ private:
     const bool m_loop;
     std::atomic<bool> m_stop{false};
     std::atomic<bool> m_paused{false};
+    std::atomic<qint64> m_measured{0};
     std::mutex m_mutex;
     std::optional<CameraFrame> m_latest;  // guarded by m_mutex
     qint64 m_dropped = 0;                 // guarded by m_mutex

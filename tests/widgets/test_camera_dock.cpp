@@ -20,6 +20,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDeadlineTimer>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -222,9 +223,10 @@ void TestCameraDock::setZeroFromCameraOnTheSimulatedMachine() {
     QVERIFY2(panel->averageLabel()->text().startsWith(QStringLiteral("Averaged over 10 of 10 frames")),
              qPrintable(panel->averageLabel()->text()));
 
-    // The pose acted on is the average shown: pause, then set zero.
+    // The pose acted on is the average shown: pause (the frame in hand arrives), then set zero.
+    QSignalSpy holding(&feed, &CameraFeed::holding);
     feed.setPaused(true);
-    QTest::qWait(100);
+    QTRY_COMPARE_WITH_TIMEOUT(holding.count(), 1, 10000);
     QVERIFY(feed.averagedPose() && feed.averagedPose()->frames == 10);
     const Pose measured = feed.averagedPose()->pose;
     QSignalSpy finished(&controller, &drive::MachineController::zeroFinished);
@@ -390,8 +392,11 @@ void TestCameraDock::aBusyGuiDropsFramesInsteadOfQueueing() {
     connect(&worker, &CameraWorker::frameReady, &receiver, [&ready] { ++ready; });
     connect(&thread, &QThread::started, &worker, &CameraWorker::run);
     thread.start();
-    // The GUI thread busy for a while: the worker goes on measuring, keeping only the latest.
-    QThread::msleep(1500);
+    // The GUI thread busy until the worker has measured five frames: it goes on measuring,
+    // keeping only the latest.
+    const QDeadlineTimer deadline(20000);
+    while (worker.measured() < 5 && !deadline.hasExpired()) QThread::msleep(5);
+    QVERIFY(worker.measured() >= 5);
     QCoreApplication::processEvents();
     QCOMPARE(ready, 1);  // one notification waited, however many frames were measured
     std::optional<CameraFrame> frame = worker.take();

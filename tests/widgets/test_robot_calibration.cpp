@@ -455,8 +455,9 @@ void TestRobotCalibration::theFeedSaysWhyItCannotMeasure() {
     QVERIFY2(QString::fromStdString(got->message).contains(QStringLiteral("20, 21, 22")), got->message.c_str());
 
     // Paused: no frame comes, the timeout says so.
+    QSignalSpy holding(&feed, &CameraFeed::holding);
     feed.setPaused(true);
-    QTest::qWait(300);  // what the worker had in hand arrives
+    QTRY_COMPARE_WITH_TIMEOUT(holding.count(), 1, 10000);  // what the worker had in hand has arrived
     camera.setTimeout(std::chrono::milliseconds(300));
     got.reset();
     camera.measure(keep);
@@ -466,11 +467,13 @@ void TestRobotCalibration::theFeedSaysWhyItCannotMeasure() {
     QCOMPARE(QString::fromStdString(got->message), QStringLiteral("no frame from the camera in 0.3 s (it is paused)"));
 
     // Stopped while waiting: at once, saying so.
+    QSignalSpy resumed(&feed, &CameraFeed::frameChanged);
     feed.setPaused(false);
+    QTRY_VERIFY_WITH_TIMEOUT(resumed.count() >= 1, 10000);  // the worker has left its pause
     camera.setTimeout(FeedPoseCamera::kTimeout);
     got.reset();
     feed.setPaused(true);
-    QTest::qWait(300);
+    QTRY_COMPARE_WITH_TIMEOUT(holding.count(), 2, 10000);
     camera.measure(keep);
     feed.stop();
     QVERIFY(got.has_value());
