@@ -193,8 +193,13 @@ void TestCameraStop::aStartWaitsForTheStoppedReadOfTheSameSource() {
     QCOMPARE(waiting.count(), 1);
     QVERIFY2(status->text().startsWith(QStringLiteral("Waiting for the stopped read of this source to return (at most 12 s)")),
              qPrintable(status->text()));
-    QTest::qWait(300);
+    // Only the stopped read's end or the release wait (12 s) can start it: with every event
+    // handled, it still waits, its reader not started.
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
     QCOMPARE(feed.phase(), CameraFeed::Phase::Starting);
+    QVERIFY(feed.waitingForRelease());
+    QCOMPARE(waiting.count(), 1);
     QCOMPARE(feed.framesTaken(), 0);
     QCOMPARE(threadsInOpen(), 1);
     QCOMPARE(CameraRun::alive(), 2);
@@ -219,7 +224,10 @@ void TestCameraStop::aStartWaitsForTheStoppedReadOfTheSameSource() {
     QCOMPARE(CameraRun::alive(), 1);
     QVERIFY(releaseReader(m_scene.fifo));
     QTRY_COMPARE_WITH_TIMEOUT(CameraRun::alive(), 0, 20000);
-    QTest::qWait(100);
+    // The run went after its ended() was handled (it deletes itself there): whatever the end
+    // of the read could start has had its turn.
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
     QCOMPARE(feed.phase(), CameraFeed::Phase::Stopped);
     QCOMPARE(threadsInOpen(), 0);
 }
