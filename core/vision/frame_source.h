@@ -36,7 +36,7 @@ enum class FrameStatus {
 
 struct Frame {
     FrameStatus status = FrameStatus::Failed;
-    Image image;          //!< 8-bit BGR or grey, shared with nobody else when read
+    Image image;          //!< 8-bit BGR or grey; the source keeps no reference to it
     int index = -1;       //!< 0 for the first frame since opening (or the last rewind)
     std::string name;     //!< the image file of a folder's frame; empty otherwise
     std::string message;  //!< why, when Failed
