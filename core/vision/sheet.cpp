@@ -269,7 +269,8 @@ std::vector<std::string> writeSheet(const Sheet& sheet, const std::string& path,
     std::vector<std::string> written;
     for (std::size_t i = 0; i < sheet.pages.size(); ++i) {
         const std::string name = i == 0 ? path : path.substr(0, dot) + "-" + std::to_string(i + 1) + path.substr(dot);
-        const auto bytes = pngWithResolution(matOf(rasterise(sheet, static_cast<int>(i), dpi)), dpi);
+        const Image page = rasterise(sheet, static_cast<int>(i), dpi);
+        const auto bytes = pngWithResolution(matOf(page), dpi);
         writeBytes(name, reinterpret_cast<const char*>(bytes.data()), bytes.size());
         written.push_back(name);
     }

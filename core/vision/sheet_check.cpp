@@ -223,7 +223,8 @@ SheetCheck verifyPdf(const std::string& file, const Sheet& sheet) {
         // The page as the file draws it, decoded: the markers are what the detector will see.
         Sheet page = back;
         page.pages = {back.pages[i]};
-        check.markers += decodeMarkers(matOf(rasterise(page, 0, checkDpi(page, 0))), sheet.pages[i].markerIds, where);
+        const Image raster = rasterise(page, 0, checkDpi(page, 0));
+        check.markers += decodeMarkers(matOf(raster), sheet.pages[i].markerIds, where);
         ++check.pages;
     }
     return check;

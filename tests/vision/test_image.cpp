@@ -81,7 +81,8 @@ TEST(Image, BadLayoutsAreRefused) {
     EXPECT_THROW(Image(4, 4, PixelFormat::Bgr8, 11, pixels), std::invalid_argument);
     EXPECT_THROW(Image(4, 4, PixelFormat::Grey8, 4, nullptr), std::invalid_argument);
     EXPECT_TRUE(Image(0, 4, PixelFormat::Grey8, 0, nullptr).empty());
-    EXPECT_TRUE(matOf(Image()).empty());
+    const Image none;
+    EXPECT_TRUE(matOf(none).empty());
 }
 
 TEST(Image, FilesAreWrittenAndReadBack) {

@@ -73,7 +73,8 @@ TEST(Sheet, PdfIsWellFormed) {
 
 TEST(Sheet, CharucoBoardRasterMatchesOpenCvBoard) {
     const Sheet sheet = charucoSheet(7, 5, 30, 22);
-    const cv::Mat img = matOf(rasterise(sheet, 0, 100));
+    const Image page = rasterise(sheet, 0, 100);
+    const cv::Mat img = matOf(page);
     const auto found = detectMarkers(img);
     EXPECT_EQ(found.size(), 17u);  // 7 × 5 squares, half of them white with a marker
     for (const auto& d : found) EXPECT_LT(d.id, 17);
