@@ -10,6 +10,7 @@
 #include "io/robot_file.h"
 #include "vision/camera_setup.h"
 #include "vision/frame_source.h"
+#include "vision/image_cv.h"
 #include "vision/measure.h"
 #include "vision/view_check.h"
 
@@ -64,7 +65,7 @@ public:
             return std::nullopt;
         }
         if (frame.channels() == 3) cv::cvtColor(frame, frame, cv::COLOR_BGR2GRAY);
-        const vision::Measurement m = vision::measureImage(m_setup, frame);
+        const vision::Measurement m = vision::measureImage(m_setup, vision::imageOf(frame));
         // Only a missing platform leaves the camera's pose usable (a blurred or dark frame does not).
         if (m.status != vision::MeasureStatus::Ok && m.status != vision::MeasureStatus::NoPlatform) {
             why = m.message;
@@ -93,7 +94,7 @@ public:
         }
         if (!frame.empty()) {
             if (frame.channels() == 3) cv::cvtColor(frame, frame, cv::COLOR_BGR2GRAY);
-            const vision::Measurement m = vision::measureImage(m_setup, frame);
+            const vision::Measurement m = vision::measureImage(m_setup, vision::imageOf(frame));
             r.ok = m.status == vision::MeasureStatus::Ok;
             r.message = m.message;
             if (r.ok) {

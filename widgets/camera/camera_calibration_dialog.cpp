@@ -6,6 +6,7 @@
 
 #include "vision/camera_file.h"
 #include "vision/frame_source.h"
+#include "vision/image.h"
 
 #include <QDialogButtonBox>
 #include <QDir>
@@ -22,7 +23,6 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include <opencv2/imgcodecs.hpp>
 
 namespace rrr {
 
@@ -166,19 +166,13 @@ void CameraCalibrationDialog::saveFrame() {
     const QString path = dir.filePath(QStringLiteral("charuco-%1.png").arg(n, 3, 10, QLatin1Char('0')));
     const std::string file = path.toStdString();
     // Written means read back at the frame's size.
-    bool ok = false;
-    try {
-        ok = cv::imwrite(file, frame->image) && cv::imread(file, cv::IMREAD_UNCHANGED).size() == frame->image.size();
-    } catch (const cv::Exception&) {
-        ok = false;
-    }
-    if (!ok) return showMessage(tr("Cannot write %1.").arg(path), true);
+    if (vision::writeImage(frame->image, file)) return showMessage(tr("Cannot write %1.").arg(path), true);
     // Counted as the calibration will read them.
     const int count = static_cast<int>(vision::FrameSource::folderImages(folder.toStdString(), nullptr).size());
     showMessage(tr("Saved %1 (%2×%3 px); %4 pictures in the folder.")
                     .arg(QFileInfo(path).fileName())
-                    .arg(frame->image.cols)
-                    .arg(frame->image.rows)
+                    .arg(frame->image.width())
+                    .arg(frame->image.height())
                     .arg(count),
                 false);
 }
