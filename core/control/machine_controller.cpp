@@ -64,7 +64,9 @@ MachineController::MachineController(MachineSession* session, std::optional<Mach
     qRegisterMetaType<rrr::drive::Refusal>();
     m_followTimer.setInterval(kFollowInterval_ms);
     m_followTimer.setSingleShot(true);
-    connect(&m_followTimer, &QTimer::timeout, this, &MachineController::followTick);
+    m_followTimer.setClock(m_session->clock());
+    connect(&m_followTimer, &drive::ClockTimer::timeout, this, &MachineController::followTick);
+    connect(m_session, &MachineSession::clockChanged, this, [this] { m_followTimer.setClock(m_session->clock()); });
     connect(m_session, &MachineSession::machineChanged, this, &MachineController::attach);
     attach();
 }

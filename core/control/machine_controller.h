@@ -14,6 +14,7 @@
 
 #include "control/machine_memory.h"
 #include "control/machine_session.h"
+#include "drive/clock_timer.h"
 #include "drive/motion_outcome.h"
 
 #include "motion/path.h"
@@ -24,7 +25,6 @@
 #include "kinematics/types.h"
 
 #include <QObject>
-#include <QTimer>
 
 #include <optional>
 #include <vector>
@@ -263,7 +263,7 @@ private:
     };
     std::optional<FollowTarget> m_followTarget;
     double m_followSpeed = 10.0;
-    QTimer m_followTimer;
+    drive::ClockTimer m_followTimer;
     struct RunPlan {
         drive::CrankRun run;
         std::vector<int> sampleSegment;  //!< path segment of each sample

@@ -52,7 +52,7 @@ void MachineSession::useSimulated() {
 }
 
 void MachineSession::useGrbl(const QString& port, const drive::GrblOptions& options) {
-    install(std::make_unique<drive::GrblMachine>(port, options, m_motors), Backend::Grbl);
+    install(std::make_unique<drive::GrblMachine>(port, options, m_motors, m_clock), Backend::Grbl);
 }
 
 void MachineSession::useParport(const drive::ParportConfig& config) {
@@ -62,7 +62,10 @@ void MachineSession::useParport(const drive::ParportConfig& config) {
 void MachineSession::setClock(std::shared_ptr<drive::Clock> clock) {
     m_clock = std::move(clock);
     if (auto* sim = qobject_cast<drive::SimulatedMachine*>(m_machine.get()); sim && !sim->isMoving()) sim->setClock(m_clock);
+    emit clockChanged();
 }
+
+std::shared_ptr<drive::Clock> MachineSession::clock() const { return m_clock ? m_clock : drive::steadyClock(); }
 
 void MachineSession::useMachine(std::unique_ptr<drive::Machine> machine, Backend backend) {
     if (machine) install(std::move(machine), backend);

@@ -38,10 +38,14 @@ public:
     void useParport(const drive::ParportConfig& config);
     //! For tests and tools: any machine built on this session's motor settings.
     void useMachine(std::unique_ptr<drive::Machine> machine, Backend backend);
-    //! The time the simulation and the parallel port's steps run on (drive/clock.h), for the
-    //! present simulated machine when nothing moves and for every useSimulated() and
-    //! useParport() after; null: the steady clock. Tests skip theirs instead of sleeping.
+    //! The time the machines and the controller run on (drive/clock.h): the simulation, the
+    //! parallel port's steps and GRBL's timeouts, for the present simulated machine when
+    //! nothing moves and for every useSimulated(), useParport() and useGrbl() after, and at
+    //! once for the controller's timers; null: the steady clock. Tests move theirs on
+    //! instead of sleeping.
     void setClock(std::shared_ptr<drive::Clock> clock);
+    //! The clock set (steadyClock() when none).
+    std::shared_ptr<drive::Clock> clock() const;
 
     const drive::MotorSet& motors() const { return m_motors; }
     //! Validates, stores (QSettings) and hands the settings to the backend.
@@ -68,6 +72,8 @@ public:
 signals:
     //! The backend object was replaced (reconnect signal handlers to machine()).
     void machineChanged();
+    //! setClock() gave a new time.
+    void clockChanged();
     void stateChanged(rrr::drive::MachineState state);
     //! The reported crank angles changed.
     void positionChanged();

@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 add_library(rrr_drive STATIC
   clock.cpp
+  clock_timer.cpp
   motor_settings.cpp
   profile.cpp
   run_clock.cpp

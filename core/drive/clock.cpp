@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <ctime>
+#include <vector>
 
 namespace rrr::drive {
 
@@ -18,6 +19,33 @@ std::int64_t wallNs() {
     return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 }  // namespace
+
+int Clock::listenToJumps(std::function<void()> listener) const {
+    std::lock_guard lock(m_listenersMutex);
+    const int id = m_nextListener++;
+    m_listeners.emplace(id, std::move(listener));
+    return id;
+}
+
+void Clock::unlisten(int id) const {
+    std::lock_guard lock(m_listenersMutex);
+    m_listeners.erase(id);
+}
+
+void Clock::jumped() const {
+    // Recursive: a listener (a timer's owner firing) may unlisten, listen or jump again.
+    // Looked up by id on each call, so that one erased meanwhile is not called.
+    std::lock_guard lock(m_listenersMutex);
+    std::vector<int> ids;
+    ids.reserve(m_listeners.size());
+    for (const auto& [id, listener] : m_listeners) ids.push_back(id);
+    for (const int id : ids) {
+        const auto it = m_listeners.find(id);
+        if (it == m_listeners.end()) continue;
+        const std::function<void()> listener = it->second;
+        listener();
+    }
+}
 
 std::int64_t SteadyClock::now_ns() const { return wallNs() + m_skipped_ns.load(); }
 
@@ -59,6 +87,7 @@ void ManualClock::advance(std::int64_t by_ns) {
         m_now_ns.fetch_add(by_ns);
     }
     m_moved.notify_all();
+    jumped();
 }
 
 }  // namespace rrr::drive

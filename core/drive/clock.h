@@ -6,6 +6,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 
@@ -21,6 +23,25 @@ public:
     virtual void sleepUntil(std::int64_t t_ns) = 0;
     //! Time now [s].
     double now_s() const { return static_cast<double>(now_ns()) * 1e-9; }
+    //! True when time goes by on its own (the wall clock): a timer on it may wait on the
+    //! system's timers and only needs telling about jumps. False for time that moves only
+    //! when told, on which a timer waits for jumps alone.
+    virtual bool passesByItself() const = 0;
+
+    //! Calls `listener` after every jump of the time (a skip, an advance), on the thread
+    //! that made it; returns the id that unlistens. A listener may unlisten itself or any
+    //! other one while it is called.
+    int listenToJumps(std::function<void()> listener) const;
+    void unlisten(int id) const;
+
+protected:
+    //! Tells the listeners that the time jumped.
+    void jumped() const;
+
+private:
+    mutable std::recursive_mutex m_listenersMutex;
+    mutable std::map<int, std::function<void()>> m_listeners;
+    mutable int m_nextListener = 0;
 };
 
 //! CLOCK_MONOTONIC, plus whatever skip() added. Sleeps use clock_nanosleep(TIMER_ABSTIME) in
@@ -30,9 +51,14 @@ class SteadyClock : public Clock {
 public:
     std::int64_t now_ns() const override;
     void sleepUntil(std::int64_t t_ns) override;
+    bool passesByItself() const override { return true; }
     //! Moves this clock `by_ns` ahead of the wall clock for good: what it drives finds that
-    //! much more time gone by on its next look, without anyone waiting for it.
-    void skip(std::int64_t by_ns) { m_skipped_ns.fetch_add(by_ns); }
+    //! much more time gone by on its next look, without anyone waiting for it, and the
+    //! timers on it that fell due fire now.
+    void skip(std::int64_t by_ns) {
+        m_skipped_ns.fetch_add(by_ns);
+        jumped();
+    }
 
 private:
     std::atomic<std::int64_t> m_skipped_ns{0};
@@ -50,7 +76,9 @@ public:
     explicit ManualClock(std::int64_t start_ns = 0, Sleeps sleeps = Sleeps::Wait);
     std::int64_t now_ns() const override { return m_now_ns.load(); }
     void sleepUntil(std::int64_t t_ns) override;
-    //! Moves the time on by `by_ns` (≥ 0) and wakes the sleepers it passes.
+    bool passesByItself() const override { return false; }
+    //! Moves the time on by `by_ns` (≥ 0), wakes the sleepers it passes and fires the
+    //! timers that fell due.
     void advance(std::int64_t by_ns);
     //! Moves the time on by `by_s` seconds.
     void advance_s(double by_s) { advance(static_cast<std::int64_t>(by_s * 1e9)); }

@@ -30,10 +30,16 @@ GrblLink::GrblLink(const QString& path, const Options& options, QObject* parent)
         else
             m_writeStall.start();
     });
-    connect(&m_watchdogTimer, &QTimer::timeout, this, &GrblLink::watchdog);
+    connect(&m_watchdogTimer, &ClockTimer::timeout, this, &GrblLink::watchdog);
 }
 
 GrblLink::~GrblLink() { close(); }
+
+void GrblLink::setClock(const std::shared_ptr<const Clock>& clock) {
+    m_watchdogTimer.setClock(clock);
+    m_lastValid.setClock(clock);
+    m_writeStall.setClock(clock);
+}
 
 std::optional<QString> GrblLink::open() {
     if (m_port.isOpen()) return std::nullopt;

@@ -4,12 +4,12 @@
 //! matched to the line it answers, real-time bytes written at once, and a watchdog that
 //! declares the line lost when no valid answer comes. Knows nothing of motion.
 
+#include "drive/clock_timer.h"
+
 #include <QByteArray>
-#include <QElapsedTimer>
 #include <QObject>
 #include <QSerialPort>
 #include <QString>
-#include <QTimer>
 
 #include <deque>
 #include <functional>
@@ -39,6 +39,9 @@ public:
 
     GrblLink(const QString& path, const Options& options, QObject* parent = nullptr);
     ~GrblLink() override;
+
+    //! The watchdog's time (steadyClock() unless set).
+    void setClock(const std::shared_ptr<const Clock>& clock);
 
     const QString& path() const { return m_path; }
     //! Opens and sets up the port; the reason on failure (nothing stays open).
@@ -102,9 +105,9 @@ private:
     QString m_path;
     Options m_options;
     QSerialPort m_port;
-    QTimer m_watchdogTimer;
-    QElapsedTimer m_lastValid;
-    QElapsedTimer m_writeStall;
+    ClockTimer m_watchdogTimer;
+    ClockStopwatch m_lastValid;
+    ClockStopwatch m_writeStall;
     QByteArray m_rx;
     std::deque<Line> m_outbox;
     std::deque<Line> m_inflight;

@@ -25,9 +25,14 @@ bool isTextLine(const QByteArray& line) {
 }  // namespace
 
 GrblMachine::GrblMachine(const QString& portPath, const GrblOptions& options, const MotorSet& motors,
-                         QObject* parent)
+                         std::shared_ptr<const Clock> clock, QObject* parent)
     : Machine(motors, parent), m_path(portPath), m_options(options),
-      m_link(portPath, GrblLink::Options{options.baud, options.answerTimeout_ms, options.keepDtr}) {
+      m_link(portPath, GrblLink::Options{options.baud, options.answerTimeout_ms, options.keepDtr}),
+      m_lastProgress(clock) {
+    m_link.setClock(clock);
+    m_pollTimer.setClock(clock);
+    m_bannerTimer.setClock(clock);
+    m_stopTimer.setClock(clock);
     m_pollTimer.setInterval(std::max(200, options.pollInterval_ms));
     m_bannerTimer.setSingleShot(true);
     m_stopTimer.setSingleShot(true);
@@ -49,12 +54,12 @@ GrblMachine::GrblMachine(const QString& portPath, const GrblOptions& options, co
         }
         emit traffic(LinkDirection::Received, line);
     });
-    connect(&m_pollTimer, &QTimer::timeout, this, [this] {
+    connect(&m_pollTimer, &ClockTimer::timeout, this, [this] {
         writeRealtime(grbl::kStatusQuery);
         superviseMotion();
     });
-    connect(&m_bannerTimer, &QTimer::timeout, this, &GrblMachine::onBannerTimeout);
-    connect(&m_stopTimer, &QTimer::timeout, this, [this] {
+    connect(&m_bannerTimer, &ClockTimer::timeout, this, &GrblMachine::onBannerTimeout);
+    connect(&m_stopTimer, &ClockTimer::timeout, this, [this] {
         if (m_stop == Stop::Holding) {
             // The hold did not report a stop in time: reset anyway, nothing may resume.
             m_stop = Stop::Resetting;

@@ -3,12 +3,12 @@
 //! M1..M3 are the GRBL axes X, Y, Z; one GRBL "mm" is one crank degree (machine steps
 //! divided by steps per degree, so inverted motors read negated).
 
+#include "drive/clock_timer.h"
 #include "drive/grbl_link.h"
 #include "drive/grbl_protocol.h"
 #include "drive/machine.h"
 
-#include <QElapsedTimer>
-#include <QTimer>
+#include <memory>
 
 namespace rrr::drive {
 
@@ -45,8 +45,10 @@ class GrblMachine : public Machine {
     Q_OBJECT
 public:
     //! `portPath`: a serial device or any path (e.g. a pty); nothing opens before connectMachine().
+    //! Every timeout (banner, answers, status polls, stalls, the E-stop's waits) runs on
+    //! `clock` (steadyClock() when none).
     GrblMachine(const QString& portPath, const GrblOptions& options, const MotorSet& motors,
-                QObject* parent = nullptr);
+                std::shared_ptr<const Clock> clock = nullptr, QObject* parent = nullptr);
     ~GrblMachine() override;
 
     QString description() const override;
@@ -148,10 +150,10 @@ private:
     QString m_path;
     GrblOptions m_options;
     GrblLink m_link;
-    QTimer m_pollTimer;
-    QTimer m_bannerTimer;
-    QTimer m_stopTimer;
-    QElapsedTimer m_lastProgress;
+    ClockTimer m_pollTimer;
+    ClockTimer m_bannerTimer;
+    ClockTimer m_stopTimer;
+    ClockStopwatch m_lastProgress;
     std::array<double, 3> m_wco{};
     bool m_wcoKnown = false;
     std::array<double, 3> m_g54{};

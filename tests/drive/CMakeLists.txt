@@ -1,7 +1,7 @@
 # Drive module tests: GRBL against a pty emulator, parallel port against a recording port
 # (the emulator and the port are in tests/support). Runs go through the controller, as the
 # studio's and `rrr`'s do.
-add_executable(test_drive test_motion.cpp test_grbl.cpp test_parport.cpp test_grbl_link.cpp test_run.cpp
+add_executable(test_drive test_motion.cpp test_clock_timer.cpp test_grbl.cpp test_parport.cpp test_grbl_link.cpp test_run.cpp
                test_pen_runs.cpp test_clean_runs.cpp test_simulated.cpp)
 target_link_libraries(test_drive PRIVATE rrr_qt_gtest_main rrr_drive_testkit rrr::drive rrr::control rrr::io Qt6::Test GTest::gtest)
 rrr_target_warnings(test_drive)
