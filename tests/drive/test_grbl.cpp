@@ -1,14 +1,15 @@
 // The GRBL driver against the emulator on a pty, through a real QSerialPort.
 #include "grbl_emulator.h"
+#include "grbl_rig.h"
 #include "status_polls.h"
 
+#include "drive/clock.h"
 #include "drive/grbl_machine.h"
 #include "drive/grbl_protocol.h"
 #include "kinematics/types.h"
 
-#include <QEventLoop>
+#include <QCoreApplication>
 #include <QSignalSpy>
-#include <QTimer>
 #include <QTest>
 
 #include <gtest/gtest.h>
@@ -18,6 +19,8 @@
 
 using namespace rrr::drive;
 using rrr::test::GrblEmulator;
+using rrr::test::GrblRig;
+using rrr::test::quickGrbl;
 using rrr::test::afterStatusPolls;
 
 namespace {
@@ -30,58 +33,6 @@ MotorSet fastMotors() {
     }
     return motors;
 }
-
-GrblOptions quickOptions() {
-    GrblOptions o;
-    o.bannerWait_ms = 150;
-    o.answerTimeout_ms = 1000;
-    return o;
-}
-
-struct Rig {
-    explicit Rig(GrblEmulator::Options eo = {}, MotorSet motors = fastMotors())
-        : emu(eo), grbl(QString::fromStdString(emu.slavePath()), quickOptions(), motors) {
-        QObject::connect(&grbl, &Machine::error, [this](const QString& e) { errors << e; });
-        QObject::connect(&grbl, &Machine::motionFinished, [this](const MotionOutcome& o) {
-            ++finished;
-            lastOk = o.done();
-            lastEnd = o.end;
-            lastReason = o.detail;
-        });
-    }
-    bool connect() {
-        grbl.connectMachine();
-        return QTest::qWaitFor([&] { return grbl.state() == MachineState::Idle; }, 3000);
-    }
-    //! Woken by the signal itself: QTest::qWaitFor polls in 10 ms sleeps, too slow for
-    //! thousands of jogs.
-    bool waitFinished(int count, int timeout_ms = 5000) {
-        if (finished >= count) return true;
-        QEventLoop loop;
-        QTimer timer;
-        timer.setSingleShot(true);
-        QObject::connect(&timer, &QTimer::timeout, &loop, &QEventLoop::quit);
-        auto c = QObject::connect(&grbl, &Machine::motionFinished, &loop, [&] {
-            if (finished >= count) loop.quit();
-        });
-        timer.start(timeout_ms);
-        loop.exec();
-        QObject::disconnect(c);
-        return finished >= count;
-    }
-    bool hasError(const QString& part) const {
-        for (const QString& e : errors)
-            if (e.contains(part, Qt::CaseInsensitive)) return true;
-        return false;
-    }
-    GrblEmulator emu;
-    GrblMachine grbl;
-    QStringList errors;
-    int finished = 0;
-    bool lastOk = false;
-    MotionEnd lastEnd = MotionEnd::Done;
-    QString lastReason;
-};
 
 }  // namespace
 
@@ -132,19 +83,19 @@ TEST(GrblProtocol, CodesHaveMeanings) {
 }
 
 TEST(GrblMachine, ConnectsToARunningBoardWithoutResettingIt) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     const auto t0 = std::chrono::steady_clock::now();
     ASSERT_TRUE(rig.connect()) << rig.errors.join("; ").toStdString();
     // No banner: the board answers '?' at once, so it is running and keeps its position;
     // no reset, no banner wait.
     EXPECT_EQ(rig.emu.realtimeCount(0x18), 0);
-    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(quickOptions().bannerWait_ms));
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(quickGrbl().bannerWait_ms));
     EXPECT_FALSE(rig.grbl.startedFresh());
     EXPECT_TRUE(rig.errors.isEmpty());
 }
 
 TEST(GrblMachine, ReadsTheWorkOffsetsBeforeReportingAPosition) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     const Steps declared{100, -200, 300};
     QSignalSpy zeroed(&rig.grbl, &Machine::zeroFinished);
@@ -153,7 +104,7 @@ TEST(GrblMachine, ReadsTheWorkOffsetsBeforeReportingAPosition) {
     EXPECT_TRUE(zeroed[0][0].value<RequestOutcome>().confirmed()) << zeroed[0][0].value<RequestOutcome>().detail.toStdString();
     rig.grbl.disconnectMachine();
     // A second connection: the first report may not carry WCO; MPos alone is not the position.
-    GrblMachine again(QString::fromStdString(rig.emu.slavePath()), quickOptions(), fastMotors());
+    GrblMachine again(QString::fromStdString(rig.emu.slavePath()), quickGrbl(), fastMotors());
     QList<Steps> seen;
     QObject::connect(&again, &Machine::positionChanged, [&](const Steps& s) { seen << s; });
     again.connectMachine();
@@ -165,28 +116,36 @@ TEST(GrblMachine, ReadsTheWorkOffsetsBeforeReportingAPosition) {
 TEST(GrblMachine, ConnectsOnTheBannerOfARebootingBoard) {
     GrblEmulator::Options eo;
     eo.bannerOnStart = true;
-    Rig rig(eo);
+    // The driver's time stands still unless the test moves it: the connection needs none
+    // (the booted board answers the first status query at once).
+    auto clock = std::make_shared<ManualClock>();
+    GrblRig rig(eo, fastMotors(), quickGrbl(), clock);
     ASSERT_TRUE(rig.connect());
     EXPECT_EQ(rig.emu.realtimeCount(0x18), 0);
-    // Polled at no more than 5 Hz (one more may fall inside the window); at least 3 even
-    // when a loaded machine delays the timer.
+    // Polled at 5 Hz, GRBL's recommended most: one query at each 200 ms of the driver's
+    // time, and a second of it holds five.
     const int before = rig.emu.realtimeCount('?');
-    QTest::qWait(1000);
-    EXPECT_LE(rig.emu.realtimeCount('?') - before, 6);
-    EXPECT_GE(rig.emu.realtimeCount('?') - before, 3);
+    for (int k = 1; k <= 5; ++k) {
+        clock->advance(199 * 1000000LL);
+        QCoreApplication::processEvents();
+        clock->advance(1 * 1000000LL);
+        ASSERT_TRUE(QTest::qWaitFor([&] { return rig.emu.realtimeCount('?') - before >= k; }, 3000)) << "poll " << k;
+        EXPECT_EQ(rig.emu.realtimeCount('?') - before, k);
+    }
+    EXPECT_EQ(rig.grbl.state(), MachineState::Idle) << rig.errors.join("; ").toStdString();
 }
 
 TEST(GrblMachine, SilentDeviceIsReported) {
     GrblEmulator::Options eo;
     eo.mute = true;
-    Rig rig(eo);
+    GrblRig rig(eo, fastMotors());
     rig.grbl.connectMachine();
     EXPECT_TRUE(QTest::qWaitFor([&] { return rig.hasError("no GRBL banner"); }, 4000)) << rig.errors.join("; ").toStdString();
     EXPECT_EQ(rig.grbl.state(), MachineState::Disconnected);
 }
 
 TEST(GrblMachine, MissingPortIsReported) {
-    GrblMachine grbl("/dev/does-not-exist-rrr", quickOptions(), fastMotors());
+    GrblMachine grbl("/dev/does-not-exist-rrr", quickGrbl(), fastMotors());
     QSignalSpy errors(&grbl, &Machine::error);
     grbl.connectMachine();
     ASSERT_EQ(errors.count(), 1);
@@ -201,7 +160,7 @@ TEST(GrblMachine, ConfigureWritesSettingsOneAtATime) {
     motors[2].accel_deg_s2 = 120;
     motors[2].minDeg = -90;
     motors[2].maxDeg = 270;
-    Rig rig({}, motors);
+    GrblRig rig({}, motors);
     QSignalSpy done(&rig.grbl, &Machine::configured);
     // Not connected: refused at once, nothing written.
     rig.grbl.configure();
@@ -226,12 +185,12 @@ TEST(GrblMachine, ConfigureWritesSettingsOneAtATime) {
 }
 
 TEST(GrblMachine, JogReportsTheTargetPosition) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     const Steps target{120, -75, 33};
     ASSERT_FALSE(rig.grbl.jogTo(target, 60.0));
     ASSERT_TRUE(rig.waitFinished(1));
-    EXPECT_TRUE(rig.lastOk) << rig.lastReason.toStdString();
+    EXPECT_TRUE(rig.last().done()) << rig.last().detail.toStdString();
     EXPECT_EQ(rig.grbl.position(), target);
     const auto emu = rig.emu.positionSteps();
     EXPECT_EQ(emu, target);
@@ -240,12 +199,12 @@ TEST(GrblMachine, JogReportsTheTargetPosition) {
 }
 
 TEST(GrblMachine, MoveIsCoordinatedAndWaitsForTheEnd) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     const Steps target{200, 100, -50};
     ASSERT_FALSE(rig.grbl.moveTo(target, 90.0));
     ASSERT_TRUE(rig.waitFinished(1));
-    EXPECT_TRUE(rig.lastOk);
+    EXPECT_TRUE(rig.last().done());
     EXPECT_EQ(rig.grbl.position(), target);
     bool sawG1 = false;
     for (const auto& l : rig.emu.lines()) sawG1 |= l.rfind("G90 G1 X", 0) == 0;
@@ -253,7 +212,7 @@ TEST(GrblMachine, MoveIsCoordinatedAndWaitsForTheEnd) {
 }
 
 TEST(GrblMachine, ContinuousJogStopsOnCancel) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     ASSERT_FALSE(rig.grbl.jogContinuous(1, +1, 20.0));
     ASSERT_TRUE(QTest::qWaitFor([&] { return rig.emu.positionSteps()[1] >= 8; }, 3000));
@@ -273,7 +232,7 @@ TEST(GrblMachine, ContinuousJogStopsOnCancel) {
 }
 
 TEST(GrblMachine, CancelBeforeTheJogStartsStillStopsIt) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     ASSERT_FALSE(rig.grbl.jogContinuous(0, -1, 20.0));
     rig.grbl.cancelJog();  // the jog line has not been acknowledged yet
@@ -284,7 +243,7 @@ TEST(GrblMachine, CancelBeforeTheJogStartsStillStopsIt) {
 }
 
 TEST(GrblMachine, HoldAndResume) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     const Steps target{0, 0, 100};
     ASSERT_FALSE(rig.grbl.moveTo(target, 40.0));
@@ -296,22 +255,22 @@ TEST(GrblMachine, HoldAndResume) {
     EXPECT_LT(held, 100);
     ASSERT_TRUE(afterStatusPolls(rig.emu));
     EXPECT_EQ(rig.emu.positionSteps()[2], held);
-    EXPECT_EQ(rig.finished, 0);
+    EXPECT_EQ(rig.finished(), 0);
     rig.grbl.resume();
     ASSERT_TRUE(rig.waitFinished(1));
-    EXPECT_TRUE(rig.lastOk);
+    EXPECT_TRUE(rig.last().done());
     EXPECT_EQ(rig.grbl.position(), target);
 }
 
 TEST(GrblMachine, AlarmStopsAndLocksUntilUnlocked) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     ASSERT_FALSE(rig.grbl.moveTo({0, 300, 0}, 30.0));
     ASSERT_TRUE(QTest::qWaitFor([&] { return rig.emu.positionSteps()[1] > 0; }, 3000));
     rig.emu.raiseAlarm(1);
     ASSERT_TRUE(rig.waitFinished(1));
-    EXPECT_FALSE(rig.lastOk);
-    EXPECT_TRUE(rig.lastReason.contains("hard limit")) << rig.lastReason.toStdString();
+    EXPECT_FALSE(rig.last().done());
+    EXPECT_TRUE(rig.last().detail.contains("hard limit")) << rig.last().detail.toStdString();
     EXPECT_TRUE(rig.hasError("Alarm 1: hard limit"));
     EXPECT_TRUE(QTest::qWaitFor([&] { return rig.grbl.state() == MachineState::Alarm; }, 1000));
     auto refused = rig.grbl.jogTo({0, 0, 0}, 10.0);
@@ -322,7 +281,7 @@ TEST(GrblMachine, AlarmStopsAndLocksUntilUnlocked) {
 }
 
 TEST(GrblMachine, ErrorsAreExplained) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     rig.grbl.sendCommand("$J=G91 X1");  // no feed rate
     EXPECT_TRUE(QTest::qWaitFor([&] { return rig.hasError("error 22"); }, 2000)) << rig.errors.join("; ").toStdString();
@@ -336,7 +295,7 @@ TEST(GrblMachine, ErrorsAreExplained) {
 }
 
 TEST(GrblMachine, SoftLimitRefusedBeforeAnythingIsSent) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     const auto before = rig.emu.lines().size();
     const MotorSettings m;
@@ -348,7 +307,7 @@ TEST(GrblMachine, SoftLimitRefusedBeforeAnythingIsSent) {
 }
 
 TEST(GrblMachine, SetZeroUsesWorkCoordinates) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     const MotorSettings m;
     const Steps home{m.toSteps(rrr::degToRad(9.0)), m.toSteps(rrr::degToRad(115.0)), m.toSteps(rrr::degToRad(235.0))};
@@ -367,7 +326,8 @@ TEST(GrblMachine, SetZeroUsesWorkCoordinates) {
 }
 
 TEST(GrblMachine, UnplugDuringJogDisconnectsAndSendsNothingMore) {
-    Rig rig;
+    auto clock = std::make_shared<SteadyClock>();
+    GrblRig rig({}, fastMotors(), quickGrbl(), clock);
     ASSERT_TRUE(rig.connect());
     QSignalSpy states(&rig.grbl, &Machine::stateChanged);
     ASSERT_FALSE(rig.grbl.jogContinuous(0, +1, 10.0));
@@ -376,20 +336,23 @@ TEST(GrblMachine, UnplugDuringJogDisconnectsAndSendsNothingMore) {
     ASSERT_TRUE(QTest::qWaitFor([&] { return rig.grbl.state() == MachineState::Disconnected; }, 3000));
     EXPECT_TRUE(rig.hasError("Machine lost")) << rig.errors.join("; ").toStdString();
     ASSERT_TRUE(rig.waitFinished(1, 100));
-    EXPECT_FALSE(rig.lastOk);
+    EXPECT_FALSE(rig.last().done());
     const qint64 sent = rig.grbl.bytesSent();
     // Key presses after the loss are refused and nothing is written.
     EXPECT_TRUE(rig.grbl.jogContinuous(0, +1, 10.0));
     rig.grbl.cancelJog();
     rig.grbl.emergencyStop();
-    QTest::qWait(600);
+    // Ten seconds of the driver's time: every poll, hold, reset and answer wait it could
+    // have left running fires inside the skips, and none writes.
+    for (int i = 0; i < 10; ++i) clock->skip(1000 * 1000000LL);
+    QCoreApplication::processEvents();
     EXPECT_EQ(rig.grbl.bytesSent(), sent);
 }
 
 TEST(GrblMachine, CharacterCountingNeverOverrunsTheRxBuffer) {
     GrblEmulator::Options eo;
     eo.plannerBlocks = 4;  // a small planner keeps lines waiting in the RX buffer
-    Rig rig(eo);
+    GrblRig rig(eo, fastMotors());
     ASSERT_TRUE(rig.connect());
     for (int i = 0; i < 60; ++i) rig.grbl.sendCommand("$J=G91 X0.5 Y-0.25 Z0.125 F3000");
     EXPECT_LE(rig.grbl.bufferedBytes(), grbl::kRxBufferSize - 1);
@@ -406,7 +369,7 @@ TEST(GrblMachine, CharacterCountingNeverOverrunsTheRxBuffer) {
 TEST(GrblMachine, TenThousandJogsEndExactlyInSteps) {
     GrblEmulator::Options eo;
     eo.timeScale = 1e5;  // fast mode: motion takes no time
-    Rig rig(eo);
+    GrblRig rig(eo, fastMotors());
     ASSERT_TRUE(rig.connect());
     std::mt19937 rng(20041);
     std::uniform_int_distribution<int> delta(-40, 40);
@@ -419,7 +382,7 @@ TEST(GrblMachine, TenThousandJogsEndExactlyInSteps) {
         }
         ASSERT_FALSE(rig.grbl.jogTo(expected, 90.0)) << "jog " << i;
         ASSERT_TRUE(rig.waitFinished(i + 1, 3000)) << "jog " << i;
-        ASSERT_TRUE(rig.lastOk) << rig.lastReason.toStdString();
+        ASSERT_TRUE(rig.last().done()) << rig.last().detail.toStdString();
     }
     EXPECT_EQ(rig.grbl.position(), expected);
     const auto emu = rig.emu.positionSteps();
@@ -428,7 +391,7 @@ TEST(GrblMachine, TenThousandJogsEndExactlyInSteps) {
 }
 
 TEST(GrblMachine, EmergencyStopDropsTheHeldMoveSoResumeCannotContinueIt) {
-    Rig rig;
+    GrblRig rig({}, fastMotors());
     ASSERT_TRUE(rig.connect());
     QSignalSpy stopped(&rig.grbl, &Machine::emergencyStopFinished);
     const Steps target{0, 0, 300};
@@ -436,7 +399,7 @@ TEST(GrblMachine, EmergencyStopDropsTheHeldMoveSoResumeCannotContinueIt) {
     ASSERT_TRUE(QTest::qWaitFor([&] { return rig.emu.positionSteps()[2] >= 10; }, 3000));
     rig.grbl.emergencyStop();
     ASSERT_TRUE(rig.waitFinished(1));
-    EXPECT_EQ(rig.lastEnd, MotionEnd::Stopped);
+    EXPECT_EQ(rig.last().end, MotionEnd::Stopped);
     // Jog cancel and feed hold at once, then the soft reset once the hold has stopped.
     ASSERT_TRUE(stopped.wait(3000));
     EXPECT_EQ(stopped[0][0].value<RequestOutcome>().end, RequestOutcome::End::Confirmed) << stopped[0][0].value<RequestOutcome>().detail.toStdString();
@@ -462,7 +425,7 @@ TEST(GrblMachine, ReadingTheSettingsAnswersOnceAgainstAHostileController) {
     for (const GrblEmulator::Fault fault : {GrblEmulator::Fault::None, GrblEmulator::Fault::Garbage, GrblEmulator::Fault::Silent,
                                             GrblEmulator::Fault::Unplug, GrblEmulator::Fault::Reboot}) {
         SCOPED_TRACE(static_cast<int>(fault));
-        Rig rig;
+        GrblRig rig({}, fastMotors());
         ASSERT_TRUE(rig.connect());
         QSignalSpy read(&rig.grbl, &Machine::settingsRead);
         rig.emu.setFault(fault);

@@ -3,6 +3,7 @@
 // on the simulated machine.
 #include "controller_bench.h"
 #include "grbl_emulator.h"
+#include "grbl_rig.h"
 #include "skipped_time.h"
 #include "status_polls.h"
 #include "recording_output.h"
@@ -91,33 +92,9 @@ GrblEmulator::Options booted(double timeScale = 1.0) {
     return o;
 }
 
-struct GrblRig {
-    explicit GrblRig(GrblEmulator::Options eo, MotorSet motors = unlimitedMotors())
-        : emu(eo), grbl(QString::fromStdString(emu.slavePath()), quickOptions(), motors) {
-        QObject::connect(&grbl, &Machine::motionFinished, [this](const MotionOutcome& o) { outcomes.push_back(o); });
-        QObject::connect(&grbl, &Machine::runProgress, [this](int k) { progress.push_back(k); });
-    }
-    bool connect() {
-        grbl.connectMachine();
-        return QTest::qWaitFor([&] { return grbl.state() == MachineState::Idle; }, 3000);
-    }
-    //! Woken by the signal itself, with a deadline.
-    bool waitEnd(int timeout_ms) {
-        if (!outcomes.empty()) return true;
-        QEventLoop loop;
-        QTimer timer;
-        timer.setSingleShot(true);
-        QObject::connect(&timer, &QTimer::timeout, &loop, &QEventLoop::quit);
-        auto c = QObject::connect(&grbl, &Machine::motionFinished, &loop, &QEventLoop::quit, Qt::QueuedConnection);
-        timer.start(timeout_ms);
-        loop.exec();
-        QObject::disconnect(c);
-        return !outcomes.empty();
-    }
-    GrblEmulator emu;
-    GrblMachine grbl;
-    std::vector<MotionOutcome> outcomes;
-    std::vector<int> progress;
+//! The driver alone on the emulator, with every limit lifted.
+struct UnlimitedGrbl : rrr::test::GrblRig {
+    explicit UnlimitedGrbl(GrblEmulator::Options eo) : GrblRig(eo, unlimitedMotors(), quickOptions()) {}
 };
 
 }  // namespace
@@ -186,7 +163,7 @@ TEST(GrblRun, TwoThousandSegmentsKeepThePlannerFed) {
     // 40 s of trajectory at twice the speed: 20 s, 100 lines/s to keep up with (twice what
     // a real run needs); the planner must never run dry. At four times, on a loaded machine
     // the line round trips (three lines fit the RX buffer) fell behind: 1 603 starvations.
-    GrblRig rig(booted(2.0));
+    UnlimitedGrbl rig(booted(2.0));
     ASSERT_TRUE(rig.connect());
     const CrankRun run = rampRun(rig.grbl.motors(), {30.0, -20.0, 25.0}, 40.0);
     ASSERT_EQ(run.segments(), 2000);
@@ -220,7 +197,7 @@ TEST(GrblRun, TwoThousandSegmentsKeepThePlannerFed) {
 TEST(GrblRun, TheTimingHolds) {
     // Real time: a 1.5 s trajectory takes 1.5 s on the emulator (its blocks start late by
     // at most its 1 ms poll each, and the end waits for a status report).
-    GrblRig rig(booted(1.0));
+    UnlimitedGrbl rig(booted(1.0));
     ASSERT_TRUE(rig.connect());
     const CrankRun run = rampRun(rig.grbl.motors(), {30.0, 10.0, -25.0}, 1.5);
     QElapsedTimer clock;
@@ -238,7 +215,7 @@ TEST(GrblRun, RefusedLineStopsTheRunAndSaysWhich) {
     GrblEmulator::Options eo = booted(1.0);
     eo.fault = GrblEmulator::Fault::ErrorOnMotion;
     eo.faultAfterMotion_ms = 400;
-    GrblRig rig(eo);
+    UnlimitedGrbl rig(eo);
     ASSERT_TRUE(rig.connect());
     const CrankRun run = rampRun(rig.grbl.motors(), {30.0, -20.0, 25.0}, 3.0);
     ASSERT_FALSE(rig.grbl.runTrajectory(run));
@@ -267,7 +244,7 @@ TEST(GrblRun, AlarmMidRunAborts) {
     eo.fault = GrblEmulator::Fault::Alarm;
     eo.alarmCode = 1;
     eo.faultAfterMotion_ms = 300;
-    GrblRig rig(eo);
+    UnlimitedGrbl rig(eo);
     ASSERT_TRUE(rig.connect());
     const CrankRun run = rampRun(rig.grbl.motors(), {30.0, -20.0, 25.0}, 3.0);
     ASSERT_FALSE(rig.grbl.runTrajectory(run));
@@ -287,7 +264,7 @@ TEST(GrblRun, AStuckControllerIsStoppedAndTheCauseNamedNotItsEcho) {
     GrblEmulator::Options eo = booted(1.0);
     eo.fault = GrblEmulator::Fault::Stuck;
     eo.faultAfterMotion_ms = 300;
-    GrblRig rig(eo);
+    UnlimitedGrbl rig(eo);
     ASSERT_TRUE(rig.connect());
     QStringList errors;
     QObject::connect(&rig.grbl, &Machine::error, [&](const QString& e) { errors << e; });
@@ -314,7 +291,7 @@ TEST(GrblRun, UnplugMidRunIsLost) {
     GrblEmulator::Options eo = booted(1.0);
     eo.fault = GrblEmulator::Fault::Unplug;
     eo.faultAfterMotion_ms = 300;
-    GrblRig rig(eo);
+    UnlimitedGrbl rig(eo);
     ASSERT_TRUE(rig.connect());
     const CrankRun run = rampRun(rig.grbl.motors(), {30.0, -20.0, 25.0}, 3.0);
     ASSERT_FALSE(rig.grbl.runTrajectory(run));
@@ -324,7 +301,7 @@ TEST(GrblRun, UnplugMidRunIsLost) {
 }
 
 TEST(GrblRun, CancelStopsAndNothingResumes) {
-    GrblRig rig(booted(1.0));
+    UnlimitedGrbl rig(booted(1.0));
     ASSERT_TRUE(rig.connect());
     const CrankRun run = rampRun(rig.grbl.motors(), {30.0, -20.0, 25.0}, 3.0);
     ASSERT_FALSE(rig.grbl.runTrajectory(run));
@@ -346,7 +323,7 @@ TEST(GrblRun, CancelStopsAndNothingResumes) {
 }
 
 TEST(GrblRun, RefusedWhenNotAtTheStartOrNotReady) {
-    GrblRig rig(booted(1.0));
+    UnlimitedGrbl rig(booted(1.0));
     CrankRun run = rampRun(rig.grbl.motors(), {30.0, 0.0, 0.0}, 0.5);
     auto why = rig.grbl.runTrajectory(run);
     ASSERT_TRUE(why);
@@ -370,7 +347,7 @@ TEST(GrblRun, RefusedWhenNotAtTheStartOrNotReady) {
 TEST(GrblRun, EmulatorCountsAPlannerThatRanDry) {
     // The measure must see starvation when it happens: a second line sent only after the
     // first block has finished is one.
-    GrblRig rig(booted(4.0));
+    UnlimitedGrbl rig(booted(4.0));
     ASSERT_TRUE(rig.connect());
     rig.grbl.sendCommand("G90 G1 X1 F600");
     ASSERT_TRUE(QTest::qWaitFor([&] { return rig.emu.positionSteps()[0] == rig.grbl.motors()[0].stepsForDegrees(1.0); }, 3000));
@@ -920,7 +897,7 @@ TEST(CrankRunResample, PenChangesAreKnots) {
 }
 
 TEST(GrblRun, PenCommandsReachTheSpindleInOrderWithTheMotion) {
-    GrblRig rig(booted(1.0));
+    UnlimitedGrbl rig(booted(1.0));
     ASSERT_TRUE(rig.connect());
     std::vector<bool> pens;
     QObject::connect(&rig.grbl, &Machine::penChanged, [&](bool down) { pens.push_back(down); });
