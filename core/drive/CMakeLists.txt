@@ -13,6 +13,11 @@ add_library(rrr_drive STATIC
   grbl_protocol.cpp
   grbl_link.cpp
   grbl_machine.cpp
+  grbl_handshake.cpp
+  grbl_answers.cpp
+  grbl_supervision.cpp
+  grbl_run_stream.cpp
+  grbl_estop.cpp
   parport.cpp
   step_generator.cpp
   parport_machine.cpp

@@ -122,6 +122,8 @@ private:
     void onStatus(const grbl::StatusReport& report);
     void onBanner();
     void onBannerTimeout();
+    //! The E-stop's or the run stop's wait ran out (hold not stopped, reset not answered).
+    void onStopTimeout();
     void onAlarm(int code);
     void askOffsets();
     void superviseMotion();
