@@ -75,6 +75,7 @@ std::optional<QString> GrblLink::open() {
     }
     m_rx.clear();
     m_bytesSent = 0;
+    m_linesRead = 0;
     m_streaming = false;
     m_lastInvalid.clear();
     m_bytesSinceValid = 0;
@@ -174,6 +175,7 @@ void GrblLink::onReadyRead() {
         QByteArray line = m_rx.left(nl).trimmed();
         m_rx.remove(0, nl + 1);
         if (line.isEmpty()) continue;
+        ++m_linesRead;
         emit lineRead(line);
         if (line == "ok" || line.startsWith("error:")) {
             noteValidAnswer();

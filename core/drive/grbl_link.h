@@ -76,6 +76,8 @@ public:
 
     int bufferedBytes() const { return m_inflightBytes; }
     qint64 bytesSent() const { return m_bytesSent; }
+    //! Lines read since opening, answers and reports included.
+    qint64 linesRead() const { return m_linesRead; }
     //! Native handle of the open port (for termios), -1 when closed.
     int handle() const;
 
@@ -113,6 +115,7 @@ private:
     std::deque<Line> m_inflight;
     int m_inflightBytes = 0;
     qint64 m_bytesSent = 0;
+    qint64 m_linesRead = 0;
     bool m_streaming = false;
     bool m_watching = false;
     QByteArray m_lastInvalid;

@@ -79,6 +79,8 @@ public:
     int bufferedBytes() const { return m_link.bufferedBytes(); }
     //! Bytes handed to the port since connecting (tests check nothing follows a loss).
     qint64 bytesSent() const { return m_link.bytesSent(); }
+    //! Lines read since connecting (tests wait on it for an answer to come in).
+    qint64 linesRead() const { return m_link.linesRead(); }
     //! Sends one G-code or '$' line with character-counting flow control.
     void sendCommand(const QByteArray& line);
 

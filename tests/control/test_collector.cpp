@@ -358,7 +358,7 @@ TEST_P(CollectorHostile, EndsAtThePoseKeepingTheSamplesBefore) {
     ASSERT_FALSE(run.begin());
     ASSERT_TRUE(QTest::qWaitFor([&] { return !done.isEmpty(); }, 15000)) << c.name;
     EXPECT_LT(clock.elapsed(), 10000) << c.name;
-    QTest::qWait(300);
+    b.passTime(4.0);  // longer than any wait of the drive: a second end would come in it
     ASSERT_EQ(done.size(), 1) << "the collection ended more than once";
     const auto outcome = done[0][0].value<CollectOutcome>();
     EXPECT_EQ(outcome.end, c.end) << outcome.detail;

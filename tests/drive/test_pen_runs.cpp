@@ -85,7 +85,8 @@ struct PenBench : rrr::test::ControllerBench {
     //! The run ended, and nothing else ends it afterwards (a second end would be a defect).
     bool endedOnce(int timeout_ms) {
         if (!QTest::qWaitFor([&] { return !ends.empty(); }, timeout_ms)) return false;
-        QTest::qWait(400);
+        // Longer than any wait of the drive (hold 0.8 s, then the reset's answer timeout).
+        passTime(4.0);
         return ends.size() == 1;
     }
     std::string detail() const { return ends.empty() ? std::string() : ends[0].detail.toStdString(); }
@@ -310,13 +311,16 @@ TEST(PenRun, ParportDeviceGoneMidRunIsLostWithThePenUnknown) {
     PenBench b;
     const ParportConfig cfg = penPort();
     ASSERT_TRUE(b.readyOnParport(cfg, log));
-    ASSERT_FALSE(b.run());
-    // Once the pen is down, the port goes away a few writes later.
-    ASSERT_TRUE(QTest::qWaitFor([&] { return b.machine()->penDown() == true; }, 10000));
+    // Once the pen is down, the port goes away a few writes later. Armed in the output, on
+    // the step thread's own write: waiting on this thread to see the pen down could miss it
+    // on a loaded machine (pen down, up and the end delivered in one turn of the loop) and
+    // arm the fault after the run had ended.
     {
         std::lock_guard lock(log->mutex);
-        log->failAfterWrites = static_cast<long>(log->writes.size()) + 20;
+        log->armOn = [](const rrr::test::PortWrite& w) { return !w.control && penLevel(w.value); };
+        log->armedWrites = 20;
     }
+    ASSERT_FALSE(b.run());
     ASSERT_TRUE(b.endedOnce(10000));
     EXPECT_EQ(b.ends[0].end, MotionEnd::Lost) << b.detail();
     EXPECT_NE(b.detail().find("parallel port failed"), std::string::npos) << b.detail();

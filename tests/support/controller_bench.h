@@ -2,16 +2,20 @@
 //! The setup most drive tests share: a MachineSession without persistence, a
 //! MachineController on it, motor limits of the test's choosing, and the ways onto a machine
 //! (GRBL on an emulator's pty, the parallel port on a recording output) with bounded waits.
+//! The session, its machines and the controller run on a steady clock that passTime()
+//! moves on at once, so "nothing more happens" is checked without sleeping.
 //! Header only: the tests that use it link Qt6::Test and GoogleTest already.
 
 #include "grbl_emulator.h"
 #include "recording_output.h"
 
+#include "drive/clock.h"
 #include "drive/grbl_machine.h"
 #include "control/machine_controller.h"
 #include "control/machine_session.h"
 #include "drive/parport_machine.h"
 
+#include <QCoreApplication>
 #include <QSignalSpy>
 #include <QString>
 #include <QTest>
@@ -41,9 +45,12 @@ inline drive::GrblOptions quickGrbl(double penSettle_s = 0.15) {
 struct ControllerBench {
     control::MachineSession session{nullptr, false};
     control::MachineController controller{&session, std::nullopt};
+    //! The time of the session's machines and of the controller: real time plus each skip.
+    std::shared_ptr<drive::SteadyClock> time = std::make_shared<drive::SteadyClock>();
 
     //! Every motor limited to `speed_deg_s` and `accel_deg_s2`.
     ControllerBench(double speed_deg_s, double accel_deg_s2) {
+        session.setClock(time);
         drive::MotorSet motors = session.motors();
         for (auto& m : motors) {
             m.maxSpeed_deg_s = speed_deg_s;
@@ -58,6 +65,23 @@ struct ControllerBench {
         session.useGrbl(QString::fromStdString(emu.slavePath()), options);
         machine()->connectMachine();
         return QTest::qWaitFor([&] { return machine()->state() == drive::MachineState::Idle; }, 4000);
+    }
+    //! `s` seconds of the drive's time go by at once, in skips of 300 ms (less than GRBL's
+    //! answer timeout): every wait the machine and the controller had running falls due in
+    //! them and fires. On a connected GRBL each skip sends a status query, and its answer is
+    //! waited for (a line read), so that the link's watchdog is fed as in real time; a
+    //! controller that stops answering is waited for once (at most 2 s), not again.
+    void passTime(double s) {
+        bool answering = true;
+        for (double gone = 0.0; gone < s; gone += 0.3) {
+            auto* grbl = qobject_cast<drive::GrblMachine*>(machine());
+            const qint64 read = grbl ? grbl->linesRead() : 0;
+            time->skip(300000000);
+            if (answering && grbl && grbl->isConnected())
+                answering = QTest::qWaitFor([&] { return grbl->linesRead() > read || !grbl->isConnected(); }, 2000);
+            else
+                QCoreApplication::processEvents();
+        }
     }
     //! The parallel port on a recording output writing to `log`; true once connected.
     bool connectParport(const drive::ParportConfig& config, const std::shared_ptr<RecordingOutput::Log>& log) {

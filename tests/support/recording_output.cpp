@@ -22,6 +22,8 @@ bool RecordingOutput::record(bool control, std::uint8_t value) {
     if (m_log->failAfterWrites >= 0 && static_cast<long>(m_log->writes.size()) >= m_log->failAfterWrites) m_log->failed = true;
     if (m_log->failed) return false;
     m_log->writes.push_back({t, control, value});
+    if (m_log->armOn && m_log->failAfterWrites < 0 && m_log->armOn(m_log->writes.back()))
+        m_log->failAfterWrites = static_cast<long>(m_log->writes.size()) + m_log->armedWrites;
     return true;
 }
 

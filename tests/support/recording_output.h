@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -32,6 +33,11 @@ public:
         //! Failure injection: after this many writes the device is gone (-1: never); later
         //! writes are not recorded and failure() says why.
         long failAfterWrites = -1;
+        //! Failure injection at a moment of the writer's own: the first write for which
+        //! `armOn` holds sets failAfterWrites to `armedWrites` writes after it (whatever
+        //! the test's thread is doing meanwhile).
+        std::function<bool(const PortWrite&)> armOn;
+        long armedWrites = 0;
         bool failed = false;
         std::vector<PortWrite> snapshot() {
             std::lock_guard lock(mutex);
