@@ -283,9 +283,10 @@ private slots:
                  qPrintable(QStringLiteral("(%1, %2), tolerance %3").arg(at->pose.x).arg(at->pose.y).arg(tol)));
         const int bar = f.panel.progressBar()->value();
         QVERIFY2(bar > 300 && bar < 700, qPrintable(QString::number(bar)));  // half the square
-        // Nothing moves while it is paused.
+        // Nothing moves while it is paused: five seconds of the machine's and the
+        // controller's time go by at once.
         const drive::Steps held = f.machine()->position();
-        QTest::qWait(200);
+        f.time.pass(5.0);
         QCOMPARE(f.machine()->position(), held);
         QCOMPARE(f.panel.pausedRun()->phase(), PausedRun::Phase::Paused);
         // Resume runs the rest from there, to the path's last point.
