@@ -491,14 +491,14 @@ void MachineController::onMotionFinished(const drive::MotionOutcome& outcome) {
     if (m_follow && m_followTarget && !m_followTimer.isActive()) m_followTimer.start();
 }
 
-drive::Refused MachineController::runPathNow(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
-                                      const RunOptions& options) {
+RunPlanning planRun(const Path& path, const std::vector<TrajectorySample>& samples, const drive::CrankDegrees& start,
+                    const drive::MotorSet& motors, double segment_s) {
     using R = drive::Refusal::Reason;
-    if (auto why = mayRunPath()) return why;
-    if (samples.size() < 2) return drive::Refusal{R::BadRequest, tr("the trajectory has fewer than two samples")};
-    if (!(options.segment_s > 0.0) || options.segment_s > 10.0)
-        return drive::Refusal{R::BadRequest, tr("the segment length must be above 0 and at most 10 s")};
-    RunPlan plan;
+    // The refusals read (and are translated) as the controller's own.
+    const auto refused = [](R reason, const QString& text) { return RunPlanning{std::nullopt, drive::Refusal{reason, text}}; };
+    if (samples.size() < 2) return refused(R::BadRequest, QCoreApplication::translate("rrr::control::MachineController", "the trajectory has fewer than two samples"));
+    if (!(segment_s > 0.0) || segment_s > 10.0) return refused(R::BadRequest, QCoreApplication::translate("rrr::control::MachineController", "the segment length must be above 0 and at most 10 s"));
+    PlannedRun plan;
     std::vector<double> t;
     std::vector<drive::CrankDegrees> deg;
     t.reserve(samples.size());
@@ -507,15 +507,13 @@ drive::Refused MachineController::runPathNow(const Robot& robot, const Path& pat
     std::vector<bool> pens, dwells;
     pens.reserve(samples.size());
     dwells.reserve(samples.size());
-    // Each motor on the turn nearest its commanded angle; the samples are continuous.
     const Cranks first{samples.front().angles.crank};
-    const drive::CrankDegrees start = nearestTurn(first);
     drive::CrankDegrees offset{};
     for (int i = 0; i < 3; ++i) offset[i] = start[i] - first.theta[i] * 180.0 / M_PI;
     for (std::size_t k = 0; k < samples.size(); ++k) {
         const TrajectorySample& s = samples[k];
         if (s.status != Status::Ok && s.status != Status::Degraded)
-            return drive::Refusal{R::PathRefused, tr("the trajectory is not solved at %1 s (check the path first)").arg(s.t, 0, 'f', 3)};
+            return refused(R::PathRefused, QCoreApplication::translate("rrr::control::MachineController", "the trajectory is not solved at %1 s (check the path first)").arg(s.t, 0, 'f', 3));
         t.push_back(s.t);
         deg.push_back({s.angles.crank[0] * 180.0 / M_PI + offset[0], s.angles.crank[1] * 180.0 / M_PI + offset[1],
                        s.angles.crank[2] * 180.0 / M_PI + offset[2]});
@@ -527,12 +525,24 @@ drive::Refused MachineController::runPathNow(const Robot& robot, const Path& pat
         plan.segmentLine.push_back(seg.sourceLine);
         plan.segmentPenLine.push_back(seg.penLine);
     }
-    plan.run = drive::resampleRun(t, deg, m_session->motors(), options.segment_s, pens, dwells);
-    if (plan.run.knots.empty()) return drive::Refusal{R::BadRequest, tr("the trajectory's samples are not finite or not in time order")};
-    if (plan.run.segments() < 1) return drive::Refusal{R::BadRequest, tr("the path moves no motor by a step")};
+    plan.run = drive::resampleRun(t, deg, motors, segment_s, pens, dwells);
+    if (plan.run.knots.empty()) return refused(R::BadRequest, QCoreApplication::translate("rrr::control::MachineController", "the trajectory's samples are not finite or not in time order"));
+    if (plan.run.segments() < 1) return refused(R::BadRequest, QCoreApplication::translate("rrr::control::MachineController", "the path moves no motor by a step"));
     for (const drive::RunKnot& k : plan.run.knots)
-        if (auto why = softLimitViolation(m_session->motors(), k.steps))
-            return drive::Refusal{R::SoftLimit, tr("at %1 s of the path: %2").arg(k.t_s, 0, 'f', 3).arg(*why)};
+        if (auto why = drive::softLimitViolation(motors, k.steps))
+            return refused(R::SoftLimit, QCoreApplication::translate("rrr::control::MachineController", "at %1 s of the path: %2").arg(k.t_s, 0, 'f', 3).arg(*why));
+    return RunPlanning{std::move(plan), std::nullopt};
+}
+
+drive::Refused MachineController::runPathNow(const Robot& robot, const Path& path, const std::vector<TrajectorySample>& samples,
+                                      const RunOptions& options) {
+    using R = drive::Refusal::Reason;
+    if (auto why = mayRunPath()) return why;
+    if (samples.empty()) return drive::Refusal{R::BadRequest, tr("the trajectory has fewer than two samples")};
+    // Each motor on the turn nearest its commanded angle; the samples are continuous.
+    RunPlanning planning = planRun(path, samples, nearestTurn(Cranks{samples.front().angles.crank}), m_session->motors(), options.segment_s);
+    if (!planning.plan) return planning.refusal;
+    RunPlan plan{std::move(*planning.plan), false, {}};
 
     // The platform must start where the path does, on the assembly branch it follows.
     const Pose& startPose = samples.front().pose;

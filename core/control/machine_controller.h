@@ -56,6 +56,31 @@ struct RunOptions {
     double approachSpeed_deg_s = 0.0;
 };
 
+//! A path's trajectory as the machine will take it: the samples' cranks in degrees on the
+//! turns that start at `start`, resampled into segments of whole steps (drive/crank_run.h),
+//! with what names a place in it (each sample's path segment, each segment's source line
+//! and pen line).
+struct PlannedRun {
+    drive::CrankRun run;
+    std::vector<int> sampleSegment;  //!< path segment of each sample
+    std::vector<int> segmentLine;    //!< source line of each path segment
+    std::vector<int> segmentPenLine; //!< source line of the pen command of each path segment
+};
+
+//! The planned run, or why the trajectory cannot be run as it is.
+struct RunPlanning {
+    std::optional<PlannedRun> plan;
+    drive::Refused refusal;  //!< set when `plan` is not
+};
+
+//! Plans the run of `samples` (of `path`) for motors `motors`, the first sample's cranks
+//! at `start` [°] and the rest continuous from there: refused for fewer than two samples,
+//! a segment length not in (0, 10] s, an unsolved sample, samples not in time order or
+//! not finite, a path that moves no motor a step, or a knot beyond a soft limit. Pure: no
+//! machine, no controller state.
+[[nodiscard]] RunPlanning planRun(const Path& path, const std::vector<TrajectorySample>& samples,
+                                  const drive::CrankDegrees& start, const drive::MotorSet& motors, double segment_s);
+
 class MachineController : public QObject {
     Q_OBJECT
 public:
@@ -264,11 +289,7 @@ private:
     std::optional<FollowTarget> m_followTarget;
     double m_followSpeed = 10.0;
     drive::ClockTimer m_followTimer;
-    struct RunPlan {
-        drive::CrankRun run;
-        std::vector<int> sampleSegment;  //!< path segment of each sample
-        std::vector<int> segmentLine;    //!< source line of each path segment
-        std::vector<int> segmentPenLine; //!< source line of the pen command of each path segment
+    struct RunPlan : PlannedRun {
         bool cancelled = false;
         RunProgress last;
     };
