@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 add_library(rrr_drive STATIC
   clock.cpp
+  clock_timer.cpp
   motor_settings.cpp
   profile.cpp
   run_clock.cpp
@@ -12,6 +13,11 @@ add_library(rrr_drive STATIC
   grbl_protocol.cpp
   grbl_link.cpp
   grbl_machine.cpp
+  grbl_handshake.cpp
+  grbl_answers.cpp
+  grbl_supervision.cpp
+  grbl_run_stream.cpp
+  grbl_estop.cpp
   parport.cpp
   step_generator.cpp
   parport_machine.cpp

@@ -30,10 +30,16 @@ GrblLink::GrblLink(const QString& path, const Options& options, QObject* parent)
         else
             m_writeStall.start();
     });
-    connect(&m_watchdogTimer, &QTimer::timeout, this, &GrblLink::watchdog);
+    connect(&m_watchdogTimer, &ClockTimer::timeout, this, &GrblLink::watchdog);
 }
 
 GrblLink::~GrblLink() { close(); }
+
+void GrblLink::setClock(const std::shared_ptr<const Clock>& clock) {
+    m_watchdogTimer.setClock(clock);
+    m_lastValid.setClock(clock);
+    m_writeStall.setClock(clock);
+}
 
 std::optional<QString> GrblLink::open() {
     if (m_port.isOpen()) return std::nullopt;
@@ -69,6 +75,7 @@ std::optional<QString> GrblLink::open() {
     }
     m_rx.clear();
     m_bytesSent = 0;
+    m_linesRead = 0;
     m_streaming = false;
     m_lastInvalid.clear();
     m_bytesSinceValid = 0;
@@ -168,6 +175,7 @@ void GrblLink::onReadyRead() {
         QByteArray line = m_rx.left(nl).trimmed();
         m_rx.remove(0, nl + 1);
         if (line.isEmpty()) continue;
+        ++m_linesRead;
         emit lineRead(line);
         if (line == "ok" || line.startsWith("error:")) {
             noteValidAnswer();
