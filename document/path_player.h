@@ -30,6 +30,8 @@ public:
     //! Playback speed, clamped to [kMinSpeed, kMaxSpeed].
     double speed() const { return m_speed; }
     bool loop() const { return m_loop; }
+    //! The frame timer runs: only while playing, so that nothing moves the time otherwise.
+    bool ticking() const { return m_timer.isActive(); }
 
     static constexpr double kMinSpeed = 0.1;
     static constexpr double kMaxSpeed = 10.0;

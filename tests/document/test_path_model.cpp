@@ -282,14 +282,16 @@ void TestPathModel::pauseHolds() {
     m_path->setShape(PathShape{});
     PathPlayer player(m_path);
     player.play();
+    QVERIFY(player.ticking());
     QTRY_VERIFY_WITH_TIMEOUT(player.time() > 0.1, 10000);
     player.pause();
     QCOMPARE(player.phase(), PathPlayer::Phase::Paused);
     const double t = player.time();
     const Pose pose = m_robot->pose();
     QSignalSpy ticks(&player, &PathPlayer::timeChanged);
-    // Ten frame intervals without a frame.
-    QTest::qWait(10 * PathPlayer::kFrameInterval_ms);
+    // No frame timer runs, so no frame can come; and none is queued.
+    QVERIFY(!player.ticking());
+    QCoreApplication::processEvents();
     QCOMPARE(ticks.count(), 0);
     QCOMPARE(player.time(), t);
     QVERIFY(samePose(m_robot->pose(), pose));
