@@ -1,5 +1,6 @@
 // planRun(): a path's trajectory as the machine takes it, planned without any machine.
 #include "control/machine_controller.h"
+#include "timed_path.h"
 
 #include "drive/motor_settings.h"
 #include "io/robot_file.h"
@@ -19,29 +20,18 @@ namespace {
 // Near the thesis home pose: four source lines, the pen down for lines 3 and 4.
 const char* kPath = "G0 X0 Y1000 A150\nM3\nG1 X40 F6000\nG1 Y1040\nM5\n";
 
-struct Planned {
-    rrr::Robot robot = rrr::presetRobot("thesis");
+MotorSet planMotors() {
     MotorSet motors;
-    std::optional<rrr::Path> path;
-    std::vector<rrr::TrajectorySample> samples;
-    Planned() {
-        for (auto& m : motors) {
-            m.maxSpeed_deg_s = 60;
-            m.accel_deg_s2 = 600;
-        }
-        const rrr::PathResult parsed = rrr::parseGcode(kPath, rrr::WorkingMode{}, robot.size());
-        EXPECT_TRUE(parsed.path) << parsed.error.text();
-        if (!parsed.path) return;
-        path = *parsed.path;
-        rrr::CrankRateLimits limits;
-        for (int i = 0; i < 3; ++i) {
-            limits.speed[i] = rrr::degToRad(motors[i].maxSpeed_deg_s);
-            limits.accel[i] = rrr::degToRad(motors[i].accel_deg_s2);
-        }
-        rrr::Timing timing = rrr::timeOptimal(robot, *path, limits);
-        EXPECT_EQ(timing.status, rrr::TimingStatus::Ok);
-        samples = rrr::sampleWithinLimits(robot, *path, timing, limits).samples;
+    for (auto& m : motors) {
+        m.maxSpeed_deg_s = 60;
+        m.accel_deg_s2 = 600;
     }
+    return motors;
+}
+
+struct Planned : rrr::test::TimedPath {
+    MotorSet motors = planMotors();
+    Planned() : TimedPath(kPath, planMotors()) {}
     //! The first sample's cranks [°] turned by `turns` whole turns each.
     CrankDegrees startTurned(int turns) const {
         CrankDegrees d;

@@ -5,6 +5,7 @@
 #include "controller_bench.h"
 
 #include "drive/grbl_machine.h"
+#include "drive/path_limits.h"
 #include "drive/grbl_settings.h"
 #include "control/machine_controller.h"
 #include "control/machine_session.h"
@@ -62,12 +63,7 @@ struct PenBench : rrr::test::ControllerBench {
         EXPECT_TRUE(parsed.path) << parsed.error.text();
         if (!parsed.path) return;
         path = *parsed.path;
-        const MotorSet& motors = session.motors();
-        rrr::CrankRateLimits limits;
-        for (int i = 0; i < 3; ++i) {
-            limits.speed[i] = rrr::degToRad(motors[i].maxSpeed_deg_s);
-            limits.accel[i] = rrr::degToRad(motors[i].accel_deg_s2);
-        }
+        const rrr::CrankRateLimits limits = rateLimitsOf(session.motors());
         rrr::Timing timing = rrr::timeOptimal(robot, *path, limits);
         EXPECT_EQ(timing.status, rrr::TimingStatus::Ok);
         samples = rrr::sampleWithinLimits(robot, *path, timing, limits).samples;

@@ -6,6 +6,7 @@
 #include "grbl_rig.h"
 #include "skipped_time.h"
 #include "status_polls.h"
+#include "timed_path.h"
 #include "recording_output.h"
 
 #include "drive/crank_run.h"
@@ -35,6 +36,7 @@
 using namespace rrr::drive;
 using namespace rrr::control;
 using rrr::test::GrblEmulator;
+using rrr::test::TimedPath;
 
 namespace {
 
@@ -367,27 +369,6 @@ TEST(GrblRun, EmulatorCountsAPlannerThatRanDry) {
 }
 
 namespace {
-
-//! A path from G-code, timed optimally within `motors`' limits and sampled at 1 kHz.
-struct TimedPath {
-    rrr::Robot robot = rrr::presetRobot("thesis");
-    std::optional<rrr::Path> path;
-    std::vector<rrr::TrajectorySample> samples;
-    TimedPath(const std::string& gcode, const MotorSet& motors) {
-        rrr::PathResult parsed = rrr::parseGcode(gcode, rrr::WorkingMode{}, robot.size());
-        EXPECT_TRUE(parsed.path) << parsed.error.text();
-        if (!parsed.path) return;
-        path = *parsed.path;
-        rrr::CrankRateLimits limits;
-        for (int i = 0; i < 3; ++i) {
-            limits.speed[i] = rrr::degToRad(motors[i].maxSpeed_deg_s);
-            limits.accel[i] = rrr::degToRad(motors[i].accel_deg_s2);
-        }
-        rrr::Timing timing = rrr::timeOptimal(robot, *path, limits);
-        EXPECT_EQ(timing.status, rrr::TimingStatus::Ok);
-        samples = rrr::sampleWithinLimits(robot, *path, timing, limits).samples;
-    }
-};
 
 // Starts at the thesis home pose (cranks 9.602°, 115.369°, 235.772° in +++); lines 2 and 3.
 const char* kSquare = "G0 X0 Y1000 A150\nG1 X40 F6000\nG1 Y1040\n";

@@ -16,6 +16,7 @@
 #include "robot_model.h"
 
 #include "drive/grbl_machine.h"
+#include "drive/path_limits.h"
 #include "control/machine_controller.h"
 #include "control/machine_session.h"
 #include "motion/path_pauses.h"
@@ -94,12 +95,7 @@ private:
             }
             (void)session.setMotors(motors);
             // The path is timed within the motors' limits, as the studio does.
-            CrankRateLimits rates;
-            for (int i = 0; i < 3; ++i) {
-                rates.speed[i] = degToRad(motors[i].maxSpeed_deg_s);
-                rates.accel[i] = degToRad(motors[i].accel_deg_s2);
-            }
-            path.setRateLimits(rates);
+            path.setRateLimits(drive::rateLimitsOf(motors));
             machinePanel.show();
             panel.show();
         }
